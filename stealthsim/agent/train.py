@@ -95,6 +95,8 @@ class TrainConfig:
     """How Q values fit the sigmoid's (0, 1): "scale" ([-1, 1.55] mapped linearly) or "clip"."""
     batch_lr_power: float = 0.5
     """In lock-step, each agent's update is scaled by ``1 / agents ** batch_lr_power``."""
+    preset: str = "paper"
+    """The preset these values came from ("paper", "player"), recorded in ``model.npz``."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""

@@ -265,3 +265,50 @@ def safe_region(world: World) -> np.ndarray:
         bits, nxt = nxt, bits
         np.not_equal(bits, 0, out=safe[t])
     return safe
+
+
+def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None) -> np.ndarray:
+    """Whether a player entering at each of ``phases`` can reach the goal unseen (exactly).
+
+    Parameters
+    ----------
+    world
+        The compiled world. Steps beyond its horizon continue periodically, as the agent's do
+        (:func:`stealthsim.metrics.time_index`), so late entry phases are judged on the same
+        world the agent plays.
+    phases
+        Entry steps (``int [R]``), e.g. :func:`stealthsim.agent.replay.entry_phases`.
+    max_steps
+        Steps after entry within which the goal must be reached (default: the horizon, as a
+        greedy replay's time-out).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``bool [R]``: ``True`` when some legal action sequence from the start, entering at that
+        phase, reaches the goal area within ``max_steps`` steps without being seen.
+    """
+    from stealthsim.metrics import time_index
+
+    phases = np.asarray(phases, dtype=np.int64)
+    steps = world.horizon if max_steps is None else int(max_steps)
+    h, w = world.walls.shape
+    sx, sy, sh = (int(v) for v in world.start)
+    stepper = _Stepper(world, backward=False)
+    box, goal_bits = _goal_box(world.goal)
+    out = np.zeros(len(phases), bool)
+    nxt = np.empty((h, w), np.uint8)
+    for r, p in enumerate(phases):
+        bits = np.zeros((h, w), np.uint8)
+        if not world.fov[int(time_index(world, int(p))), sy, sx]:
+            bits[sy, sx] = _BIT[sh % 4]
+        for k in range(steps + 1):
+            if np.bitwise_and(bits[box], goal_bits).any():
+                out[r] = True
+                break
+            if k == steps or not bits.any():
+                break
+            mask = stepper.free_mask(world.fov[int(time_index(world, int(p) + k + 1))])
+            stepper.step(bits, mask, nxt)
+            bits, nxt = nxt, bits
+    return out
