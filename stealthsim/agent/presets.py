@@ -33,3 +33,6 @@ def preset_config(name: str = DEFAULT_PRESET, **overrides: Any) -> TrainConfig:
     values = {**_PRESET_VALUES[name], "preset": name}
     values.update({k: v for k, v in overrides.items() if v is not None})
     return TrainConfig(**values)
+
+#: Training seeds run by default (``train --seeds``, ``compare --train``): results over seeds.
+DEFAULT_SEEDS = 4
