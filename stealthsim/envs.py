@@ -247,7 +247,7 @@ class StealthEnv(gym.Env):
         )
         fig = render.render_level(
             self.world,
-            t=int(self._state[0, 0]) % self.world.horizon,
+            t=int(self._state[0, 0]),  # drawn as frame world.time_index(t), what the agent sees
             trajectories=[traj],
             labels=False,
         )

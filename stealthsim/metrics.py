@@ -98,27 +98,17 @@ _NEAR_DY = np.array([d[1] for d in _NEAR], dtype=np.int64)
 
 # -- time and sampling -----------------------------------------------------------------------------
 def world_period(world: World) -> int:
-    """The enemies' cycle used beyond the horizon (``meta["period"]`` when it is in 1..T, else T).
-
-    The same rule as :func:`stealthsim.agent.dynamics.world_period`, restated here so that the
-    metrics and plots need neither numba nor the agent package.
-    """
-    period = world.meta.get("period")
-    if isinstance(period, (int, np.integer)) and not isinstance(period, bool):
-        if 1 <= int(period) <= world.horizon:
-            return int(period)
-    return world.horizon
+    """The enemies' cycle used beyond the horizon (:attr:`World.period`)."""
+    return world.period
 
 
-def time_index(world: World, t: np.ndarray | int) -> np.ndarray:
+def time_index(world: World, t: np.ndarray | int) -> np.ndarray | int:
     """Row of ``world.fov`` / ``world.enemies`` showing world step(s) ``t >= 0``.
 
-    Steps beyond the horizon ``T`` repeat the last ``period`` steps (vectorised form of
-    :func:`stealthsim.agent.dynamics.time_index`).
+    :meth:`World.time_index`, the one time rule (steps beyond the horizon ``T`` repeat the last
+    ``period`` steps).
     """
-    t = np.asarray(t, dtype=np.int64)
-    horizon, period = world.horizon, world_period(world)
-    return np.where(t < horizon, t, horizon - period + (t - horizon) % period)
+    return world.time_index(t)
 
 
 @dataclass

@@ -389,6 +389,35 @@ def test_check_quiet_prints_nothing_for_valid_levels(write_level, capsys):
     assert (code, out, err) == (0, "", "")
 
 
+# a guard walking 7 cells and back at 0.5 per step: period 28 steps, longer than the horizon 20
+SLOW_GUARD = "guards:\n  - path: [[1.5, 5.5], [8.5, 5.5]]\n    speed: 0.5\n    mode: pingpong\n"
+
+
+@pytest.mark.parametrize("quiet", [False, True], ids=["default", "quiet"])
+def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, capsys, quiet):
+    path = write_level(BASE + SLOW_GUARD)
+    code, out, err = run(["check", *(["--quiet"] if quiet else []), path], capsys)
+    assert code == 0 and out == ""  # a warning never fails the check
+    warnings = [line for line in err.splitlines() if not line.startswith("ok ")]
+    assert warnings == [
+        f"{path}:4: warning: horizon 20 is shorter than the enemies' common period 28 steps; "
+        "compiled to 28 steps so that every step is exact"
+    ]
+    assert any(line.startswith("ok ") for line in err.splitlines()) is not quiet
+    code, _, err = run(["check", write_level(BASE.replace("20", "28") + SLOW_GUARD)], capsys)
+    assert code == 0 and "warning" not in err and "note" not in err
+
+
+def test_check_still_reports_problems_beside_a_warning(write_level, capsys):
+    good = write_level(BASE + SLOW_GUARD, name="warned.yaml")
+    bad = write_level(BASE.replace("horizon:", "horizn:"), name="bad.yaml")
+    code, _, err = run(["check", good, bad], capsys)
+    assert code == 2
+    lines = err.splitlines()
+    assert f"{bad}:4: unknown key 'horizn'; did you mean 'horizon'?" in lines
+    assert sum(f"{good}:4: warning: horizon 20 is shorter" in line for line in lines) == 1
+
+
 @pytest.mark.parametrize("path", SHIPPED, ids=[str(p.relative_to(REPO)) for p in SHIPPED])
 def test_every_shipped_level_passes_check(path, capsys):
     code, _, err = run(["check", path], capsys)
@@ -400,6 +429,12 @@ def test_check_searches_a_folder(capsys):
     code, _, err = run(["check", REPO / "levels"], capsys)
     assert code == 0, err
     assert err.count("ok ") == len(SHIPPED)
+
+
+def test_shipped_levels_give_no_warning_or_note(capsys):
+    code, _, err = run(["check", REPO / "levels"], capsys)
+    assert code == 0, err
+    assert all(line.startswith("ok ") for line in err.splitlines()), err
 
 
 def test_shipped_levels_say_what_they_test():

@@ -19,6 +19,7 @@ from shapely.geometry import LineString, Point, box
 from stealthsim.errors import LevelError
 from stealthsim.level import read_source, validate_source
 from stealthsim.world import check_source, compile_level
+from stealthsim.world.checks import time_plan
 
 SETTINGS = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
@@ -144,18 +145,23 @@ def test_well_formed_levels_compile_to_the_seeing_rule(doc):
     world = compile_level(level)
     w, h = doc["size"]
     n = len(doc["cameras"]) + len(doc["guards"])
-    assert world.fov.shape == (doc["horizon"], h, w) and world.fov.dtype == np.bool_
-    assert world.walls.shape == (h, w) and world.enemies.shape == (doc["horizon"], n, 3)
+    # the compiled horizon covers the file's and, when it fits, a whole enemy period
+    steps = world.horizon
+    assert steps == time_plan(level).steps >= doc["horizon"]
+    assert world.fov.shape == (steps, h, w) and world.fov.dtype == np.bool_
+    assert world.walls.shape == (h, w) and world.enemies.shape == (steps, n, 3)
     assert not (world.fov & world.walls[None]).any()  # walls are never seen
-    for t in range(world.horizon):  # each enemy's own free cell is seen
+    k = doc["horizon"]  # the brute-force reference is a Python loop: check the file's steps
+    fov, enemies = world.fov[:k], world.enemies[:k]
+    for t in range(k):  # each enemy's own free cell is seen
         for e in range(n):
-            x, y = (int(v) for v in np.floor(world.enemies[t, e, :2]))
+            x, y = (int(v) for v in np.floor(enemies[t, e, :2]))
             assert 0 <= x < w and 0 <= y < h
-            assert world.walls[y, x] or world.fov[t, y, x]
-    want, skip = reference_fov(world.walls, world.enemies, world.enemy_range, world.enemy_fov)
-    diff = (world.fov != want) & ~skip
+            assert world.walls[y, x] or fov[t, y, x]
+    want, skip = reference_fov(world.walls, enemies, world.enemy_range, world.enemy_fov)
+    diff = (fov != want) & ~skip
     assert not diff.any(), np.argwhere(diff)[:5]
-    assert not (world.fov & ~want & ~skip).any()
+    assert not (fov & ~want & ~skip).any()
     # and the whole-level check either passes or names whole-level problems on real lines
     try:
         check_source(read_source("prop.yaml", text))

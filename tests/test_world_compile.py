@@ -149,8 +149,9 @@ def test_start_cell_of_a_point_off_the_centre(write_level):
 
 def test_enemies_are_cameras_first_then_guards_in_file_order(write_level):
     world = load_world(write_level(LAYOUT))
-    assert world.enemies.shape == (5, 4, 3) and world.enemies.dtype == np.float64
-    e = world.enemies
+    # horizon 5 is compiled to the enemies' common period, 12 steps (tests/test_time.py)
+    assert world.enemies.shape == (12, 4, 3) and world.enemies.dtype == np.float64
+    e = world.enemies[:5]
     np.testing.assert_allclose(e[:, 0], [[10.5, 2.5, 90]] * 5)  # cameras[0]
     np.testing.assert_allclose(e[:, 1, 2], [0, 45, 90, 45, 0])  # cameras[1] sweeping
     np.testing.assert_allclose(e[:, 1, :2], [[6.5, 2.5]] * 5)
@@ -164,9 +165,10 @@ def test_enemies_are_cameras_first_then_guards_in_file_order(write_level):
 def test_compiled_shapes_and_dtypes(write_level):
     world = load_world(write_level(LAYOUT))
     assert world.walls.shape == world.goal.shape == (6, 12)
-    assert world.fov.shape == (5, 6, 12)
+    assert world.fov.shape == (12, 6, 12)  # horizon 5 compiled to the common period 12
     assert world.walls.dtype == world.goal.dtype == world.fov.dtype == np.bool_
-    assert (world.width, world.height, world.horizon, world.n_enemies) == (12, 6, 5, 4)
+    assert (world.width, world.height, world.horizon, world.n_enemies) == (12, 6, 12, 4)
+    assert world.meta["horizon_requested"] == 5 and world.meta["exact_steps"] is None
 
 
 def test_meta_names_the_level_versions_and_source_hash(write_level):

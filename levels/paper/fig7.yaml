@@ -7,7 +7,7 @@
 version: 1
 name: fig7
 size: [40, 30]
-horizon: 1200
+horizon: 1456
 start: {at: [1.5, 28.5], heading: east}
 goal: {at: [20.5, 1.5], radius: 1.0}
 walls:

@@ -5,6 +5,7 @@
 version: 1
 name: t6-crossing-patrols
 size: [22, 22]
+horizon: 1020
 start: {at: [20.5, 1.5], heading: north}
 goal: {at: [1.5, 20.5], radius: 1.0}
 walls:

@@ -54,13 +54,8 @@ _LEFT = int(Action.LEFT)
 
 
 def world_period(world: World) -> int:
-    """The cycle used beyond the horizon: ``meta["period"]`` if it is an integer in 1..T, else T."""
-    period = world.meta.get("period")
-    horizon = world.horizon
-    if isinstance(period, (int, np.integer)) and not isinstance(period, bool):
-        if 1 <= int(period) <= horizon:
-            return int(period)
-    return horizon
+    """The cycle used beyond the horizon, :attr:`World.period` (the ``period`` of :func:`step`)."""
+    return world.period
 
 
 @nb.njit(cache=True)
@@ -127,6 +122,38 @@ def reward(outcome, action, closer):  # noqa: ANN001
         return REWARD_FAIL
     v = REWARD_FORWARD if action == _FORWARD else REWARD_OTHER
     return v + (REWARD_CLOSER if closer else REWARD_NOT_CLOSER)
+
+
+@nb.njit(cache=True)
+def shaped_reward(outcome, phi_from, phi_to, step_cost, gamma):  # noqa: ANN001
+    """The player preset's reward: a base reward plus potential-based shaping.
+
+    Base: +1 at the goal, -1 on a collision or a sighting, ``-step_cost`` otherwise -- standing
+    still never pays. Shaping (Ng, Harada & Russell 1999): ``F = gamma * phi(s') - phi(s)``, with
+    the potential of terminal steps (goal, collision, sighting) taken as 0, so ``F = -phi(s)``
+    there; such shaping leaves the optimal policy unchanged. ``phi`` is the enemy-free value
+    of a cell (:func:`potential`), so following the free route earns exactly 0 and every
+    delay costs.
+    """
+    if outcome == GOAL:
+        return REWARD_GOAL - phi_from
+    if outcome == COLLISION or outcome == CAUGHT:
+        return REWARD_FAIL - phi_from
+    return -step_cost + gamma * phi_to - phi_from
+
+
+def potential(dist: np.ndarray, step_cost: float, gamma: float) -> np.ndarray:
+    """The shaping potential of each cell: its value if there were no enemies (float64 [H, W]).
+
+    With ``d`` the walking distance to the goal area (:func:`stealthsim.agent.sensors.
+    goal_distances`), the enemy-free optimal return under the base reward is
+    ``gamma^(d-1) * (1 + c / (1 - gamma)) - c / (1 - gamma)`` for ``c = step_cost``; cells that
+    cannot reach the goal (and walls) get the never-arriving value ``-c / (1 - gamma)``.
+    """
+    c = float(step_cost) / (1.0 - float(gamma))
+    d = np.asarray(dist, dtype=np.float64)
+    phi = np.where(d >= 1, gamma ** np.maximum(d - 1, 0) * (REWARD_GOAL + c) - c, -c)
+    return np.where(d == 0, REWARD_GOAL, phi)
 
 
 @nb.njit(cache=True)

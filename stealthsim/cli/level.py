@@ -18,14 +18,19 @@ def check(
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing when all are valid."),
 ) -> None:
-    """Validate level files without compiling them: one FILE:LINE: message per problem."""
+    """Validate level files without compiling them: one FILE:LINE: message per problem.
+
+    Warnings and notes (``FILE:LINE: warning: ...``) are printed too, even with --quiet; they
+    never fail the check.
+    """
     from stealthsim.level.files import find_level_files
-    from stealthsim.world import check_file
+    from stealthsim.world.compile import check_file
 
     problems = []
     for path in find_level_files(levels):
+        warnings: list = []
         try:
-            level = check_file(path)
+            level = check_file(path, warnings)
         except LevelError as exc:
             problems.extend(exc.problems)
             continue
@@ -35,6 +40,8 @@ def check(
                 f"T={level.horizon}, {len(level.cameras)} cameras, {len(level.guards)} guards)",
                 soft_wrap=True,  # one line per file, never a path broken across lines
             )
+        for warning in warnings:
+            err.print(str(warning), markup=False, highlight=False, soft_wrap=True)
     if problems:
         raise LevelError(problems)
 
@@ -73,3 +80,4 @@ def schema(
         write_text(output, text)
     else:
         out.print(text, end="", markup=False, highlight=False)
+

@@ -2,12 +2,15 @@
 
 These run on a schema-valid :class:`~stealthsim.level.Level` and return every problem found, each
 located on its line; :func:`check_level` is what ``stealthsim check`` runs, without compiling the
-whole horizon (only step 0 is looked at).
+whole horizon (only step 0 is looked at). :func:`time_plan` decides how many steps a level compiles
+to (its horizon, or the enemies' common period when that is longer and fits the memory limit) and
+:func:`check_warnings` reports what a valid level's author should know about it (never an error).
 """
 
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 
 import numpy as np
 from shapely.geometry import Polygon
@@ -15,7 +18,7 @@ from shapely.validation import explain_validity
 
 from stealthsim.errors import Problem
 from stealthsim.level import Level, LevelSource
-from stealthsim.world.enemies import enemy_poses
+from stealthsim.world.enemies import common_period, enemy_poses
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
 
@@ -114,6 +117,88 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
         f"{_size(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
         f"{_size(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
     )
+
+
+@dataclass(frozen=True)
+class TimePlan:
+    """How many steps a level compiles to, and which steps of its world are exact.
+
+    Attributes
+    ----------
+    requested : int
+        The file's ``horizon``.
+    steps : int
+        Steps compiled, ``T``: ``max(horizon, period)`` when the enemies have a common period whose
+        seen-cell grid fits :func:`max_fov_bytes`, else the horizon.
+    period : int or None
+        The enemies' common period (:func:`~stealthsim.world.enemies.common_period`).
+    exact_steps : int or None
+        ``None`` when every step ``t`` (also ``t >= T``, repeating the period) is exact; else ``T``:
+        steps from ``T`` on wrap at ``T`` and are an approximation.
+    reason : str
+        Why steps from ``T`` on are approximate (empty when they are exact).
+    """
+
+    requested: int
+    steps: int
+    period: int | None
+    exact_steps: int | None
+    reason: str = ""
+
+
+def time_plan(level: Level) -> TimePlan:
+    """How many steps ``level`` compiles to so that, where possible, every step is exact."""
+    horizon = level.horizon
+    period = common_period(level)
+    if period is None:
+        why = "the enemies' common period is not a whole number of steps"
+        return TimePlan(horizon, horizon, None, horizon, why)
+    steps = max(horizon, period)
+    w, h = level.size
+    need, limit = steps * w * h, max_fov_bytes()
+    if need > limit:
+        why = (
+            f"the enemies' common period of {period} steps would need {_size(need)} "
+            f"({period} steps x {w} x {h} cells), over the limit of {_size(limit)} "
+            f"(raise STEALTHSIM_MAX_FOV_MB)"
+        )
+        return TimePlan(horizon, horizon, period, horizon, why)
+    return TimePlan(horizon, steps, period, None)
+
+
+def check_warnings(level: Level, source: LevelSource) -> list[Problem]:
+    """What the author of a valid ``level`` should know; never a reason to fail the check.
+
+    Each is a :class:`~stealthsim.errors.Problem` whose message starts with ``warning:`` (worth
+    fixing in the file) or ``note:`` (a limit of the compiled world), on the ``horizon`` line.
+    """
+    plan = time_plan(level)
+    line = source.line_of(("horizon",))
+    horizon = f"horizon {plan.requested}"
+    if ("horizon",) not in source.lines:
+        horizon = f"the default {horizon} (no horizon key)"
+    out: list[Problem] = []
+    if plan.exact_steps is None:
+        if plan.steps > plan.requested:
+            out.append(
+                Problem(
+                    source.path,
+                    line,
+                    f"warning: {horizon} is shorter than the enemies' common "
+                    f"period {plan.period} steps; compiled to {plan.steps} steps so that every "
+                    f"step is exact",
+                )
+            )
+        return out
+    out.append(
+        Problem(
+            source.path,
+            line,
+            f"note: only steps 0..{plan.steps - 1} are exact; later steps wrap at the horizon "
+            f"{plan.steps} and approximate the enemies' motion: {plan.reason}",
+        )
+    )
+    return out
 
 
 def enemy_params(level: Level) -> tuple[np.ndarray, np.ndarray]:

@@ -8,27 +8,43 @@ import numpy as np
 
 import stealthsim
 from stealthsim.constants import HEADING_BY_NAME
-from stealthsim.errors import LevelError
+from stealthsim.errors import LevelError, Problem
 from stealthsim.level import Level, LevelSource, read_source, validate_source
-from stealthsim.world.checks import check_level, enemy_params, size_problem
-from stealthsim.world.enemies import common_period, enemy_poses
+from stealthsim.world.checks import (
+    check_level,
+    check_warnings,
+    enemy_params,
+    size_problem,
+    time_plan,
+)
+from stealthsim.world.enemies import enemy_poses
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
 from stealthsim.world.world import CAMERA, GUARD, World
 
 
-def check_source(source: LevelSource) -> Level:
-    """Validate a parsed level completely (schema and whole-level checks), or raise LevelError."""
+def check_source(source: LevelSource, warnings: list[Problem] | None = None) -> Level:
+    """Validate a parsed level completely (schema and whole-level checks), or raise LevelError.
+
+    When a ``warnings`` list is given, the warnings and notes of a valid level
+    (:func:`~stealthsim.world.checks.check_warnings`, messages starting ``warning:`` or ``note:``)
+    are appended to it; they never make the level invalid.
+    """
     level = validate_source(source)
     problems, _ = check_level(level, source)
     if problems:
         raise LevelError(problems)
+    if warnings is not None:
+        warnings.extend(check_warnings(level, source))
     return level
 
 
-def check_file(path: str | os.PathLike[str]) -> Level:
-    """Validate a level file without compiling its horizon (what ``stealthsim check`` runs)."""
-    return check_source(read_source(path))
+def check_file(path: str | os.PathLike[str], warnings: list[Problem] | None = None) -> Level:
+    """Validate a level file without compiling its horizon (what ``stealthsim check`` runs).
+
+    ``warnings`` as in :func:`check_source`.
+    """
+    return check_source(read_source(path), warnings)
 
 
 def compile_level(level: Level, source: LevelSource | None = None) -> World:
@@ -41,6 +57,11 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
         result is guaranteed playable at t = 0; without it the caller vouches for the level.
     source
         The parsed file it came from (for error lines and the source hash).
+
+    The world has ``T = max(horizon, P)`` steps when the enemies repeat with a common period ``P``
+    and that many steps fit the memory limit, so every step ``t`` is exact (``t >= T`` is the
+    frame :meth:`World.time_index` gives); else ``T = horizon`` and ``meta["exact_steps"] = T``
+    (steps from ``T`` on wrap at ``T``). See :func:`~stealthsim.world.checks.time_plan`.
     """
     if source is not None:
         problems, walls = check_level(level, source)
@@ -52,10 +73,11 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
         if too_large is not None:
             raise LevelError([too_large])
     walls = rasterize_walls(level)
-    times = np.arange(level.horizon)
+    plan = time_plan(level)
+    times = np.arange(plan.steps)
     enemies = enemy_poses(level, times)
     ranges, fovs = enemy_params(level)
-    fov = field_of_view(walls, enemies, ranges, fovs)
+    fov = _field_of_view_in_chunks(walls, enemies, ranges, fovs)
     kinds = np.array([CAMERA] * len(level.cameras) + [GUARD] * len(level.guards), dtype=np.int8)
     meta = {
         "name": level.name,
@@ -63,7 +85,9 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
         "stealthsim_version": stealthsim.__version__,
         "source_sha256": source.sha256 if source is not None else "",
         "source": source.path if source is not None else "",
-        "period": common_period(level),
+        "period": plan.period,
+        "horizon_requested": plan.requested,
+        "exact_steps": plan.exact_steps,
     }
     sx, sy = level.start.at
     return World(
@@ -81,6 +105,27 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
         meta=meta,
         level=level,
     )
+
+
+#: Candidate cells (enemy x step x cell in view range) looked at in one visibility call: bounds the
+#: visibility code's temporary arrays (tens of bytes each) however many steps a level compiles to.
+FOV_CHUNK_CANDIDATES = 1 << 20
+
+
+def _field_of_view_in_chunks(
+    walls: np.ndarray, enemies: np.ndarray, ranges: np.ndarray, fovs: np.ndarray
+) -> np.ndarray:
+    """:func:`field_of_view` over all steps, a block of steps at a time (the same result)."""
+    n_t = enemies.shape[0]
+    box = np.minimum((2 * np.ceil(ranges) + 1) ** 2, walls.size)  # cells in range, per enemy
+    chunk = max(1, int(FOV_CHUNK_CANDIDATES // max(float(box.sum()), 1.0)))
+    if n_t <= chunk:
+        return field_of_view(walls, enemies, ranges, fovs)
+    fov = np.empty((n_t, *walls.shape), dtype=bool)
+    for start in range(0, n_t, chunk):
+        stop = start + chunk
+        fov[start:stop] = field_of_view(walls, enemies[start:stop], ranges, fovs)
+    return fov
 
 
 def load_world(path: str | os.PathLike[str]) -> World:

@@ -49,7 +49,10 @@ class World:
     enemy_range, enemy_fov : float ndarray [n]
         View distance (world units) and full cone angle (degrees) per enemy.
     meta : dict
-        Level name, format version, stealthsim version, ``source_sha256``.
+        Level name, format version, stealthsim version, ``source_sha256``, and time:
+        ``period`` (the enemies' common period P in steps, or None), ``horizon_requested`` (the
+        file's horizon; T is larger when P is) and ``exact_steps`` (None when every step is exact,
+        else T: steps from T on wrap at T and are an approximation). See :meth:`time_index`.
     level : Level or None
         The validated level it came from (``None`` when loaded from ``.npz``).
     """
@@ -81,6 +84,48 @@ class World:
     @property
     def horizon(self) -> int:
         return int(self.fov.shape[0])
+
+    @property
+    def period(self) -> int:
+        """The cycle used beyond the horizon: ``meta["period"]`` when it is an integer in 1..T,
+        else T (then steps from T on wrap at T, an approximation: :attr:`exact_steps`)."""
+        period = self.meta.get("period")
+        if isinstance(period, (int, np.integer)) and not isinstance(period, bool):
+            if 1 <= int(period) <= self.horizon:
+                return int(period)
+        return self.horizon
+
+    @property
+    def exact_steps(self) -> int | None:
+        """None when :meth:`time_index` is exact at every step; else the number of exact steps.
+
+        ``meta["exact_steps"]`` as the compiler recorded it; for world files written before it
+        was recorded, derived from ``meta["period"]`` (exact when the period fits the horizon).
+        """
+        if "exact_steps" in self.meta:
+            n = self.meta["exact_steps"]
+            return None if n is None else int(n)
+        if "period" not in self.meta:  # built by hand: nothing known beyond the arrays
+            return None
+        return None if self.period == self.meta["period"] else self.horizon
+
+    def time_index(self, t: Any) -> Any:
+        """Row of ``fov`` / ``enemies`` that shows world step ``t >= 0`` (int or int array).
+
+        Steps before the horizon T are their own row; step ``t >= T`` is row
+        ``T - P + (t - T) mod P`` with ``P =`` :attr:`period`, which is exact because the enemies
+        repeat with period P (the compiler compiles at least P steps when it can). The one time
+        rule: the same formula as the numba kernel helper
+        :func:`stealthsim.agent.dynamics.time_index` (``time_index(t, horizon, period)``), which
+        numba code uses; everything else calls this. An int gives an int, an array (or list) an
+        int64 array of the same shape.
+        """
+        horizon, period = self.horizon, self.period
+        if isinstance(t, (np.ndarray, list, tuple)):
+            t = np.asarray(t, dtype=np.int64)
+            return np.where(t < horizon, t, horizon - period + (t - horizon) % period)
+        t = int(t)
+        return t if t < horizon else horizon - period + (t - horizon) % period
 
     @property
     def n_enemies(self) -> int:
