@@ -30,8 +30,8 @@ from stealthsim.agent.dynamics import (
     step,
     world_period,
 )
-from stealthsim.agent.qcon import QconModel, q_range
-from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, n_inputs, window_offsets
+from stealthsim.agent.qcon import QconModel
+from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, window_offsets
 from stealthsim.agent.train import NO_TRACE, PackedWorlds, TrainConfig, run_epoch
 from stealthsim.world.world import World
 
@@ -113,7 +113,7 @@ def reference_epoch(
     period = world_period(world)
     gx, gy = float(world.goal_xy[0]), float(world.goal_xy[1])
     rng = SplitMix64(seed)
-    q_lo, q_span = q_range(cfg.target_map, cfg.gamma)
+    q_lo, q_span = cfg.q_range()
     sensors = _DenseSensors(world, cfg.view, cfg.world_aligned)
     n_hidden = b_hid.shape[1]
 
@@ -201,20 +201,14 @@ def kernel_epoch(
     :meth:`QconModel.packed`, leaving ``model`` alone) and returns the per-agent statistics.
     """
     cfg = model.config
-    packed = world if isinstance(world, PackedWorlds) else PackedWorlds.from_worlds([world])
+    packed = world if isinstance(world, PackedWorlds) else PackedWorlds.from_worlds([world], cfg)
     w_in, b_hid, w_out, b_out, mask = weights if weights is not None else model.packed()
-    q_lo, q_span = q_range(cfg.target_map, cfg.gamma)
+    q_lo, q_span = cfg.q_range()
     n = len(phases)
     stats = run_epoch(
-        packed.walls,
-        packed.goal,
-        packed.fov,
-        packed.horizon,
-        packed.period,
-        packed.start,
-        packed.goal_xy,
-        packed.goal_cell,
+        *packed.kernel_args(),
         window_offsets(cfg.view, cfg.world_aligned),
+        cfg.spec(),
         w_in,
         b_hid,
         w_out,
@@ -231,6 +225,9 @@ def kernel_epoch(
         q_lo,
         q_span,
         cfg.max_failures,
+        cfg.reward == "shaped",
+        cfg.step_cost,
+        cfg.gap,
         NO_TRACE if trace is None else trace,
     )
     if weights is None:
@@ -275,7 +272,7 @@ def measure_training(
     rng = np.random.default_rng(seed)
     model = QconModel.initial(cfg, rng)
     weights = model.packed()
-    packed = PackedWorlds.from_worlds([world])
+    packed = PackedWorlds.from_worlds([world], cfg)
     period = world_period(world)
     episode = 2000
 
@@ -328,6 +325,6 @@ def measure_training(
         "vector_vs_reference": vector / ref,
         "agents": agents,
         "hidden": cfg.hidden,
-        "inputs": n_inputs(cfg.view),
+        "inputs": cfg.inputs,
         "level": world.name,
     }

@@ -132,8 +132,8 @@ def shaped_reward(outcome, phi_from, phi_to, step_cost, gamma):  # noqa: ANN001
     still never pays. Shaping (Ng, Harada & Russell 1999): ``F = gamma * phi(s') - phi(s)``, with
     the potential of terminal steps (goal, collision, sighting) taken as 0, so ``F = -phi(s)``
     there; such shaping leaves the optimal policy unchanged. ``phi`` is the enemy-free value
-    of a cell (:func:`potential`), so following the free route earns exactly 0 and every
-    delay costs.
+    of a cell (:func:`potential`, which counts moves, not turns), so a move one step closer to
+    the goal earns exactly 0 and every delay (a wait, a turn, a detour) costs.
     """
     if outcome == GOAL:
         return REWARD_GOAL - phi_from

@@ -13,26 +13,61 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import CAUGHT, COLLISION, GOAL, goal_dist2, reward, step, time_index
+from stealthsim.agent.dynamics import (
+    CAUGHT,
+    COLLISION,
+    GOAL,
+    goal_dist2,
+    reward,
+    shaped_reward,
+    step,
+    time_index,
+)
 from stealthsim.agent.sensors import encode_active
 
 
 @nb.njit(cache=True)
 def advance(
-    walls, goal, fov, horizon, period, start, goal_xy, t, x, y, h, fails, action, max_failures
+    walls,
+    goal,
+    fov,
+    horizon,
+    period,
+    start,
+    goal_xy,
+    t,
+    x,
+    y,
+    h,
+    fails,
+    action,
+    max_failures,
+    phi,
+    shaped,
+    step_cost,
+    gamma,
 ):  # noqa: ANN001
     """Apply ``action`` under the training protocol.
+
+    ``shaped`` selects the reward: False is the paper's Fig. 5
+    (:func:`~stealthsim.agent.dynamics.reward`); True is the player preset's
+    :func:`~stealthsim.agent.dynamics.shaped_reward` with potential grid ``phi`` ([H, W], the
+    enemy-free value of each cell), ``step_cost`` and ``gamma``.
 
     Returns
     -------
     (x, y, heading, fails, outcome, reward, restarted)
         The state the agent continues from at step ``t + 1``, its consecutive-failure count, the
-        step's outcome and the paper's reward, and whether the 50-failures rule sent it back to
-        the start.
+        step's outcome and reward, and whether the failures rule sent it back to the start.
     """
     nx, ny, nh, outcome = step(walls, goal, fov, horizon, period, t, x, y, h, action)
-    closer = goal_dist2(nx, ny, goal_xy[0], goal_xy[1]) < goal_dist2(x, y, goal_xy[0], goal_xy[1])
-    r = reward(outcome, action, closer)
+    if shaped:
+        r = shaped_reward(outcome, phi[y, x], phi[ny, nx], step_cost, gamma)
+    else:
+        closer = goal_dist2(nx, ny, goal_xy[0], goal_xy[1]) < goal_dist2(
+            x, y, goal_xy[0], goal_xy[1]
+        )
+        r = reward(outcome, action, closer)
     restarted = False
     if outcome == COLLISION or outcome == CAUGHT:
         fails += 1
@@ -45,6 +80,9 @@ def advance(
         if outcome != GOAL:
             fails = 0
     return x, y, h, fails, outcome, r, restarted
+
+
+_NO_PHI = np.zeros((1, 1), np.float64)
 
 
 @nb.njit(cache=True)
@@ -93,6 +131,10 @@ def step_agents(
             fails[i],
             actions[i],
             max_failures,
+            _NO_PHI,
+            False,
+            0.0,
+            0.0,
         )
         t[i] += 1
         x[i], y[i], h[i], fails[i] = xi, yi, hi, fi

@@ -18,7 +18,17 @@ DEFAULT_PRESET = "player"
 
 _PRESET_VALUES: dict[str, dict[str, Any]] = {
     "paper": {},
-    "player": {},
+    "player": {
+        "reward": "shaped",
+        "gamma": 0.99,
+        "gap": 0.9,
+        "step_cost": 0.01,
+        "anticipate": 4,
+        "static_as_walls": True,
+        "route": True,
+        "enemy_slots": 2,
+        "sight": 12,
+    },
 }
 
 
@@ -33,6 +43,7 @@ def preset_config(name: str = DEFAULT_PRESET, **overrides: Any) -> TrainConfig:
     values = {**_PRESET_VALUES[name], "preset": name}
     values.update({k: v for k, v in overrides.items() if v is not None})
     return TrainConfig(**values)
+
 
 #: Training seeds run by default (``train --seeds``, ``compare --train``): results over seeds.
 DEFAULT_SEEDS = 4

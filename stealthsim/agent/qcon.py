@@ -46,14 +46,17 @@ from stealthsim.io import read_npz as io_read_npz
 from stealthsim.io import write_atomic
 
 if TYPE_CHECKING:
-    from stealthsim.agent.train import TrainConfig
+    from stealthsim.agent.config import TrainConfig
 
 N_ACTIONS = 4
 SIMD = 16
 MODEL_FORMAT = "stealthsim-qcon"
 MODEL_VERSION = 1
 
-_JIT = {"cache": True, "fastmath": True, "error_model": "numpy"}
+# No fastmath anywhere in the seeded kernels: reassociation lets LLVM sum in an order that depends
+# on the machine's vector width, so the same seed would give different models on different x86-64
+# machines. The sums that matter are written with a fixed lane layout instead (see _dot).
+_JIT = {"cache": True, "error_model": "numpy"}
 _TANH_CLAMP = np.float32(7.90531110763549805)
 
 
@@ -79,6 +82,28 @@ def sigmoid(z):  # noqa: ANN001
     return np.float32(0.5) + np.float32(0.5) * (p / q)
 
 
+@nb.njit(inline="always", **_JIT)
+def _dot(hid, h0, w, o, hp):  # noqa: ANN001
+    """``sum(hid[h0 + j] * w[o + j] for j < hp)`` in a fixed order, the same bits everywhere.
+
+    ``hp`` is a multiple of :data:`SIMD`. Eight running sums take every eighth term, then they
+    are added pairwise in a fixed tree: no reassociation is needed for the compiler to put the
+    eight sums in one vector register, and no machine can sum in another order.
+    """
+    s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = np.float32(0.0)
+    for b in range(0, hp, 8):
+        i, k = h0 + b, o + b
+        s0 += hid[i] * w[k]
+        s1 += hid[i + 1] * w[k + 1]
+        s2 += hid[i + 2] * w[k + 2]
+        s3 += hid[i + 3] * w[k + 3]
+        s4 += hid[i + 4] * w[k + 4]
+        s5 += hid[i + 5] * w[k + 5]
+        s6 += hid[i + 6] * w[k + 6]
+        s7 += hid[i + 7] * w[k + 7]
+    return ((s0 + s4) + (s2 + s6)) + ((s1 + s5) + (s3 + s7))
+
+
 @nb.njit(**_JIT)
 def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):  # noqa: ANN001
     """Q of all four actions for the state whose active inputs are ``idx[:n]``.
@@ -97,11 +122,7 @@ def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):  # noqa: ANN001
     for j in range(width):
         hid[j] = sigmoid(hid[j])
     for a in range(4):
-        s = b_out[a]
-        o = a * hp
-        for j in range(hp):
-            s += hid[o + j] * w_out[o + j]
-        q[a] = sigmoid(s)
+        q[a] = sigmoid(b_out[a] + _dot(hid, a * hp, w_out, a * hp, hp))
 
 
 @nb.njit(**_JIT)
@@ -115,12 +136,9 @@ def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):  # noqa: ANN001
         row = idx[k]
         for j in range(hp):
             hid[j] += w_in[row, o + j]
-    s = b_out[a]
     for j in range(hp):
-        v = sigmoid(hid[j])
-        hid[j] = v
-        s += v * w_out[o + j]
-    return sigmoid(s)
+        hid[j] = sigmoid(hid[j])
+    return sigmoid(b_out[a] + _dot(hid, 0, w_out, o, hp))
 
 
 @nb.njit(**_JIT)
@@ -138,22 +156,6 @@ def td_delta(q, target, alpha, lr, q_lo, q_span):  # noqa: ANN001
     elif y > 1.0:
         y = 1.0
     return np.float32(lr * (y - q) * q * (1.0 - q))
-
-
-def q_range(target_map: str, gamma: float) -> tuple[float, float]:
-    """``(q_lo, q_span)``: the values that network outputs 0 and 1 stand for, minus q_lo.
-
-    ``"clip"``: output = value (targets outside [0, 1] are clipped). ``"scale"``: output 0 is
-    the failure value -1 and output 1 the largest value the paper's rewards allow,
-    ``max(1, 0.62 / (1 - gamma))`` (1.55 for gamma 0.6), so no target is ever clipped.
-    """
-    from stealthsim.agent.dynamics import REWARD_CLOSER, REWARD_FAIL, REWARD_FORWARD, REWARD_GOAL
-
-    if target_map == "clip":
-        return 0.0, 1.0
-    best = REWARD_FORWARD + REWARD_CLOSER
-    top = REWARD_GOAL if gamma >= 1 else max(REWARD_GOAL, best / (1.0 - gamma))
-    return REWARD_FAIL, top - REWARD_FAIL
 
 
 @nb.njit(**_JIT)
@@ -231,9 +233,7 @@ class QconModel:
     @classmethod
     def initial(cls, config: TrainConfig, rng: np.random.Generator) -> QconModel:
         """Fresh networks: weights uniform in +-``config.init_scale``, biases 0."""
-        from stealthsim.agent.sensors import n_inputs
-
-        n, h, s = n_inputs(config.view), config.hidden, config.init_scale
+        n, h, s = config.inputs, config.hidden, config.init_scale
         w_in = rng.uniform(-s, s, size=(n, N_ACTIONS, h)).astype(np.float32)
         w_out = rng.uniform(-s, s, size=(N_ACTIONS, h)).astype(np.float32)
         zeros = np.zeros((N_ACTIONS, h), np.float32)
@@ -308,8 +308,7 @@ class QconModel:
 
     @classmethod
     def from_arrays(cls, arrays: dict[str, np.ndarray], source: str) -> QconModel:
-        from stealthsim.agent.sensors import n_inputs
-        from stealthsim.agent.train import TrainConfig
+        from stealthsim.agent.config import TrainConfig
 
         bad = f"{source}: not a stealthsim QCON model"
         if "meta" not in arrays:
@@ -339,7 +338,7 @@ class QconModel:
             raise StealthsimError(f"{bad} (missing {exc.args[0]})") from exc
         h = config.hidden
         expect = {
-            "w_in": (n_inputs(config.view), N_ACTIONS, h),
+            "w_in": (config.inputs, N_ACTIONS, h),
             "b_hidden": (N_ACTIONS, h),
             "w_out": (N_ACTIONS, h),
             "b_out": (N_ACTIONS,),
@@ -356,17 +355,19 @@ class QconModel:
 
 # -- reproducible .npz files -------------------------------------------------------------------
 def write_npz(path: str | os.PathLike[str], arrays: dict[str, np.ndarray]) -> None:
-    """Write an uncompressed-format-compatible ``.npz`` with fixed timestamps (byte-reproducible).
+    """Write an ``.npz`` with fixed timestamps and no compression (byte-reproducible).
 
     ``numpy.savez`` stamps each member with the current time, so two saves of the same arrays
-    differ; this writes the same layout with a constant date, compressed.
+    differ; this writes the same layout with a constant date. Members are stored, not deflated:
+    deflate's output depends on the zlib build (zlib, zlib-ng), and the file's bytes are what
+    the golden tests pin on every machine.
     """
 
     def _write(fh: Any) -> None:
-        with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_DEFLATED) as zf:
+        with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_STORED) as zf:
             for name, arr in arrays.items():
                 info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-                info.compress_type = zipfile.ZIP_DEFLATED
+                info.compress_type = zipfile.ZIP_STORED
                 buf = io.BytesIO()
                 np.lib.format.write_array(buf, np.asanyarray(arr), allow_pickle=False)
                 zf.writestr(info, buf.getvalue())

@@ -25,7 +25,14 @@ from stealthsim.agent.dynamics import (
     world_period,
 )
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
-from stealthsim.agent.sensors import encode_active, goal_cell, window_offsets
+from stealthsim.agent.sensors import (
+    encode_state,
+    goal_cell,
+    level_distances,
+    sensed_world,
+    soon_seen,
+    window_offsets,
+)
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
@@ -34,17 +41,26 @@ REASON_OF_OUTCOME = {GOAL: "goal", COLLISION: "collision", CAUGHT: "caught"}
 _TIMEOUT = -1
 
 
-@nb.njit(cache=True, fastmath=True, error_model="numpy")
+@nb.njit(cache=True, error_model="numpy")
 def replay_greedy(
     walls,
     goal,
     fov,
+    sense_walls,
+    sense_fov,
+    soon,
     horizon,
     period,
     start,
     goal_cx,
     goal_cy,
+    dist,
+    enemies,
+    n_enemies,
+    enemy_fov,
+    enemy_range,
     offsets,
+    spec,
     w_in,
     b_hid,
     w_out,
@@ -70,8 +86,29 @@ def replay_greedy(
         x, y, h, t = start[0], start[1], start[2], phases[r]
         cells[r, 0, 0], cells[r, 0, 1], cells[r, 0, 2] = x, y, h
         for k in range(max_steps):
-            ti = time_index(t, horizon, period)
-            n = encode_active(walls, goal, fov[ti], x, y, h, goal_cx, goal_cy, offsets, idx)
+            n = encode_state(
+                walls,
+                sense_walls,
+                goal,
+                sense_fov,
+                soon,
+                horizon,
+                period,
+                dist,
+                enemies,
+                n_enemies,
+                enemy_fov,
+                enemy_range,
+                goal_cx,
+                goal_cy,
+                offsets,
+                spec,
+                t,
+                x,
+                y,
+                h,
+                idx,
+            )
             forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q)
             a = greedy(q)
             x, y, h, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
@@ -119,16 +156,27 @@ def simulate(
     w_in, b_hid, w_out, b_out, _ = model.packed()
     gx, gy = goal_cell(world)
     phases = entry_phases(world, runs)
+    sense_walls, sense_fov = sensed_world(world.walls, world.fov, cfg.static_as_walls)
+    soon = soon_seen(sense_fov, world.period, cfg.anticipate) if cfg.anticipate else sense_fov
     cells, actions, length, outcome = replay_greedy(
         world.walls,
         world.goal,
         world.fov,
+        sense_walls,
+        sense_fov,
+        soon,
         world.horizon,
         world_period(world),
         np.asarray(world.start, dtype=np.int64)[:3],
         gx,
         gy,
+        level_distances(world),
+        np.asarray(world.enemies, dtype=np.float64),
+        world.n_enemies,
+        np.asarray(world.enemy_fov, dtype=np.float64),
+        np.asarray(world.enemy_range, dtype=np.float64),
         window_offsets(cfg.view, cfg.world_aligned),
+        cfg.spec(),
         w_in,
         b_hid,
         w_out,

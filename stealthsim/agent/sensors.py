@@ -36,9 +36,12 @@ The hot path is :func:`encode_active`, a numba function that writes the indices 
 
 from __future__ import annotations
 
+import math
+
 import numba as nb
 import numpy as np
 
+from stealthsim.agent.dynamics import time_index
 from stealthsim.world.world import World
 
 #: Sensor bit of each heading index (0 east, 1 north, 2 west, 3 south) in the paper's E, W, S, N.
@@ -195,7 +198,7 @@ def sense(
     view, world_aligned
         Window size and orientation (see the module docstring).
     """
-    from stealthsim.agent.dynamics import time_index, world_period
+    from stealthsim.agent.dynamics import world_period
 
     ti = time_index(int(t), world.horizon, world_period(world))
     idx = np.zeros(n_inputs(view), dtype=np.int32)
@@ -215,3 +218,395 @@ def sense(
     vec = np.zeros(n_inputs(view), dtype=np.uint8)
     vec[idx[:m]] = 1
     return vec
+
+
+# -- the player preset's extra senses ------------------------------------------------------------
+# The ``player`` preset (stealthsim.agent.presets) sees more than the paper's 88 inputs, in groups
+# appended after them, each switched by one entry of the int64 ``spec`` array the kernels take:
+#
+# ==========  ==========================================================================
+# spec[k]     group
+# ==========  ==========================================================================
+# 0 NEXT      anticipation: the window's cells that will be seen within the next NEXT steps
+#             (1: the next step only) -- what a player who watches the cones move expects: n + 1
+# 1 ROUTE     route sense: the neighbours (ahead, right, behind, left) one step closer to the goal
+#             along the free cells (the geodesic distance), and "none": 5
+# 2 SLOTS     enemies themselves: the nearest ``SLOTS`` enemies in the player's line of sight
+#             within ``SIGHT`` cells, each as direction x distance band, relative heading,
+#             whether the player is inside its cone angle, or "none": ENEMY_BITS per slot
+# 3 SIGHT     sight radius in cells for the enemy slots
+# 4 AHEAD     steps ahead for each slot's "heading soon" (a guard about to turn round, the way a
+#             camera sweeps): what a player who has watched a patrol expects
+# ==========  ==========================================================================
+#
+# An enemy slot holds, one-hot per group: its direction from the player (8 sectors of 45 degrees,
+# counter-clockwise from straight ahead) x distance band (< 2.5, < 4.5, < 7.5, up to SIGHT cells);
+# its heading relative to the player's now and AHEAD steps later (same, left, opposite, right);
+# whether the player is inside its cone angle; within its view range; whether it moves; or "none".
+#
+# All in the agent's turning frame, like the window. With every entry 0 the inputs are the
+# paper's 88, in the paper's order, and the kernels compute exactly what they did before.
+SPEC_NEXT, SPEC_ROUTE, SPEC_SLOTS, SPEC_SIGHT, SPEC_AHEAD = range(5)
+SPEC_LEN = 5
+#: Enemy-slot layout: 8 directions x 4 distance bands, heading now, heading soon, in cone, in
+#: range, moving, none.
+N_SECTORS, N_BANDS = 8, 4
+_E_HEAD = N_SECTORS * N_BANDS
+_E_SOON = _E_HEAD + 4
+_E_CONE = _E_SOON + 4
+_E_RANGE = _E_CONE + 1
+_E_MOVES = _E_RANGE + 1
+ENEMY_BITS = _E_MOVES + 2
+#: Upper edges of the distance bands in cells (the last band runs to the sight radius).
+BAND_EDGES = np.array([2.5, 4.5, 7.5], dtype=np.float64)
+PAPER_SPEC = np.zeros(SPEC_LEN, dtype=np.int64)
+
+
+def make_spec(
+    anticipate: int, route: bool, enemy_slots: int, sight: int, ahead: int = 4
+) -> np.ndarray:
+    """The int64 sensor ``spec`` of a configuration (see the table above)."""
+    spec = np.zeros(SPEC_LEN, dtype=np.int64)
+    spec[SPEC_AHEAD] = int(ahead)
+    spec[SPEC_NEXT] = int(anticipate)
+    spec[SPEC_ROUTE] = int(bool(route))
+    spec[SPEC_SLOTS] = int(enemy_slots)
+    spec[SPEC_SIGHT] = int(sight)
+    return spec
+
+
+def spec_inputs(view: int, spec: np.ndarray) -> int:
+    """Length of the input vector for window ``view`` and sensor ``spec``."""
+    n = view * view
+    total = n_inputs(view)
+    total += (n + 1) if spec[SPEC_NEXT] else 0
+    total += 5 if spec[SPEC_ROUTE] else 0
+    total += int(spec[SPEC_SLOTS]) * ENEMY_BITS
+    return total
+
+
+def spec_names(view: int, spec: np.ndarray) -> list[str]:
+    """A readable name for every input of ``spec``, in order."""
+    names = sensor_names(view)
+    if spec[SPEC_NEXT]:
+        names += [f"soon[r{k // view},c{k % view}]" for k in range(view * view)] + ["soon_none"]
+    if spec[SPEC_ROUTE]:
+        names += ["route_ahead", "route_right", "route_behind", "route_left", "route_none"]
+    for s in range(int(spec[SPEC_SLOTS])):
+        names += [f"enemy{s}_dir{d}_band{b}" for d in range(N_SECTORS) for b in range(N_BANDS)]
+        rel = ("same", "left", "opposite", "right")
+        names += [f"enemy{s}_faces_{r}" for r in rel]
+        names += [f"enemy{s}_soon_faces_{r}" for r in rel]
+        names += [f"enemy{s}_in_cone", f"enemy{s}_in_range", f"enemy{s}_moves", f"enemy{s}_none"]
+    return names
+
+
+def soon_seen(fov: np.ndarray, period: int, steps: int) -> np.ndarray:
+    """bool [T, H, W]: row ``t`` marks the cells seen at any of steps ``t + 1 .. t + steps``.
+
+    Steps past the horizon follow the one time rule (``T - P + (t - T) mod P``), so the row of
+    any step ``t >= T`` is the row of its time index, as for ``fov``. ``steps = 0`` gives none.
+    """
+    horizon = fov.shape[0]
+    out = np.zeros_like(fov)
+    if steps <= 0 or horizon == 0:
+        return out
+    t = np.arange(horizon, dtype=np.int64)
+    for k in range(1, steps + 1):
+        u = t + k
+        idx = np.where(u < horizon, u, horizon - period + (u - horizon) % period)
+        out |= fov[idx]
+    return out
+
+
+def goal_distances(walls: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Walking distance (4-connected, free cells) from every cell to the goal area: int32 [H, W].
+
+    0 on goal cells, -1 where the goal cannot be reached (and on walls). A breadth-first
+    wavefront of whole-array operations, computed once per level.
+    """
+    h, w = walls.shape
+    dist = np.full((h, w), -1, dtype=np.int32)
+    front = goal & ~walls
+    dist[front] = 0
+    open_ = ~walls & ~front
+    nxt = np.empty_like(front)
+    d = 0
+    while front.any():
+        d += 1
+        nxt[:] = False
+        nxt[1:, :] |= front[:-1, :]
+        nxt[:-1, :] |= front[1:, :]
+        nxt[:, 1:] |= front[:, :-1]
+        nxt[:, :-1] |= front[:, 1:]
+        nxt &= open_
+        dist[nxt] = d
+        open_ &= ~nxt
+        front, nxt = nxt, front
+    return dist
+
+
+def route_distances(walls: np.ndarray, goal: np.ndarray, fov: np.ndarray) -> np.ndarray:
+    """The walking distance behind route sense and the shaping potential (int32 [H, W]).
+
+    Cells seen at every compiled step (a static camera's cone) are walls to a player, who sees
+    at once that they never clear; so the distance walks around them. Where that leaves the
+    start cut off from the goal (a static cone over the only door), a player must cross it:
+    the caller falls back to :func:`goal_distances` over the walls alone.
+    """
+    always = fov.all(axis=0) if len(fov) else np.zeros_like(walls)
+    return goal_distances(walls | (always & ~goal), goal)
+
+
+def sensed_world(
+    walls: np.ndarray, fov: np.ndarray, static_as_walls: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """What the sensors show: ``(sense_walls, sense_fov)``.
+
+    With ``static_as_walls`` the cells seen at every compiled step (a static camera's cone) are
+    shown as walls and not as seen cells: a player sees at once that such a cone never moves and
+    treats it like a wall it must not walk into; everything else is shown as it is. Without it
+    the arrays are returned unchanged (the paper's sensors). The dynamics always use the real
+    walls and ``fov``: stepping into a static cone is still being caught.
+    """
+    if not static_as_walls or len(fov) == 0:
+        return walls, fov
+    always = fov.all(axis=0)
+    return walls | always, fov & ~always
+
+
+def level_distances(world: World) -> np.ndarray:
+    """:func:`route_distances` of a World, or the walls-only distance when it cuts the start off."""
+    dist = route_distances(world.walls, world.goal, world.fov)
+    sx, sy = int(world.start[0]), int(world.start[1])
+    if dist[sy, sx] < 0:
+        dist = goal_distances(world.walls, world.goal)
+    return dist
+
+
+@nb.njit(cache=True, error_model="numpy")
+def line_of_sight(walls, x0, y0, x1, y1):  # noqa: ANN001
+    """Whether the segment from (x0, y0) to (x1, y1) (world units) crosses no wall cell.
+
+    A grid traversal (Amanatides & Woo) over every cell the segment enters; the end cell itself is
+    not tested (a camera may be mounted on a wall).
+    """
+    hgt, wid = walls.shape
+    cx, cy = int(math.floor(x0)), int(math.floor(y0))
+    ex, ey = int(math.floor(x1)), int(math.floor(y1))
+    dx, dy = x1 - x0, y1 - y0
+    sx = 1 if dx > 0 else -1
+    sy = 1 if dy > 0 else -1
+    inf = 1e30
+    tdx = abs(1.0 / dx) if dx != 0 else inf
+    tdy = abs(1.0 / dy) if dy != 0 else inf
+    if dx > 0:
+        tmx = (cx + 1 - x0) * tdx
+    elif dx < 0:
+        tmx = (x0 - cx) * tdx
+    else:
+        tmx = inf
+    if dy > 0:
+        tmy = (cy + 1 - y0) * tdy
+    elif dy < 0:
+        tmy = (y0 - cy) * tdy
+    else:
+        tmy = inf
+    for _ in range(4 * (abs(ex - cx) + abs(ey - cy)) + 4):
+        if cx == ex and cy == ey:
+            return True
+        if tmx < tmy:
+            cx += sx
+            tmx += tdx
+        elif tmy < tmx:
+            cy += sy
+            tmy += tdy
+        else:  # through a corner: both neighbours must be open (no peeking between walls)
+            ax, ay = cx + sx, cy
+            bx, by = cx, cy + sy
+            if (ax == ex and ay == ey) or (bx == ex and by == ey):
+                return True
+            if ax < 0 or ay < 0 or ax >= wid or ay >= hgt or walls[ay, ax]:
+                return False
+            if bx < 0 or by < 0 or bx >= wid or by >= hgt or walls[by, bx]:
+                return False
+            cx += sx
+            cy += sy
+            tmx += tdx
+            tmy += tdy
+        if cx == ex and cy == ey:
+            return True
+        if cx < 0 or cy < 0 or cx >= wid or cy >= hgt or walls[cy, cx]:
+            return False
+    return True
+
+
+@nb.njit(cache=True, error_model="numpy")
+def encode_state(
+    walls,
+    sense_walls,
+    goal,
+    fov,
+    soon,
+    horizon,
+    period,
+    dist,
+    enemies,
+    n_enemies,
+    enemy_fov,
+    enemy_range,
+    goal_cx,
+    goal_cy,
+    offsets,
+    spec,
+    t,
+    x,
+    y,
+    heading,
+    out,
+):  # noqa: ANN001
+    """Write the active inputs of state ``(t, x, y, heading)`` under sensor ``spec`` into ``out``.
+
+    The paper's inputs first (:func:`encode_active` on ``sense_walls`` and ``fov[t]``), then the
+    groups ``spec`` switches on (see the table above). ``walls`` are the level's walls (for the
+    lines of sight and the route), ``sense_walls`` what the wall sensors show (the walls, or with
+    :func:`sensed_world` static cones as well), ``fov`` the sensed ``[T, H, W]`` grid, ``soon``
+    its :func:`soon_seen` for ``spec[0]`` steps (any array when that group is off), ``dist``
+    its :func:`goal_distances`, ``enemies`` its ``[T, E, 3]`` poses (the first ``n_enemies`` are
+    real) and ``enemy_fov`` the cone angles in degrees. Returns how many indices were written.
+    """
+    ti = time_index(t, horizon, period)
+    m = encode_active(sense_walls, goal, fov[ti], x, y, heading, goal_cx, goal_cy, offsets, out)
+    n = offsets.shape[1]
+    hgt, wid = walls.shape
+    base = 3 * (n + 1) + 10
+    if spec[0] != 0:
+        nxt = soon[ti]
+        m0 = m
+        for k in range(n):
+            cx = x + offsets[heading, k, 0]
+            cy = y + offsets[heading, k, 1]
+            if cx >= 0 and cy >= 0 and cx < wid and cy < hgt and nxt[cy, cx]:
+                out[m] = base + k
+                m += 1
+        if m == m0:
+            out[m] = base + n
+            m += 1
+        base += n + 1
+    if spec[1] != 0:
+        here = dist[y, x]
+        m0 = m
+        for rel in range(4):  # ahead, right, behind, left
+            hh = (heading - rel) % 4
+            cx = x + _DXS[hh]
+            cy = y + _DYS[hh]
+            if cx >= 0 and cy >= 0 and cx < wid and cy < hgt and not walls[cy, cx]:
+                d = dist[cy, cx]
+                if d >= 0 and (here < 0 or d < here):
+                    out[m] = base + rel
+                    m += 1
+        if m == m0:
+            out[m] = base + 4
+            m += 1
+        base += 5
+    slots = spec[2]
+    if slots > 0:
+        soon = enemies[time_index(t + spec[4], horizon, period)]
+        after = enemies[time_index(t + 1, horizon, period)]
+        m = _encode_enemies(
+            walls,
+            enemies[ti],
+            soon,
+            after,
+            n_enemies,
+            enemy_fov,
+            enemy_range,
+            x,
+            y,
+            heading,
+            slots,
+            spec[3],
+            base,
+            out,
+            m,
+        )
+    return m
+
+
+_DXS = np.array([1, 0, -1, 0], dtype=np.int64)
+_DYS = np.array([0, 1, 0, -1], dtype=np.int64)
+
+
+@nb.njit(cache=True, error_model="numpy")
+def _encode_enemies(
+    walls,
+    poses,
+    soon,
+    after,
+    n_enemies,
+    enemy_fov,
+    enemy_range,
+    x,
+    y,
+    heading,
+    slots,
+    sight,
+    base,
+    out,
+    m,
+):  # noqa: ANN001
+    """The enemy slots: nearest visible enemies first, each one-hot in its groups."""
+    px, py = x + 0.5, y + 0.5
+    order = np.empty(n_enemies, np.int64)
+    dists = np.empty(n_enemies, np.float64)
+    k = 0
+    for e in range(n_enemies):
+        ex, ey = poses[e, 0], poses[e, 1]
+        d = math.sqrt((ex - px) ** 2 + (ey - py) ** 2)
+        if d <= sight and line_of_sight(walls, px, py, ex, ey):
+            # insertion by distance (few enemies): ties keep file order
+            j = k
+            while j > 0 and dists[j - 1] > d:
+                dists[j] = dists[j - 1]
+                order[j] = order[j - 1]
+                j -= 1
+            dists[j] = d
+            order[j] = e
+            k += 1
+    agent_deg = 90.0 * heading
+    for s in range(slots):
+        if s >= k:
+            out[m] = base + ENEMY_BITS - 1
+            m += 1
+            base += ENEMY_BITS
+            continue
+        e = order[s]
+        ex, ey, edeg = poses[e, 0], poses[e, 1], poses[e, 2]
+        d = dists[s]
+        band = 0
+        while band < N_BANDS - 1 and d >= BAND_EDGES[band]:
+            band += 1
+        bearing = math.degrees(math.atan2(ey - py, ex - px)) - agent_deg  # ccw from ahead
+        sector = int(math.floor(((bearing + 22.5) % 360.0) / 45.0)) % N_SECTORS
+        out[m] = base + sector * N_BANDS + band
+        m += 1
+        rel = int(math.floor((((edeg - agent_deg) + 45.0) % 360.0) / 90.0)) % 4  # 0 same, 1 left..
+        out[m] = base + _E_HEAD + rel
+        m += 1
+        rel = int(math.floor((((soon[e, 2] - agent_deg) + 45.0) % 360.0) / 90.0)) % 4
+        out[m] = base + _E_SOON + rel
+        m += 1
+        # is the player inside the enemy's cone angle (whatever the range)?
+        to_player = math.degrees(math.atan2(py - ey, px - ex))
+        off = abs(((to_player - edeg) + 180.0) % 360.0 - 180.0)
+        if d < 1e-9 or off <= 0.5 * enemy_fov[e]:
+            out[m] = base + _E_CONE
+            m += 1
+        if d <= enemy_range[e]:
+            out[m] = base + _E_RANGE
+            m += 1
+        if after[e, 0] != ex or after[e, 1] != ey:
+            out[m] = base + _E_MOVES
+            m += 1
+        base += ENEMY_BITS
+    return m

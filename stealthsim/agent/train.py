@@ -33,126 +33,27 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import CAUGHT, GOAL, OK, time_index, world_period
+from stealthsim.agent.config import START_PHASES, TARGET_MAPS, TrainConfig  # noqa: F401
+from stealthsim.agent.dynamics import CAUGHT, GOAL, OK, potential, world_period
 from stealthsim.agent.lockstep import advance
 from stealthsim.agent.qcon import (
     QconModel,
     apply_update,
     forward_all,
     forward_one,
-    q_range,
     read_npz,
     td_delta,
     write_npz,
 )
-from stealthsim.agent.sensors import encode_active, n_inputs, window_offsets
+from stealthsim.agent.sensors import (
+    encode_state,
+    level_distances,
+    sensed_world,
+    soon_seen,
+    window_offsets,
+)
 from stealthsim.errors import StealthsimError
 from stealthsim.world.world import World
-
-START_PHASES = ("zero", "random")
-TARGET_MAPS = ("scale", "clip")
-
-
-@dataclass
-class TrainConfig:
-    """Everything that defines a QCON training run (stored in ``model.npz``)."""
-
-    epochs: int = 1000
-    """Epochs; in an epoch every training level is played once (one episode per agent)."""
-    time_samples: int | None = None
-    """Steps per epoch at most; None: per level, ``clip(8 * (width + height), 500, 2000)``."""
-    hidden: int = 59
-    """Hidden units per network (the authors' code: (inputs + 1) * 2 / 3 = 59)."""
-    lr: float = 1.0
-    """Back-propagation step size on the squared error ``(y - Q)^2 / 2``."""
-    lr_end: float | None = 0.1
-    """Step size at the last epoch, reached linearly from ``lr``; None: constant ``lr``."""
-    alpha: float = 0.5
-    """Q-learning rate of eq. (1): the network target is ``Q + alpha * (r + gamma max Q' - Q)``."""
-    gamma: float = 0.6
-    """Discount factor of eq. (1)."""
-    temp_start: float = 1.0
-    """Boltzmann temperature at the first epoch (in Q-value units, as eq. 2 reads)."""
-    temp_end: float = 0.05
-    """Temperature reached at epoch ``temp_epochs`` and kept afterwards."""
-    temp_epochs: int | None = None
-    """Epochs over which the temperature falls linearly; None: all epochs."""
-    view: int = 5
-    """Side of the square sensor window in cells (odd); 5 gives the paper's 88 inputs."""
-    world_aligned: bool = False
-    """Keep the sensor window aligned with the map instead of turning it with the agent."""
-    agents: int = 1
-    """Agents stepped in lock-step; 1 is the faithful single-agent mode."""
-    seed: int = 0
-    """Seed of the one random generator behind initial weights, phases and exploration."""
-    max_failures: int = 50
-    """Consecutive failures after which the agent restarts from the start instead of the spot."""
-    init_scale: float = 0.1
-    """Initial weights are uniform in +-init_scale; biases start at 0."""
-    start_phase: str = "random"
-    """World time at which epochs start: "zero", or "random" (uniform over the enemies' cycle)."""
-    target_map: str = "scale"
-    """How Q values fit the sigmoid's (0, 1): "scale" ([-1, 1.55] mapped linearly) or "clip"."""
-    batch_lr_power: float = 0.5
-    """In lock-step, each agent's update is scaled by ``1 / agents ** batch_lr_power``."""
-    preset: str = "paper"
-    """The preset these values came from ("paper", "player"), recorded in ``model.npz``."""
-
-    def validate(self) -> None:
-        """Raise StealthsimError on a value no run can use."""
-
-        def need(ok: bool, message: str) -> None:
-            if not ok:
-                raise StealthsimError(f"training configuration: {message}")
-
-        need(isinstance(self.epochs, int) and self.epochs >= 1, "epochs must be >= 1")
-        need(self.time_samples is None or self.time_samples >= 1, "time samples must be >= 1")
-        need(1 <= self.hidden <= 4096, "hidden units must be in 1..4096")
-        need(self.lr > 0 and math.isfinite(self.lr), "lr must be > 0")
-        need(
-            self.lr_end is None or (self.lr_end > 0 and math.isfinite(self.lr_end)),
-            "lr end must be > 0",
-        )
-        need(0 < self.alpha <= 1, "alpha must be in (0, 1]")
-        need(0 <= self.gamma <= 1, "gamma must be in [0, 1]")
-        need(self.temp_start >= 0 and self.temp_end >= 0, "temperatures must be >= 0")
-        need(self.temp_epochs is None or self.temp_epochs >= 1, "temp epochs must be >= 1")
-        need(self.view >= 1 and self.view % 2 == 1, "view must be an odd number >= 1")
-        need(1 <= self.agents <= 65536, "agents must be in 1..65536")
-        need(self.max_failures >= 1, "max failures must be >= 1")
-        need(self.init_scale > 0, "init scale must be > 0")
-        need(self.start_phase in START_PHASES, f"start phase must be one of {START_PHASES}")
-        need(self.batch_lr_power >= 0, "batch lr power must be >= 0")
-        need(self.target_map in TARGET_MAPS, f"target map must be one of {TARGET_MAPS}")
-
-    def temperature(self, epoch: int) -> float:
-        """Boltzmann temperature of epoch ``epoch`` (0-based): linear, then flat."""
-        span = self.temp_epochs or self.epochs
-        if span <= 1:
-            return float(self.temp_end)
-        f = min(epoch / (span - 1), 1.0)
-        return float(self.temp_start + (self.temp_end - self.temp_start) * f)
-
-    def step_size(self, epoch: int) -> float:
-        """Back-propagation step size of epoch ``epoch`` (0-based)."""
-        if self.lr_end is None or self.epochs <= 1:
-            return float(self.lr)
-        f = min(epoch / (self.epochs - 1), 1.0)
-        return float(self.lr + (self.lr_end - self.lr) * f)
-
-    @classmethod
-    def field_docs(cls) -> dict[str, str]:
-        """Field name -> its one-line description (for help texts and docs)."""
-        import ast
-        import inspect
-
-        tree = ast.parse(inspect.getsource(cls))
-        body = tree.body[0].body  # type: ignore[attr-defined]
-        docs: dict[str, str] = {}
-        for node, nxt in zip(body, body[1:], strict=False):
-            if isinstance(node, ast.AnnAssign) and isinstance(nxt, ast.Expr):
-                docs[node.target.id] = str(nxt.value.value)  # type: ignore[attr-defined]
-        return docs
 
 
 def default_time_samples(world: World) -> int:
@@ -168,39 +69,104 @@ class PackedWorlds:
     walls: np.ndarray  # bool [L, Hm, Wm]
     goal: np.ndarray  # bool [L, Hm, Wm]
     fov: np.ndarray  # bool [L, Tm, Hm, Wm]
+    sense_walls: np.ndarray  # bool [L, Hm, Wm]: what the wall sensors show (sensed_world)
+    sense_fov: np.ndarray  # bool [L, Tm, Hm, Wm]: what the enemy sensors show (or fov itself)
+    soon: np.ndarray  # bool [L, Tm, Hm, Wm]: sensed as seen within the anticipation steps
     horizon: np.ndarray  # int64 [L]
     period: np.ndarray  # int64 [L]
     start: np.ndarray  # int64 [L, 3]
     goal_xy: np.ndarray  # float64 [L, 2]
     goal_cell: np.ndarray  # int64 [L, 2]
+    dist: np.ndarray  # int32 [L, Hm, Wm]: walking distance to the goal area, -1 unreachable
+    phi: np.ndarray  # float64 [L, Hm, Wm]: shaping potential (zeros with the paper's reward)
+    enemies: np.ndarray  # float64 [L, Tm, Em, 3]: enemy poses (x, y, heading degrees)
+    n_enemies: np.ndarray  # int64 [L]
+    enemy_fov: np.ndarray  # float64 [L, Em]: cone angles (degrees)
+    enemy_range: np.ndarray  # float64 [L, Em]: view ranges (cells)
     names: list[str]
 
     @classmethod
-    def from_worlds(cls, worlds: list[World]) -> PackedWorlds:
+    def from_worlds(cls, worlds: list[World], config: TrainConfig | None = None) -> PackedWorlds:
+        """Pack ``worlds``; ``config`` gives the shaping potential (its reward, gamma, cost)."""
         if not worlds:
             raise StealthsimError("training needs at least one level")
         n = len(worlds)
         hm = max(w.height for w in worlds)
         wm = max(w.width for w in worlds)
         tm = max(w.horizon for w in worlds)
+        em = max(1, max(w.n_enemies for w in worlds))
         walls = np.ones((n, hm, wm), dtype=np.bool_)
         goal = np.zeros((n, hm, wm), dtype=np.bool_)
         fov = np.zeros((n, tm, hm, wm), dtype=np.bool_)
+        dist = np.full((n, hm, wm), -1, dtype=np.int32)
+        phi = np.zeros((n, hm, wm), dtype=np.float64)
+        enemies = np.zeros((n, tm, em, 3), dtype=np.float64)
+        enemy_fov = np.zeros((n, em), dtype=np.float64)
+        enemy_range = np.zeros((n, em), dtype=np.float64)
+        shaped = config is not None and config.reward == "shaped"
+        ahead = config.anticipate if config is not None else 0
+        static = config is not None and config.static_as_walls
+        soon = np.zeros_like(fov) if ahead > 0 else fov
+        sense_walls = walls.copy() if static else walls
+        sense_fov = np.zeros_like(fov) if static else fov
         for i, w in enumerate(worlds):
             walls[i, : w.height, : w.width] = w.walls
             goal[i, : w.height, : w.width] = w.goal
             fov[i, : w.horizon, : w.height, : w.width] = w.fov
+            s_walls, s_fov = sensed_world(w.walls, w.fov, static)
+            if static:
+                sense_walls[i, : w.height, : w.width] = s_walls
+                sense_fov[i, : w.horizon, : w.height, : w.width] = s_fov
+            if ahead > 0:
+                soon[i, : w.horizon, : w.height, : w.width] = soon_seen(s_fov, w.period, ahead)
+            dist[i, : w.height, : w.width] = level_distances(w)
+            if shaped:
+                phi[i] = potential(dist[i], config.step_cost, config.gamma)
+            enemies[i, : w.horizon, : w.n_enemies] = w.enemies
+            enemy_fov[i, : w.n_enemies] = w.enemy_fov
+            enemy_range[i, : w.n_enemies] = w.enemy_range
         goal_xy = np.array([np.asarray(w.goal_xy, dtype=np.float64) for w in worlds])
         return cls(
             walls=walls,
             goal=goal,
             fov=fov,
+            sense_walls=sense_walls,
+            sense_fov=sense_fov,
+            soon=soon,
             horizon=np.array([w.horizon for w in worlds], dtype=np.int64),
             period=np.array([world_period(w) for w in worlds], dtype=np.int64),
             start=np.array([np.asarray(w.start, dtype=np.int64)[:3] for w in worlds]),
             goal_xy=goal_xy,
             goal_cell=np.floor(goal_xy).astype(np.int64),
+            dist=dist,
+            phi=phi,
+            enemies=enemies,
+            n_enemies=np.array([w.n_enemies for w in worlds], dtype=np.int64),
+            enemy_fov=enemy_fov,
+            enemy_range=enemy_range,
             names=[w.name for w in worlds],
+        )
+
+    def kernel_args(self) -> tuple[np.ndarray, ...]:
+        """The level arrays in the order :func:`run_epoch` takes them."""
+        return (
+            self.walls,
+            self.goal,
+            self.fov,
+            self.sense_walls,
+            self.sense_fov,
+            self.soon,
+            self.horizon,
+            self.period,
+            self.start,
+            self.goal_xy,
+            self.goal_cell,
+            self.dist,
+            self.phi,
+            self.enemies,
+            self.n_enemies,
+            self.enemy_fov,
+            self.enemy_range,
         )
 
 
@@ -248,17 +214,27 @@ N_STATS = 6
 NO_TRACE = np.zeros((0, 0, 6), dtype=np.int64)
 
 
-@nb.njit(cache=True, fastmath=True, error_model="numpy")
+@nb.njit(cache=True, error_model="numpy")
 def run_epoch(
     walls,
     goal,
     fov,
+    sense_walls,
+    sense_fov,
+    soon,
     horizon,
     period,
     start,
     goal_xy,
-    goal_cell,  # packed levels
-    offsets,  # sensor window
+    goal_cell,
+    dist,
+    phi,
+    enemies,
+    n_enemies,
+    enemy_fov,
+    enemy_range,  # packed levels
+    offsets,
+    spec,  # sensors
     w_in,
     b_hid,
     w_out,
@@ -275,6 +251,9 @@ def run_epoch(
     q_lo,
     q_span,
     max_failures,
+    shaped,
+    step_cost,
+    gap,
     trace,
 ):  # noqa: ANN001
     """Run one epoch of ``N = len(level)`` agents in lock-step; returns float64 stats [N, 6].
@@ -308,17 +287,27 @@ def run_epoch(
     for i in range(n_agents):
         lv = level[i]
         xs[i], ys[i], hs[i], ts[i] = start[lv, 0], start[lv, 1], start[lv, 2], phase[i]
-        ti = time_index(ts[i], horizon[lv], period[lv])
-        nidx[i, 0] = encode_active(
+        nidx[i, 0] = encode_state(
             walls[lv],
+            sense_walls[lv],
             goal[lv],
-            fov[lv, ti],
-            xs[i],
-            ys[i],
-            hs[i],
+            sense_fov[lv],
+            soon[lv],
+            horizon[lv],
+            period[lv],
+            dist[lv],
+            enemies[lv],
+            n_enemies[lv],
+            enemy_fov[lv],
+            enemy_range[lv],
             goal_cell[lv, 0],
             goal_cell[lv, 1],
             offsets,
+            spec,
+            ts[i],
+            xs[i],
+            ys[i],
+            hs[i],
             idx[i, 0],
         )
         forward_all(w_in, b_hid, w_out, b_out, idx[i, 0], nidx[i, 0], hid4, q_next[i])
@@ -331,6 +320,10 @@ def run_epoch(
             lv = level[i]
             c = cur[i]
             a = boltzmann(q_next[i], temperature, _next_uniform(rng_state, i))
+            v_s = q_next[i, 0]  # max_b Q(s, b), for the action-gap term
+            for b in range(1, 4):
+                if q_next[i, b] > v_s:
+                    v_s = q_next[i, b]
             q_a = forward_one(w_in, b_hid, w_out, b_out, a, idx[i, c], nidx[i, c], hid[i])
             t = ts[i]
             # the step, its reward and the failure-spot / restart rule (lockstep.advance)
@@ -349,6 +342,10 @@ def run_epoch(
                 fails[i],
                 a,
                 max_failures,
+                phi[lv],
+                shaped,
+                step_cost,
+                gamma,
             )
             stats[i, STAT_STEPS] += 1.0
             stats[i, STAT_REWARD] += r
@@ -378,17 +375,27 @@ def run_epoch(
             if outcome == OK or not done:
                 # the next state: bootstrap (non-terminal steps) and the next choice
                 n2 = 1 - c
-                ti = time_index(ts[i], horizon[lv], period[lv])
-                nidx[i, n2] = encode_active(
+                nidx[i, n2] = encode_state(
                     walls[lv],
+                    sense_walls[lv],
                     goal[lv],
-                    fov[lv, ti],
-                    xs[i],
-                    ys[i],
-                    hs[i],
+                    sense_fov[lv],
+                    soon[lv],
+                    horizon[lv],
+                    period[lv],
+                    dist[lv],
+                    enemies[lv],
+                    n_enemies[lv],
+                    enemy_fov[lv],
+                    enemy_range[lv],
                     goal_cell[lv, 0],
                     goal_cell[lv, 1],
                     offsets,
+                    spec,
+                    ts[i],
+                    xs[i],
+                    ys[i],
+                    hs[i],
                     idx[i, n2],
                 )
                 forward_all(w_in, b_hid, w_out, b_out, idx[i, n2], nidx[i, n2], hid4, q_next[i])
@@ -399,6 +406,11 @@ def run_epoch(
                             qm = q_next[i, b]
                     target = r + gamma * (q_lo + q_span * qm)
             act[i] = a
+            if gap > 0.0:
+                # advantage learning (Baird 1999; Bellemare et al. 2016): the target of a
+                # non-greedy action is lowered by gap * (V(s) - Q(s, a)); the greedy policy is
+                # unchanged and the gaps between actions grow by 1 / (1 - gap)
+                target -= gap * q_span * (v_s - q_a)
             delta[i] = td_delta(q_a, target, alpha, lr, q_lo, q_span)
             if done:
                 act[i] = -1 - a  # still update, then retire
@@ -533,7 +545,7 @@ def train(
                 "checkpoint has already done (a resumed run can only be extended)"
             )
     config.validate()
-    packed = PackedWorlds.from_worlds(worlds)
+    packed = PackedWorlds.from_worlds(worlds, config)
     rng = np.random.default_rng(config.seed)
     if resume is not None:
         rng.bit_generator.state = resume.rng_state
@@ -547,11 +559,12 @@ def train(
         first = 0
     w_in, b_hid, w_out, b_out, mask = model.packed()
     offsets = window_offsets(config.view, config.world_aligned)
+    spec = config.spec()
     steps_per_level = np.array(
         [config.time_samples or default_time_samples(w) for w in worlds], dtype=np.int64
     )
     batch_scale = 1.0 / config.agents**config.batch_lr_power
-    q_lo, q_span = q_range(config.target_map, config.gamma)
+    q_lo, q_span = config.q_range()
     recent: list[float] = []
 
     # The state at the last epoch boundary; a Ctrl-C may land anywhere (even while the kernel
@@ -583,15 +596,9 @@ def train(
                 seeds = rng.integers(0, 2**63, size=config.agents, dtype=np.int64)
                 parts.append(
                     run_epoch(
-                        packed.walls,
-                        packed.goal,
-                        packed.fov,
-                        packed.horizon,
-                        packed.period,
-                        packed.start,
-                        packed.goal_xy,
-                        packed.goal_cell,
+                        *packed.kernel_args(),
                         offsets,
+                        spec,
                         w_in,
                         b_hid,
                         w_out,
@@ -608,6 +615,9 @@ def train(
                         q_lo,
                         q_span,
                         config.max_failures,
+                        config.reward == "shaped",
+                        config.step_cost,
+                        config.gap,
                         NO_TRACE,
                     )
                 )
@@ -652,7 +662,7 @@ def _info(packed: PackedWorlds, epochs_done: int, config: TrainConfig) -> dict[s
     return {
         "levels": list(packed.names),
         "epochs_done": int(epochs_done),
-        "inputs": n_inputs(config.view),
+        "inputs": config.inputs,
     }
 
 
