@@ -3,13 +3,14 @@ the ``expect`` verdicts and the reports (JSON, JUnit XML) behind ``stealthsim ba
 ``stealthsim sweep``.
 
 A :class:`Job` is one method on one level with one seed: the exact search once per level, one RRT
-run per seed (seeds ``0 .. runs-1``), the QCON greedy replays once per level (its runs differ by
-entry phase, not by seed). A job carries the level as canonical plain data, never a compiled world:
-the world is compiled inside the job, on whichever process or machine runs it (and kept for the
-next job of the same level there), so a job is a few kilobytes to ship and the expensive part
-scales out. Jobs are independent and idempotent: :func:`run_job` is a pure function of the job, so
-a job lost with its worker is simply run again, and results never depend on which worker ran what
-or in which order they came back (``--workers 1`` and ``--workers 8`` write identical files).
+run per seed (seeds ``0 .. runs-1``), the QCON greedy replays once per level and trained model (a
+training folder holds one model per training seed; a model's runs differ by entry phase). A job
+carries the level as canonical plain data, never a compiled world: the world is compiled inside
+the job, on whichever process or machine runs it (and kept for the next job of the same level
+there), so a job is a few kilobytes to ship and the expensive part scales out. Jobs are
+independent and idempotent: :func:`run_job` is a pure function of the job, so a job lost with its
+worker is simply run again, and results never depend on which worker ran what or in which order
+they came back (``--workers 1`` and ``--workers 8`` write identical files).
 
 Every executor has the same one-method interface, :meth:`Executor.imap`: in this process
 (:class:`InProcessExecutor`, one worker), local processes (:class:`ProcessExecutor`, a
@@ -61,6 +62,7 @@ __all__ = [
     "level_spec",
     "load_levels",
     "make_executor",
+    "model_blobs",
     "parse_methods",
     "plan_jobs",
     "run_batch",
@@ -73,11 +75,15 @@ __all__ = [
 #: Every method a batch can run, in report order.
 METHODS = ("optimal", "rrt", "qcon")
 #: Bumped when the shape of a job's result changes, so old cache entries are not reused.
-RESULT_FORMAT = 1
+RESULT_FORMAT = 2
+#: Entry phases at which the exact search judges whether the start is safe (``expect.safe_phases``).
+SAFE_PHASE_RUNS = 10
 #: Default cache folder (relative to the current directory).
 DEFAULT_CACHE_DIR = ".stealthsim-cache"
 #: Compiled worlds each process keeps for the next job of the same level.
 _WORLDS_KEPT = 2
+#: Loaded QCON models each process keeps (a training folder's seeds take turns).
+_MODELS_KEPT = 8
 #: Imported once by the forkserver, so every local worker starts with them (a missing one is
 #: skipped by multiprocessing).
 _PRELOAD = (
@@ -101,7 +107,8 @@ class MethodOptions:
     rrt_goal_bias: float = 0.1
     """Probability of an RRT sample in the goal area."""
     model_sha256: str = ""
-    """SHA-256 of the QCON model file (its bytes travel with the QCON jobs)."""
+    """SHA-256 of the QCON model file, or of the models' hashes for a training folder of several
+    seeds (each model's bytes travel with its QCON jobs and key them)."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""
@@ -117,7 +124,7 @@ class MethodOptions:
         if method == "rrt":
             return {"iterations": self.rrt_iterations, "goal_bias": self.rrt_goal_bias}
         if method == "qcon":
-            return {"runs": self.runs, "model_sha256": self.model_sha256}
+            return {"runs": self.runs}  # and the job's own model (see Job.key)
         return {}
 
 
@@ -140,7 +147,7 @@ def parse_methods(text: str | Sequence[str], has_model: bool = False) -> tuple[s
         )
     if "qcon" in names and not has_model:
         raise StealthsimError(
-            "--methods qcon needs --model MODEL.npz "
+            "--methods qcon needs --model MODEL.npz or a training folder "
             "(train one first: stealthsim train levels/train/*.yaml --out runs/agent)"
         )
     return tuple(m for m in METHODS if m in names)
@@ -197,7 +204,10 @@ def level_spec(
 
 @dataclass(frozen=True)
 class Job:
-    """One method on one level with one seed (``None`` for methods without one)."""
+    """One method on one level with one seed (``None`` for methods without one).
+
+    For QCON the seed is the model's index in the training folder (its models in seed order).
+    """
 
     level: LevelSpec
     method: str
@@ -219,26 +229,43 @@ class Job:
                 "method": self.method,
                 "seed": self.seed,
                 "options": self.options.for_method(self.method),
+                "model": _model_hash(self.model),
             }
         )
 
     def describe(self) -> str:
-        seed = "" if self.seed is None else f" seed {self.seed}"
+        what = "model" if self.method == "qcon" else "seed"
+        seed = "" if self.seed is None else f" {what} {self.seed}"
         return f"{self.level.label} {self.method}{seed}"
+
+
+def _model_hash(model: bytes | None) -> str | None:
+    return None if model is None else hashlib.sha256(model).hexdigest()
+
+
+def model_blobs(model: bytes | Sequence[bytes] | None) -> list[bytes]:
+    """The QCON models' bytes as a list: one file's bytes, or every seed's of a training folder."""
+    if model is None:
+        return []
+    if isinstance(model, (bytes, bytearray)):
+        return [bytes(model)]
+    return [bytes(m) for m in model]
 
 
 def plan_jobs(
     levels: Iterable[LevelSpec],
     methods: Sequence[str],
     options: MethodOptions,
-    model: bytes | None = None,
+    model: bytes | Sequence[bytes] | None = None,
 ) -> list[Job]:
     """Every job of a batch, level by level in ``methods`` order (the order results are reported).
 
     The exact search is one job per level, the RRT one job per seed ``0 .. runs-1``, QCON one job
-    per level running ``runs`` greedy replays (with the model's bytes, so a worker needs no shared
-    file system).
+    per level and model running ``runs`` greedy replays (with the model's bytes, so a worker
+    needs no shared file system). ``model`` is one model file's bytes or a list of them (the
+    seeds of a training folder, in seed order).
     """
+    blobs = model_blobs(model)
     jobs: list[Job] = []
     for spec in levels:
         for method in methods:
@@ -247,9 +274,11 @@ def plan_jobs(
             elif method == "rrt":
                 jobs.extend(Job(spec, "rrt", seed, options) for seed in range(options.runs))
             elif method == "qcon":
-                if model is None:
+                if not blobs:
                     raise StealthsimError("--methods qcon needs --model MODEL.npz")
-                jobs.append(Job(spec, "qcon", None, options, model=model))
+                jobs.extend(
+                    Job(spec, "qcon", i, options, model=blob) for i, blob in enumerate(blobs)
+                )
             else:
                 raise StealthsimError(f"unknown method {method!r}")
     return jobs
@@ -269,8 +298,10 @@ def run_job(job: Job) -> dict[str, Any]:
     -------
     dict
         ``method``, ``seed``, ``trajectories`` (trajectory JSON), ``metrics`` (one summary per
-        trajectory), and for the exact search
-        ``solvable``, ``optimal_steps`` and ``explored_steps``.
+        trajectory); for the exact search ``solvable``, ``optimal_steps``, ``explored_steps`` and
+        ``entry_safe`` (whether the start is safe at each of :data:`SAFE_PHASE_RUNS` entry
+        phases); for QCON ``model_seed`` (the model's training seed) and ``entry_safe`` at the
+        replays' entry phases.
     """
     if job.version != stealthsim.__version__:
         raise StealthsimError(
@@ -288,6 +319,7 @@ def run_job(job: Job) -> dict[str, Any]:
             solvable=bool(result.solvable),
             optimal_steps=None if result.optimal_steps is None else int(result.optimal_steps),
             explored_steps=int(result.explored_steps),
+            entry_safe=_entry_safe(world, SAFE_PHASE_RUNS),
         )
     elif job.method == "rrt":
         from stealthsim.planners.rrt import RrtConfig, rrt_trajectories
@@ -299,7 +331,14 @@ def run_job(job: Job) -> dict[str, Any]:
     elif job.method == "qcon":
         from stealthsim.agent import simulate
 
-        trajectories = list(simulate(_model(job), world, runs=job.options.runs))
+        model = _model(job)
+        trajectories = list(simulate(model, world, runs=job.options.runs))
+        for t in trajectories:
+            t.extra["seed"] = int(model.config.seed)
+        out.update(
+            model_seed=int(model.config.seed),
+            entry_safe=_entry_safe(world, job.options.runs),
+        )
     else:
         raise StealthsimError(f"unknown method {job.method!r}")
     from stealthsim.metrics import summarize
@@ -308,6 +347,14 @@ def run_job(job: Job) -> dict[str, Any]:
     out["metrics"] = [_numbers(summarize(t, world)) for t in trajectories]
     out["code"] = code_fingerprint()  # checked (and removed) by run_jobs
     return out
+
+
+def _entry_safe(world: Any, runs: int) -> list[bool]:
+    """Whether the start is safe at each of ``runs`` entry phases (the replays' phases)."""
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.planners.search import entry_safety
+
+    return [bool(s) for s in entry_safety(world, entry_phases(world, runs))]
 
 
 @functools.cache
@@ -346,7 +393,7 @@ def _world(spec: LevelSpec) -> Any:
 
 
 def _model(job: Job) -> Any:
-    sha = job.options.model_sha256 or hashlib.sha256(job.model or b"").hexdigest()
+    sha = hashlib.sha256(job.model or b"").hexdigest()
     model = _models.get(sha)
     if model is None:
         from stealthsim.agent import QconModel
@@ -359,7 +406,8 @@ def _model(job: Job) -> Any:
             path = Path(tmp) / "model.npz"
             path.write_bytes(job.model)
             model = QconModel.load(path)
-        _models.clear()
+        while len(_models) >= _MODELS_KEPT:
+            _models.pop(next(iter(_models)))
         _models[sha] = model
     return model
 
@@ -674,10 +722,23 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
                 "explored_steps": rs[0]["explored_steps"],
                 **summary,
             }
+            if rs[0].get("entry_safe") is not None:
+                safe = [bool(x) for x in rs[0]["entry_safe"]]
+                summary["entry_safe"] = safe
+                summary["safe_phase_share"] = _round(sum(safe) / len(safe)) if safe else None
         elif method == "rrt":
             summary["seeds"] = [r["seed"] for r in rs]
+        elif method == "qcon":
+            from stealthsim.intervals import success_summary
+
+            outcomes = [[bool(t["success"]) for t in r["trajectories"]] for r in rs]
+            summary["model_seeds"] = [r.get("model_seed") for r in rs]
+            summary["success"] = success_summary(outcomes, rs[0].get("entry_safe"))
+            # the mean over seeds and phases (every model has the same entry phases)
+            summary["success_rate"] = summary["success"]["success_rate"]
         methods[method] = summary
     opt = methods.get("optimal", {})
+    qcon = methods.get("qcon", {})
     return {
         "level": spec.name,
         "file": spec.label,
@@ -685,8 +746,10 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         "key": spec.key,
         "solvable": opt.get("solvable"),
         "optimal_steps": opt.get("optimal_steps"),
+        "safe_phase_share": opt.get("safe_phase_share"),
         "rrt_success": methods.get("rrt", {}).get("success_rate"),
-        "qcon_success": methods.get("qcon", {}).get("success_rate"),
+        "qcon_success": qcon.get("success_rate"),
+        "qcon_interval": qcon["success"]["interval"] if "success" in qcon else None,
         "methods": methods,
     }
 
@@ -741,10 +804,12 @@ class Verdict:
         return f"{where}: {self.message}"
 
 
-#: Which method measures each expectation.
+#: Which method measures each expectation (``safe_phases``: the share of the
+#: :data:`SAFE_PHASE_RUNS` entry phases at which the exact search reaches the goal unseen).
 EXPECT_METHOD = {
     "solvable": "optimal",
     "optimal_steps": "optimal",
+    "safe_phases": "optimal",
     "rrt_success": "rrt",
     "agent_success": "qcon",
 }
@@ -788,13 +853,15 @@ def evaluate_expect(
         else:
             got = {
                 "optimal_steps": result["optimal_steps"],
+                "safe_phases": result.get("safe_phase_share"),
                 "rrt_success": result["rrt_success"],
                 "agent_success": result["qcon_success"],
             }[name]
             lo, hi = want.get("min"), want.get("max")
             if got is None:
                 ok = False
-                text = f"{name}: not measured (the level is unsolvable), expected {expected}"
+                why = "the level is unsolvable" if name == "optimal_steps" else "no result"
+                text = f"{name}: not measured ({why}), expected {expected}"
             else:
                 ok = (lo is None or got >= lo - _EPS) and (hi is None or got <= hi + _EPS)
                 text = f"{name} = {_fmt(got)}, expected {expected}"
@@ -919,7 +986,7 @@ def run_batch(
     executor: Executor,
     *,
     cache: ResultCache | None = None,
-    model: bytes | None = None,
+    model: bytes | Sequence[bytes] | None = None,
     progress: Callable[[Job, bool], None] | None = None,
 ) -> BatchReport:
     """Run every method on every level and check every expectation.
@@ -937,7 +1004,8 @@ def run_batch(
     cache
         Job result cache, ``None`` for ``--no-cache``.
     model
-        The QCON model file's bytes (needed when ``qcon`` is among ``methods``).
+        The QCON model file's bytes, or every seed's model of a training folder (needed when
+        ``qcon`` is among ``methods``).
     progress
         Called once per finished job (see :func:`run_jobs`).
     """

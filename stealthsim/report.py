@@ -5,6 +5,11 @@ stills, the GIF animation), inline CSS and no script, so the page can be mailed 
 file and opens offline. Beside it go the same pictures as files, ``stats.json`` (every metric of
 every path and the per-method means) and ``trajectories.json`` (the paths shown). The page holds
 no date or host name: the same inputs give the same bytes.
+
+QCON runs (``stealthsim simulate``'s trajectories, tagged with their training ``seed`` and entry
+``phase``) get their success over seeds and phases with its 95 % interval, labelled *single seed*
+for one model, and the success over the phases where the exact search says the start is safe
+(:func:`agent_success`).
 """
 
 from __future__ import annotations
@@ -60,6 +65,31 @@ def _pick_for_animation(trajectories: Sequence[Trajectory]) -> list[Trajectory]:
         if best is None or (tr.success and not best.success):
             chosen[tr.method] = tr
     return list(chosen.values())
+
+
+def agent_success(world: World, trajectories: Sequence[Trajectory]) -> dict[str, Any] | None:
+    """:func:`~stealthsim.intervals.success_summary` of QCON runs over seeds and entry phases.
+
+    Runs are grouped by their ``seed`` (runs without one form one seed). Every seed must have the
+    same number of runs (else ``None``: no interval can be given). When every seed entered at the
+    same ``phase`` values, the figures over safe phases use
+    :func:`~stealthsim.planners.search.entry_safety` at those phases.
+    """
+    from stealthsim.intervals import success_summary
+
+    by_seed: dict[Any, list[Trajectory]] = {}
+    for tr in trajectories:
+        by_seed.setdefault(tr.extra.get("seed"), []).append(tr)
+    groups = list(by_seed.values())
+    if not groups or len({len(g) for g in groups}) != 1:
+        return None
+    phases = [[tr.extra.get("phase") for tr in g] for g in groups]
+    safe = None
+    if all(isinstance(p, int) for p in phases[0]) and all(p == phases[0] for p in phases):
+        from stealthsim.planners.search import entry_safety
+
+        safe = [bool(x) for x in entry_safety(world, phases[0])]
+    return success_summary([[bool(tr.success) for tr in g] for g in groups], safe)
 
 
 def write_report(
@@ -130,6 +160,10 @@ def write_report(
         )
         for m in methods
     }
+    if "qcon" in methods:
+        summary = agent_success(world, methods["qcon"])
+        if summary is not None:
+            means["qcon"]["success"] = summary
 
     pictures: list[tuple[str, str, bytes]] = []  # (section id, caption, png)
     total = 1 + len(methods) + (1 if trajectories else 0)
@@ -286,12 +320,27 @@ def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:
         "<div class=scroll><table><thead><tr><th>method</th><th>run</th><th>success</th>"
         f"<th>reason</th>{head}</tr></thead><tbody>",
     ]
+    notes = []
     for method, m in means.items():
         rate = m["success_rate"]
         cells = "".join(f"<td>{_fmt(m[k])}</td>" for k in METRIC_KEYS)
+        shown = f"{_fmt(100.0 * rate if rate is not None else None)}%"
+        summary = m.get("success")
+        if summary is not None:  # the agent: over seeds and phases, with its interval
+            from stealthsim.intervals import format_success
+
+            lo, hi = summary["interval"]
+            label = "single seed" if summary["single_seed"] else f"{summary['seeds']} seeds"
+            shown = f"{summary['success_rate'] * 100:.0f}% [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
+            how = (
+                "bootstrap over seeds"
+                if summary["interval_method"] != "Wilson"
+                else "Wilson interval over the runs of one seed"
+            )
+            notes.append(f"{method}: {format_success(summary)} (95 % interval: {how}).")
         out.append(
             f"<tr class=mean><td>{esc(method)}</td><td>mean of {m['runs']}</td>"
-            f"<td>{_fmt(100.0 * rate if rate is not None else None)}%</td><td></td>"
+            f"<td>{esc(shown)}</td><td></td>"
             f"{cells}</tr>"
         )
     for r in rows:
@@ -300,7 +349,9 @@ def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:
             f"<tr><td>{esc(r['method'])}</td><td>{r['run']}</td>"
             f"<td>{_fmt(r['success'])}</td><td>{esc(r['reason'])}</td>{cells}</tr>"
         )
-    out.append("</tbody></table></div></section>")
+    out.append("</tbody></table></div>")
+    out += [f"<p class=note>{esc(n)}</p>" for n in notes]
+    out.append("</section>")
     return "".join(out)
 
 
@@ -322,4 +373,4 @@ dl{display:grid;grid-template-columns:max-content 1fr;gap:.2rem 1rem}dt{font-fam
 dd{margin:0;color:#444}footer{color:#888;font-size:.8rem;padding:2rem 1.2rem}
 """
 
-__all__ = ["REPORT_FRAMES", "write_report"]
+__all__ = ["REPORT_FRAMES", "agent_success", "write_report"]

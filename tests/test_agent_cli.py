@@ -36,6 +36,26 @@ def run(argv, capsys):
     return code, captured.out, captured.err
 
 
+# A camera sweeps over the start every 8 steps: entering at some phases the player is seen at
+# once, so only some entry phases are safe (the exact search says 5 of 10).
+BLINK = """
+version: 1
+name: blink
+size: [9, 5]
+horizon: 40
+start: {at: [0.5, 2.5], heading: east}
+goal: {at: [8.5, 2.5], radius: 0.5}
+walls:
+  - rect: [4, 2, 1, 2]
+cameras:
+  - at: [2.5, 0.5]
+    range: 3
+    fov: 40
+    sweep: {from: 60, to: 150, period: 8}
+"""
+FAST = ["--epochs", "20", "--time-samples", "60"]
+
+
 def test_train_then_simulate(tmp_path, write_level, capsys):
     level = write_level(TINY, "tiny.yaml")
     out = tmp_path / "train"
@@ -51,6 +71,8 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
             "150",
             "--seed",
             "2",
+            "--seeds",
+            "1",
         ],
         capsys,
     )
@@ -65,15 +87,28 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
         "tiny/trajectory.png",
     ):
         assert (out / name).is_file(), name
+    assert not list(out.glob("seed-*"))  # one seed: the layout of a single training
     rows = list(csv.DictReader((out / "training.csv").open()))
     assert len(rows) == 60 and rows[0]["level"] == "tiny"
     assert {"epoch", "level", "steps", "reward", "collisions", "reached"} <= set(rows[0])
     summary = json.loads((out / "summary.json").read_text())
     assert summary["config"]["epochs"] == 60 and summary["config"]["seed"] == 2
+    assert summary["config"]["preset"] == summary["preset"] == "player"
     assert summary["greedy"][0]["level"] == "tiny"
+    # what training reached (failures forgiven) and what the greedy replay does are two keys
+    assert "training_success_rate" not in summary
+    assert 0 <= summary["training_reached_rate"] <= 1
+    greedy = summary["greedy"][0]
+    assert greedy["runs"] == 10 and len(greedy["outcomes"]) == 10
+    assert summary["greedy_success_rate"] == greedy["greedy_success_rate"]
+    assert greedy["success"]["single_seed"] and greedy["success"]["interval_method"] == "Wilson"
     traj = json.loads((out / "tiny/trajectory.json").read_text())
     assert traj["method"] == "qcon" and traj["points"][0] == [0, 0.5, 2.5]
-    assert "epoch 60/60" in err
+    assert greedy["phase0_reason"] == traj["reason"]
+    assert "epoch 60/60" in err and "reached (failures forgiven)" in err
+    lines = err.strip().splitlines()
+    assert any(line.startswith("greedy replay: tiny success") for line in lines)
+    assert "(single seed)" in err and "training (failures forgiven)" in err
 
     sim = tmp_path / "sim"
     code, _, err = run(
@@ -83,13 +118,16 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
     summary = json.loads((sim / "tiny/summary.json").read_text())
     assert {"level", "method", "runs", "success_rate", "mean_steps"} <= set(summary)
     assert summary["runs"] == 4 and summary["method"] == "qcon"
+    assert summary["success"]["single_seed"] and summary["success"]["seeds"] == 1
     runs = json.loads((sim / "tiny/trajectories.json").read_text())
     assert len(runs) == 4 and [r["phase"] for r in runs] == summary["phases"]
+    assert {r["seed"] for r in runs} == {2}
     first = json.loads((sim / "tiny/trajectory.json").read_text())
     assert first == runs[0]
     assert first["points"] == traj["points"]  # the same greedy run as after training
+    assert "over 4 phases (single seed)" in err
 
-    # resuming a finished run with more epochs extends it
+    # resuming a finished run with more epochs extends it (one seed without --seeds)
     code, _, err = run(
         [
             "train",
@@ -107,6 +145,83 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
     assert len(list(csv.DictReader((out / "training.csv").open()))) == 70
 
 
+def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys):
+    from stealthsim import load_level
+    from stealthsim.agent import entry_phases
+    from stealthsim.planners.search import entry_safety
+
+    level = write_level(BLINK, "blink.yaml")
+    out = tmp_path / "train"
+    code, _, err = run(["train", str(level), "--out", str(out), *FAST, "--seeds", "2"], capsys)
+    assert code == 0, err
+    for s in (0, 1):
+        for name in (
+            "model.npz",
+            "checkpoint.npz",
+            "training.csv",
+            "summary.json",
+            "learning_curve.png",
+            "blink/trajectory.json",
+            "blink/trajectory.png",
+        ):
+            assert (out / f"seed-{s}" / name).is_file(), (s, name)
+        assert json.loads((out / f"seed-{s}/summary.json").read_text())["seed"] == s
+    assert not (out / "model.npz").exists()
+    assert (out / "seed-0/model.npz").read_bytes() != (out / "seed-1/model.npz").read_bytes()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["seeds"] == [0, 1] and [p["seed"] for p in summary["per_seed"]] == [0, 1]
+    assert summary["models"] == ["seed-0/model.npz", "seed-1/model.npz"]
+    reached = [p["training_reached_rate"] for p in summary["per_seed"]]
+    assert summary["training_reached_rate"] == pytest.approx(sum(reached) / 2)
+    (greedy,) = summary["greedy"]
+    success = greedy["success"]
+    assert success["seeds"] == 2 and not success["single_seed"]
+    assert success["interval_method"] == "bootstrap over seeds"
+    assert success["per_seed"] == [p["greedy_success_rate"] for p in summary["per_seed"]]
+    assert summary["greedy_success_rate"] == success["success_rate"]
+    world = load_level(level)
+    safe = entry_safety(world, entry_phases(world, 10))
+    assert 0 < safe.sum() < 10  # the level has safe and unsafe entry phases
+    assert success["safe_phases"] == int(safe.sum())
+    assert "seed 0" in err and "seed 1" in err and "over 2 seeds x 10 phases" in err
+    assert err.strip().splitlines()[-2].startswith("greedy replay: blink success")
+
+    sim = tmp_path / "sim"
+    code, _, err = run(["simulate", str(out), str(level), "--out", str(sim), "--runs", "6"],
+                       capsys)  # fmt: skip
+    assert code == 0, err
+    summary = json.loads((sim / "blink/summary.json").read_text())
+    s = summary["success"]
+    assert s["seeds"] == 2 and s["runs_per_seed"] == 6 and not s["single_seed"]
+    lo, hi = s["interval"]
+    assert min(s["per_seed"]) <= lo <= s["success_rate"] <= hi <= max(s["per_seed"])
+    assert s["safe_phases"] == int(entry_safety(world, entry_phases(world, 6)).sum())
+    assert [m["seed"] for m in summary["models"]] == [0, 1]
+    runs = json.loads((sim / "blink/trajectories.json").read_text())
+    assert [r["seed"] for r in runs] == [0] * 6 + [1] * 6
+    assert [r["phase"] for r in runs[:6]] == summary["phases"] == [r["phase"] for r in runs[6:]]
+    assert s["per_seed"] == [sum(r["success"] for r in runs[k * 6 : k * 6 + 6]) / 6 for k in (0, 1)]
+    assert "over 2 seeds x 6 phases; " in err and f"({s['safe_phases']}/6 safe)" in err
+
+
+def test_train_takes_a_folder_and_refuses_agents(tmp_path, capsys):
+    folder = tmp_path / "levels"
+    (folder / "sub").mkdir(parents=True)
+    (folder / "sub" / "blink.yaml").write_text(BLINK.lstrip())
+    (folder / "tiny.yaml").write_text(TINY.lstrip())
+    out = tmp_path / "train"
+    code, _, err = run(
+        ["train", str(folder), "--out", str(out), *FAST, "--seeds", "1", "--runs", "2"], capsys
+    )
+    assert code == 0, err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["levels"] == ["blink", "tiny"]  # sorted paths: sub/blink.yaml, tiny.yaml
+    assert (out / "blink/trajectory.json").is_file() and (out / "tiny/trajectory.json").is_file()
+    # lock-step agents are a library option only now
+    code, _, err = run(["train", str(folder), "--out", str(out), "--agents", "4"], capsys)
+    assert code == 2 and "--agents" in err and len(err.strip().splitlines()) == 1
+
+
 @pytest.mark.parametrize(
     "argv, message",
     [
@@ -119,6 +234,12 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
         (["train", "{level}", "--out", "{tmp}/file/sub", "--epochs", "1"], "file is a file"),
         (["train", "{level}", "--out", "{tmp}/t", "--epochs", "-3"], "'--epochs'"),
         (["simulate", "{tmp}/file", "{level}", "--out", "{tmp}/s"], "not an .npz archive"),
+        (["simulate", "{tmp}", "{level}", "--out", "{tmp}/s"], "no model.npz and no seed-*"),
+        (["train", "{level}", "--out", "{tmp}/t", "--preset", "fast"], "unknown preset 'fast'"),
+        (
+            ["train", "{level}", "--out", "{tmp}/t", "--seeds", "2", "--resume", "{tmp}/c.npz"],
+            "--resume continues one seed",
+        ),
     ],
 )
 def test_bad_input_exits_2_without_traceback(tmp_path, write_level, capsys, argv, message):
@@ -137,7 +258,8 @@ def test_train_and_simulate_take_compiled_worlds(tmp_path, write_level, capsys):
     world = tmp_path / "tiny.npz"
     assert run(["compile", str(level), "-o", str(world)], capsys)[0] == 0
     out = tmp_path / "train"
-    argv = ["train", str(world), "--out", str(out), "--epochs", "2", "--time-samples", "20"]
+    argv = ["train", str(world), "--out", str(out), "--epochs", "2", "--time-samples", "20",
+            "--seeds", "1"]  # fmt: skip
     code, _, err = run(argv, capsys)
     assert code == 0, err  # was "tiny.npz:1: not UTF-8 text"
     code, _, err = run(["simulate", str(out / "model.npz"), str(world), "--out", str(out / "s"),
@@ -148,3 +270,12 @@ def test_train_and_simulate_take_compiled_worlds(tmp_path, write_level, capsys):
     code, _, err = run([*argv[:4], "--epochs", "1", "--resume", str(out / "checkpoint.npz")],
                        capsys)  # fmt: skip
     assert code == 2 and "has done 2 epochs; --epochs 1 cannot shorten it" in err
+
+
+def test_help_states_the_default_number_of_seeds(capsys):
+    from stealthsim.agent.presets import DEFAULT_SEEDS
+
+    for command in ("train", "compare"):
+        code, out, _ = run([command, "--help"], capsys)
+        assert code == 0 and f"(default {DEFAULT_SEEDS}" in " ".join(out.replace("│", " ").split())
+        assert "--agents" not in out

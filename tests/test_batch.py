@@ -259,30 +259,92 @@ def test_corrupt_cache_entry_is_a_miss(tmp_path):
     assert cache.get(key) == {"method": "optimal"}
 
 
-def test_qcon_with_a_tiny_trained_model(tmp_path, capsys, monkeypatch):
+def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     from stealthsim import load_level
-    from stealthsim.agent import TrainConfig, train
+    from stealthsim.agent import QconModel, entry_phases, simulate
+    from stealthsim.level.schema import Expect
+    from stealthsim.planners.search import entry_safety
 
     monkeypatch.chdir(tmp_path)
     level = tmp_path / "easy.yaml"
-    level.write_text(room("easy", **PASSING, agent_success="{min: 0.75}"))
-    model = train([load_level(level)], TrainConfig(epochs=30, hidden=8, time_samples=100))
-    model.save(tmp_path / "model.npz")
-    code, _, err = run_cli(
-        capsys, "batch", level, *FAST, "-j", "1", "--model", "model.npz", "--json", "r.json"
-    )
-    doc = json.loads(Path("r.json").read_text())
-    qcon = doc["levels"][0]["methods"]["qcon"]
-    assert qcon["runs"] == 4
-    verdict = {v["name"]: v for v in doc["levels"][0]["expect"]}["agent_success"]
-    assert verdict["measured"] == doc["levels"][0]["qcon_success"] == qcon["success_rate"]
-    assert verdict["status"] == ("pass" if qcon["success_rate"] >= 0.75 else "fail")
-    assert code == (0 if verdict["status"] == "pass" else 1), err
+    level.write_text(room("easy", **PASSING))
+    code, _, err = run_cli(capsys, "train", level, "--out", "agent", "--epochs", "30",
+                           "--time-samples", "100", "--hidden", "8", "--seeds", "2",
+                           "--runs", "2")  # fmt: skip
+    assert code == 0, err
+    # what the batch must find, computed here without it: each seed's greedy replays
+    world = load_level(level)
+    models = [QconModel.load(f"agent/seed-{s}/model.npz") for s in (0, 1)]
+    per_seed = [[t.success for t in simulate(m, world, runs=4)] for m in models]
+    rate = sum(map(sum, per_seed)) / 8
+    share = float(entry_safety(world, entry_phases(world, 10)).mean())
+    has_safe_phases = "safe_phases" in getattr(Expect, "model_fields", {})
 
-    # a file that is not a model: one line, exit 2
+    def batch(bound: str) -> tuple[int, dict, str]:
+        extra = {"agent_success": bound}
+        if has_safe_phases:  # the expect key another part of the schema adds
+            extra["safe_phases"] = f"{{min: {share}}}"
+        level.write_text(room("easy", **PASSING, **extra))
+        code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model", "agent",
+                               "--json", "r.json")  # fmt: skip
+        return code, json.loads(Path("r.json").read_text()), err
+
+    # a band around the independent value holds, one beside it fails: the verdict is checked
+    code, doc, err = batch(f"{{min: {max(rate - 0.01, 0)}, max: {min(rate + 0.01, 1)}}}")
+    assert code == 0, err
+    lv = doc["levels"][0]
+    qcon = lv["methods"]["qcon"]
+    assert qcon["runs"] == 8 and qcon["model_seeds"] == [0, 1]
+    assert lv["qcon_success"] == qcon["success_rate"] == pytest.approx(rate)
+    success = qcon["success"]
+    assert success["seeds"] == 2 and success["per_seed"] == [sum(o) / 4 for o in per_seed]
+    assert lv["qcon_interval"] == success["interval"]
+    assert success["interval_method"] == "bootstrap over seeds"
+    assert lv["safe_phase_share"] == pytest.approx(share)
+    verdicts = {v["name"]: v for v in lv["expect"]}
+    assert verdicts["agent_success"]["status"] == "pass"
+    assert verdicts["agent_success"]["measured"] == pytest.approx(rate)
+    if has_safe_phases:
+        assert verdicts["safe_phases"]["status"] == "pass"
+    wrong = f"{{min: {rate + 0.05}}}" if rate <= 0.9 else f"{{max: {rate - 0.05}}}"
+    code, doc, err = batch(wrong)
+    assert code == 1, err
+    verdict = {v["name"]: v for v in doc["levels"][0]["expect"]}["agent_success"]
+    assert verdict["status"] == "fail" and "agent_success = " in err
+
+    # one seed's model file: a single seed, labelled so
+    code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model",
+                           "agent/seed-1/model.npz", "--json", "one.json")  # fmt: skip
+    one = json.loads(Path("one.json").read_text())["levels"][0]["methods"]["qcon"]
+    assert one["success"]["single_seed"] and one["success"]["per_seed"] == [sum(per_seed[1]) / 4]
+
+    # a file that is not a model, a folder without models: one line, exit 2
     Path("bad.npz").write_text("nope")
     code, _, err = run_cli(capsys, "batch", level, "--model", "bad.npz")
     assert code == 2 and len(err.strip().splitlines()) == 1 and "bad.npz" in err
+    Path("empty").mkdir()
+    code, _, err = run_cli(capsys, "batch", level, "--model", "empty")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "no model.npz" in err
+
+
+def test_safe_phases_expectation():
+    result = {
+        "level": "x",
+        "file": "x.yaml",
+        "solvable": True,
+        "optimal_steps": 9,
+        "safe_phase_share": 0.3,
+        "rrt_success": None,
+        "qcon_success": None,
+        "methods": {"optimal": {}},
+    }
+    (v,) = evaluate_expect({"safe_phases": {"min": 0.5}}, result, {"safe_phases": 12})
+    assert (v.status, v.measured, v.line) == ("fail", 0.3, 12)
+    assert v.message == "safe_phases = 0.3, expected >= 0.5"
+    (v,) = evaluate_expect({"safe_phases": {"max": 0.3}}, result)
+    assert v.status == "pass"  # bounds are inclusive
+    (v,) = evaluate_expect({"safe_phases": {"min": 0.5}}, {**result, "methods": {}})
+    assert v.status == "skip"
 
 
 def test_bad_invocations_are_one_line(tmp_path, capsys):

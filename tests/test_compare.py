@@ -161,14 +161,20 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
     pytest.importorskip("stealthsim.agent")
     pytest.importorskip("stealthsim.render")
     out = tmp_path / "cmp"
-    argv = ["compare", str(hall), "--rrt", "--runs", "2", "--epochs", "20", "--out", str(out)]
+    argv = ["compare", str(hall), "--rrt", "--runs", "2", "--epochs", "20", "--seeds", "1",
+            "--out", str(out)]  # fmt: skip
     code, _, stderr = run(argv, capsys)
     assert code == 0, stderr
     report = json.loads((out / "compare.json").read_text())
     qcon = report["methods"]["qcon"]
     assert qcon["runs"] == 2 and len(qcon["trajectories"]) == 2
     assert all(t["method"] == "qcon" for t in qcon["trajectories"])
-    assert qcon["trained_on"] == [str(hall)] and (out / "model.npz").exists()
+    assert qcon["trained_on"] == [str(hall)] and (out / "agent" / "model.npz").exists()
+    assert qcon["model"] == str(out / "agent")  # a training folder, good for --model
+    success = qcon["success"]
+    assert success["single_seed"] and success["interval_method"] == "Wilson"
+    assert success["success_rate"] == qcon["success_rate"]
+    assert "1 seed" in stderr and "(single seed)" in stderr
     assert set(report["plots"]) == {"all", "optimal", "rrt", "qcon"}
     for name in report["plots"].values():
         assert (out / name).stat().st_size > 1000
@@ -178,7 +184,7 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
         "compare",
         str(hall),
         "--model",
-        str(out / "model.npz"),
+        str(out / "agent" / "model.npz"),
         "--runs",
         "2",
         "--no-plot",
@@ -189,4 +195,36 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
     assert code == 0, stderr
     replayed = json.loads((again / "compare.json").read_text())["methods"]["qcon"]
     assert replayed["trajectories"] == qcon["trajectories"]
-    assert replayed["model"] == str(out / "model.npz")
+    assert replayed["model"] == str(out / "agent" / "model.npz")
+
+
+def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+    from stealthsim import load_level
+    from stealthsim.agent import entry_phases
+    from stealthsim.planners.search import entry_safety
+
+    out = tmp_path / "cmp"
+    argv = ["compare", str(hall), "--runs", "4", "--epochs", "10", "--seeds", "2", "--seed", "5",
+            "--no-plot", "--out", str(out)]  # fmt: skip
+    code, _, stderr = run(argv, capsys)
+    assert code == 0, stderr
+    qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
+    assert [m["seed"] for m in qcon["models"]] == [5, 6]
+    assert [t["seed"] for t in qcon["trajectories"]] == [5] * 4 + [6] * 4
+    success = qcon["success"]
+    assert success["seeds"] == 2 and success["runs_per_seed"] == 4 and not success["single_seed"]
+    assert success["interval_method"] == "bootstrap over seeds"
+    world = load_level(hall)
+    assert success["safe_phases"] == int(entry_safety(world, entry_phases(world, 4)).sum())
+    assert (out / "agent/seed-5/model.npz").is_file() and (out / "agent/seed-6/model.npz").is_file()
+    assert "2 seeds" in stderr and "over 2 seeds x 4 phases" in stderr
+    # the training folder replays every seed again
+    code, _, stderr = run(["compare", str(hall), "--model", str(out / "agent"), "--runs", "4",
+                           "--no-plot", "--out", str(tmp_path / "again")], capsys)  # fmt: skip
+    assert code == 0, stderr
+    again = json.loads((tmp_path / "again/compare.json").read_text())["methods"]["qcon"]
+    assert again["trajectories"] == qcon["trajectories"] and again["success"] == success
+    # --seeds belongs to training
+    code, _, stderr = run(["compare", str(hall), "--model", str(out / "agent"), "--seeds", "2",
+                           "--out", str(tmp_path / "x")], capsys)  # fmt: skip
+    assert code == 2 and "not with --model" in stderr

@@ -196,3 +196,33 @@ def test_report_command_user_error_exits_2(tmp_path, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_agent_success_over_seeds_with_interval(tmp_path):
+    from stealthsim.intervals import success_summary
+    from stealthsim.planners.search import entry_safety
+
+    level = tmp_path / "hall.yaml"
+    level.write_text(LEVEL.lstrip())
+    world = stealthsim.load_level(level)
+    runs = []
+    for seed, outcomes in ((0, ("goal", "caught")), (1, ("goal", "goal"))):
+        for phase, reason in zip((0, 5), outcomes, strict=True):
+            tr = walk(reason=reason)
+            tr.extra.update(seed=seed, phase=phase)
+            runs.append(tr)
+    page = write_report(world, tmp_path / "out", [*runs, RRT], animation=False, dpi=40)
+    stats = json.loads((page.parent / "stats.json").read_text())
+    success = stats["means"]["qcon"]["success"]
+    expected = success_summary([[True, False], [True, True]], entry_safety(world, [0, 5]))
+    assert success == expected and success["seeds"] == 2 and not success["single_seed"]
+    assert "success" not in stats["means"]["rrt"]  # the interval is the agent's
+    text = page.read_text(encoding="utf-8")
+    lo, hi = success["interval"]
+    assert f"75% [{lo * 100:.0f}–{hi * 100:.0f}%] 2 seeds" in text
+    assert "over 2 seeds x 2 phases" in text and "bootstrap over seeds" in text
+
+    # one model's runs (no seed recorded): Wilson, labelled single seed
+    page = write_report(world, tmp_path / "one", [walk()], animation=False, dpi=40)
+    text = page.read_text(encoding="utf-8")
+    assert "100% [21–100%] single seed" in text and "(single seed)" in text

@@ -2,16 +2,17 @@
 
 Parse, call :mod:`stealthsim.agent`, write files, print to stderr. Output layout::
 
-    train:    DIR/model.npz, checkpoint.npz, training.csv, summary.json, learning_curve.png,
-              DIR/<level>/trajectory.json, DIR/<level>/trajectory.png   (greedy, phase 0)
-    simulate: DIR/<level>/trajectory.json (run 0), trajectories.json, summary.json,
-              trajectories.png
+    train, one seed:   DIR/model.npz, checkpoint.npz, training.csv, summary.json,
+                       learning_curve.png, DIR/<level>/trajectory.json, trajectory.png (phase 0)
+    train, K seeds:    DIR/seed-<s>/ ... the same per seed; DIR/summary.json over the seeds
+    simulate:          DIR/<level>/trajectory.json (run 0 of the first seed), trajectories.json
+                       (every seed's runs), summary.json, trajectories.png
+
+Results are over seeds and entry phases, with a 95 % interval (:mod:`stealthsim.intervals`).
 """
 
 from __future__ import annotations
 
-import csv
-import io
 import time
 from pathlib import Path
 from typing import Any
@@ -21,25 +22,34 @@ import typer
 from stealthsim.cli.app import app, err, load_world
 
 
-def _level_dirs(worlds: list[Any]) -> list[str]:
-    """A folder name per level: its name, with -2, -3 ... when two levels share one."""
-    seen: dict[str, int] = {}
-    out = []
-    for w in worlds:
-        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in w.name) or "level"
-        seen[name] = seen.get(name, 0) + 1
-        out.append(name if seen[name] == 1 else f"{name}-{seen[name]}")
-    return out
+def _level_paths(paths: list[Path]) -> list[Path]:
+    """Level files and compiled worlds; folders are searched for level files."""
+    from stealthsim.level.files import find_level_files
+
+    return find_level_files(list(paths))
 
 
 def _load_levels(paths: list[Path]) -> list[Any]:
-    return [load_world(p) for p in paths]
+    return [load_world(p) for p in _level_paths(paths)]
 
 
-def level_summary(trajectories: list[Any], level: str, model_path: str | None) -> dict[str, Any]:
-    """The per-level summary of greedy runs (``summary.json`` of ``simulate``)."""
-    import numpy as np
+def level_summary(
+    trajectories: list[Any], level: str, model_path: str | None, safe: Any = None
+) -> dict[str, Any]:
+    """The per-level summary of greedy runs (``summary.json`` of ``simulate``).
 
+    ``trajectories`` are every seed's runs (``extra["seed"]``, the same entry phases per seed);
+    ``runs`` and ``phases`` are per seed, ``success_rate`` is the mean over seeds and phases and
+    ``success`` its :func:`~stealthsim.intervals.success_summary` (``safe``: per phase, whether
+    the exact search reaches the goal unseen from there).
+    """
+    from stealthsim.intervals import success_summary
+
+    by_seed: dict[Any, list[Any]] = {}
+    for t in trajectories:
+        by_seed.setdefault(t.extra.get("seed"), []).append(t)
+    runs = next(iter(by_seed.values()))
+    summary = success_summary([[t.success for t in ts] for ts in by_seed.values()], safe)
     ok = [t for t in trajectories if t.success]
     reasons: dict[str, int] = {}
     for t in trajectories:
@@ -47,71 +57,86 @@ def level_summary(trajectories: list[Any], level: str, model_path: str | None) -
     out: dict[str, Any] = {
         "level": level,
         "method": "qcon",
-        "runs": len(trajectories),
-        "success_rate": len(ok) / len(trajectories),
-        "mean_steps": float(np.mean([t.steps for t in ok])) if ok else None,
-        "reasons": reasons,
-        "phases": [t.extra.get("phase") for t in trajectories],
+        "runs": len(runs),
+        "success_rate": summary["success_rate"],
+        "mean_steps": sum(t.steps for t in ok) / len(ok) if ok else None,
+        "reasons": dict(sorted(reasons.items())),
+        "phases": [t.extra.get("phase") for t in runs],
+        "success": summary,
     }
     if model_path is not None:
         out["model"] = model_path
     return out
 
 
+def _pct(v: float | None) -> str:
+    return "–" if v is None else f"{v * 100:.0f}%"
+
+
 @app.command("train")
 def train_command(
     levels: list[Path] = typer.Argument(
         ...,
-        metavar="LEVEL",
-        help="Training level files (.yaml) or compiled worlds (.npz), cycled through.",
+        metavar="LEVEL|FOLDER",
+        help="Training level files (.yaml), compiled worlds (.npz) or folders of levels, "
+        "cycled through.",
     ),
     out: Path = typer.Option(..., "--out", "-o", help="Output folder."),
-    epochs: int = typer.Option(None, "--epochs", min=1, help="Epochs (default 1000)."),
-    seed: int = typer.Option(0, "--seed", help="Random seed (same seed, same model)."),
-    agents: int = typer.Option(
-        1, "--agents", min=1, max=65536, help="Agents in lock-step (1 = faithful online mode)."
+    preset: str = typer.Option(
+        None, "--preset", help="Training preset: player (the default) or paper.", show_default=False
     ),
+    seeds: int = typer.Option(
+        None,
+        "--seeds",
+        min=1,
+        max=1000,
+        help="Train this many seeds, S .. S+K-1, in parallel (default 4; 1 with --resume). "
+        "Results are reported over seeds.",
+        show_default=False,
+    ),
+    seed: int = typer.Option(0, "--seed", help="First random seed (same seed, same model)."),
+    workers: int = typer.Option(
+        None,
+        "--workers",
+        "-j",
+        min=1,
+        help="Processes training seeds at once (default: one per seed, at most the CPU count).",
+        show_default=False,
+    ),
+    epochs: int = typer.Option(None, "--epochs", min=1, help="Epochs (default 1000)."),
     time_samples: int = typer.Option(
         None, "--time-samples", min=1, help="Steps per epoch (default scales with the map)."
     ),
     hidden: int = typer.Option(None, "--hidden", min=1, max=4096, help="Hidden units (59)."),
+    runs: int = typer.Option(
+        10, "--runs", min=1, max=100000, help="Greedy replays per level after training."
+    ),
     resume: Path = typer.Option(
         None,
         "--resume",
-        help="Continue from a checkpoint.npz with its settings (a larger --epochs extends it).",
+        help="Continue one seed from its checkpoint.npz with its settings (a larger --epochs "
+        "extends it).",
     ),
     checkpoint_every: int = typer.Option(
         100, "--checkpoint-every", min=1, help="Epochs between checkpoints."
     ),
 ) -> None:
-    """Train the QCON agent on LEVEL... and replay it greedily on each of them."""
-    from rich.progress import (
-        BarColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
-    from stealthsim import render
-    from stealthsim.agent import TrainConfig, TrainState, simulate, train
-    from stealthsim.agent.train import CSV_COLUMNS
+    """Train the QCON agent on LEVEL... over seeds and replay it greedily on each level."""
+    from stealthsim.agent import TrainConfig, TrainState
+    from stealthsim.agent.presets import DEFAULT_PRESET, DEFAULT_SEEDS, preset_config
+    from stealthsim.agent.seeds import seed_dir, train_seeds
+    from stealthsim.batch import default_workers, make_executor
     from stealthsim.errors import StealthsimError
-    from stealthsim.io import make_dirs, write_json, write_text
+    from stealthsim.io import make_dirs
 
+    if resume is not None and seeds is not None and seeds > 1:
+        raise StealthsimError(
+            "--resume continues one seed's checkpoint; it cannot be combined with --seeds "
+            f"{seeds} (resume each seed's folder on its own)"
+        )
+    n_seeds = seeds if seeds is not None else (1 if resume is not None else DEFAULT_SEEDS)
     worlds = _load_levels(levels)
     state = TrainState.load(resume) if resume is not None else None
-    overrides = {
-        k: v
-        for k, v in {
-            "epochs": epochs,
-            "seed": seed,
-            "agents": agents,
-            "time_samples": time_samples,
-            "hidden": hidden,
-        }.items()
-        if v is not None
-    }
     if state is not None:
         trained_on = state.model.info.get("levels", [])
         if trained_on != [w.name for w in worlds]:
@@ -126,115 +151,150 @@ def train_command(
                 f"{resume}: the checkpoint has done {state.epoch} epochs; "
                 f"--epochs {config.epochs} cannot shorten it"
             )
+        if preset is not None and preset != getattr(config, "preset", preset):
+            raise StealthsimError(
+                f"{resume}: the checkpoint was trained with preset {config.preset!r}, "
+                f"not {preset!r}"
+            )
+        configs = [config]
     else:
-        config = TrainConfig(**overrides)
-    config.validate()
+        configs = [
+            preset_config(
+                preset or DEFAULT_PRESET,
+                epochs=epochs,
+                seed=seed + k,
+                time_samples=time_samples,
+                hidden=hidden,
+            )
+            for k in range(n_seeds)
+        ]
+    for c in configs:
+        c.validate()
     make_dirs(out)
-    checkpoint = out / "checkpoint.npz"
+    n_workers = min(n_seeds, workers or default_workers())
+
+    progress, bars = _progress_bars(configs, state)
+    t0 = time.perf_counter()
+    try:
+        with progress, make_executor(workers=n_workers) as executor:
+
+            def on_epoch(message: dict[str, Any]) -> None:
+                progress.update(
+                    bars[message["seed"]],
+                    completed=message["epoch"],
+                    reached=message["reached"],
+                    failures=message["failures"],
+                )
+
+            def on_done(summary: dict[str, Any]) -> None:
+                task = bars[summary["seed"]]
+                progress.update(task, completed=summary["epochs"])
+
+            summary = train_seeds(
+                worlds,
+                configs,
+                out,
+                executor,
+                runs=runs,
+                checkpoint_every=checkpoint_every,
+                resume=state,
+                progress=on_epoch,
+                done=on_done,
+            )
+    except KeyboardInterrupt:
+        if n_seeds == 1:
+            checkpoint = out / "checkpoint.npz"
+            err.print(
+                f"interrupted: checkpoint written to {checkpoint} "
+                f"(continue with --resume {checkpoint})",
+                soft_wrap=True,
+            )
+        else:
+            example = out / seed_dir(configs[0].seed)
+            err.print(
+                f"interrupted: each started seed's last checkpoint is in {out}/seed-<s>/"
+                f"checkpoint.npz (continue one with --out {example} --resume "
+                f"{example / 'checkpoint.npz'})",
+                soft_wrap=True,
+            )
+        raise
+    seconds = time.perf_counter() - t0
+    _print_train_summary(summary, out, seconds, n_seeds)
+
+
+def _progress_bars(configs: list[Any], state: Any) -> tuple[Any, dict[int, Any]]:
+    """A rich progress display with one bar per seed."""
+    from rich.progress import (
+        BarColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
 
     progress = Progress(
-        TextColumn("[bold]train[/]"),
-        BarColumn(),
+        TextColumn("[bold]{task.description}[/]"),
+        BarColumn(bar_width=16),
         TextColumn("epoch {task.completed}/{task.total}"),
-        TextColumn("success {task.fields[success]:.0%}"),
+        TextColumn("reached (failures forgiven) {task.fields[reached]:.0%}"),
         TextColumn("failures {task.fields[failures]:.1f}"),
-        TextColumn("T {task.fields[temp]:.3f}"),
         TimeElapsedColumn(),
         TimeRemainingColumn(),
         console=err,
         transient=False,
     )
-    steps = [0]
-    t0 = time.perf_counter()
-    with progress:
-        task = progress.add_task(
-            "train",
-            total=config.epochs,
+    bars = {
+        c.seed: progress.add_task(
+            "train" if len(configs) == 1 else f"seed {c.seed}",
+            total=c.epochs,
             completed=state.epoch if state else 0,
-            success=0.0,
+            reached=0.0,
             failures=0.0,
-            temp=config.temperature(0),
         )
-
-        def on_epoch(r: Any) -> None:
-            steps[0] += r.agent_steps
-            progress.update(
-                task,
-                completed=r.epoch,
-                success=r.success_rate,
-                failures=r.collisions,
-                temp=r.temperature,
-            )
-
-        try:
-            model = train(
-                worlds,
-                config,
-                progress=on_epoch,
-                checkpoint=checkpoint,
-                checkpoint_every=checkpoint_every,
-                resume=state,
-            )
-        except KeyboardInterrupt:
-            progress.stop()
-            err.print(
-                f"interrupted: checkpoint written to {checkpoint} "
-                f"(continue with --resume {checkpoint})"
-            )
-            raise
-    seconds = time.perf_counter() - t0
-
-    model.save(out / "model.npz")
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows(model.history)
-    write_text(out / "training.csv", buf.getvalue())
-    render.save_figure(render.render_learning_curve(model.history), out / "learning_curve.png")
-
-    greedy = []
-    for world, sub in zip(worlds, _level_dirs(worlds), strict=True):
-        (tr,) = simulate(model, world, runs=1)
-        tr.save(out / sub / "trajectory.json")
-        fig = render.render_level(
-            world, None, [tr], title=f"{world.name}: {tr.reason} in {tr.steps} steps"
-        )
-        render.save_figure(fig, out / sub / "trajectory.png")
-        greedy.append(
-            {
-                **level_summary([tr], world.name, None),
-                "reason": tr.reason,
-                "trajectory": f"{sub}/trajectory.json",
-            }
-        )
-    last = model.history[-len(worlds) * 20 :]
-    summary = {
-        "method": "qcon",
-        "levels": [w.name for w in worlds],
-        "epochs": config.epochs,
-        "config": config.__dict__,
-        "agent_steps": steps[0],
-        "seconds": round(seconds, 3),
-        "steps_per_s": round(steps[0] / seconds) if seconds > 0 else None,
-        "training_success_rate": (sum(r["reached"] for r in last) / len(last)) if last else None,
-        "greedy": greedy,
-        "model": "model.npz",
+        for c in configs
     }
-    write_json(out / "summary.json", summary)
-    for g in greedy:
-        mark = "[green]goal[/]" if g["success_rate"] == 1 else f"[red]{g['reason']}[/]"
-        err.print(
-            f"  {g['level']}: greedy run {mark}"
-            + (f" in {g['mean_steps']:.0f} steps" if g["mean_steps"] is not None else "")
-        )
-    err.print(f"wrote {out}/model.npz ({steps[0]:,} agent-steps in {seconds:.1f} s)")
+    return progress, bars
+
+
+def _print_train_summary(summary: dict[str, Any], out: Path, seconds: float, k: int) -> None:
+    from rich.markup import escape
+
+    from stealthsim.intervals import format_success
+
+    reached = summary["training_reached_rate"]
+    window = summary["training_reached_window"]
+    line = (
+        f"training (failures forgiven): reached the goal in {_pct(reached)} of the episodes of "
+        f"the last {window} epochs"
+    )
+    if k > 1:
+        per_seed = ", ".join(_pct(s["training_reached_rate"]) for s in summary["per_seed"])
+        line += f" (mean of {per_seed})"
+    err.print(line, highlight=False, soft_wrap=True)
+    for g in summary["greedy"]:
+        text = f"greedy replay: {escape(g['level'])} {format_success(g['success'])}"
+        if k == 1:
+            text += f"; phase 0: {g['phase0_reason']} in {g['phase0_steps']} steps"
+        err.print(text, highlight=False, soft_wrap=True)
+    what = f"{out}/model.npz" if k == 1 else f"{k} models to {out}/seed-*/"
+    err.print(
+        f"wrote {what} ({summary['agent_steps']:,} agent-steps in {seconds:.1f} s)",
+        highlight=False,
+        soft_wrap=True,
+    )
 
 
 @app.command("simulate")
 def simulate_command(
-    model_path: Path = typer.Argument(..., metavar="MODEL.npz", help="A trained model.npz."),
+    model_path: Path = typer.Argument(
+        ...,
+        metavar="MODEL",
+        help="A trained model.npz, or a training folder (every seed's model is replayed).",
+    ),
     levels: list[Path] = typer.Argument(
-        ..., metavar="LEVEL", help="Level files (.yaml) or compiled worlds (.npz) to replay on."
+        ...,
+        metavar="LEVEL",
+        help="Level files (.yaml), compiled worlds (.npz) or folders of levels to replay on.",
     ),
     out: Path = typer.Option(..., "--out", "-o", help="Output folder."),
     runs: int = typer.Option(
@@ -242,32 +302,46 @@ def simulate_command(
         "--runs",
         min=1,
         max=100000,
-        help="Runs per level, entering at phases spread over the enemies' cycle.",
+        help="Runs per level and seed, entering at phases spread over the enemies' cycle.",
     ),
     max_steps: int = typer.Option(
         None, "--max-steps", min=1, help="Steps before a run times out (default: the horizon)."
     ),
 ) -> None:
-    """Replay a trained model greedily on LEVEL... (runs differ by entry phase)."""
+    """Replay trained models greedily on LEVEL... (runs differ by entry phase and seed)."""
+    from rich.markup import escape
+
     from stealthsim import render
-    from stealthsim.agent import QconModel, simulate
+    from stealthsim.agent import entry_phases, simulate
+    from stealthsim.agent.seeds import level_dirs, load_models
+    from stealthsim.intervals import format_success
     from stealthsim.io import write_json
+    from stealthsim.planners.search import entry_safety
     from stealthsim.trajectory import save_trajectories
 
-    model = QconModel.load(model_path)
+    models = load_models(model_path)
     worlds = _load_levels(levels)
-    for world, sub in zip(worlds, _level_dirs(worlds), strict=True):
-        trs = simulate(model, world, runs=runs, max_steps=max_steps)
+    for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):
+        trs = []
+        for _, model in models:
+            for t in simulate(model, world, runs=runs, max_steps=max_steps):
+                t.extra["seed"] = int(model.config.seed)
+                trs.append(t)
+        safe = entry_safety(world, entry_phases(world, runs), max_steps)
         trs[0].save(out / sub / "trajectory.json")
         save_trajectories(out / sub / "trajectories.json", trs)
-        summary = level_summary(trs, world.name, str(model_path))
+        summary = level_summary(trs, world.name, str(model_path), safe)
+        summary["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
         write_json(out / sub / "summary.json", summary)
+        s = summary["success"]
+        runs_text = f"{runs} runs" if s["single_seed"] else f"{s['seeds']} seeds x {runs} runs"
         fig = render.render_level(
-            world, None, trs, title=f"{world.name}: {summary['success_rate']:.0%} of {runs} runs"
+            world, None, trs, title=f"{world.name}: {summary['success_rate']:.0%} of {runs_text}"
         )
         render.save_figure(fig, out / sub / "trajectories.png")
         steps = f", mean {summary['mean_steps']:.0f} steps" if summary["mean_steps"] else ""
         err.print(
-            f"{world.name}: success {summary['success_rate']:.0%} of {runs} runs{steps} "
-            f"-> {out / sub}"
+            f"{escape(world.name)}: {format_success(s)}{steps} -> {escape(str(out / sub))}",
+            highlight=False,
+            soft_wrap=True,
         )

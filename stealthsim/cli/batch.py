@@ -28,7 +28,10 @@ _METHODS = typer.Option(
     help="Comma-separated: optimal, rrt, qcon. Default: optimal,rrt, plus qcon with --model.",
 )
 _MODEL = typer.Option(
-    None, "--model", help="Trained QCON model (model.npz from `stealthsim train`) for qcon."
+    None,
+    "--model",
+    help="Trained QCON model for qcon: a model.npz, or a training folder from `stealthsim "
+    "train` (every seed's model; success is the mean over seeds and entry phases).",
 )
 _RUNS = typer.Option(10, "--runs", "-n", help="RRT runs (seeds 0..N-1) and QCON replays per level.")
 _RRT_ITERATIONS = typer.Option(20_000, "--rrt-iterations", help="Samples per RRT run.")
@@ -58,21 +61,25 @@ _CACHE_DIR = typer.Option(
 
 def _prepare(
     methods: str, model: Path | None, runs: int, rrt_iterations: int
-) -> tuple[tuple[str, ...], MethodOptions, bytes | None]:
+) -> tuple[tuple[str, ...], MethodOptions, list[bytes] | None]:
+    """The methods, their options and the QCON models' bytes (one per training seed)."""
     from stealthsim.batch import MethodOptions, parse_methods
 
     chosen = parse_methods(methods, has_model=model is not None)
-    blob = None
+    blobs = None
     sha = ""
     if "qcon" in chosen and model is not None:
-        from stealthsim.agent import QconModel
+        from stealthsim.agent.seeds import load_models
 
-        QconModel.load(model)  # a wrong file fails here, in one line, before anything runs
-        blob = model.read_bytes()
-        sha = hashlib.sha256(blob).hexdigest()
+        # a wrong file or folder fails here, in one line, before anything runs
+        blobs = [path.read_bytes() for path, _ in load_models(model)]
+        if len(blobs) == 1:
+            sha = hashlib.sha256(blobs[0]).hexdigest()
+        else:  # a training folder: the hash of its models' hashes, in seed order
+            sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
     options = MethodOptions(runs=runs, rrt_iterations=rrt_iterations, model_sha256=sha)
     options.validate()
-    return chosen, options, blob
+    return chosen, options, blobs
 
 
 def _cache(no_cache: bool, cache_dir: Path) -> Any:
@@ -112,6 +119,16 @@ def _run_with_progress(total: int, what: str, run: Any) -> Any:
 
 def _pct(v: float | None) -> str:
     return "–" if v is None else f"{v * 100:.0f}%"
+
+
+def _qcon_cell(level: dict[str, Any]) -> str:
+    """QCON success with its 95 % interval over seeds and phases ("1 seed" when single)."""
+    success = level["methods"].get("qcon", {}).get("success")
+    if success is None:
+        return _pct(level["qcon_success"])
+    lo, hi = success["interval"]
+    label = "1 seed" if success["single_seed"] else f"{success['seeds']} seeds"
+    return f"{_pct(success['success_rate'])} [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
 
 
 def _jobs_line(stats: Any, description: str) -> str:
@@ -263,7 +280,7 @@ def _print_batch_table(report: Any) -> None:
             "–" if solvable is None else ("yes" if solvable else "[red]no[/]"),
             "–" if level["optimal_steps"] is None else str(level["optimal_steps"]),
             _pct(level["rrt_success"]),
-            _pct(level["qcon_success"]),
+            _qcon_cell(level),
             "\n".join(cells) or "[dim](no expect)[/]",
         )
     err.print(table)

@@ -136,15 +136,35 @@ def compare(
     out_dir: Path = typer.Option(..., "--out", help="Folder for compare.json and the pictures."),
     rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),
     qcon: bool = typer.Option(True, "--qcon/--no-qcon", help="Include the QCON agent."),
-    model: Path = typer.Option(None, "--model", help="A trained QCON model.npz to replay."),
+    model: Path = typer.Option(
+        None,
+        "--model",
+        help="A trained QCON model.npz, or a training folder (every seed's model), to replay.",
+    ),
     train_levels: list[Path] = typer.Option(
-        None, "--train", help="Train QCON on these levels first (default: the compared level)."
+        None,
+        "--train",
+        help="Train QCON on these levels or folders first (default: the compared level).",
+    ),
+    seeds: int = typer.Option(
+        None,
+        "--seeds",
+        min=1,
+        max=1000,
+        help="QCON training seeds S .. S+K-1 when training (default 4).",
+        show_default=False,
+    ),
+    preset: str = typer.Option(
+        None,
+        "--preset",
+        help="QCON training preset: player (default) or paper.",
+        show_default=False,
     ),
     runs: int = typer.Option(
         10, "--runs", min=1, help="Runs per method (RRT seeds, QCON replays)."
     ),
     seed: int = typer.Option(
-        0, "--seed", help="RRT runs use seeds S .. S+N-1; QCON trains with S."
+        0, "--seed", help="RRT runs use seeds S .. S+N-1; QCON trains seeds S .. S+K-1."
     ),
     iterations: int = typer.Option(None, "--iterations", help="RRT samples per run."),
     goal_bias: float = typer.Option(None, "--goal-bias", help="RRT goal-sample probability."),
@@ -163,6 +183,8 @@ def compare(
 
     if model is not None and train_levels:
         raise StealthsimError("give either --model or --train, not both")
+    if model is not None and (seeds is not None or preset is not None):
+        raise StealthsimError("--seeds and --preset choose how to train: not with --model")
     if not (rrt or qcon):
         raise StealthsimError("nothing to compare with: pass --rrt, or keep --qcon")
     world = _load_world(level)
@@ -192,7 +214,9 @@ def compare(
 
     if qcon:
         t0 = time.perf_counter()
-        methods["qcon"] = _run_qcon(world, level, model, train_levels, runs, seed, epochs, out_dir)
+        methods["qcon"] = _run_qcon(
+            world, level, model, train_levels, runs, seed, epochs, out_dir, seeds, preset
+        )
         timings["qcon"] = time.perf_counter() - t0
 
     for name, seconds in timings.items():
@@ -221,34 +245,81 @@ def _run_qcon(
     seed: int,
     epochs: int | None,
     out_dir: Path,
+    seeds: int | None,
+    preset: str | None,
 ) -> dict[str, Any]:
-    """Replay (training first when no model is given) the QCON agent."""
-    from stealthsim.agent import QconModel, TrainConfig, simulate, train
+    """Replay the QCON agent (training it first, over seeds, when no model is given).
 
-    entry: dict[str, Any]
+    The entry holds every seed's runs (``seed`` in each trajectory) and ``success``, the success
+    over seeds and entry phases with its interval and over the phases where the start is safe.
+    """
+    from stealthsim.agent import entry_phases, simulate
+    from stealthsim.agent.seeds import load_models
+    from stealthsim.intervals import success_summary
+    from stealthsim.planners.search import entry_safety
+
     if model_path is not None:
-        model = QconModel.load(model_path)
-        source = {"model": str(model_path)}
+        source_path = model_path
+        source: dict[str, Any] = {"model": str(model_path)}
     else:
         paths = _level_paths(list(train_levels)) if train_levels else [level]
-        worlds = [_load_world(p) for p in paths]
-        config = TrainConfig(seed=seed, **({} if epochs is None else {"epochs": epochs}))
-        with err.status(f"training QCON on {', '.join(w.name for w in worlds)}") as status:
-
-            def progress(report: Any) -> None:
-                status.update(
-                    f"training QCON: epoch {report.epoch}/{report.epochs}, "
-                    f"success {report.success_rate * 100:.0f}%"
-                )
-
-            model = train(worlds, config, progress=progress)
-        saved = out_dir / "model.npz"
-        model.save(saved)
-        source = {"model": str(saved), "trained_on": [str(p) for p in paths]}
-    trajectories = simulate(model, world, runs=runs)
+        source_path = out_dir / "agent"
+        _train_qcon(paths, source_path, seed, seeds, preset, epochs)
+        source = {"model": str(source_path), "trained_on": [str(p) for p in paths]}
+    models = load_models(source_path)
+    trajectories = []
+    outcomes = []
+    for _, model in models:
+        replays = simulate(model, world, runs=runs)
+        for t in replays:
+            t.extra["seed"] = int(model.config.seed)
+        trajectories.extend(replays)
+        outcomes.append([t.success for t in replays])
+    safe = entry_safety(world, entry_phases(world, runs))
     entry = _method_entry(world, trajectories)
+    entry["success"] = success_summary(outcomes, safe)
+    entry["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
     entry.update(source)
     return entry
+
+
+def _train_qcon(
+    paths: list[Path],
+    out: Path,
+    seed: int,
+    seeds: int | None,
+    preset: str | None,
+    epochs: int | None,
+) -> None:
+    """Train seeds ``seed .. seed+K-1`` on ``paths`` into the training folder ``out``."""
+    from stealthsim.agent.presets import DEFAULT_PRESET, DEFAULT_SEEDS, preset_config
+    from stealthsim.agent.seeds import train_seeds
+    from stealthsim.batch import default_workers, make_executor
+
+    k = DEFAULT_SEEDS if seeds is None else seeds
+    worlds = [_load_world(p) for p in paths]
+    configs = [
+        preset_config(preset or DEFAULT_PRESET, epochs=epochs, seed=seed + i) for i in range(k)
+    ]
+    for c in configs:
+        c.validate()
+    names = ", ".join(w.name for w in worlds)
+    what = "1 seed" if k == 1 else f"{k} seeds"
+    done: dict[int, int] = {c.seed: 0 for c in configs}
+    with (
+        err.status(f"training QCON ({what}) on {names}") as status,
+        make_executor(workers=min(k, default_workers())) as executor,
+    ):
+
+        def progress(message: dict[str, Any]) -> None:
+            done[message["seed"]] = message["epoch"]
+            epochs_done = " ".join(f"{e}/{configs[0].epochs}" for e in done.values())
+            status.update(
+                f"training QCON ({what}) on {names}: epochs {epochs_done}, "
+                f"reached (failures forgiven) {message['reached'] * 100:.0f}%"
+            )
+
+        train_seeds(worlds, configs, out, executor, progress=progress)
 
 
 def _method_entry(world: Any, trajectories: list[Trajectory]) -> dict[str, Any]:
@@ -300,11 +371,26 @@ def _print_compare_table(name: str, search: Any, methods: dict[str, dict[str, An
         table.add_row(
             method,
             str(entry["runs"]),
-            f"{entry['success_rate'] * 100:.0f}%",
+            _success_cell(entry),
             *cells,
             f"{entry.get('seconds', 0.0):.2f}s",
         )
     err.print(table)
+    if "success" in methods.get("qcon", {}):
+        from stealthsim.intervals import format_success
+
+        err.print(f"qcon: {format_success(methods['qcon']['success'])}", soft_wrap=True)
+
+
+def _success_cell(entry: dict[str, Any]) -> str:
+    """The success rate; for QCON with its 95 % interval over seeds (or "1 seed")."""
+    rate = f"{entry['success_rate'] * 100:.0f}%"
+    summary = entry.get("success")
+    if summary is None:
+        return rate
+    lo, hi = summary["interval"]
+    label = "1 seed" if summary["single_seed"] else f"{summary['seeds']} seeds"
+    return f"{summary['success_rate'] * 100:.0f}% [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
 
 
 def _plot(world: Any, methods: dict[str, dict[str, Any]], out_dir: Path) -> dict[str, str]:

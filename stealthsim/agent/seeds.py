@@ -1,0 +1,483 @@
+"""Training over several seeds, and finding the models of a training folder again.
+
+One training seed is one sample of what the agent learns; results are reported over seeds
+(:func:`stealthsim.intervals.success_summary`). :func:`train_seeds` trains seeds ``S .. S+K-1``
+through a :mod:`stealthsim.batch` executor (in this process, or one local process per core):
+every seed is one job, :func:`train_seed`, a picklable top-level function that trains, writes the
+seed's files and replays the model greedily at entry phases on every training level. Output::
+
+    K = 1:  DIR/model.npz, checkpoint.npz, training.csv, summary.json, learning_curve.png,
+            DIR/<level>/trajectory.json, trajectory.png          (greedy, entry phase 0)
+    K > 1:  DIR/seed-<s>/ ... the same for each seed;  DIR/summary.json over the seeds
+
+A training folder is read back by :func:`find_models` (``DIR/model.npz`` or ``DIR/seed-*/``).
+The library never prints: progress goes to a callback.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from stealthsim.errors import StealthsimError
+
+__all__ = [
+    "GREEDY_RUNS",
+    "REACHED_WINDOW",
+    "SeedJob",
+    "find_models",
+    "level_dirs",
+    "load_models",
+    "seed_dir",
+    "train_seed",
+    "train_seeds",
+]
+
+#: Greedy replays per training level after training (entry phases spread over the cycle).
+GREEDY_RUNS = 10
+#: ``training_reached_rate`` is over this many last epochs.
+REACHED_WINDOW = 20
+#: Seconds between progress messages from a worker process.
+_PROGRESS_EVERY = 0.2
+
+
+def seed_dir(seed: int) -> str:
+    """The folder of seed ``seed`` in a multi-seed training folder."""
+    return f"seed-{seed}"
+
+
+def level_dirs(names: Sequence[str]) -> list[str]:
+    """A folder name per level: its name, with -2, -3 ... when two levels share one."""
+    seen: dict[str, int] = {}
+    out = []
+    for n in names:
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n) or "level"
+        seen[name] = seen.get(name, 0) + 1
+        out.append(name if seen[name] == 1 else f"{name}-{seen[name]}")
+    return out
+
+
+# -- one seed ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class SeedJob:
+    """Everything one seed's training needs (picklable: it travels to a worker process)."""
+
+    worlds: tuple[Any, ...]
+    """The training levels (compiled worlds)."""
+    config: Any
+    """The seed's :class:`~stealthsim.agent.train.TrainConfig`."""
+    out: str
+    """The seed's output folder."""
+    safe: tuple[tuple[bool, ...], ...] | None = None
+    """Per level, whether the start is safe at each greedy replay's entry phase (or None)."""
+    runs: int = GREEDY_RUNS
+    """Greedy replays per level after training."""
+    checkpoint_every: int = 100
+    resume: Any = None
+    """A :class:`~stealthsim.agent.train.TrainState` to continue from (one-seed runs only)."""
+    progress: Any = None
+    """Something with ``put(message)`` for progress messages, or None."""
+
+
+def _put(progress: Any, message: dict[str, Any]) -> None:
+    try:
+        progress.put(message)
+    except Exception:  # noqa: BLE001 - progress is best effort; it must never stop a training
+        pass
+
+
+def _reached(report: Any) -> float:
+    """The share of episodes that reached the goal (failures forgiven) in an EpochReport."""
+    value = getattr(report, "reached_rate", None)
+    return float(report.success_rate if value is None else value)
+
+
+def train_seed(job: SeedJob) -> dict[str, Any]:
+    """Train one seed, write its files into ``job.out`` and return its summary.
+
+    The summary (also written as ``summary.json``) holds the configuration, agent-steps, seconds,
+    ``training_reached_rate`` (episodes that reached the goal during the last
+    :data:`REACHED_WINDOW` epochs; failure spots let an episode continue after a sighting, so it
+    forgives failures), and ``greedy``: per level, the greedy replays at ``job.runs`` entry
+    phases (``greedy_success_rate``, the outcome of each phase, the phase-0 run).
+    ``greedy_success_rate`` is their mean over levels and phases. A KeyboardInterrupt leaves the
+    last checkpoint in ``job.out/checkpoint.npz`` (written by :func:`~stealthsim.agent.train`).
+    """
+    from stealthsim import render
+    from stealthsim.agent import simulate, train
+    from stealthsim.agent.train import CSV_COLUMNS
+    from stealthsim.intervals import success_summary
+    from stealthsim.io import make_dirs, write_json, write_text
+
+    config = job.config
+    out = Path(job.out)
+    make_dirs(out)
+    worlds = list(job.worlds)
+    steps = [0]
+    last = [0.0]
+
+    def on_epoch(r: Any) -> None:
+        steps[0] += int(r.agent_steps)
+        now = time.perf_counter()
+        if job.progress is not None and (now - last[0] >= _PROGRESS_EVERY or r.epoch == r.epochs):
+            last[0] = now
+            _put(
+                job.progress,
+                {
+                    "seed": config.seed,
+                    "epoch": int(r.epoch),
+                    "epochs": int(r.epochs),
+                    "reached": _reached(r),
+                    "failures": float(r.collisions),
+                    "temperature": float(r.temperature),
+                },
+            )
+
+    t0 = time.perf_counter()
+    model = train(
+        worlds,
+        config,
+        progress=on_epoch,
+        checkpoint=out / "checkpoint.npz",
+        checkpoint_every=job.checkpoint_every,
+        resume=job.resume,
+    )
+    seconds = time.perf_counter() - t0
+    config = model.config
+    model.save(out / "model.npz")
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n", extrasaction="ignore")
+    writer.writeheader()
+    writer.writerows(model.history)
+    write_text(out / "training.csv", buf.getvalue())
+    render.save_figure(render.render_learning_curve(model.history), out / "learning_curve.png")
+
+    greedy = []
+    subs = level_dirs([w.name for w in worlds])
+    for i, (world, sub) in enumerate(zip(worlds, subs, strict=True)):
+        trs = simulate(model, world, runs=job.runs)
+        for t in trs:
+            t.extra["seed"] = int(config.seed)
+        first = trs[0]
+        first.save(out / sub / "trajectory.json")
+        fig = render.render_level(
+            world,
+            None,
+            [first],
+            title=f"{world.name}: greedy replay, {first.reason} in {first.steps} steps (phase 0)",
+        )
+        render.save_figure(fig, out / sub / "trajectory.png")
+        outcomes = [bool(t.success) for t in trs]
+        ok = [t.steps for t in trs if t.success]
+        reasons: dict[str, int] = {}
+        for t in trs:
+            reasons[t.reason] = reasons.get(t.reason, 0) + 1
+        safe = job.safe[i] if job.safe is not None else None
+        greedy.append(
+            {
+                "level": world.name,
+                "runs": len(trs),
+                "greedy_success_rate": sum(outcomes) / len(outcomes),
+                "mean_steps": sum(ok) / len(ok) if ok else None,
+                "reasons": dict(sorted(reasons.items())),
+                "phases": [int(t.extra["phase"]) for t in trs],
+                "outcomes": outcomes,
+                "success": success_summary([outcomes], safe),
+                "phase0_reason": first.reason,
+                "phase0_steps": first.steps,
+                "trajectory": f"{sub}/trajectory.json",
+            }
+        )
+    recent = model.history[-len(worlds) * REACHED_WINDOW :]
+    summary = {
+        "method": "qcon",
+        "preset": getattr(config, "preset", None),
+        "levels": [w.name for w in worlds],
+        "seed": config.seed,
+        "epochs": config.epochs,
+        "config": asdict(config),
+        "agent_steps": steps[0],
+        "seconds": round(seconds, 3),
+        "steps_per_s": round(steps[0] / seconds) if seconds > 0 else None,
+        "training_reached_rate": (
+            sum(float(r["reached"]) for r in recent) / len(recent) if recent else None
+        ),
+        "training_reached_window": REACHED_WINDOW,
+        "greedy_runs": job.runs,
+        "greedy_success_rate": sum(g["greedy_success_rate"] for g in greedy) / len(greedy),
+        "greedy": greedy,
+        "model": "model.npz",
+        "models": ["model.npz"],
+    }
+    write_json(out / "summary.json", summary)
+    return summary
+
+
+# -- several seeds -------------------------------------------------------------------------------
+class _Direct:
+    """Progress messages straight to the callback (the jobs run in this process)."""
+
+    def __init__(self, callback: Callable[[dict[str, Any]], None]) -> None:
+        self.callback = callback
+
+    def put(self, message: dict[str, Any]) -> None:
+        self.callback(message)
+
+
+def train_seeds(
+    worlds: Sequence[Any],
+    configs: Sequence[Any],
+    out: str | Path,
+    executor: Any,
+    *,
+    runs: int = GREEDY_RUNS,
+    checkpoint_every: int = 100,
+    resume: Any = None,
+    progress: Callable[[dict[str, Any]], None] | None = None,
+    done: Callable[[dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Train one model per configuration (one per seed) through ``executor``.
+
+    Parameters
+    ----------
+    worlds
+        The training levels.
+    configs
+        One :class:`~stealthsim.agent.train.TrainConfig` per seed (seeds must differ).
+    out
+        The training folder: the files themselves for one seed, ``seed-<s>/`` per seed otherwise.
+    executor
+        A :func:`stealthsim.batch.make_executor` executor (each seed is one job).
+    runs
+        Greedy replays per level and seed after training.
+    resume
+        A checkpoint's :class:`~stealthsim.agent.train.TrainState` (one seed only).
+    progress
+        Called with ``{"seed", "epoch", "epochs", "reached", "failures", "temperature"}`` during
+        training, a few times a second per seed and after the last epoch.
+    done
+        Called with each seed's summary as it finishes.
+
+    Returns
+    -------
+    dict
+        With one seed, its summary (:func:`train_seed`) plus ``seeds``. With several, the
+        summary over seeds (also written to ``out/summary.json``): ``seeds``, ``per_seed``
+        (each seed's folder, model, ``training_reached_rate`` and ``greedy_success_rate``), their
+        means, and ``greedy``: per level, ``greedy_success_rate`` and ``success``
+        (:func:`~stealthsim.intervals.success_summary` over seeds and entry phases, and over
+        the phases where the exact search says the start is safe).
+    """
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.batch import InProcessExecutor
+    from stealthsim.intervals import success_summary
+    from stealthsim.io import make_dirs, write_json
+    from stealthsim.planners.search import entry_safety
+
+    configs = list(configs)
+    seeds = [c.seed for c in configs]
+    if not configs:
+        raise StealthsimError("training needs at least one seed")
+    if len(set(seeds)) != len(seeds):
+        raise StealthsimError(f"training seeds must differ, got {seeds}")
+    if resume is not None and len(configs) > 1:
+        raise StealthsimError("--resume continues one seed's checkpoint; use --seeds 1")
+    root = Path(out)
+    make_dirs(root)
+    safe = tuple(tuple(bool(s) for s in entry_safety(w, entry_phases(w, runs))) for w in worlds)
+    single = len(configs) == 1
+    jobs_out = [str(root if single else root / seed_dir(s)) for s in seeds]
+
+    manager = None
+    drain: threading.Thread | None = None
+    channel: Any = None
+    if progress is not None:
+        if isinstance(executor, InProcessExecutor):
+            channel = _Direct(progress)
+        else:
+            manager = _manager()
+            channel = manager.Queue()
+            drain = threading.Thread(target=_drain, args=(channel, progress), daemon=True)
+            drain.start()
+    jobs = [
+        SeedJob(
+            worlds=tuple(worlds),
+            config=c,
+            out=o,
+            safe=safe,
+            runs=runs,
+            checkpoint_every=checkpoint_every,
+            resume=resume,
+            progress=channel,
+        )
+        for c, o in zip(configs, jobs_out, strict=True)
+    ]
+    results: list[dict[str, Any] | None] = [None] * len(jobs)
+    t0 = time.perf_counter()
+    try:
+        for i, result in executor.imap(train_seed, jobs):
+            results[i] = result
+            if done is not None:
+                done(result)
+    finally:
+        if drain is not None:
+            _put(channel, None)  # type: ignore[arg-type]
+            drain.join(timeout=5)
+        if manager is not None:
+            manager.shutdown()
+    seconds = time.perf_counter() - t0
+    summaries = [r for r in results if r is not None]
+    if single:
+        return {**summaries[0], "seeds": seeds}
+    return _aggregate(root, seeds, summaries, safe, seconds, success_summary, write_json)
+
+
+def _aggregate(
+    root: Path,
+    seeds: list[int],
+    summaries: list[dict[str, Any]],
+    safe: tuple[tuple[bool, ...], ...],
+    seconds: float,
+    success_summary: Callable[..., dict[str, Any]],
+    write_json: Callable[..., Any],
+) -> dict[str, Any]:
+    first = summaries[0]
+    greedy = []
+    for i, level in enumerate(first["levels"]):
+        outcomes = [s["greedy"][i]["outcomes"] for s in summaries]
+        summary = success_summary(outcomes, safe[i])
+        greedy.append(
+            {
+                "level": level,
+                "runs": first["greedy"][i]["runs"],
+                "phases": first["greedy"][i]["phases"],
+                "greedy_success_rate": summary["success_rate"],
+                "success": summary,
+                "trajectories": [
+                    f"{seed_dir(s)}/{first['greedy'][i]['trajectory']}" for s in seeds
+                ],
+            }
+        )
+    reached = [s["training_reached_rate"] for s in summaries]
+    steps = sum(s["agent_steps"] for s in summaries)
+    config = {k: v for k, v in first["config"].items() if k != "seed"}
+    aggregate = {
+        "method": "qcon",
+        "preset": first.get("preset"),
+        "levels": first["levels"],
+        "seeds": seeds,
+        "epochs": first["epochs"],
+        "config": config,
+        "agent_steps": steps,
+        "seconds": round(seconds, 3),
+        "steps_per_s": round(steps / seconds) if seconds > 0 else None,
+        "training_reached_rate": (
+            sum(reached) / len(reached) if all(r is not None for r in reached) else None
+        ),
+        "training_reached_window": REACHED_WINDOW,
+        "greedy_runs": first["greedy_runs"],
+        "greedy_success_rate": sum(g["greedy_success_rate"] for g in greedy) / len(greedy),
+        "greedy": greedy,
+        "per_seed": [
+            {
+                "seed": s["seed"],
+                "dir": seed_dir(s["seed"]),
+                "model": f"{seed_dir(s['seed'])}/model.npz",
+                "training_reached_rate": s["training_reached_rate"],
+                "greedy_success_rate": s["greedy_success_rate"],
+                "seconds": s["seconds"],
+            }
+            for s in summaries
+        ],
+        "models": [f"{seed_dir(s)}/model.npz" for s in seeds],
+    }
+    write_json(root / "summary.json", aggregate)
+    return aggregate
+
+
+def _manager() -> Any:
+    """A multiprocessing manager (for a progress queue that worker processes can reach)."""
+    import multiprocessing
+
+    methods = multiprocessing.get_all_start_methods()
+    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+    return ctx.Manager()
+
+
+def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:
+    while True:
+        try:
+            message = channel.get()
+        except Exception:  # noqa: BLE001 - the manager went away (interrupted): stop quietly
+            return
+        if message is None:
+            return
+        try:
+            callback(message)
+        except Exception:  # noqa: BLE001 - a progress display must not kill the drain
+            pass
+
+
+# -- reading a training folder back ----------------------------------------------------------------
+_SEED_DIR = re.compile(r"^seed-(-?\d+)$")
+
+
+def find_models(path: str | Path) -> list[Path]:
+    """The model files of ``path``: a ``model.npz`` itself, or a training folder.
+
+    A folder's ``summary.json`` (written by ``stealthsim train``) names its models; without one,
+    ``DIR/model.npz``, else every ``DIR/seed-<s>/model.npz`` in seed order. Nothing found is a
+    one-line :class:`StealthsimError`.
+    """
+    p = Path(path)
+    if not p.is_dir():
+        if not p.exists():
+            raise StealthsimError(f"{p}: no such file or folder")
+        return [p]
+    listed = _listed_models(p)
+    if listed:
+        return listed
+    if (p / "model.npz").is_file():
+        return [p / "model.npz"]
+    found = []
+    for sub in p.iterdir():
+        m = _SEED_DIR.match(sub.name)
+        if m and (sub / "model.npz").is_file():
+            found.append((int(m.group(1)), sub / "model.npz"))
+    if not found:
+        raise StealthsimError(f"{p}: no model.npz and no seed-*/model.npz in this folder")
+    return [f for _, f in sorted(found)]
+
+
+def _listed_models(folder: Path) -> list[Path]:
+    try:
+        summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
+        names = summary["models"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        return []
+    files = [folder / n for n in names]
+    return files if files and all(f.is_file() for f in files) else []
+
+
+def load_models(path: str | Path) -> list[tuple[Path, Any]]:
+    """``(file, QconModel)`` of every model :func:`find_models` finds, in seed order.
+
+    Two models trained with the same seed are refused (a folder mixing two trainings).
+    """
+    from stealthsim.agent import QconModel
+
+    models = [(f, QconModel.load(f)) for f in find_models(path)]
+    seeds = [m.config.seed for _, m in models]
+    if len(set(seeds)) != len(seeds):
+        raise StealthsimError(f"{path}: several models were trained with the same seed {seeds}")
+    return models
