@@ -1,9 +1,10 @@
-"""Level commands: ``check``, ``compile``, ``schema``."""
+"""Level commands: ``check``, ``compile``, ``schema``, ``generate``."""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -81,3 +82,97 @@ def schema(
     else:
         out.print(text, end="", markup=False, highlight=False)
 
+
+@app.command()
+def generate(
+    folder: Path = typer.Option(
+        ...,
+        "--out",
+        "-o",
+        help="Output folder (created when missing). Files of the same names are replaced; "
+        "other files in it are left alone.",
+        show_default=False,
+    ),
+    count: int = typer.Option(10, "--count", "-n", min=1, max=100_000, help="Levels to write."),
+    seed: int = typer.Option(
+        0, "--seed", min=0, help="Random seed: the same seed (and version) writes the same files."
+    ),
+    size: tuple[int, int] = typer.Option(
+        None,
+        "--size",
+        help="Width and height in cells, 12..200 (default: drawn per level, 30..40 x 20..30).",
+        show_default=False,
+    ),
+    cameras: str = typer.Option(
+        None,
+        "--cameras",
+        help="Cameras per level, A:B inclusive or N (default: rooms 1:3, hall 0:1, maze 2:4).",
+        show_default=False,
+    ),
+    guards: str = typer.Option(
+        None,
+        "--guards",
+        help="Guards per level, A:B inclusive or N (default: rooms 2:3, hall 1:3, maze 0:1).",
+        show_default=False,
+    ),
+    style: str = typer.Option(
+        "mix", "--style", help="rooms, hall, maze, or mix (rooms, hall, maze in turn)."
+    ),
+    min_safe: float = typer.Option(
+        0.5,
+        "--min-safe",
+        min=0.0,
+        max=1.0,
+        help="Least share of 10 entry phases from which the exact search must reach the goal "
+        "unseen; drafts below it are drawn again.",
+    ),
+) -> None:
+    """Write random levels (rooms, halls, mazes) that pass check and are solvable: training sets."""
+    import time
+
+    from stealthsim.level.generate import GenerateOptions, parse_range, write_levels
+
+    options = GenerateOptions(
+        seed=seed,
+        style=style,
+        size=tuple(size) if size else None,
+        cameras=parse_range(cameras, "--cameras") if cameras is not None else None,
+        guards=parse_range(guards, "--guards") if guards is not None else None,
+        min_safe=min_safe,
+    )
+    out_dir = Path(folder)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise StealthsimError(f"--out {out_dir}: is a file, not a folder")
+    before = {p.name for p in out_dir.glob("*.y*ml")} if out_dir.is_dir() else set()
+    began = time.perf_counter()
+    shares: list[float] = []
+
+    def progress(level: Any, path: Path) -> None:
+        shares.append(level.safe_share)
+        err.print(
+            f"wrote {path} ({level.style}, {level.level.width}x{level.level.height}, "
+            f"{_count(len(level.level.cameras), 'camera')}, "
+            f"{_count(len(level.level.guards), 'guard')}, "
+            f"period {level.period}, safe share {level.safe_share:.1f})",
+            soft_wrap=True,
+            markup=False,
+            highlight=False,
+        )
+
+    paths = write_levels(out_dir, count, options, on_level=progress)
+    written = {p.name for p in paths}
+    replaced = len(before & written)
+    others = len(before - written)
+    note = f"; replaced {replaced} existing" if replaced else ""
+    note += f"; {others} other level files in {out_dir} were left alone" if others else ""
+    err.print(
+        f"{len(paths)} levels in {time.perf_counter() - began:.1f} s, mean safe share "
+        f"{sum(shares) / len(shares):.2f}{note}",
+        soft_wrap=True,
+        markup=False,
+        highlight=False,
+    )
+
+
+def _count(n: int, word: str) -> str:
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"

@@ -11,7 +11,15 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
 
 FORMAT_VERSION = 1
 SLUG_PATTERN = r"^[A-Za-z0-9._-]+$"
@@ -169,14 +177,20 @@ class Expect(_Model):
     optimal_steps: Bound | None = None
     rrt_success: Bound | None = None
     agent_success: Bound | None = None
+    safe_phases: Bound | None = Field(
+        None,
+        description="Share (0..1) of the entry phases spread over the enemies' cycle from which "
+        "the exact search reaches the goal unseen.",
+    )
 
-    @field_validator("rrt_success", "agent_success")
+    @field_validator("rrt_success", "agent_success", "safe_phases")
     @classmethod
-    def _share(cls, bound: Bound | None) -> Bound | None:
-        # a success rate lies in [0, 1]: a bound outside it could never hold (or never fail)
+    def _share(cls, bound: Bound | None, info: ValidationInfo) -> Bound | None:
+        # a success rate (a share) lies in [0, 1]: a bound outside it could never hold (or fail)
+        what = "a share of entry phases" if info.field_name == "safe_phases" else "a success rate"
         for end in (bound.min, bound.max) if bound is not None else ():
             if end is not None and not 0 <= end <= 1:
-                raise ValueError(f"a success rate is within 0..1, got {end:g}")
+                raise ValueError(f"{what} is within 0..1, got {end:g}")
         return bound
 
 
