@@ -31,7 +31,7 @@ from stealthsim.agent.dynamics import (
     world_period,
 )
 from stealthsim.agent.qcon import QconModel
-from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, window_offsets
+from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, n_inputs, window_offsets
 from stealthsim.agent.train import NO_TRACE, PackedWorlds, TrainConfig, run_epoch
 from stealthsim.world.world import World
 
@@ -266,7 +266,8 @@ def measure_training(
     -------
     dict
         ``single_steps_per_s``, ``vector_steps_per_s``, ``reference_steps_per_s``, the ratios
-        ``single_vs_reference`` and ``vector_vs_reference`` and the settings used.
+        ``single_vs_reference`` and ``vector_vs_reference`` and the settings used. The reference
+        exists for the paper's sensors and reward only; for other settings its figures are None.
     """
     cfg = config or TrainConfig()
     rng = np.random.default_rng(seed)
@@ -316,13 +317,19 @@ def measure_training(
     compiled(agents, agents * 4)
     single = statistics.median(compiled(1, steps) for _ in range(repeats))
     vector = statistics.median(compiled(agents, steps) for _ in range(repeats))
-    ref = statistics.median(reference(reference_steps) for _ in range(repeats))
+    # the numpy reference implements the paper's 88 sensors only (it is the kernel's test oracle)
+    paper_inputs = cfg.inputs == n_inputs(cfg.view) and cfg.reward == "paper"
+    ref = (
+        statistics.median(reference(reference_steps) for _ in range(repeats))
+        if paper_inputs and reference_steps > 0
+        else None
+    )
     return {
         "single_steps_per_s": single,
         "vector_steps_per_s": vector,
         "reference_steps_per_s": ref,
-        "single_vs_reference": single / ref,
-        "vector_vs_reference": vector / ref,
+        "single_vs_reference": single / ref if ref else None,
+        "vector_vs_reference": vector / ref if ref else None,
         "agents": agents,
         "hidden": cfg.hidden,
         "inputs": cfg.inputs,

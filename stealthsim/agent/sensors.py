@@ -557,32 +557,41 @@ def _encode_enemies(
 ):  # noqa: ANN001
     """The enemy slots: nearest visible enemies first, each one-hot in its groups."""
     px, py = x + 0.5, y + 0.5
-    order = np.empty(n_enemies, np.int64)
-    dists = np.empty(n_enemies, np.float64)
-    k = 0
-    for e in range(n_enemies):
-        ex, ey = poses[e, 0], poses[e, 1]
-        d = math.sqrt((ex - px) ** 2 + (ey - py) ** 2)
-        if d <= sight and line_of_sight(walls, px, py, ex, ey):
-            # insertion by distance (few enemies): ties keep file order
-            j = k
-            while j > 0 and dists[j - 1] > d:
-                dists[j] = dists[j - 1]
-                order[j] = order[j - 1]
-                j -= 1
-            dists[j] = d
-            order[j] = e
-            k += 1
     agent_deg = 90.0 * heading
+    sight2 = float(sight) * float(sight)
+    # Selection without allocation (this runs every step): each slot takes the nearest enemy not
+    # taken or rejected yet (ties: file order), testing the line of sight only for that one.
+    # ``used`` is a bit mask; levels with more than 64 enemies keep a boolean array instead.
+    used = np.int64(0)
+    many = n_enemies > 64
+    used_many = np.zeros(n_enemies if many else 1, np.bool_)
     for s in range(slots):
-        if s >= k:
+        e = -1
+        while True:
+            best, best_d2 = -1, sight2
+            for c in range(n_enemies):
+                taken = used_many[c] if many else (used >> c) & 1
+                if taken:
+                    continue
+                d2 = (poses[c, 0] - px) ** 2 + (poses[c, 1] - py) ** 2
+                if d2 < best_d2 or (d2 == best_d2 and best < 0):
+                    best, best_d2 = c, d2
+            if best < 0:
+                break
+            if many:
+                used_many[best] = True
+            else:
+                used |= np.int64(1) << best
+            if line_of_sight(walls, px, py, poses[best, 0], poses[best, 1]):
+                e = best
+                break
+        if e < 0:
             out[m] = base + ENEMY_BITS - 1
             m += 1
             base += ENEMY_BITS
             continue
-        e = order[s]
         ex, ey, edeg = poses[e, 0], poses[e, 1], poses[e, 2]
-        d = dists[s]
+        d = math.sqrt(best_d2)
         band = 0
         while band < N_BANDS - 1 and d >= BAND_EDGES[band]:
             band += 1
