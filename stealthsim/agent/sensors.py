@@ -565,7 +565,7 @@ def _encode_enemies(
     used = np.int64(0)
     many = n_enemies > 64
     used_many = np.zeros(n_enemies if many else 1, np.bool_)
-    for s in range(slots):
+    for _slot in range(slots):
         e = -1
         while True:
             best, best_d2 = -1, sight2
