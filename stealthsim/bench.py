@@ -32,7 +32,13 @@ from stealthsim.level.schema import Level
 from stealthsim.world.world import World
 
 #: The ratios every report carries (``None`` when the peer is not installed).
-HEADLINE_RATIOS = ("qcon_single_over_dqn", "qcon_vector_over_dqn", "rrt_over_ompl")
+HEADLINE_RATIOS = (
+    "qcon_single_over_dqn",
+    "qcon_vector_over_dqn",
+    "rrt_over_ompl",
+    "player_over_paper",
+    "seeds2_over_seeds1",
+)
 #: The paper level each case runs on (``levels/paper/NAME.yaml``).
 TRAIN_LEVEL = "fig9"
 RRT_LEVEL = "fig6"
@@ -100,6 +106,8 @@ class BenchBudget:
     """Seconds after which one OMPL run counts as unsolved."""
     frames: int = 300
     """Frames of the benchmarked animation."""
+    seed_epochs: int = 1000
+    """Epochs per seed of the multi-seed training case (on the six training levels)."""
 
 
 FULL = BenchBudget()
@@ -112,6 +120,7 @@ QUICK = BenchBudget(
     rrt_iterations=20_000,
     rrt_runs=3,
     ompl_timeout=10.0,
+    seed_epochs=100,
 )
 
 
@@ -506,6 +515,76 @@ def bench_training(budget: BenchBudget = FULL) -> list[BenchRow]:
     return rows
 
 
+def bench_presets(budget: BenchBudget = FULL) -> list[BenchRow]:
+    """The player preset beside the paper preset, and two seeds in parallel beside one."""
+    from stealthsim.agent.bench import measure_training
+    from stealthsim.agent.presets import preset_config
+
+    world = paper_level(TRAIN_LEVEL)
+    rates = {}
+    for preset in ("paper", "player"):
+        rates[preset] = measure_training(
+            world,
+            config=preset_config(preset),
+            agents=1,
+            steps=budget.train_steps,
+            reference_steps=0,
+            repeats=budget.repeats,
+        )["single_steps_per_s"]
+    one, two = measure_seeds(budget.seed_epochs)
+    rows = [
+        BenchRow(
+            f"QCON player preset, single agent, {world.name}",
+            rates["player"],
+            "steps/s",
+            rates["paper"],
+            "paper preset",
+            target=">= 300,000 steps/s",
+            note=f"{preset_config('player').inputs} inputs against 88",
+            extra={"ratio_key": "player_over_paper"} | level_stamp(TRAIN_LEVEL),
+        ),
+        BenchRow(
+            "QCON player preset, 2 seeds in 2 processes (train --seeds 2), levels/train",
+            two,
+            "steps/s",
+            one,
+            "2 seeds in 1 process",
+            target=">= 1.8x",
+            note=f"{budget.seed_epochs} epochs per seed, whole train_seeds runs incl. replays",
+            extra={"ratio_key": "seeds2_over_seeds1"},
+        ),
+    ]
+    return rows
+
+
+def measure_seeds(epochs: int) -> tuple[float, float]:
+    """Agent-steps per wall second of ``train_seeds`` for two seeds: one after the other in this
+    process, and in two processes at once.
+
+    The same two trainings both ways (they are deterministic), through the whole multi-seed path
+    of ``stealthsim train --seeds 2``: process start, training, the greedy replays and the files,
+    timed from outside. The ratio is what the second core buys.
+    """
+    import tempfile
+
+    import stealthsim
+    from stealthsim.agent.presets import preset_config
+    from stealthsim.agent.seeds import train_seeds
+    from stealthsim.batch import InProcessExecutor, ProcessExecutor
+
+    train_dir = paper_level_path("fig6").parent.parent / "train"
+    worlds = [stealthsim.load_level(p) for p in sorted(train_dir.glob("*.yaml"))]
+    configs = [preset_config("player", epochs=epochs, seed=s) for s in range(2)]
+    out = []
+    for executor in (InProcessExecutor(), ProcessExecutor(2)):
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            summary = train_seeds(worlds, configs, tmp, executor)
+            seconds = time.perf_counter() - t0
+        out.append(summary["agent_steps"] / seconds)
+    return out[0], out[1]
+
+
 # -- RRT beside OMPL's RRT on the same validity checker -------------------------------------------
 
 
@@ -811,6 +890,7 @@ CASES: list[Callable[[BenchBudget], list[BenchRow]]] = [
     bench_compile,
     bench_search,
     bench_training,
+    bench_presets,
     bench_rrt,
     bench_rendering,
 ]

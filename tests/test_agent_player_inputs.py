@@ -45,6 +45,7 @@ from stealthsim.agent.sensors import (
     level_distances,
     make_spec,
     n_inputs,
+    new_memory,
     sense,
     sensor_names,
     soon_seen,
@@ -111,6 +112,7 @@ def encode(world: World, spec: np.ndarray, t: int, x: int, y: int, heading: int,
         x=int(x),
         y=int(y),
         heading=int(heading),
+        mem=new_memory(world.n_enemies),
         out=out,
     )
     idx = out[:m]
@@ -322,7 +324,7 @@ def set_enemies(world: World, poses, kinds, fovs, ranges=None) -> World:
 
 def test_layout_of_the_extra_groups():
     spec = make_spec(1, True, 2, 12, 4)
-    assert spec.tolist() == [1, 1, 2, 12, 4]
+    assert spec.tolist() == [1, 1, 2, 12, 4, 0]
     assert spec_inputs(VIEW, spec) == PAPER + (N + 1) + 5 + 2 * SLOT_BITS
     names = spec_names(VIEW, spec)
     assert len(names) == spec_inputs(VIEW, spec)
@@ -778,6 +780,7 @@ def test_paper_spec_is_exactly_encode_active(case):
             x=x,
             y=y,
             heading=heading,
+            mem=new_memory(e),
             out=got,
         )
         assert m_got == m_want

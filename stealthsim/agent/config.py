@@ -83,6 +83,8 @@ class TrainConfig:
     """Sight radius in cells for the enemy slots."""
     ahead: int = 4
     """Steps ahead for each enemy slot's "heading soon" input."""
+    memory: int = 0
+    """Remember enemies seen within this many steps (last position, heading, age); 0: off."""
     static_as_walls: bool = False
     """Show cells seen at every step (static cones) to the sensors as walls, not as seen cells."""
     gap: float = 0.0
@@ -122,10 +124,13 @@ class TrainConfig:
         need(0 <= self.gap < 1, "gap must be in [0, 1)")
         need(0 <= self.ahead <= 100, "ahead must be in 0..100 steps")
         need(0 <= self.anticipate <= 100, "anticipate must be in 0..100 steps")
+        need(0 <= self.memory <= 100_000, "memory must be in 0..100000 steps")
 
     def spec(self) -> np.ndarray:
         """The sensor ``spec`` the kernels take (:func:`stealthsim.agent.sensors.make_spec`)."""
-        return make_spec(self.anticipate, self.route, self.enemy_slots, self.sight, self.ahead)
+        return make_spec(
+            self.anticipate, self.route, self.enemy_slots, self.sight, self.ahead, self.memory
+        )
 
     @property
     def inputs(self) -> int:

@@ -19,6 +19,7 @@ DEFAULT_PRESET = "player"
 _PRESET_VALUES: dict[str, dict[str, Any]] = {
     "paper": {},
     "player": {
+        "epochs": 3000,
         "reward": "shaped",
         "gamma": 0.99,
         "gap": 0.9,

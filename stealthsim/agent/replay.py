@@ -26,6 +26,7 @@ from stealthsim.agent.dynamics import (
 )
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
 from stealthsim.agent.sensors import (
+    NEVER_SEEN,
     encode_state,
     goal_cell,
     level_distances,
@@ -82,7 +83,10 @@ def replay_greedy(
     idx = np.empty(w_in.shape[0], np.int32)
     hid = np.empty(b_hid.shape[0], np.float32)
     q = np.empty(4, np.float32)
+    mem = np.zeros((max(1, enemies.shape[1]), 4))
     for r in range(runs):
+        mem[:, :3] = 0.0
+        mem[:, 3] = NEVER_SEEN  # every run enters with an empty memory
         x, y, h, t = start[0], start[1], start[2], phases[r]
         cells[r, 0, 0], cells[r, 0, 1], cells[r, 0, 2] = x, y, h
         for k in range(max_steps):
@@ -107,6 +111,7 @@ def replay_greedy(
                 x,
                 y,
                 h,
+                mem,
                 idx,
             )
             forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q)

@@ -37,6 +37,7 @@ The hot path is :func:`encode_active`, a numba function that writes the indices 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numba as nb
 import numpy as np
@@ -237,6 +238,9 @@ def sense(
 # 3 SIGHT     sight radius in cells for the enemy slots
 # 4 AHEAD     steps ahead for each slot's "heading soon" (a guard about to turn round, the way a
 #             camera sweeps): what a player who has watched a patrol expects
+# 5 MEMORY    memory: the most recently seen enemy that is in no slot now, if seen within
+#             MEMORY steps -- where it was last seen, which way it faced, how long ago
+#             (needs SLOTS > 0; the kernels keep each agent's last sightings)
 # ==========  ==========================================================================
 #
 # An enemy slot holds, one-hot per group: its direction from the player (8 sectors of 45 degrees,
@@ -246,8 +250,8 @@ def sense(
 #
 # All in the agent's turning frame, like the window. With every entry 0 the inputs are the
 # paper's 88, in the paper's order, and the kernels compute exactly what they did before.
-SPEC_NEXT, SPEC_ROUTE, SPEC_SLOTS, SPEC_SIGHT, SPEC_AHEAD = range(5)
-SPEC_LEN = 5
+SPEC_NEXT, SPEC_ROUTE, SPEC_SLOTS, SPEC_SIGHT, SPEC_AHEAD, SPEC_MEMORY = range(6)
+SPEC_LEN = 6
 #: Enemy-slot layout: 8 directions x 4 distance bands, heading now, heading soon, in cone, in
 #: range, moving, none.
 N_SECTORS, N_BANDS = 8, 4
@@ -257,16 +261,26 @@ _E_CONE = _E_SOON + 4
 _E_RANGE = _E_CONE + 1
 _E_MOVES = _E_RANGE + 1
 ENEMY_BITS = _E_MOVES + 2
+#: Memory-slot layout: where the enemy was last seen (8 directions x 4 bands, from the player's
+#: pose now), its heading then (relative to the player now), how long ago (4 bands), none.
+_M_HEAD = N_SECTORS * N_BANDS
+_M_AGE = _M_HEAD + 4
+MEMORY_BITS = _M_AGE + 4 + 1
+#: Upper edges of the age bands in steps (the last runs to the memory length).
+AGE_EDGES = np.array([2.5, 5.5, 11.5], dtype=np.float64)
+#: A memory array row that was never written (``last seen`` far in the past).
+NEVER_SEEN = -1e18
 #: Upper edges of the distance bands in cells (the last band runs to the sight radius).
 BAND_EDGES = np.array([2.5, 4.5, 7.5], dtype=np.float64)
 PAPER_SPEC = np.zeros(SPEC_LEN, dtype=np.int64)
 
 
 def make_spec(
-    anticipate: int, route: bool, enemy_slots: int, sight: int, ahead: int = 4
+    anticipate: int, route: bool, enemy_slots: int, sight: int, ahead: int = 4, memory: int = 0
 ) -> np.ndarray:
     """The int64 sensor ``spec`` of a configuration (see the table above)."""
     spec = np.zeros(SPEC_LEN, dtype=np.int64)
+    spec[SPEC_MEMORY] = int(memory) if enemy_slots > 0 else 0
     spec[SPEC_AHEAD] = int(ahead)
     spec[SPEC_NEXT] = int(anticipate)
     spec[SPEC_ROUTE] = int(bool(route))
@@ -282,6 +296,7 @@ def spec_inputs(view: int, spec: np.ndarray) -> int:
     total += (n + 1) if spec[SPEC_NEXT] else 0
     total += 5 if spec[SPEC_ROUTE] else 0
     total += int(spec[SPEC_SLOTS]) * ENEMY_BITS
+    total += MEMORY_BITS if spec[SPEC_MEMORY] > 0 else 0
     return total
 
 
@@ -298,7 +313,18 @@ def spec_names(view: int, spec: np.ndarray) -> list[str]:
         names += [f"enemy{s}_faces_{r}" for r in rel]
         names += [f"enemy{s}_soon_faces_{r}" for r in rel]
         names += [f"enemy{s}_in_cone", f"enemy{s}_in_range", f"enemy{s}_moves", f"enemy{s}_none"]
+    if spec[SPEC_MEMORY] > 0:
+        names += [f"memory_dir{d}_band{b}" for d in range(N_SECTORS) for b in range(N_BANDS)]
+        names += [f"memory_faced_{r}" for r in ("same", "left", "opposite", "right")]
+        names += ["memory_age1", "memory_age2", "memory_age3", "memory_age4", "memory_none"]
     return names
+
+
+def new_memory(n_enemies: int) -> np.ndarray:
+    """A fresh sighting memory for one agent: float64 [max(1, n), 4] of x, y, heading, t."""
+    mem = np.zeros((max(1, n_enemies), 4), dtype=np.float64)
+    mem[:, 3] = NEVER_SEEN
+    return mem
 
 
 def soon_seen(fov: np.ndarray, period: int, steps: int) -> np.ndarray:
@@ -463,6 +489,7 @@ def encode_state(
     x,
     y,
     heading,
+    mem,
     out,
 ):  # noqa: ANN001
     """Write the active inputs of state ``(t, x, y, heading)`` under sensor ``spec`` into ``out``.
@@ -473,7 +500,10 @@ def encode_state(
     :func:`sensed_world` static cones as well), ``fov`` the sensed ``[T, H, W]`` grid, ``soon``
     its :func:`soon_seen` for ``spec[0]`` steps (any array when that group is off), ``dist``
     its :func:`goal_distances`, ``enemies`` its ``[T, E, 3]`` poses (the first ``n_enemies`` are
-    real) and ``enemy_fov`` the cone angles in degrees. Returns how many indices were written.
+    real) and ``enemy_fov`` the cone angles in degrees. ``mem`` (float64 ``[>= n_enemies, 4]``,
+    :func:`new_memory`) is the agent's sighting memory: with ``spec[5] > 0`` the enemies put in
+    a slot are written into it (x, y, heading, t), so one agent's calls must come in time
+    order. Returns how many indices were written.
     """
     ti = time_index(t, horizon, period)
     m = encode_active(sense_walls, goal, fov[ti], x, y, heading, goal_cx, goal_cy, offsets, out)
@@ -529,6 +559,9 @@ def encode_state(
             base,
             out,
             m,
+            t,
+            mem,
+            spec[5],
         )
     return m
 
@@ -554,8 +587,11 @@ def _encode_enemies(
     base,
     out,
     m,
+    t,
+    mem,
+    memory,
 ):  # noqa: ANN001
-    """The enemy slots: nearest visible enemies first, each one-hot in its groups."""
+    """The enemy slots (nearest visible enemies first) and the memory slot, one-hot groups."""
     px, py = x + 0.5, y + 0.5
     agent_deg = 90.0 * heading
     sight2 = float(sight) * float(sight)
@@ -618,4 +654,73 @@ def _encode_enemies(
             out[m] = base + _E_MOVES
             m += 1
         base += ENEMY_BITS
-    return m
+        if memory > 0:
+            mem[e, 0], mem[e, 1], mem[e, 2], mem[e, 3] = ex, ey, edeg, t
+    if memory <= 0:
+        return m
+    # the memory slot: the most recent sighting of an enemy in no slot now (ties: file order)
+    best, best_t = -1, t - memory - 1.0
+    for c in range(n_enemies):
+        seen_at = mem[c, 3]
+        if seen_at != t and seen_at > best_t:
+            best, best_t = c, seen_at
+    if best < 0:
+        out[m] = base + MEMORY_BITS - 1
+        return m + 1
+    mx, my, mdeg = mem[best, 0], mem[best, 1], mem[best, 2]
+    d = math.sqrt((mx - px) ** 2 + (my - py) ** 2)
+    band = 0
+    while band < N_BANDS - 1 and d >= BAND_EDGES[band]:
+        band += 1
+    bearing = math.degrees(math.atan2(my - py, mx - px)) - agent_deg
+    sector = int(math.floor(((bearing + 22.5) % 360.0) / 45.0)) % N_SECTORS
+    out[m] = base + sector * N_BANDS + band
+    m += 1
+    rel = int(math.floor((((mdeg - agent_deg) + 45.0) % 360.0) / 90.0)) % 4
+    out[m] = base + _M_HEAD + rel
+    m += 1
+    age = t - best_t
+    k = 0
+    while k < 3 and age >= AGE_EDGES[k]:
+        k += 1
+    out[m] = base + _M_AGE + k
+    return m + 1
+
+
+def state_inputs(world: World, config: Any, t: int, x: int, y: int, heading: int) -> np.ndarray:
+    """The active input indices (int32, increasing per group) of a state under ``config``.
+
+    The Python form of what the trainer and the replay compute with :func:`encode_state`, for
+    any :class:`~stealthsim.agent.config.TrainConfig` (tests, diagnostics, the docs' figures),
+    as for an agent that has just entered (an empty sighting memory).
+    """
+    spec = config.spec()
+    sense_walls, sense_fov = sensed_world(world.walls, world.fov, config.static_as_walls)
+    soon = soon_seen(sense_fov, world.period, config.anticipate) if spec[0] else sense_fov
+    gx, gy = goal_cell(world)
+    idx = np.zeros(spec_inputs(config.view, spec), dtype=np.int32)
+    n = encode_state(
+        world.walls,
+        sense_walls,
+        world.goal,
+        sense_fov,
+        soon,
+        world.horizon,
+        world.period,
+        level_distances(world),
+        np.asarray(world.enemies, dtype=np.float64),
+        world.n_enemies,
+        np.asarray(world.enemy_fov, dtype=np.float64),
+        np.asarray(world.enemy_range, dtype=np.float64),
+        gx,
+        gy,
+        window_offsets(config.view, config.world_aligned),
+        spec,
+        int(t),
+        int(x),
+        int(y),
+        int(heading),
+        new_memory(world.n_enemies),
+        idx,
+    )
+    return idx[:n].copy()

@@ -46,6 +46,7 @@ from stealthsim.agent.qcon import (
     write_npz,
 )
 from stealthsim.agent.sensors import (
+    NEVER_SEEN,
     encode_state,
     level_distances,
     sensed_world,
@@ -283,6 +284,8 @@ def run_epoch(
     delta = np.zeros(n_agents, np.float32)
     active = np.empty(n_agents, np.int64)
     w_out_old = np.empty(width, np.float32)
+    mem = np.zeros((n_agents, max(1, enemies.shape[2]), 4))  # sighting memory per agent
+    mem[:, :, 3] = NEVER_SEEN
 
     for i in range(n_agents):
         lv = level[i]
@@ -308,6 +311,7 @@ def run_epoch(
             xs[i],
             ys[i],
             hs[i],
+            mem[i],
             idx[i, 0],
         )
         forward_all(w_in, b_hid, w_out, b_out, idx[i, 0], nidx[i, 0], hid4, q_next[i])
@@ -396,6 +400,7 @@ def run_epoch(
                     xs[i],
                     ys[i],
                     hs[i],
+                    mem[i],
                     idx[i, n2],
                 )
                 forward_all(w_in, b_hid, w_out, b_out, idx[i, n2], nidx[i, n2], hid4, q_next[i])

@@ -12,7 +12,15 @@ import sys
 
 import typer
 
-from stealthsim.cli import agent, batch, bench, level, planners, render  # noqa: F401 (registers)
+from stealthsim.cli import (  # noqa: F401 (registers the commands)
+    agent,
+    batch,
+    bench,
+    level,
+    planners,
+    render,
+    reproduce,
+)
 from stealthsim.cli.app import app, state
 from stealthsim.errors import LevelError, StealthsimError
 

@@ -1,0 +1,43 @@
+"""The player preset learns to hide: trained on the six training levels (never on the test map),
+greedy replays through the paper's Fig. 9 hall wait in an alcove while the guard passes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import stealthsim
+from stealthsim.agent import simulate, train, waits_for_guards
+from stealthsim.agent.presets import DEFAULT_PRESET, preset_config
+from stealthsim.agent.replay import entry_phases
+from stealthsim.planners.search import entry_safety
+
+LEVELS = Path(__file__).resolve().parent.parent / "levels"
+
+
+@pytest.fixture(scope="module")
+def training_levels():
+    return [stealthsim.load_level(p) for p in sorted((LEVELS / "train").glob("*.yaml"))]
+
+
+def test_the_player_preset_is_the_default_and_differs_from_the_paper():
+    player, paper = preset_config(), preset_config("paper")
+    assert DEFAULT_PRESET == "player" and player.preset == "player"
+    assert paper.inputs == 88 and player.inputs > 88
+    assert player.reward == "shaped" and paper.reward == "paper"
+
+
+def test_three_seeds_learn_to_hide_in_an_alcove(training_levels):
+    hall = stealthsim.load_level(LEVELS / "paper" / "fig9.yaml")
+    assert entry_safety(hall, entry_phases(hall, 10)).all()  # every phase can be survived
+    runs = []
+    for seed in range(3):
+        # a short training (600 epochs, a few seconds): the preset's 3000 do better
+        model = train(training_levels, preset_config("player", seed=seed, epochs=600))
+        runs += simulate(model, hall, runs=10)
+    wins = [t for t in runs if t.success]
+    assert len(wins) >= 15, [t.reason for t in runs]
+    # what the paper shows in Fig. 9 and what a player does: each success lets the guard pass
+    assert all(waits_for_guards(hall, t) for t in wins)
+    assert any(w["off_line"] for t in wins for w in waits_for_guards(hall, t))
