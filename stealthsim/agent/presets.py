@@ -47,4 +47,4 @@ def preset_config(name: str = DEFAULT_PRESET, **overrides: Any) -> TrainConfig:
 
 
 #: Training seeds run by default (``train --seeds``, ``compare --train``): results over seeds.
-DEFAULT_SEEDS = 4
+DEFAULT_SEEDS = 2

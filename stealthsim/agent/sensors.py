@@ -92,6 +92,29 @@ def window_offsets(view: int = 5, world_aligned: bool = False) -> np.ndarray:
 
 
 @nb.njit(cache=True, error_model="numpy")
+def _window_group(grid, outside, x, y, heading, offsets, base, out, m):  # noqa: ANN001
+    """One window group: ``base + k`` for every window cell ``k`` where ``grid`` is set, and
+    ``base + n`` ("none") when there is none. Cells beyond the map count as ``outside``."""
+    n = offsets.shape[1]
+    hgt, wid = grid.shape
+    m0 = m
+    for k in range(n):
+        cx = x + offsets[heading, k, 0]
+        cy = y + offsets[heading, k, 1]
+        if cx < 0 or cy < 0 or cx >= wid or cy >= hgt:
+            hit = outside
+        else:
+            hit = grid[cy, cx]
+        if hit:
+            out[m] = base + k
+            m += 1
+    if m == m0:
+        out[m] = base + n
+        m += 1
+    return m
+
+
+@nb.njit(cache=True, error_model="numpy")
 def encode_active(walls, goal, seen, x, y, heading, goal_cx, goal_cy, offsets, out):  # noqa: ANN001
     """Write the indices of the active inputs of state ``(x, y, heading)`` into ``out``.
 
@@ -116,42 +139,9 @@ def encode_active(walls, goal, seen, x, y, heading, goal_cx, goal_cy, offsets, o
         How many indices were written.
     """
     n = offsets.shape[1]
-    hgt, wid = walls.shape
-    m = 0
-    # walls
-    for k in range(n):
-        cx = x + offsets[heading, k, 0]
-        cy = y + offsets[heading, k, 1]
-        if cx < 0 or cy < 0 or cx >= wid or cy >= hgt or walls[cy, cx]:
-            out[m] = k
-            m += 1
-    if m == 0:
-        out[m] = n
-        m += 1
-    # enemies (outside the map nothing is seen)
-    base = n + 1
-    m0 = m
-    for k in range(n):
-        cx = x + offsets[heading, k, 0]
-        cy = y + offsets[heading, k, 1]
-        if cx >= 0 and cy >= 0 and cx < wid and cy < hgt and seen[cy, cx]:
-            out[m] = base + k
-            m += 1
-    if m == m0:
-        out[m] = base + n
-        m += 1
-    # target area
-    base = 2 * (n + 1)
-    m0 = m
-    for k in range(n):
-        cx = x + offsets[heading, k, 0]
-        cy = y + offsets[heading, k, 1]
-        if cx >= 0 and cy >= 0 and cx < wid and cy < hgt and goal[cy, cx]:
-            out[m] = base + k
-            m += 1
-    if m == m0:
-        out[m] = base + n
-        m += 1
+    m = _window_group(walls, True, x, y, heading, offsets, 0, out, 0)  # walls; outside is wall
+    m = _window_group(seen, False, x, y, heading, offsets, n + 1, out, m)  # enemies
+    m = _window_group(goal, False, x, y, heading, offsets, 2 * (n + 1), out, m)  # target area
     base = 3 * (n + 1)
     if x > goal_cx:
         out[m] = base
@@ -511,17 +501,7 @@ def encode_state(
     hgt, wid = walls.shape
     base = 3 * (n + 1) + 10
     if spec[0] != 0:
-        nxt = soon[ti]
-        m0 = m
-        for k in range(n):
-            cx = x + offsets[heading, k, 0]
-            cy = y + offsets[heading, k, 1]
-            if cx >= 0 and cy >= 0 and cx < wid and cy < hgt and nxt[cy, cx]:
-                out[m] = base + k
-                m += 1
-        if m == m0:
-            out[m] = base + n
-            m += 1
+        m = _window_group(soon[ti], False, x, y, heading, offsets, base, out, m)
         base += n + 1
     if spec[1] != 0:
         here = dist[y, x]

@@ -90,7 +90,7 @@ def train_command(
         "--seeds",
         min=1,
         max=1000,
-        help="Train this many seeds, S .. S+K-1, in parallel (default 4; 1 with --resume). "
+        help="Train this many seeds, S .. S+K-1, in parallel (default 2; 1 with --resume). "
         "Results are reported over seeds.",
         show_default=False,
     ),

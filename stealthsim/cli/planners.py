@@ -151,7 +151,7 @@ def compare(
         "--seeds",
         min=1,
         max=1000,
-        help="QCON training seeds S .. S+K-1 when training (default 4).",
+        help="QCON training seeds S .. S+K-1 when training (default 2).",
         show_default=False,
     ),
     preset: str = typer.Option(
