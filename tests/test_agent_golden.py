@@ -48,8 +48,8 @@ guards:
 """
 
 GOLDEN = {
-    "paper": "9f36cb34cbcec61730b6f0db9e336e557a5eca80c293b0fdcef4144f2ba35341",
-    "player": "69740fcbbdc8d008d8395ef183d2ca4bb75b386b42a78f029be9f1429fed27d5",
+    "paper": "3c1eca1ce6ca6514f71ae293ba57ad4dad9139cb7ed68c22f2f8be432adb6fff",
+    "player": "e4ddb28a4849cfd48dfd358f62f722360ca2c1c0facf607b667118d588b46739",
 }
 
 

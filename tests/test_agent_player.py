@@ -41,3 +41,16 @@ def test_three_seeds_learn_to_hide_in_an_alcove(training_levels):
     # what the paper shows in Fig. 9 and what a player does: each success lets the guard pass
     assert all(waits_for_guards(hall, t) for t in wins)
     assert any(w["off_line"] for t in wins for w in waits_for_guards(hall, t))
+
+
+def test_lesson_replay_learns_from_goal_episodes_and_stays_deterministic():
+    from conftest import grid_world
+
+    room = grid_world(["........", "...#....", "S..#...G", "........"], horizon=16)
+    base = dict(epochs=40, time_samples=400, seed=1)
+    plain = train([room], preset_config("player", **base))
+    lesson = train([room], preset_config("player", replay=1, **base))
+    again = train([room], preset_config("player", replay=1, **base))
+    assert any(row["reached"] for row in lesson.history)  # there were lessons to replay
+    assert (lesson.w_in != plain.w_in).any()  # the replayed lessons changed the networks
+    assert (lesson.w_in == again.w_in).all() and (lesson.b_out == again.b_out).all()

@@ -228,6 +228,7 @@ def kernel_epoch(
         cfg.reward == "shaped",
         cfg.step_cost,
         cfg.gap,
+        cfg.replay,
         NO_TRACE if trace is None else trace,
     )
     if weights is None:

@@ -85,6 +85,8 @@ class TrainConfig:
     """Steps ahead for each enemy slot's "heading soon" input."""
     memory: int = 0
     """Remember enemies seen within this many steps (last position, heading, age); 0: off."""
+    replay: int = 0
+    """Lin's lesson replay: passes back over each episode that reached the goal (0: off)."""
     static_as_walls: bool = False
     """Show cells seen at every step (static cones) to the sensors as walls, not as seen cells."""
     gap: float = 0.0
@@ -122,6 +124,7 @@ class TrainConfig:
         need(0 <= self.enemy_slots <= 8, "enemy slots must be in 0..8")
         need(1 <= self.sight <= 1000, "sight must be in 1..1000 cells")
         need(0 <= self.gap < 1, "gap must be in [0, 1)")
+        need(0 <= self.replay <= 100, "replay must be in 0..100 passes")
         need(0 <= self.ahead <= 100, "ahead must be in 0..100 steps")
         need(0 <= self.anticipate <= 100, "anticipate must be in 0..100 steps")
         need(0 <= self.memory <= 100_000, "memory must be in 0..100000 steps")

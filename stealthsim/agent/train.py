@@ -255,6 +255,7 @@ def run_epoch(
     shaped,
     step_cost,
     gap,
+    replay,
     trace,
 ):  # noqa: ANN001
     """Run one epoch of ``N = len(level)`` agents in lock-step; returns float64 stats [N, 6].
@@ -262,7 +263,9 @@ def run_epoch(
     Agent ``i`` plays level ``level[i]`` from its start at world step ``phase[i]`` for at most
     ``max_steps[i]`` steps, drawing exploration from splitmix64 stream ``rng_state[i]``.
     ``trace`` (int64 ``[N, S, 6]``, or with ``N = 0`` for none) receives, per step, the action,
-    the outcome and the state the agent continues from: t, x, y, heading.
+    the outcome and the state the agent continues from: t, x, y, heading. With ``replay > 0``
+    an episode that reaches the goal is replayed backwards ``replay`` times at its end (Lin's
+    lesson replay, :func:`replay_lesson`), which keeps every state of the episode in memory.
     """
     n_agents = level.shape[0]
     n_in = w_in.shape[0]
@@ -286,6 +289,17 @@ def run_epoch(
     w_out_old = np.empty(width, np.float32)
     mem = np.zeros((n_agents, max(1, enemies.shape[2]), 4))  # sighting memory per agent
     mem[:, :, 3] = NEVER_SEEN
+    # the episode so far, for lesson replay: states (active inputs), actions, rewards, terminal
+    keep = n_agents if replay > 0 else 0
+    longest = 1
+    for i in range(n_agents):
+        longest = max(longest, max_steps[i])
+    hist_idx = np.empty((keep, longest + 1 if keep else 0, n_in), np.int32)
+    hist_n = np.zeros((keep, longest + 1 if keep else 0), np.int64)
+    hist_a = np.zeros((keep, longest if keep else 0), np.int64)
+    hist_r = np.zeros((keep, longest if keep else 0), np.float64)
+    hist_term = np.zeros((keep, longest if keep else 0), np.bool_)
+    hist_len = np.zeros(n_agents, np.int64)
 
     for i in range(n_agents):
         lv = level[i]
@@ -315,6 +329,9 @@ def run_epoch(
             idx[i, 0],
         )
         forward_all(w_in, b_hid, w_out, b_out, idx[i, 0], nidx[i, 0], hid4, q_next[i])
+        if keep:
+            hist_n[i, 0] = nidx[i, 0]
+            hist_idx[i, 0, : nidx[i, 0]] = idx[i, 0, : nidx[i, 0]]
         active[i] = i
     n_active = n_agents
 
@@ -375,6 +392,12 @@ def run_epoch(
                     trace[i, k_step, 5] = hs[i]
             if stats[i, STAT_STEPS] >= max_steps[i]:
                 done = True
+            if keep:
+                k_step = hist_len[i]
+                hist_a[i, k_step] = a
+                hist_r[i, k_step] = r
+                hist_term[i, k_step] = outcome != OK
+                hist_len[i] = k_step + 1
             target = r
             if outcome == OK or not done:
                 # the next state: bootstrap (non-terminal steps) and the next choice
@@ -404,6 +427,10 @@ def run_epoch(
                     idx[i, n2],
                 )
                 forward_all(w_in, b_hid, w_out, b_out, idx[i, n2], nidx[i, n2], hid4, q_next[i])
+                if keep:
+                    k_step = hist_len[i]
+                    hist_n[i, k_step] = nidx[i, n2]
+                    hist_idx[i, k_step, : nidx[i, n2]] = idx[i, n2, : nidx[i, n2]]
                 if outcome == OK:
                     qm = q_next[i, 0]
                     for b in range(1, 4):
@@ -447,8 +474,83 @@ def run_epoch(
             if not retire:
                 active[kept] = i
                 kept += 1
+            elif keep and stats[i, STAT_REACHED] > 0.0:
+                for _ in range(replay):
+                    replay_lesson(
+                        w_in,
+                        b_hid,
+                        w_out,
+                        b_out,
+                        mask,
+                        hist_idx[i],
+                        hist_n[i],
+                        hist_a[i],
+                        hist_r[i],
+                        hist_term[i],
+                        hist_len[i],
+                        hid4,
+                        hid[i],
+                        w_out_old,
+                        alpha,
+                        gamma,
+                        lr,
+                        q_lo,
+                        q_span,
+                        gap,
+                    )
         n_active = kept
     return stats
+
+
+@nb.njit(cache=True, error_model="numpy")
+def replay_lesson(
+    w_in,
+    b_hid,
+    w_out,
+    b_out,
+    mask,
+    states,
+    counts,
+    actions,
+    rewards,
+    terminal,
+    length,
+    hid4,
+    hid,
+    w_out_old,
+    alpha,
+    gamma,
+    lr,
+    q_lo,
+    q_span,
+    gap,
+):  # noqa: ANN001
+    """Lin's lesson replay: the episode's transitions again, last first, as ordinary updates.
+
+    Going backwards carries the goal's reward down the whole path in one pass instead of one
+    step per episode. Each transition ``k`` is ``(states[k], actions[k], rewards[k],
+    states[k + 1])``, terminal when ``terminal[k]``; the update is the online one (eq. 1, the
+    action gap, one back-propagation step) with the current weights.
+    """
+    q4 = np.empty(4, np.float32)
+    for k in range(length - 1, -1, -1):
+        a = actions[k]
+        q_a = forward_one(w_in, b_hid, w_out, b_out, a, states[k], counts[k], hid)
+        target = rewards[k]
+        if not terminal[k] and counts[k + 1] > 0:
+            forward_all(w_in, b_hid, w_out, b_out, states[k + 1], counts[k + 1], hid4, q4)
+            qm = max(max(q4[0], q4[1]), max(q4[2], q4[3]))
+            target = target + gamma * (q_lo + q_span * qm)
+        if gap > 0.0:
+            forward_all(w_in, b_hid, w_out, b_out, states[k], counts[k], hid4, q4)
+            v_s = max(max(q4[0], q4[1]), max(q4[2], q4[3]))
+            target -= gap * q_span * (v_s - q_a)
+        delta = td_delta(q_a, target, alpha, lr, q_lo, q_span)
+        for j in range(w_out.shape[0]):
+            w_out_old[j] = w_out[j]
+        apply_update(
+            w_in, b_hid, w_out, b_out, w_out_old, mask, a, states[k], counts[k], hid, delta
+        )
 
 
 # -- the training driver -------------------------------------------------------------------------
@@ -623,6 +725,7 @@ def train(
                         config.reward == "shaped",
                         config.step_cost,
                         config.gap,
+                        config.replay,
                         NO_TRACE,
                     )
                 )
