@@ -68,12 +68,16 @@ def reproduce_command(
         summary = train_seeds(worlds, configs, out_dir / "agent", executor, runs=runs)
     models = [m for _, m in load_models(out_dir / "agent")]
     result = evaluate_models(models, sets, runs=runs)
+    # the table holds only figures the same command reproduces exactly (no timings)
     title = (
         f"{preset} preset, {seeds} seeds x {runs} entry phases, trained on "
-        f"{len(worlds)} levels ({configs[0].epochs} epochs, "
-        f"{summary['agent_steps'] / max(summary['seconds'], 1e-9):,.0f} agent-steps/s overall)"
+        f"{len(worlds)} levels ({configs[0].epochs} epochs)"
     )
     table = markdown_table(result, title)
-    write_json(out_dir / "reproduce.json", {"preset": preset, "title": title, "sets": result})
+    timing = {"agent_steps": summary["agent_steps"], "seconds": summary["seconds"]}
+    write_json(
+        out_dir / "reproduce.json",
+        {"preset": preset, "title": title, "training": timing, "sets": result},
+    )
     write_text(out_dir / "reproduce.md", table)
     out.print(table, markup=False, highlight=False)
