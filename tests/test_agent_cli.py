@@ -279,3 +279,51 @@ def test_help_states_the_default_number_of_seeds(capsys):
         code, out, _ = run([command, "--help"], capsys)
         assert code == 0 and f"(default {DEFAULT_SEEDS}" in " ".join(out.replace("│", " ").split())
         assert "--agents" not in out
+
+
+def test_a_training_folder_must_be_one_training_over_seeds(tmp_path, write_level, capsys):
+    import shutil
+
+    level = write_level(TINY, "tiny.yaml")
+    base = ["--epochs", "3", "--runs", "2", "--seeds", "2"]
+    assert run(["train", str(level), "--out", str(tmp_path / "a"), *base], capsys)[0] == 0
+    paper = ["train", str(level), "--out", str(tmp_path / "p"), "--preset", "paper", "--seed", "5"]
+    assert run([*paper, *base], capsys)[0] == 0
+    # a seed listed in the folder's summary but gone: damaged, not silently fewer seeds
+    shutil.copytree(tmp_path / "a", tmp_path / "miss")
+    (tmp_path / "miss" / "seed-1" / "model.npz").unlink()
+    code, _, err = run(
+        ["simulate", str(tmp_path / "miss"), str(level), "--out", str(tmp_path / "s1")], capsys
+    )
+    assert code == 2 and "seed-1/model.npz, which is missing" in err
+    # two presets in one folder are two trainings, not two seeds of one
+    (tmp_path / "mixed").mkdir()
+    shutil.copytree(tmp_path / "a" / "seed-0", tmp_path / "mixed" / "seed-0")
+    shutil.copytree(tmp_path / "p" / "seed-6", tmp_path / "mixed" / "seed-6")
+    code, _, err = run(
+        ["simulate", str(tmp_path / "mixed"), str(level), "--out", str(tmp_path / "s2")], capsys
+    )
+    assert code == 2 and "differ in more than the seed" in err and "preset" in err
+
+
+def test_resume_refuses_settings_it_would_drop_and_negative_seeds(tmp_path, write_level, capsys):
+    level = write_level(TINY, "tiny.yaml")
+    out = tmp_path / "one"
+    assert (
+        run(["train", str(level), "--out", str(out), "--epochs", "3", "--seeds", "1"], capsys)[0]
+        == 0
+    )
+    resume = [
+        "train",
+        str(level),
+        "--out",
+        str(out),
+        "--epochs",
+        "5",
+        "--resume",
+        str(out / "checkpoint.npz"),
+    ]
+    code, _, err = run([*resume, "--hidden", "8"], capsys)
+    assert code == 2 and "hidden 59, not 8" in err
+    code, _, err = run(["train", str(level), "--out", str(tmp_path / "n"), "--seed", "-1"], capsys)
+    assert code == 2 and "--seed" in err and "Traceback" not in err

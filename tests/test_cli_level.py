@@ -404,6 +404,8 @@ def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, capsys
         "compiled to 28 steps so that every step is exact"
     ]
     assert any(line.startswith("ok ") for line in err.splitlines()) is not quiet
+    if not quiet:  # the ok line states the compiled horizon, as compile does
+        assert any(line.startswith("ok ") and "T=28," in line for line in err.splitlines())
     code, _, err = run(["check", write_level(BASE.replace("20", "28") + SLOW_GUARD)], capsys)
     assert code == 0 and "warning" not in err and "note" not in err
 

@@ -8,7 +8,8 @@ compiler found one, else the compiled horizon). Run 0 enters at step 0. A run en
 * at the goal (``reason="goal"``, success);
 * at the first collision or sighting (``"collision"`` / ``"caught"``): no failure spots here, the
   trajectory ends on that step (for a collision the last point repeats the cell at the next step);
-* after ``max_steps`` steps (``"timeout"``; default: the compiled horizon).
+* after ``max_steps`` steps (``"timeout"``; default: the level file's horizon,
+  ``World.horizon_requested``).
 """
 
 from __future__ import annotations
@@ -150,11 +151,12 @@ def simulate(
     runs
         Number of runs; run ``i`` enters at step ``floor(i * period / runs)``.
     max_steps
-        Steps before a run times out; default the compiled horizon.
+        Steps before a run times out; default the level file's horizon
+        (``World.horizon_requested``; the compiled world may be longer, a whole enemy period).
     """
     if runs < 1:
         raise StealthsimError(f"runs must be >= 1, got {runs}")
-    steps = world.horizon if max_steps is None else int(max_steps)
+    steps = world.horizon_requested if max_steps is None else int(max_steps)
     if steps < 1:
         raise StealthsimError(f"max steps must be >= 1, got {steps}")
     cfg = model.config

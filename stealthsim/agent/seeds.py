@@ -427,7 +427,7 @@ def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:
 
 
 # -- reading a training folder back ----------------------------------------------------------------
-_SEED_DIR = re.compile(r"^seed-(-?\d+)$")
+_SEED_DIR = re.compile(r"^seed-(\d+)$")
 
 
 def find_models(path: str | Path) -> list[Path]:
@@ -466,7 +466,13 @@ def _listed_models(folder: Path) -> list[Path]:
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         return []
     files = [folder / n for n in names]
-    return files if files and all(f.is_file() for f in files) else []
+    missing = [n for n, f in zip(names, files, strict=True) if not f.is_file()]
+    if missing:
+        raise StealthsimError(
+            f"{folder / 'summary.json'} lists {', '.join(missing)}, which "
+            f"{'is' if len(missing) == 1 else 'are'} missing (a damaged training folder)"
+        )
+    return files
 
 
 def load_models(path: str | Path) -> list[tuple[Path, Any]]:
@@ -480,4 +486,16 @@ def load_models(path: str | Path) -> list[tuple[Path, Any]]:
     seeds = [m.config.seed for _, m in models]
     if len(set(seeds)) != len(seeds):
         raise StealthsimError(f"{path}: several models were trained with the same seed {seeds}")
+    # results over seeds mean one training repeated with other seeds: the rest must agree
+    first_file, first = models[0]
+    for f, m in models[1:]:
+        a = {k: v for k, v in asdict(first.config).items() if k != "seed"}
+        b = {k: v for k, v in asdict(m.config).items() if k != "seed"}
+        if a != b or first.info.get("levels") != m.info.get("levels"):
+            diff = sorted(k for k in a if a[k] != b.get(k))
+            why = f"settings {', '.join(diff)}" if diff else "training levels"
+            raise StealthsimError(
+                f"{path}: {f} and {first_file} differ in more than the seed ({why}); "
+                "results over seeds need one training repeated with other seeds"
+            )
     return models

@@ -94,7 +94,7 @@ def train_command(
         "Results are reported over seeds.",
         show_default=False,
     ),
-    seed: int = typer.Option(0, "--seed", help="First random seed (same seed, same model)."),
+    seed: int = typer.Option(0, "--seed", min=0, help="First random seed (same seed, same model)."),
     workers: int = typer.Option(
         None,
         "--workers",
@@ -103,7 +103,9 @@ def train_command(
         help="Processes training seeds at once (default: one per seed, at most the CPU count).",
         show_default=False,
     ),
-    epochs: int = typer.Option(None, "--epochs", min=1, help="Epochs (default 1000)."),
+    epochs: int = typer.Option(
+        None, "--epochs", min=1, help="Epochs (default: the preset's, player 3000, paper 1000)."
+    ),
     time_samples: int = typer.Option(
         None, "--time-samples", min=1, help="Steps per epoch (default scales with the map)."
     ),
@@ -156,6 +158,14 @@ def train_command(
                 f"{resume}: the checkpoint was trained with preset {config.preset!r}, "
                 f"not {preset!r}"
             )
+        # a resumed run continues with the checkpoint's settings; refuse others, never drop them
+        asked = {"hidden": hidden, "time_samples": time_samples, "seed": seed or None}
+        for name, value in asked.items():
+            if value is not None and value != getattr(config, name):
+                raise StealthsimError(
+                    f"{resume}: the checkpoint was trained with {name.replace('_', ' ')} "
+                    f"{getattr(config, name)}, not {value} (a resumed run keeps its settings)"
+                )
         configs = [config]
     else:
         configs = [
@@ -305,7 +315,10 @@ def simulate_command(
         help="Runs per level and seed, entering at phases spread over the enemies' cycle.",
     ),
     max_steps: int = typer.Option(
-        None, "--max-steps", min=1, help="Steps before a run times out (default: the horizon)."
+        None,
+        "--max-steps",
+        min=1,
+        help="Steps before a run times out (default: the level file's horizon).",
     ),
 ) -> None:
     """Replay trained models greedily on LEVEL... (runs differ by entry phase and seed)."""

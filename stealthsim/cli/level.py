@@ -25,6 +25,7 @@ def check(
     never fail the check.
     """
     from stealthsim.level.files import find_level_files
+    from stealthsim.world.checks import time_plan
     from stealthsim.world.compile import check_file
 
     problems = []
@@ -38,7 +39,8 @@ def check(
         if not quiet:
             err.print(
                 f"[green]ok[/] {path} ({level.name}, {level.width}x{level.height}, "
-                f"T={level.horizon}, {len(level.cameras)} cameras, {len(level.guards)} guards)",
+                f"T={time_plan(level).steps}, {len(level.cameras)} cameras, "
+                f"{len(level.guards)} guards)",
                 soft_wrap=True,  # one line per file, never a path broken across lines
             )
         for warning in warnings:

@@ -164,7 +164,7 @@ def compare(
         10, "--runs", min=1, help="Runs per method (RRT seeds, QCON replays)."
     ),
     seed: int = typer.Option(
-        0, "--seed", help="RRT runs use seeds S .. S+N-1; QCON trains seeds S .. S+K-1."
+        0, "--seed", min=0, help="RRT runs use seeds S .. S+N-1; QCON trains seeds S .. S+K-1."
     ),
     iterations: int = typer.Option(None, "--iterations", help="RRT samples per run."),
     goal_bias: float = typer.Option(None, "--goal-bias", help="RRT goal-sample probability."),

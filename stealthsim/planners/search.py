@@ -279,8 +279,9 @@ def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None)
     phases
         Entry steps (``int [R]``), e.g. :func:`stealthsim.agent.replay.entry_phases`.
     max_steps
-        Steps after entry within which the goal must be reached (default: the horizon, as a
-        greedy replay's time-out).
+        Steps after entry within which the goal must be reached (default: the level file's
+        horizon, :attr:`~stealthsim.world.world.World.horizon_requested`, as a greedy replay's
+        time-out).
 
     Returns
     -------
@@ -291,7 +292,7 @@ def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None)
     from stealthsim.metrics import time_index
 
     phases = np.asarray(phases, dtype=np.int64)
-    steps = world.horizon if max_steps is None else int(max_steps)
+    steps = world.horizon_requested if max_steps is None else int(max_steps)
     h, w = world.walls.shape
     sx, sy, sh = (int(v) for v in world.start)
     stepper = _Stepper(world, backward=False)

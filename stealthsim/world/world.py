@@ -96,6 +96,19 @@ class World:
         return self.horizon
 
     @property
+    def horizon_requested(self) -> int:
+        """The level file's horizon (``meta.horizon_requested``), which may be shorter than the
+        compiled :attr:`horizon` (compiled to a whole enemy period); the horizon when unknown.
+
+        It is what bounds a greedy replay's time-out and the exact verdict per entry phase by
+        default: the designer's horizon, not the length of the enemies' cycle.
+        """
+        h = self.meta.get("horizon_requested")
+        if isinstance(h, (int, np.integer)) and not isinstance(h, bool) and 1 <= int(h):
+            return min(int(h), self.horizon)
+        return self.horizon
+
+    @property
     def exact_steps(self) -> int | None:
         """None when :meth:`time_index` is exact at every step; else the number of exact steps.
 
