@@ -843,7 +843,8 @@ def render_learning_curve(
         ax.plot(epochs, reached, color="tab:blue", alpha=0.25, lw=0.8, label="reached (epoch)")
         ax.plot(epochs[k - 1 :], smooth, color="tab:blue", lw=2, label=f"reached ({k}-epoch mean)")
     ax.set_xlabel("epoch")
-    ax.set_ylabel("success rate")
+    # training episodes go on after a sighting (failure spots): this is not the greedy success
+    ax.set_ylabel("episodes that reached the goal (failures forgiven)")
     ax.set_ylim(-0.02, 1.02)
     ax2 = ax.twinx()
     ax2.plot(epochs, fails, color="tab:red", alpha=0.6, lw=0.8, label="failures per episode")
@@ -967,8 +968,15 @@ def _write(fig: Figure, target: Any, fmt: str, dpi: float | None) -> None:
     if not isinstance(fig.canvas, FigureCanvasAgg):
         FigureCanvasAgg(fig)
     with matplotlib.rc_context({"svg.hashsalt": "stealthsim"}):
+        # "tight": the saved canvas grows to hold every artist, so a long title or the legend
+        # beside a tall, narrow map is never cut off at the figure's edge
         fig.savefig(
-            target, format=fmt, dpi=dpi if dpi is not None else "figure", metadata=metadata[fmt]
+            target,
+            format=fmt,
+            dpi=dpi if dpi is not None else "figure",
+            metadata=metadata[fmt],
+            bbox_inches="tight",
+            pad_inches=0.08,
         )
 
 

@@ -172,7 +172,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
             world,
             None,
             [first],
-            title=f"{world.name}: greedy replay, {first.reason} in {first.steps} steps (phase 0)",
+            title=f"{world.name}\ngreedy replay (phase 0): {first.reason} in {first.steps} steps",
         )
         render.save_figure(fig, out / sub / "trajectory.png")
         outcomes = [bool(t.success) for t in trs]
