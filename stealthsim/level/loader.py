@@ -278,7 +278,7 @@ def _problem(source: LevelSource, err: Any, data: Any) -> Problem:
         if typ == "literal_error" and "expected" in err.get("ctx", {}):
             msg = f"must be one of {err['ctx']['expected']}"
         elif typ == "string_pattern_mismatch" and clean and clean[-1] == "name":
-            msg = "must be a slug: letters, digits, '-', '_' and '.' only"
+            msg = "must be a slug: ASCII letters, digits, '-', '_' and '.' only"
         elif typ in _BOUNDS and "ctx" in err:
             bound = next(iter(err["ctx"].values()))
             msg = f"must be {_BOUNDS[typ]} {bound:g}, got {err.get('input')!r}"

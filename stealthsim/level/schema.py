@@ -207,7 +207,7 @@ class Level(_Model):
     name: Annotated[str, BeforeValidator(_string)] = Field(
         pattern=SLUG_PATTERN,
         max_length=100,
-        description="Slug (letters, digits, '-', '_', '.'); output files are named after it.",
+        description="Slug (ASCII letters, digits, '-', '_', '.'); output files are named after it.",
     )
     size: tuple[PositiveInt, PositiveInt] = Field(description="[width, height] in cells.")
     horizon: PositiveInt = Field(1000, description="Compiled time steps.")
