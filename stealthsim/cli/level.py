@@ -18,11 +18,14 @@ def check(
         ..., help="Level files or folders (searched recursively).", show_default=False
     ),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing when all are valid."),
+    strict: bool = typer.Option(
+        False, "--strict", help="Treat warnings as errors (exit 2); notes stay notes."
+    ),
 ) -> None:
     """Validate level files without compiling them: one FILE:LINE: message per problem.
 
     Warnings and notes (``FILE:LINE: warning: ...``) are printed too, even with --quiet; they
-    never fail the check.
+    never fail the check, unless --strict makes the warnings errors.
     """
     from stealthsim.level.files import find_level_files
     from stealthsim.world.checks import time_plan
@@ -35,6 +38,9 @@ def check(
             level = check_file(path, warnings)
         except LevelError as exc:
             problems.extend(exc.problems)
+            continue
+        if strict and any(w.message.startswith("warning:") for w in warnings):
+            problems.extend(warnings)  # printed the same way, in line order, with its notes
             continue
         if not quiet:
             err.print(

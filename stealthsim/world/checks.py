@@ -18,6 +18,7 @@ from shapely.validation import explain_validity
 
 from stealthsim.errors import Problem
 from stealthsim.level import Level, LevelSource
+from stealthsim.level.schema import Guard
 from stealthsim.world.enemies import common_period, enemy_poses
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
@@ -170,7 +171,8 @@ def check_warnings(level: Level, source: LevelSource) -> list[Problem]:
     """What the author of a valid ``level`` should know; never a reason to fail the check.
 
     Each is a :class:`~stealthsim.errors.Problem` whose message starts with ``warning:`` (worth
-    fixing in the file) or ``note:`` (a limit of the compiled world), on the ``horizon`` line.
+    fixing in the file) or ``note:`` (a limit of the compiled world), in line order: the horizon's
+    (on the ``horizon`` line) and the :func:`design_warnings`.
     """
     plan = time_plan(level)
     line = source.line_of(("horizon",))
@@ -189,16 +191,133 @@ def check_warnings(level: Level, source: LevelSource) -> list[Problem]:
                     f"step is exact",
                 )
             )
-        return out
-    out.append(
-        Problem(
-            source.path,
-            line,
-            f"note: only steps 0..{plan.steps - 1} are exact; later steps wrap at the horizon "
-            f"{plan.steps} and approximate the enemies' motion: {plan.reason}",
+    else:
+        out.append(
+            Problem(
+                source.path,
+                line,
+                f"note: only steps 0..{plan.steps - 1} are exact; later steps wrap at the horizon "
+                f"{plan.steps} and approximate the enemies' motion: {plan.reason}",
+            )
         )
-    )
+    out.extend(design_warnings(level, source))
+    return sorted(out, key=lambda p: p.line)
+
+
+def design_warnings(level: Level, source: LevelSource) -> list[Problem]:
+    """Likely design mistakes in a level that passed :func:`check_level` (``warning:`` messages).
+
+    Enemies inside walls (a camera, or a guard waypoint, in a wall cell), a guard path segment that
+    crosses a wall cell, and a start that cannot walk to the goal area even with no enemies.
+    """
+    walls = rasterize_walls(level)
+    out: list[Problem] = []
+
+    def add(loc: tuple, message: str) -> None:
+        out.append(Problem(source.path, source.line_of(loc), f"warning: {message}"))
+
+    def in_wall(p: tuple[float, float]) -> bool:
+        return bool(walls[int(np.floor(p[1])), int(np.floor(p[0]))])
+
+    for i, cam in enumerate(level.cameras):
+        if in_wall(cam.at):
+            add(("cameras", i, "at"), f"cameras[{i}] at {list(cam.at)} is inside a wall cell")
+    for i, guard in enumerate(level.guards):
+        walled = {j for j, p in enumerate(guard.path) if in_wall(p)}
+        for j in sorted(walled):
+            add(
+                ("guards", i, "path", j),
+                f"guards[{i}] waypoint {j} {list(guard.path[j])} is inside a wall cell",
+            )
+        for a, b, closing in _guard_segments(guard):
+            if a in walled or b in walled:
+                continue  # the waypoint warning already says it
+            entry = _wall_entry(walls, guard.path[a], guard.path[b])
+            if entry is not None:
+                back = " (the loop walks back to its first waypoint)" if closing else ""
+                add(
+                    ("guards", i, "path", a),
+                    f"guards[{i}] walks through a wall between waypoint {a} "
+                    f"{list(guard.path[a])} and waypoint {b} {list(guard.path[b])}{back}, "
+                    f"entering it at [{entry[0]:.2f}, {entry[1]:.2f}]",
+                )
+
+    reach = _reachability_warning(level, walls)
+    if reach is not None:
+        add(*reach)
+
     return out
+
+
+def _guard_segments(guard: Guard) -> list[tuple[int, int, bool]]:
+    """The segments a guard walks as (waypoint index, waypoint index, is the loop's closing one).
+
+    Repeated consecutive waypoints are skipped (the index kept is the first of a run); a loop's
+    closing segment is listed only when it is a segment of its own (not a path that already ends
+    on its first waypoint, nor the reverse of a two-point path's only segment).
+    """
+    kept = [0]
+    for j in range(1, len(guard.path)):
+        if guard.path[j] != guard.path[kept[-1]]:
+            kept.append(j)
+    segments = [(a, b, False) for a, b in zip(kept, kept[1:], strict=False)]
+    last = guard.path[kept[-1]]
+    if guard.mode == "loop" and len(kept) >= 3 and last != guard.path[0]:
+        segments.append((kept[-1], 0, True))
+    return segments
+
+
+def _wall_entry(walls: np.ndarray, p: tuple, q: tuple) -> tuple[float, float] | None:
+    """Where the segment ``p -> q`` first enters a wall cell (exact), or None when it never does.
+
+    The segment is cut at every grid line it crosses; each piece lies in one cell (the cell of its
+    midpoint, as a guard standing there is in the cell containing its position).
+    """
+    p0, d = np.asarray(p, dtype=float), np.subtract(q, p, dtype=float)
+    cuts = [0.0, 1.0]
+    for k in range(2):
+        if d[k] != 0:
+            lo, hi = sorted((p0[k], p0[k] + d[k]))
+            lines = np.arange(np.floor(lo) + 1, np.ceil(hi))
+            cuts.extend(((lines - p0[k]) / d[k]).tolist())
+    t = np.unique(np.clip(cuts, 0.0, 1.0))
+    mid = p0 + np.outer((t[:-1] + t[1:]) / 2, d)
+    hit = walls[np.floor(mid[:, 1]).astype(int), np.floor(mid[:, 0]).astype(int)]
+    if not hit.any():
+        return None
+    x, y = p0 + t[int(np.argmax(hit))] * d
+    return float(x), float(y)
+
+
+def _reachability_warning(level: Level, walls: np.ndarray) -> tuple[tuple, str] | None:
+    """(location, message) when no 4-connected walk over free cells joins the start and the goal.
+
+    Worded for the smaller side: a start walled in, or a goal area walled off.
+    """
+    from stealthsim.agent.sensors import goal_distances  # world/ imports no agent at module level
+
+    goal = goal_area(level, walls)
+    sx, sy = (int(np.floor(v)) for v in level.start.at)
+    to_goal = goal_distances(walls, goal)
+    if to_goal[sy, sx] >= 0:
+        return None
+    start = np.zeros_like(walls)
+    start[sy, sx] = True
+    start_side = int((goal_distances(walls, start) >= 0).sum())
+    goal_side = int((to_goal >= 0).sum())
+    if start_side <= goal_side:
+        return ("start", "at"), (
+            f"the start {list(level.start.at)} cannot reach the goal area even with no enemies: "
+            f"walls shut it in with {_cells(start_side)}"
+        )
+    return ("goal", "at"), (
+        f"no free path reaches the goal area from the start, even with no enemies: walls shut "
+        f"the goal in with {_cells(goal_side)}"
+    )
+
+
+def _cells(n: int) -> str:
+    return "1 free cell" if n == 1 else f"{n} free cells"
 
 
 def enemy_params(level: Level) -> tuple[np.ndarray, np.ndarray]:
