@@ -33,7 +33,8 @@ def test_quick_bench_writes_every_row_and_the_headline_ratios(tmp_path):
         timeout=180,
     )
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout == ""  # the table and progress go to stderr
+    # the table is the result (stdout, full width outside a terminal); progress goes to stderr
+    assert "stealthsim bench" in proc.stdout and "…" not in proc.stdout
     assert "leaked" not in proc.stderr  # OMPL's Python subclasses are freed before exit
     report = json.loads(out.read_text())
     assert report["quick"] is True

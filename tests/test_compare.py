@@ -79,10 +79,13 @@ def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, capsys) -> 
     assert unsolved["trajectory"]["reason"] == "no_path"
 
 
-def test_solve_table_goes_to_stderr(hall: Path, capsys) -> None:  # noqa: ANN001
+def test_solve_table_is_the_result_on_stdout_at_full_width(hall: Path, capsys) -> None:  # noqa: ANN001
+    # results go to stdout (`stealthsim solve levels > f` keeps them), at full width when
+    # stdout is not a terminal: no cell cut short, no ANSI codes
     code, stdout, stderr = run(["solve", str(hall)], capsys)
-    assert code == 0 and stdout == ""
-    assert "tiny-hall" in stderr and "yes" in stderr
+    assert code == 0 and "tiny-hall" in stdout and "yes" in stdout
+    assert "…" not in stdout and "\x1b[" not in stdout
+    assert "tiny-hall" not in stderr
 
 
 def test_solve_out_writes_path_and_safe_region(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
@@ -137,7 +140,7 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
     assert rrt["success_stats"]["segments"] == sum(segments) / len(segments)  # ... but segments
     # At one cell a step the RRT needs at least 10 - 1.5 steps to enter the goal cell at x = 10.
     assert all(t["points"][-1][0] >= 8.5 for t in rrt["trajectories"] if t["success"])
-    assert "rrt" in stderr and "optimal" in stderr
+    assert "rrt" in stdout and "optimal" in stdout
     # Same seeds, same answer.
     code, _, _ = run([*argv, "--out", str(tmp_path / "again")], capsys)
     again = json.loads((tmp_path / "again" / "compare.json").read_text())
@@ -163,7 +166,7 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
     out = tmp_path / "cmp"
     argv = ["compare", str(hall), "--rrt", "--runs", "2", "--epochs", "20", "--seeds", "1",
             "--out", str(out)]  # fmt: skip
-    code, _, stderr = run(argv, capsys)
+    code, stdout, stderr = run(argv, capsys)
     assert code == 0, stderr
     report = json.loads((out / "compare.json").read_text())
     qcon = report["methods"]["qcon"]
@@ -174,7 +177,7 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
     success = qcon["success"]
     assert success["single_seed"] and success["interval_method"] == "Wilson"
     assert success["success_rate"] == qcon["success_rate"]
-    assert "1 seed" in stderr and "(single seed)" in stderr
+    assert "1 seed" in stdout and "(single seed)" in stdout
     assert set(report["plots"]) == {"all", "optimal", "rrt", "qcon"}
     for name in report["plots"].values():
         assert (out / name).stat().st_size > 1000
@@ -206,7 +209,7 @@ def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa
     out = tmp_path / "cmp"
     argv = ["compare", str(hall), "--runs", "4", "--epochs", "10", "--seeds", "2", "--seed", "5",
             "--no-plot", "--out", str(out)]  # fmt: skip
-    code, _, stderr = run(argv, capsys)
+    code, stdout, stderr = run(argv, capsys)
     assert code == 0, stderr
     qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
     assert [m["seed"] for m in qcon["models"]] == [5, 6]
@@ -217,7 +220,7 @@ def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa
     world = load_level(hall)
     assert success["safe_phases"] == int(entry_safety(world, entry_phases(world, 4)).sum())
     assert (out / "agent/seed-5/model.npz").is_file() and (out / "agent/seed-6/model.npz").is_file()
-    assert "2 seeds" in stderr and "over 2 seeds x 4 phases" in stderr
+    assert "2 seeds" in stdout and "over 2 seeds x 4 phases" in stdout
     # the training folder replays every seed again
     code, _, stderr = run(["compare", str(hall), "--model", str(out / "agent"), "--runs", "4",
                            "--no-plot", "--out", str(tmp_path / "again")], capsys)  # fmt: skip

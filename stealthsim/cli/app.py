@@ -49,6 +49,18 @@ def _root(
 state: dict[str, bool] = {"debug": False}
 
 
+def print_table(table: Any) -> None:
+    """A result table on stdout (results go to stdout, progress and notes to stderr).
+
+    In a terminal it fits the window; anywhere else (a file, a pipe, a CI log) it is printed at
+    its full width, so no cell is ever cut to ``0.002…`` and no file name wraps.
+    """
+    if out.is_terminal:
+        out.print(table)
+    else:
+        Console(file=out.file, width=10_000, highlight=False, color_system=None).print(table)
+
+
 def load_world(path: Path) -> Any:
     """A compiled world (``.npz``) or a level file (YAML, compiled now)."""
     if path.suffix == ".npz":

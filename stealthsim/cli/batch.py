@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import typer
 
-from stealthsim.cli.app import app, err
+from stealthsim.cli.app import app, err, print_table
 from stealthsim.errors import LevelError
 
 if TYPE_CHECKING:
@@ -283,7 +283,7 @@ def _print_batch_table(report: Any) -> None:
             _qcon_cell(level),
             "\n".join(cells) or "[dim](no expect)[/]",
         )
-    err.print(table)
+    print_table(table)
 
 
 # -- sweep ----------------------------------------------------------------------------------------
@@ -379,7 +379,7 @@ def _print_sweep_table(result: Any) -> None:
             d = result.value(row, method, "danger")
             cells.append("–" if d is None else f"{d:.3g}")
         table.add_row(*cells)
-    err.print(table)
+    print_table(table)
 
 
 def _show(v: Any) -> str:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from stealthsim.cli.app import app, err
+from stealthsim.cli.app import app, err, print_table
 
 
 def _number(value: float) -> str:
@@ -44,7 +44,7 @@ def bench(
         value = "n/a" if r.value is None else f"{_number(r.value)} {r.unit}"
         ratio = "" if r.ratio is None else f"{r.ratio:,.1f}x"
         table.add_row(r.case, value, base, ratio, r.target)
-    err.print(table)
+    print_table(table)
     for r in report.rows:
         if r.note:
             err.print(f"[dim]{escape(r.case)}: {escape(r.note)}[/dim]", highlight=False)

@@ -13,7 +13,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, out
+from stealthsim.cli.app import app, err, out, print_table
 from stealthsim.cli.app import load_world as _load_world
 from stealthsim.errors import StealthsimError
 from stealthsim.io import write_atomic, write_json
@@ -122,7 +122,7 @@ def _print_solve_table(rows: list[tuple[dict[str, Any], Any, float]]) -> None:
             str(row["horizon"]),
             f"{seconds * 1000:.1f} ms",
         )
-    err.print(table)
+    print_table(table)
 
 
 # -- compare ------------------------------------------------------------------------------------
@@ -375,11 +375,16 @@ def _print_compare_table(name: str, search: Any, methods: dict[str, dict[str, An
             *cells,
             f"{entry.get('seconds', 0.0):.2f}s",
         )
-    err.print(table)
+    print_table(table)
     if "success" in methods.get("qcon", {}):
         from stealthsim.intervals import format_success
 
-        err.print(f"qcon: {format_success(methods['qcon']['success'])}", soft_wrap=True)
+        out.print(
+            f"qcon: {format_success(methods['qcon']['success'])}",
+            soft_wrap=True,
+            markup=False,
+            highlight=False,
+        )
 
 
 def _success_cell(entry: dict[str, Any]) -> str:

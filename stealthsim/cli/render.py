@@ -10,7 +10,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, out
+from stealthsim.cli.app import app, err, out, print_table
 from stealthsim.cli.app import load_world as _load_world
 from stealthsim.errors import StealthsimError
 
@@ -246,7 +246,7 @@ def _print_table(name: str, rows: list[dict[str, Any]], by_method: dict[str, Any
         table.add_column(header, justify="right")
     for k in METRIC_KEYS:
         table.add_row(k, *(cell(values[k]) for _, values in columns))
-    err.print(table)
+    print_table(table)
     if not per_run:
         err.print("per-run values: --json or --csv FILE")
 
