@@ -45,8 +45,8 @@ def check(
         if not quiet:
             err.print(
                 f"[green]ok[/] {path} ({level.name}, {level.width}x{level.height}, "
-                f"T={time_plan(level).steps}, {len(level.cameras)} cameras, "
-                f"{len(level.guards)} guards)",
+                f"T={time_plan(level).steps}, {_count(len(level.cameras), 'camera')}, "
+                f"{_count(len(level.guards), 'guard')})",
                 soft_wrap=True,  # one line per file, never a path broken across lines
             )
         for warning in warnings:
