@@ -43,6 +43,7 @@ import numba as nb
 import numpy as np
 
 from stealthsim.agent.dynamics import time_index
+from stealthsim.constants import HEADING_DX, HEADING_DY
 from stealthsim.world.world import World
 
 #: Sensor bit of each heading index (0 east, 1 north, 2 west, 3 south) in the paper's E, W, S, N.
@@ -508,8 +509,8 @@ def encode_state(
         m0 = m
         for rel in range(4):  # ahead, right, behind, left
             hh = (heading - rel) % 4
-            cx = x + _DXS[hh]
-            cy = y + _DYS[hh]
+            cx = x + HEADING_DX[hh]
+            cy = y + HEADING_DY[hh]
             if cx >= 0 and cy >= 0 and cx < wid and cy < hgt and not walls[cy, cx]:
                 d = dist[cy, cx]
                 if d >= 0 and (here < 0 or d < here):
@@ -546,8 +547,22 @@ def encode_state(
     return m
 
 
-_DXS = np.array([1, 0, -1, 0], dtype=np.int64)
-_DYS = np.array([0, 1, 0, -1], dtype=np.int64)
+@nb.njit(cache=True, error_model="numpy")
+def _where(px, py, agent_deg, ex, ey, d):  # noqa: ANN001
+    """Bit of ``(ex, ey)`` seen from ``(px, py)``: sector (8 of 45 degrees, counter-clockwise,
+    sector 0 centred straight ahead) x distance band (``d``, :data:`BAND_EDGES`)."""
+    band = 0
+    while band < N_BANDS - 1 and d >= BAND_EDGES[band]:
+        band += 1
+    bearing = math.degrees(math.atan2(ey - py, ex - px)) - agent_deg
+    sector = int(math.floor(((bearing + 22.5) % 360.0) / 45.0)) % N_SECTORS
+    return sector * N_BANDS + band
+
+
+@nb.njit(cache=True, error_model="numpy")
+def _relative(deg, agent_deg):  # noqa: ANN001
+    """A heading relative to the player's: 0 same, 1 left, 2 opposite, 3 right (90-degree bins)."""
+    return int(math.floor((((deg - agent_deg) + 45.0) % 360.0) / 90.0)) % 4
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -608,18 +623,11 @@ def _encode_enemies(
             continue
         ex, ey, edeg = poses[e, 0], poses[e, 1], poses[e, 2]
         d = math.sqrt(best_d2)
-        band = 0
-        while band < N_BANDS - 1 and d >= BAND_EDGES[band]:
-            band += 1
-        bearing = math.degrees(math.atan2(ey - py, ex - px)) - agent_deg  # ccw from ahead
-        sector = int(math.floor(((bearing + 22.5) % 360.0) / 45.0)) % N_SECTORS
-        out[m] = base + sector * N_BANDS + band
+        out[m] = base + _where(px, py, agent_deg, ex, ey, d)
         m += 1
-        rel = int(math.floor((((edeg - agent_deg) + 45.0) % 360.0) / 90.0)) % 4  # 0 same, 1 left..
-        out[m] = base + _E_HEAD + rel
+        out[m] = base + _E_HEAD + _relative(edeg, agent_deg)
         m += 1
-        rel = int(math.floor((((soon[e, 2] - agent_deg) + 45.0) % 360.0) / 90.0)) % 4
-        out[m] = base + _E_SOON + rel
+        out[m] = base + _E_SOON + _relative(soon[e, 2], agent_deg)
         m += 1
         # is the player inside the enemy's cone angle (whatever the range)?
         to_player = math.degrees(math.atan2(py - ey, px - ex))
@@ -649,15 +657,9 @@ def _encode_enemies(
         return m + 1
     mx, my, mdeg = mem[best, 0], mem[best, 1], mem[best, 2]
     d = math.sqrt((mx - px) ** 2 + (my - py) ** 2)
-    band = 0
-    while band < N_BANDS - 1 and d >= BAND_EDGES[band]:
-        band += 1
-    bearing = math.degrees(math.atan2(my - py, mx - px)) - agent_deg
-    sector = int(math.floor(((bearing + 22.5) % 360.0) / 45.0)) % N_SECTORS
-    out[m] = base + sector * N_BANDS + band
+    out[m] = base + _where(px, py, agent_deg, mx, my, d)
     m += 1
-    rel = int(math.floor((((mdeg - agent_deg) + 45.0) % 360.0) / 90.0)) % 4
-    out[m] = base + _M_HEAD + rel
+    out[m] = base + _M_HEAD + _relative(mdeg, agent_deg)
     m += 1
     age = t - best_t
     k = 0
