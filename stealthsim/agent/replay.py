@@ -26,15 +26,7 @@ from stealthsim.agent.dynamics import (
     world_period,
 )
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
-from stealthsim.agent.sensors import (
-    NEVER_SEEN,
-    encode_state,
-    goal_cell,
-    level_distances,
-    sensed_world,
-    soon_seen,
-    window_offsets,
-)
+from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
@@ -46,23 +38,23 @@ _TIMEOUT = -1
 @nb.njit(cache=True, error_model="numpy")
 def replay_greedy(
     walls,
-    goal,
-    fov,
     sense_walls,
+    goal,
     sense_fov,
     soon,
     horizon,
     period,
-    start,
-    goal_cx,
-    goal_cy,
     dist,
     enemies,
     n_enemies,
     enemy_fov,
     enemy_range,
+    goal_cx,
+    goal_cy,
     offsets,
-    spec,
+    spec,  # what encode_state reads (sensors.level_sensors), in its order
+    fov,
+    start,
     w_in,
     b_hid,
     w_out,
@@ -161,29 +153,11 @@ def simulate(
         raise StealthsimError(f"max steps must be >= 1, got {steps}")
     cfg = model.config
     w_in, b_hid, w_out, b_out, _ = model.packed()
-    gx, gy = goal_cell(world)
     phases = entry_phases(world, runs)
-    sense_walls, sense_fov = sensed_world(world.walls, world.fov, cfg.static_as_walls)
-    soon = soon_seen(sense_fov, world.period, cfg.anticipate) if cfg.anticipate else sense_fov
     cells, actions, length, outcome = replay_greedy(
-        world.walls,
-        world.goal,
+        *level_sensors(world, cfg),
         world.fov,
-        sense_walls,
-        sense_fov,
-        soon,
-        world.horizon,
-        world_period(world),
         np.asarray(world.start, dtype=np.int64)[:3],
-        gx,
-        gy,
-        level_distances(world),
-        np.asarray(world.enemies, dtype=np.float64),
-        world.n_enemies,
-        np.asarray(world.enemy_fov, dtype=np.float64),
-        np.asarray(world.enemy_range, dtype=np.float64),
-        window_offsets(cfg.view, cfg.world_aligned),
-        cfg.spec(),
         w_in,
         b_hid,
         w_out,

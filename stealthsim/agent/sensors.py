@@ -669,19 +669,20 @@ def _encode_enemies(
     return m + 1
 
 
-def state_inputs(world: World, config: Any, t: int, x: int, y: int, heading: int) -> np.ndarray:
-    """The active input indices (int32, increasing per group) of a state under ``config``.
+def level_sensors(world: World, config: Any) -> tuple[Any, ...]:
+    """What :func:`encode_state` reads of one level under ``config``, in its argument order.
 
-    The Python form of what the trainer and the replay compute with :func:`encode_state`, for
-    any :class:`~stealthsim.agent.config.TrainConfig` (tests, diagnostics, the docs' figures),
-    as for an agent that has just entered (an empty sighting memory).
+    ``(walls, sense_walls, goal, fov, soon, horizon, period, dist, enemies, n_enemies,
+    enemy_fov, enemy_range, goal_cx, goal_cy, offsets, spec)``: the sensed walls and seen cells
+    (:func:`sensed_world`), the anticipation grid (:func:`soon_seen`), the walking distance
+    (:func:`level_distances`) and the window, built once per level; the replay and
+    :func:`state_inputs` pass it on as ``*level_sensors(world, config)``.
     """
     spec = config.spec()
     sense_walls, sense_fov = sensed_world(world.walls, world.fov, config.static_as_walls)
-    soon = soon_seen(sense_fov, world.period, config.anticipate) if spec[0] else sense_fov
+    soon = soon_seen(sense_fov, world.period, int(spec[0])) if spec[0] else sense_fov
     gx, gy = goal_cell(world)
-    idx = np.zeros(spec_inputs(config.view, spec), dtype=np.int32)
-    n = encode_state(
+    return (
         world.walls,
         sense_walls,
         world.goal,
@@ -698,11 +699,18 @@ def state_inputs(world: World, config: Any, t: int, x: int, y: int, heading: int
         gy,
         window_offsets(config.view, config.world_aligned),
         spec,
-        int(t),
-        int(x),
-        int(y),
-        int(heading),
-        new_memory(world.n_enemies),
-        idx,
     )
+
+
+def state_inputs(world: World, config: Any, t: int, x: int, y: int, heading: int) -> np.ndarray:
+    """The active input indices (int32, increasing per group) of a state under ``config``.
+
+    The Python form of what the trainer and the replay compute with :func:`encode_state`, for
+    any :class:`~stealthsim.agent.config.TrainConfig` (tests, diagnostics, the docs' figures),
+    as for an agent that has just entered (an empty sighting memory).
+    """
+    idx = np.zeros(config.inputs, dtype=np.int32)
+    sensors = level_sensors(world, config)
+    mem = new_memory(world.n_enemies)
+    n = encode_state(*sensors, int(t), int(x), int(y), int(heading), mem, idx)
     return idx[:n].copy()
