@@ -7,8 +7,8 @@ import pytest
 from conftest import grid_world
 
 from stealthsim.agent import QconModel, TrainConfig
-from stealthsim.agent.bench import SplitMix64, kernel_epoch, reference_epoch
 from stealthsim.agent.qcon import apply_update, forward_one, td_delta
+from stealthsim.agent.reference import SplitMix64, kernel_epoch, reference_epoch
 from stealthsim.agent.train import _next_uniform, boltzmann
 from stealthsim.errors import StealthsimError
 

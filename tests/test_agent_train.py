@@ -7,9 +7,10 @@ import pytest
 from conftest import grid_world
 
 from stealthsim.agent import QconModel, TrainConfig, TrainState, simulate, step_world, train
-from stealthsim.agent.bench import kernel_epoch, measure_training
 from stealthsim.agent.dynamics import GOAL, OK
+from stealthsim.agent.reference import kernel_epoch
 from stealthsim.agent.train import CSV_COLUMNS, epoch_rounds
+from stealthsim.bench import measure_training
 from stealthsim.errors import StealthsimError
 
 #: A small room: the wall ahead of the start must be walked round, and a watched patch on the

@@ -13,6 +13,7 @@ import pytest
 
 from stealthsim import bench
 from stealthsim.planners.rrt import ValidityChecker
+from stealthsim.planners.search import plan_optimal
 from tests.conftest import grid_world
 
 STEALTHSIM = Path(sys.executable).with_name("stealthsim")
@@ -105,3 +106,44 @@ def test_ompl_solves_the_same_problem_through_our_checker():
     assert all(checker.motion_valid(a, b) for a, b in zip(path[:-1], path[1:], strict=True))
     assert path[path[:, 0] >= 6, 2].min() >= 20  # waited for the view across x = 5 to lift
     assert checker.in_goal(path[-1, 0], path[-1, 1])
+
+
+def test_timed_reports_the_median_and_the_last_result():
+    calls = []
+    seconds, result = bench.timed(lambda: calls.append(len(calls)) or len(calls), repeats=3)
+    assert calls == [0, 1, 2] and result == 3
+    assert seconds >= 0
+
+
+def test_the_search_case_plans_on_the_world_the_compile_case_left(monkeypatch):
+    def small(horizon):  # the compile case's level, small enough for a test
+        return bench.synthetic_level(size=60, n_cameras=1, n_guards=1, horizon=horizon)
+
+    monkeypatch.setattr("stealthsim.bench.cases.synthetic_level", small)
+    budget = bench.BenchBudget(repeats=1, horizon=20)
+    worlds = bench.WorldCache()
+    bench.bench_compile(budget, worlds)
+    compiled = worlds.take(("synthetic", 20), lambda: None)
+    assert compiled.name == "bench-60" and compiled.width == 60
+    corridor = grid_world(CORRIDOR)
+    worlds.put(("synthetic", 20), corridor)
+    rows = bench.bench_search(budget, worlds)
+    assert rows[0].extra["optimal_steps"] == plan_optimal(corridor).optimal_steps
+    assert worlds.take(("synthetic", 20), lambda: "built") == "built"  # taken, not copied
+
+
+def test_the_rendering_case_times_a_still_and_a_film_of_a_paper_level():
+    rows = bench.bench_rendering(bench.BenchBudget(repeats=1, frames=3))
+    assert [r.case.split(",")[0] for r in rows] == ["render still PNG", "render 3-frame GIF"]
+    assert all(r.unit == "s" and r.value > 0 for r in rows)
+    assert rows[1].extra["frames"] == 3
+    assert {"level_file", "level_sha256"} <= rows[0].extra.keys()
+
+
+def test_measure_render_draws_the_trajectories_it_is_given():
+    world = grid_world(CORRIDOR, horizon=12)
+    path = plan_optimal(world).to_trajectory("corridor")
+    out = bench.measure_render(world, [path], frames=4)
+    assert out["animation_frames"] == 4
+    assert out["still_seconds"] > 0 and out["animation_seconds"] > 0
+    assert out["seconds_per_frame"] == pytest.approx(out["animation_seconds"] / 4)

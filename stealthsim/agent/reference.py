@@ -1,22 +1,18 @@
-"""Training throughput: the compiled kernel (single-agent and lock-step) beside a numpy loop.
+"""The numpy twin of the training kernel: the test oracle of :mod:`stealthsim.agent.train`.
 
-:func:`measure_training` times agent-steps per second (environment + learning) on one World in
-three ways, in the same run so that the ratios mean something on any machine:
+* :class:`SplitMix64` is the kernel's per-agent random stream written in Python (same numbers,
+  same order);
+* :func:`reference_epoch` is one single-agent epoch as a plain per-step Python/numpy loop of the
+  same maths (dense input vector, dense matrix products, exact ``exp`` sigmoid);
+* :func:`kernel_epoch` runs one epoch of the same world and model through the compiled kernel,
+  so that the two can be compared step for step.
 
-* ``single``: the faithful online mode, :func:`~stealthsim.agent.train.run_epoch` with one agent;
-* ``vector``: the same kernel with ``agents`` agents in lock-step;
-* ``reference``: :func:`reference_epoch`, a plain per-step Python/numpy loop of the same maths
-  (dense input vector, dense matrix products, exact ``exp`` sigmoid). It is the benchmark's
-  baseline and the tests' cross-check of the kernel, never used for training.
-
-Exploration runs at temperature 1 with a fixed episode length, so the figures measure the cost of
-a step, not how fast a policy happens to reach the goal.
+The tests cross-check the kernel against :func:`reference_epoch`, and ``stealthsim bench`` times
+both (:func:`stealthsim.bench.measure_training`); nothing here is used for training.
 """
 
 from __future__ import annotations
 
-import statistics
-import time
 from typing import Any
 
 import numpy as np
@@ -31,8 +27,8 @@ from stealthsim.agent.dynamics import (
     world_period,
 )
 from stealthsim.agent.qcon import QconModel
-from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, n_inputs, window_offsets
-from stealthsim.agent.train import NO_TRACE, PackedWorlds, TrainConfig, run_epoch
+from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, window_offsets
+from stealthsim.agent.train import NO_TRACE, PackedWorlds, run_epoch
 from stealthsim.world.world import World
 
 _MASK64 = (1 << 64) - 1
@@ -234,105 +230,3 @@ def kernel_epoch(
     if weights is None:
         model.unpack(w_in, b_hid, w_out, b_out)
     return stats
-
-
-def measure_training(
-    world: World,
-    config: TrainConfig | None = None,
-    agents: int = 256,
-    steps: int = 400_000,
-    reference_steps: int = 4_000,
-    repeats: int = 3,
-    seed: int = 0,
-) -> dict[str, Any]:
-    """Agent-steps per second of training on ``world``: single, vectorised and numpy reference.
-
-    Parameters
-    ----------
-    world
-        The level to train on.
-    config
-        Network and learning settings (default :class:`TrainConfig`); ``agents`` overrides its
-        lock-step width.
-    agents
-        Agents in the vectorised measurement.
-    steps
-        Agent-steps timed per repeat in the compiled modes (``reference_steps`` for numpy).
-    repeats
-        Repeats per mode; the median is reported.
-    seed
-        Seed of weights, phases and exploration.
-
-    Returns
-    -------
-    dict
-        ``single_steps_per_s``, ``vector_steps_per_s``, ``reference_steps_per_s``, the ratios
-        ``single_vs_reference`` and ``vector_vs_reference`` and the settings used. The reference
-        exists for the paper's sensors and reward only; for other settings its figures are None.
-    """
-    cfg = config or TrainConfig()
-    rng = np.random.default_rng(seed)
-    model = QconModel.initial(cfg, rng)
-    weights = model.packed()
-    packed = PackedWorlds.from_worlds([world], cfg)
-    period = world_period(world)
-    episode = 2000
-
-    def compiled(n_agents: int, total: int) -> float:
-        done = 0
-        t0 = time.perf_counter()
-        while done < total:
-            phases = rng.integers(0, period, size=n_agents)
-            seeds = rng.integers(0, 2**63, size=n_agents)
-            length = max(1, min(episode, -(-(total - done) // n_agents)))
-            stats = kernel_epoch(
-                packed,
-                model,
-                phases,
-                seeds,
-                1.0,
-                length,
-                1.0 / n_agents**cfg.batch_lr_power,
-                weights=weights,
-            )
-            done += int(stats[:, 0].sum())
-        return done / (time.perf_counter() - t0)
-
-    def reference(total: int) -> float:
-        model.unpack(*weights[:4])
-        done = 0
-        t0 = time.perf_counter()
-        while done < total:
-            out = reference_epoch(
-                world,
-                model,
-                int(rng.integers(0, period)),
-                int(rng.integers(0, 2**63)),
-                1.0,
-                min(episode, total - done),
-            )
-            done += out["steps"]
-        return done / (time.perf_counter() - t0)
-
-    compiled(1, 2000)  # compile / load the kernels before timing
-    compiled(agents, agents * 4)
-    single = statistics.median(compiled(1, steps) for _ in range(repeats))
-    vector = statistics.median(compiled(agents, steps) for _ in range(repeats))
-    # the numpy reference implements the paper's 88 sensors only (it is the kernel's test oracle)
-    paper_inputs = cfg.inputs == n_inputs(cfg.view) and cfg.reward == "paper"
-    ref = (
-        statistics.median(reference(reference_steps) for _ in range(repeats))
-        if paper_inputs and reference_steps > 0
-        else None
-    )
-    return {
-        "single_steps_per_s": single,
-        "vector_steps_per_s": vector,
-        "reference_steps_per_s": ref,
-        "single_vs_reference": single / ref if ref else None,
-        "vector_vs_reference": vector / ref if ref else None,
-        "agents": agents,
-        "hidden": cfg.hidden,
-        "inputs": cfg.inputs,
-        "level": world.name,
-    }
