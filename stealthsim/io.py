@@ -10,7 +10,7 @@ import json
 import os
 import tempfile
 import zipfile
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import IO, Any
 
@@ -144,3 +144,44 @@ def read_npz(path: str | os.PathLike[str], what: str) -> dict[str, Any]:
             return {k: data[k] for k in data.files}
     except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
         raise StealthsimError(f"{bad} (damaged: {exc})") from exc
+
+
+def pack_polylines(lines: Sequence[Any]) -> tuple[Any, Any]:
+    """Ragged polylines as two arrays an ``.npz`` can hold (it holds no ragged arrays).
+
+    Parameters
+    ----------
+    lines
+        Polylines, each a float ``[k, 2]`` array of points (``k`` may be 0).
+
+    Returns
+    -------
+    xy : float64 ndarray [N, 2]
+        Every point, the polylines one after the other.
+    lengths : int64 ndarray [len(lines)]
+        Points per polyline.
+    """
+    import numpy as np
+
+    parts = [np.asarray(line, dtype=np.float64).reshape(-1, 2) for line in lines]
+    lengths = np.array([len(p) for p in parts], dtype=np.int64)
+    xy = np.concatenate(parts) if parts else np.zeros((0, 2), dtype=np.float64)
+    return xy, lengths
+
+
+def unpack_polylines(xy: Any, lengths: Any, bad: str) -> tuple[Any, ...]:
+    """The polylines :func:`pack_polylines` packed; inconsistent arrays are a StealthsimError.
+
+    ``bad`` starts the error message (``PATH: not a ... file``).
+    """
+    import numpy as np
+
+    xy, lengths = np.asarray(xy), np.asarray(lengths)
+    if xy.ndim != 2 or xy.shape[1] != 2 or lengths.ndim != 1:
+        raise StealthsimError(f"{bad} (polylines of shape {xy.shape} / {lengths.shape})")
+    if not np.issubdtype(lengths.dtype, np.integer) or (lengths < 0).any():
+        raise StealthsimError(f"{bad} (polyline lengths are not counts)")
+    if int(lengths.sum()) != len(xy):
+        raise StealthsimError(f"{bad} ({len(xy)} polyline points, {int(lengths.sum())} counted)")
+    ends = np.cumsum(lengths)
+    return tuple(xy[e - n : e].astype(np.float64) for n, e in zip(lengths, ends, strict=True))

@@ -5,8 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import stealthsim
 from stealthsim.errors import StealthsimError
-from stealthsim.io import make_dirs, read_json, read_npz, write_json, write_text
+from stealthsim.io import (
+    make_dirs,
+    pack_polylines,
+    read_json,
+    read_npz,
+    unpack_polylines,
+    write_json,
+    write_text,
+)
+from stealthsim.world import World
 
 
 def test_writing_onto_a_folder_is_a_user_error_and_leaves_no_temporary(tmp_path):
@@ -49,3 +59,78 @@ def test_read_npz_refuses_other_files_in_one_line(tmp_path, content, message):
     assert "pickle" not in str(exc.value)
     np.savez(path, a=np.arange(3))
     assert read_npz(path, "a test file")["a"].tolist() == [0, 1, 2]
+
+
+def test_polylines_pack_and_unpack_with_empty_ones():
+    lines = [np.array([[0.0, 1.0], [2.0, 3.0]]), np.zeros((0, 2)), np.array([[5.0, 5.0]])]
+    xy, lengths = pack_polylines(lines)
+    assert xy.shape == (3, 2) and lengths.tolist() == [2, 0, 1]
+    back = unpack_polylines(xy, lengths, "bad")
+    assert [b.tolist() for b in back] == [line.tolist() for line in lines]
+    assert unpack_polylines(*pack_polylines([]), "bad") == ()
+    with pytest.raises(StealthsimError, match="^bad .*3 polyline points, 4 counted"):
+        unpack_polylines(xy, np.array([2, 0, 2]), "bad")
+
+
+DRAWN = """
+version: 1
+name: drawn
+size: [12, 8]
+horizon: 12
+start: {at: [0.5, 0.5], heading: east}
+goal: {at: [10.5, 6.5], radius: 1.5}
+walls:
+  - rect: [4, 0, 1, 5]
+  - polygon: [[7, 4], [10, 4], [8.5, 6]]
+cameras:
+  - {at: [6.5, 0.5], range: 4, fov: 60, sweep: {from: 30, to: 150, period: 12}}
+  - {at: [11.5, 3.5], range: 3, fov: 90, heading: 180}
+guards:
+  - {path: [[1.5, 6.5], [3.5, 6.5], [3.5, 7.5]], speed: 1, mode: loop, range: 2, fov: 90}
+"""
+
+
+def test_world_file_keeps_what_the_pictures_draw(write_level, tmp_path):
+    world = stealthsim.load_level(write_level(DRAWN))
+    assert len(world.wall_outlines) == 2 and world.wall_outlines[0].shape == (5, 2)  # closed box
+    assert world.enemy_route_mode == ("", "", "loop")
+    assert world.enemy_route[2].tolist() == [[1.5, 6.5], [3.5, 6.5], [3.5, 7.5]]
+    assert world.enemy_sweep[0].tolist() == [30.0, 150.0] and np.isnan(world.enemy_sweep[1:]).all()
+    world.save(tmp_path / "drawn.npz")
+    loaded = World.load(tmp_path / "drawn.npz")
+    assert loaded.level is None and loaded.goal_radius == 1.5
+    for a, b in zip(world.wall_outlines, loaded.wall_outlines, strict=True):
+        np.testing.assert_array_equal(a, b)
+    for a, b in zip(world.enemy_route, loaded.enemy_route, strict=True):
+        np.testing.assert_array_equal(a, b)
+    assert loaded.enemy_route_mode == world.enemy_route_mode
+    np.testing.assert_array_equal(loaded.enemy_sweep, world.enemy_sweep)
+
+
+NEW_KEYS = ("wall_outline_xy", "wall_outline_len", "enemy_sweep", "route_xy", "route_len",
+            "route_mode", "goal_radius")  # fmt: skip
+
+
+def test_a_world_file_from_before_the_drawing_arrays_still_loads(write_level, tmp_path):
+    world = stealthsim.load_level(write_level(DRAWN))
+    world.save(tmp_path / "new.npz")
+    arrays = read_npz(tmp_path / "new.npz", "a world")
+    assert set(NEW_KEYS) <= set(arrays)
+    np.savez_compressed(
+        tmp_path / "old.npz", **{k: v for k, v in arrays.items() if k not in NEW_KEYS}
+    )
+    old = World.load(tmp_path / "old.npz")
+    assert old.wall_outlines is None and old.enemy_route is None and old.enemy_sweep is None
+    assert old.goal_radius == 0.0
+    np.testing.assert_array_equal(old.walls, world.walls)
+    np.testing.assert_array_equal(old.fov, world.fov)
+
+
+def test_a_world_file_with_broken_routes_is_refused(write_level, tmp_path):
+    world = stealthsim.load_level(write_level(DRAWN))
+    world.save(tmp_path / "new.npz")
+    arrays = read_npz(tmp_path / "new.npz", "a world")
+    arrays["route_mode"] = arrays["route_mode"][:2]
+    np.savez_compressed(tmp_path / "bad.npz", **arrays)
+    with pytest.raises(StealthsimError, match="not a stealthsim world file .*3 routes"):
+        World.load(tmp_path / "bad.npz")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +19,7 @@ from stealthsim.world.checks import (
     time_plan,
 )
 from stealthsim.world.enemies import enemy_poses
-from stealthsim.world.geometry import goal_area, rasterize_walls
+from stealthsim.world.geometry import goal_area, rasterize_walls, wall_shape
 from stealthsim.world.visibility import field_of_view
 from stealthsim.world.world import CAMERA, GUARD, World
 
@@ -104,7 +105,37 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
         enemy_fov=fovs,
         meta=meta,
         level=level,
+        **_drawing(level),
     )
+
+
+def _drawing(level: Level) -> dict[str, Any]:
+    """What the pictures draw besides the grids: wall outlines, guard routes, camera sweeps.
+
+    Kept in the World (and its ``.npz``) so that a loaded world draws like a compiled one.
+    """
+    outlines = []
+    for wall in level.walls:
+        shape = wall_shape(wall)
+        outlines += [
+            np.asarray(ring.coords, dtype=float) for ring in [shape.exterior, *shape.interiors]
+        ]
+    sweep = np.full((len(level.cameras) + len(level.guards), 2), np.nan)
+    for i, camera in enumerate(level.cameras):
+        if camera.sweep is not None:
+            sweep[i] = (camera.sweep.from_deg, camera.sweep.to_deg)
+    no_route = np.zeros((0, 2))
+    routes = [no_route] * len(level.cameras) + [
+        np.asarray(g.path, dtype=float) for g in level.guards
+    ]
+    modes = [""] * len(level.cameras) + [str(g.mode) for g in level.guards]
+    return {
+        "wall_outlines": tuple(outlines),
+        "enemy_sweep": sweep,
+        "enemy_route": tuple(routes),
+        "enemy_route_mode": tuple(modes),
+        "goal_radius": float(level.goal.radius),
+    }
 
 
 #: Candidate cells (enemy x step x cell in view range) looked at in one visibility call: bounds the

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from stealthsim.errors import StealthsimError
-from stealthsim.io import read_npz, write_atomic
+from stealthsim.io import pack_polylines, read_npz, unpack_polylines, write_atomic
 
 if TYPE_CHECKING:
     from stealthsim.level.schema import Level
@@ -54,7 +54,19 @@ class World:
         file's horizon; T is larger when P is) and ``exact_steps`` (None when every step is exact,
         else T: steps from T on wrap at T and are an approximation). See :meth:`time_index`.
     level : Level or None
-        The validated level it came from (``None`` when loaded from ``.npz``).
+        The validated level it came from (``None`` when loaded from ``.npz``). Nothing downstream
+        reads it: what the pictures draw is in the fields below, which the ``.npz`` keeps.
+    wall_outlines : tuple of float ndarray [k, 2], or None
+        The wall shapes' outlines in world units (closed rings, in file order), as drawn over
+        the wall cells; ``None`` when unknown (a world file from before they were saved).
+    enemy_sweep : float ndarray [n, 2], or None
+        From and to heading (degrees) of each sweeping camera; NaN for static cameras and guards.
+    enemy_route : tuple of float ndarray [k, 2], or None
+        Each enemy's waypoints in world units (empty for cameras), the guard route as written.
+    enemy_route_mode : tuple of str, or None
+        Each enemy's route mode (``"loop"`` or ``"pingpong"``; ``""`` for cameras).
+    goal_radius : float
+        The goal area's radius in world units (0 when unknown).
     """
 
     walls: np.ndarray
@@ -68,6 +80,11 @@ class World:
     enemy_fov: np.ndarray
     meta: dict[str, Any] = field(default_factory=dict)
     level: Level | None = None
+    wall_outlines: tuple[np.ndarray, ...] | None = None
+    enemy_sweep: np.ndarray | None = None
+    enemy_route: tuple[np.ndarray, ...] | None = None
+    enemy_route_mode: tuple[str, ...] | None = None
+    goal_radius: float = 0.0
 
     @property
     def name(self) -> str:
@@ -169,6 +186,7 @@ class World:
             "enemy_range": self.enemy_range.astype(np.float64),
             "enemy_fov": self.enemy_fov.astype(np.float64),
             "meta": np.array(json.dumps(self.meta, sort_keys=True)),
+            **self._drawing_arrays(),
         }
         write_atomic(path, lambda fh: np.savez_compressed(fh, **arrays))
 
@@ -222,4 +240,41 @@ class World:
         x, y, heading = (int(v) for v in arrays["start"])
         if not (0 <= x < w and 0 <= y < h and 0 <= heading < 4):
             raise StealthsimError(f"{bad} (start {[x, y, heading]} is not a cell and heading)")
-        return cls(meta=meta, fov=arrays["fov"], **{k: arrays[k] for k in shapes})
+        drawing = _drawing_fields(arrays, n, bad)
+        return cls(meta=meta, fov=arrays["fov"], **{k: arrays[k] for k in shapes}, **drawing)
+
+    def _drawing_arrays(self) -> dict[str, np.ndarray]:
+        """The outlines, routes and sweeps as ``.npz`` arrays (only those that are known)."""
+        arrays: dict[str, np.ndarray] = {"goal_radius": np.array(float(self.goal_radius))}
+        if self.wall_outlines is not None:
+            arrays["wall_outline_xy"], arrays["wall_outline_len"] = pack_polylines(
+                self.wall_outlines
+            )
+        if self.enemy_sweep is not None:
+            arrays["enemy_sweep"] = np.asarray(self.enemy_sweep, dtype=np.float64)
+        if self.enemy_route is not None and self.enemy_route_mode is not None:
+            arrays["route_xy"], arrays["route_len"] = pack_polylines(self.enemy_route)
+            arrays["route_mode"] = np.array(self.enemy_route_mode, dtype=str)
+        return arrays
+
+
+def _drawing_fields(arrays: dict[str, np.ndarray], n: int, bad: str) -> dict[str, Any]:
+    """The drawing fields of a loaded world; world files from before they were saved lack some."""
+    out: dict[str, Any] = {}
+    if "goal_radius" in arrays:
+        out["goal_radius"] = float(arrays["goal_radius"])
+    if "wall_outline_xy" in arrays and "wall_outline_len" in arrays:
+        out["wall_outlines"] = unpack_polylines(
+            arrays["wall_outline_xy"], arrays["wall_outline_len"], bad
+        )
+    if "enemy_sweep" in arrays:
+        if arrays["enemy_sweep"].shape != (n, 2):
+            raise StealthsimError(f"{bad} (enemy_sweep has shape {arrays['enemy_sweep'].shape})")
+        out["enemy_sweep"] = arrays["enemy_sweep"].astype(np.float64)
+    if {"route_xy", "route_len", "route_mode"} <= set(arrays):
+        routes = unpack_polylines(arrays["route_xy"], arrays["route_len"], bad)
+        modes = tuple(str(m) for m in arrays["route_mode"].reshape(-1))
+        if len(routes) != n or len(modes) != n:
+            raise StealthsimError(f"{bad} ({len(routes)} routes for {n} enemies)")
+        out["enemy_route"], out["enemy_route_mode"] = routes, modes
+    return out
