@@ -208,10 +208,10 @@ def _wedge_polygon(x: float, y: float, radius: float, heading: float, fov: float
 
 def _camera_sweep(world: World, e: int) -> tuple[float, float] | None:
     """(from, to) degrees of a sweeping camera, ``None`` for a static one."""
-    level = world.level
-    if level is not None and e < len(level.cameras):
-        sweep = level.cameras[e].sweep
-        return None if sweep is None else (float(sweep.from_deg), float(sweep.to_deg))
+    if world.enemy_sweep is not None:
+        lo, hi = (float(v) for v in world.enemy_sweep[e])
+        return None if math.isnan(lo) else (lo, hi)
+    # a world file without its sweeps: the span of headings the camera takes
     h = np.unwrap(np.radians(world.enemies[:, e, 2]))
     lo, hi = float(np.degrees(h.min())), float(np.degrees(h.max()))
     return None if hi - lo < 1e-6 else (lo, hi)
@@ -219,15 +219,36 @@ def _camera_sweep(world: World, e: int) -> tuple[float, float] | None:
 
 def _guard_route(world: World, e: int) -> tuple[np.ndarray, str]:
     """Waypoints (closed for loops) and mode of the guard that is enemy ``e``."""
-    level = world.level
-    n_cam = int(np.count_nonzero(world.enemy_kind == CAMERA))
-    if level is not None and 0 <= e - n_cam < len(level.guards):
-        g = level.guards[e - n_cam]
-        pts = np.asarray(g.path, dtype=float)
-        if g.mode == "loop" and len(pts) > 2:
-            pts = np.vstack([pts, pts[:1]])
-        return pts, g.mode
+    if world.enemy_route is not None and world.enemy_route_mode is not None:
+        pts, mode = world.enemy_route[e], world.enemy_route_mode[e]
+        if len(pts):
+            if mode == "loop" and len(pts) > 2:
+                pts = np.vstack([pts, pts[:1]])
+            return pts, mode
+    # a world file without its routes: the positions the guard takes
     return world.enemies[:, e, :2], "trace"
+
+
+def _wall_edges(walls: np.ndarray) -> np.ndarray:
+    """float [k, 2, 2]: the unit edges between wall and free cells (outside the map is free)."""
+    padded = np.pad(walls, 1)
+    # horizontal edges at y between rows y-1 and y, vertical ones at x between columns x-1 and x
+    hy, hx = np.nonzero(padded[1:, 1:-1] != padded[:-1, 1:-1])
+    vy, vx = np.nonzero(padded[1:-1, 1:] != padded[1:-1, :-1])
+    horizontal = np.stack([np.column_stack([hx, hy]), np.column_stack([hx + 1, hy])], axis=1)
+    vertical = np.stack([np.column_stack([vx, vy]), np.column_stack([vx, vy + 1])], axis=1)
+    return np.concatenate([horizontal, vertical]).astype(float)
+
+
+def _draw_wall_outlines(ax: Axes, world: World) -> None:
+    """The wall shapes' outlines, or the wall cells' edges when the shapes are unknown."""
+    style = {"color": COLORS["wall_edge"], "lw": 0.6, "alpha": 0.6, "zorder": 3.5}
+    if world.wall_outlines is None:
+        if world.walls.any():
+            ax.add_collection(LineCollection(_wall_edges(world.walls), **style, gid="wall-edges"))
+        return
+    for ring in world.wall_outlines:
+        ax.plot(ring[:, 0], ring[:, 1], **style, clip_on=True)
 
 
 def _draw_level(
@@ -267,25 +288,16 @@ def _draw_level(
     _mask_image(ax, world, world.goal, COLORS["goal"], 0.35, 2)
     _mask_image(ax, world, world.walls, COLORS["wall"], 1.0, 3)
     handles.append(patches.Patch(color=COLORS["wall"], label="wall"))
-    if world.level is not None and world.level.walls:
-        from stealthsim.world.geometry import wall_shape
-
-        for wall in world.level.walls:
-            shape = wall_shape(wall)
-            for ring in [shape.exterior, *shape.interiors]:
-                xs, ys = ring.xy
-                ax.plot(
-                    xs, ys, color=COLORS["wall_edge"], lw=0.6, alpha=0.6, zorder=3.5, clip_on=True
-                )
+    _draw_wall_outlines(ax, world)
     gx, gy = (float(v) for v in world.goal_xy)
     ax.plot(
         [gx], [gy], marker="*", ms=13, color=COLORS["goal"], mec="black", mew=0.6, ls="", zorder=9
     )
-    if world.level is not None and world.level.goal.radius > 0:
+    if world.goal_radius > 0:
         ax.add_patch(
             patches.Circle(
                 (gx, gy),
-                world.level.goal.radius,
+                world.goal_radius,
                 fill=False,
                 ec=COLORS["goal"],
                 lw=1.0,

@@ -105,12 +105,30 @@ def test_a_step_shows_what_is_seen_then(yard):
         render.render_level(yard, t=-1)
 
 
-def test_a_world_without_its_level_file_still_draws(yard, tmp_path):
+@pytest.mark.parametrize("t", [None, 5])
+def test_a_world_file_draws_exactly_like_the_compiled_level(yard, tmp_path, t):
     yard.save(tmp_path / "yard.npz")
     world = World.load(tmp_path / "yard.npz")
+    assert world.level is None
+    compiled = render.render_level(yard, t=t, trajectories=[grid_path(WALK)], dpi=40)
+    loaded = render.render_level(world, t=t, trajectories=[grid_path(WALK)], dpi=40)
+    assert render.figure_bytes(loaded) == render.figure_bytes(compiled)
+    assert not by_gid(loaded, "wall-edges")  # the shapes' outlines, not the cells' edges
+
+
+def test_an_old_world_file_draws_its_walls_from_the_grid(yard, tmp_path):
+    yard.save(tmp_path / "yard.npz")
+    with np.load(tmp_path / "yard.npz") as data:  # as written before outlines and routes were kept
+        old = {k: data[k] for k in ("walls", "goal", "fov", "start", "enemies", "meta")}
+    np.savez_compressed(tmp_path / "old.npz", **old)
+    world = World.load(tmp_path / "old.npz")
     fig = render.render_level(world, trajectories=[grid_path(WALK)])
-    render.save_figure(fig, tmp_path / "npz.png", dpi=40)
-    assert (tmp_path / "npz.png").stat().st_size > 0
+    (edges,) = by_gid(fig, "wall-edges")
+    segments = np.array(edges.get_segments())
+    # the rect [5, 0, 1, 6] is the cells x = 5, y = 0..5: two sides of 6 edges, a top and a bottom
+    column = segments[(segments[:, :, 0] >= 5).all(axis=1) & (segments[:, :, 0] <= 6).all(axis=1)]
+    assert len(column) == 14
+    assert render.save_figure(fig, tmp_path / "old.png", dpi=40).stat().st_size > 0
 
 
 @pytest.mark.parametrize(("fmt", "magic"), [("png", b"\x89PNG"), ("svg", b"<?xml"),
