@@ -55,10 +55,11 @@ from stealthsim.io import atomic_path
 from stealthsim.metrics import (
     HIDE_MIN_STEPS,
     StepSeries,
-    sample_points,
+    end_counts,
     step_series,
     still_runs,
     time_index,
+    visit_counts,
 )
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import CAMERA, GUARD, World
@@ -688,42 +689,6 @@ def render_level(
         title = world.name + (f" at t = {t}" if t is not None else f" (T = {world.horizon})")
     _finish(fig, ax, world, handles, title, legend)
     return fig
-
-
-def visit_counts(world: World, trajectories: Sequence[Trajectory]) -> np.ndarray:
-    """int [H, W]: in how many of the runs the player passed through each cell."""
-    counts = np.zeros(world.walls.shape, dtype=np.int64)
-    for tr in trajectories:
-        sample_points(tr.points, world)  # validates the points against the map
-        cell = _path_cells(np.asarray(tr.points, dtype=float).reshape(-1, 3), world)
-        visited = np.zeros(world.walls.shape, dtype=bool)
-        visited[cell[:, 1], cell[:, 0]] = True
-        counts += visited
-    return counts
-
-
-def _path_cells(points: np.ndarray, world: World, spacing: float = 0.2) -> np.ndarray:
-    """int [k, 2]: cells under the polyline through ``points`` (sampled every ``spacing``)."""
-    xy = points[:, 1:3]
-    if len(xy) > 1:
-        seg = np.diff(xy, axis=0)
-        n = np.maximum(1, np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / spacing)).astype(np.int64)
-        which = np.repeat(np.arange(len(seg)), n)
-        frac = np.concatenate([np.arange(k) / k for k in n])
-        xy = np.vstack([xy[which] + seg[which] * frac[:, None], xy[-1:]])
-    cx = np.clip(np.floor(xy[:, 0]), 0, world.width - 1).astype(np.int64)
-    cy = np.clip(np.floor(xy[:, 1]), 0, world.height - 1).astype(np.int64)
-    return np.column_stack([cx, cy])
-
-
-def end_counts(world: World, trajectories: Sequence[Trajectory], reason: str) -> np.ndarray:
-    """int [H, W]: how many runs ended in each cell with the given reason (e.g. ``caught``)."""
-    counts = np.zeros(world.walls.shape, dtype=np.int64)
-    for tr in trajectories:
-        if tr.reason == reason:
-            _, _, cell = sample_points(tr.points, world)
-            counts[cell[-1, 1], cell[-1, 0]] += 1
-    return counts
 
 
 def render_heatmap(
@@ -1475,7 +1440,6 @@ __all__ = [
     "METHOD_STYLE",
     "animate",
     "bench_render",
-    "end_counts",
     "ffmpeg_available",
     "figure_bytes",
     "method_style",
@@ -1485,5 +1449,4 @@ __all__ = [
     "render_sweep_heatmap",
     "render_sweep_lines",
     "save_figure",
-    "visit_counts",
 ]

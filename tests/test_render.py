@@ -11,7 +11,7 @@ from PIL import Image
 from typer.testing import CliRunner
 
 import stealthsim
-from stealthsim import render
+from stealthsim import metrics, render
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory, save_trajectories
 from stealthsim.world import World
@@ -153,11 +153,11 @@ def test_same_picture_same_bytes(yard, tmp_path):
 
 def test_heatmap_counts_runs_and_marks_detections(yard):
     runs = [grid_path(WALK), grid_path(WALK[:5], reason="caught"), RRT]
-    counts = render.visit_counts(yard, runs)
+    counts = metrics.visit_counts(yard, runs)
     assert counts[0, 0] == 3  # every run starts there
     assert counts[6, 3] == 1 and counts[5, 0] == 1  # only the full walk goes there
     assert counts[4, 0] == 2  # the full walk and the caught one, once each despite waiting
-    caught = render.end_counts(yard, runs, "caught")
+    caught = metrics.end_counts(yard, runs, "caught")
     assert caught.sum() == 2 and caught[4, 0] == 1
     fig = render.render_heatmap(yard, runs, overlay=[grid_path(WALK)])
     assert by_gid(fig, "visits") and by_gid(fig, "colorbar-visits")
