@@ -29,7 +29,6 @@ import math
 import os
 import shutil
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -1400,38 +1399,6 @@ def _palette(blit: _Blitter, steps: range) -> Any:
     return sample.quantize(colors=255, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
 
 
-# -- benchmark -------------------------------------------------------------------------------------
-def bench_render(
-    world: World, trajectories: Sequence[Trajectory] = (), frames: int = 300
-) -> dict[str, Any]:
-    """Seconds to render and save one still (PNG) and a ``frames``-step GIF of ``world``.
-
-    Returns
-    -------
-    dict
-        ``still_seconds``, ``animation_seconds``, ``animation_frames``, ``seconds_per_frame``,
-        ``width``, ``height``, ``horizon``, ``enemies``.
-    """
-    with tempfile.TemporaryDirectory(prefix="stealthsim-bench-") as tmp:
-        t_start = time.perf_counter()
-        fig = render_level(world, trajectories=trajectories)
-        save_figure(fig, Path(tmp) / "still.png")
-        still = time.perf_counter() - t_start
-        t_start = time.perf_counter()
-        result = animate(world, Path(tmp) / "anim.gif", trajectories, t0=0, t1=frames - 1)
-        anim = time.perf_counter() - t_start
-    return {
-        "still_seconds": still,
-        "animation_seconds": anim,
-        "animation_frames": result.frames,
-        "seconds_per_frame": anim / max(result.frames, 1),
-        "width": world.width,
-        "height": world.height,
-        "horizon": world.horizon,
-        "enemies": world.n_enemies,
-    }
-
-
 __all__ = [
     "ANIMATION_FORMATS",
     "AnimationResult",
@@ -1439,7 +1406,6 @@ __all__ = [
     "FORMATS",
     "METHOD_STYLE",
     "animate",
-    "bench_render",
     "ffmpeg_available",
     "figure_bytes",
     "method_style",

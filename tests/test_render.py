@@ -267,12 +267,6 @@ def test_animation_rejects_bad_requests(yard, tmp_path):
         render.animate(yard, tmp_path / "film.gif", t0=5, t1=2)
 
 
-def test_bench_render_reports_seconds(yard):
-    result = render.bench_render(yard, frames=4)
-    assert result["animation_frames"] == 4 and result["still_seconds"] > 0
-    assert set(result) >= {"still_seconds", "animation_seconds", "seconds_per_frame"}
-
-
 def test_render_command_writes_picture_and_animation(yard, tmp_path, write_level):
     from stealthsim.cli.app import app
 
