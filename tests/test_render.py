@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 import stealthsim
 from stealthsim import metrics, render
 from stealthsim.errors import StealthsimError
+from stealthsim.render.animate import _Blitter
 from stealthsim.trajectory import Trajectory, save_trajectories
 from stealthsim.world import World
 
@@ -239,7 +240,7 @@ def test_animation_runs_past_the_horizon(yard, tmp_path):
 
 
 def test_animation_frames_show_the_seen_cells_move(yard):
-    blit = render._Blitter(yard, [], 30, 5, 0, 11)
+    blit = _Blitter(yard, [], 30, 5, 0, 11)
     a = np.array(blit.frame(0))
     b = np.array(blit.frame(3))
     assert a.shape == b.shape and not np.array_equal(a, b)

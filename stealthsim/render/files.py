@@ -1,0 +1,93 @@
+"""Pictures as files and bytes: formats, reproducible ``savefig``, atomic writing."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from stealthsim.errors import StealthsimError
+from stealthsim.io import atomic_path
+
+#: Still-picture file formats.
+FORMATS: tuple[str, ...] = ("png", "svg", "pdf")
+#: Animation file formats (MP4 needs ffmpeg).
+ANIMATION_FORMATS: tuple[str, ...] = ("gif", "mp4")
+
+
+def _write(fig: Figure, target: Any, fmt: str, dpi: float | None) -> None:
+    """``savefig`` without dates, versions or random ids: the same picture gives the same bytes."""
+    metadata = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
+    if not isinstance(fig.canvas, FigureCanvasAgg):
+        FigureCanvasAgg(fig)
+    with matplotlib.rc_context({"svg.hashsalt": "stealthsim"}):
+        # "tight": the saved canvas grows to hold every artist, so a long title or the legend
+        # beside a tall, narrow map is never cut off at the figure's edge
+        fig.savefig(
+            target,
+            format=fmt,
+            dpi=dpi if dpi is not None else "figure",
+            metadata=metadata[fmt],
+            bbox_inches="tight",
+            pad_inches=0.08,
+        )
+
+
+def _format(fmt: str | None, target: Path | None = None) -> str:
+    name = (fmt or (target.suffix.lstrip(".") if target is not None else "") or "png").lower()
+    if name not in FORMATS:
+        where = f"{target}: " if target is not None else ""
+        raise StealthsimError(f"{where}unknown picture format {name!r} (png, svg or pdf)")
+    return name
+
+
+def figure_bytes(fig: Figure, format: str = "png", dpi: float | None = None) -> bytes:  # noqa: A002
+    """The figure encoded as PNG, SVG or PDF, in memory (for embedding in reports)."""
+    import io
+
+    buf = io.BytesIO()
+    _write(fig, buf, _format(format), dpi)
+    return buf.getvalue()
+
+
+def figure_rgb(fig: Figure) -> np.ndarray:
+    """The figure rasterised as an RGB array ``uint8 [height, width, 3]`` (Gymnasium frames)."""
+    canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+    canvas.draw()
+    return np.asarray(canvas.buffer_rgba())[..., :3].copy()
+
+
+def save_figure(
+    fig: Figure,
+    path: str | os.PathLike[str],
+    format: str | None = None,  # noqa: A002 - matplotlib's own name for it
+    dpi: float | None = None,
+) -> Path:
+    """Write a figure atomically as PNG, SVG or PDF (format from ``format`` or the suffix).
+
+    Parameters
+    ----------
+    fig
+        A figure from this module (or any matplotlib figure).
+    path
+        Target file.
+    format
+        ``png``, ``svg`` or ``pdf``; default: the file's suffix.
+    dpi
+        Resolution for PNG (and the raster parts of the others); default: the figure's.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    target = Path(path)
+    fmt = _format(format, target)
+    with atomic_path(target, suffix=f".{fmt}") as tmp:
+        _write(fig, tmp, fmt, dpi)
+    return target

@@ -1,0 +1,376 @@
+"""The map: figure and axes in cell units, and the level drawn from the World alone.
+
+Walls (cells and shape outlines), the goal, the start, what the enemies see (a heat layer over the
+horizon or the cells of one step), cameras with their cones or sweep arcs, guards with their routes
+and direction arrows, and the scale bar. Everything comes from the :class:`~stealthsim.world.World`
+(never the level file), so a world loaded from ``.npz`` draws like one compiled from YAML.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from matplotlib import patches
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
+from matplotlib.colors import ListedColormap, to_rgba
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
+
+from stealthsim.metrics import (
+    time_index,
+)
+from stealthsim.render.style import (
+    _CONE_POINTS,
+    _HEADING_MARKER,
+    COLORS,
+    SEEN_CMAP,
+)
+from stealthsim.world.world import CAMERA, World
+
+
+def _figure(world: World, figsize: tuple[float, float] | None, dpi: float, side: float) -> Figure:
+    """A constrained-layout figure on an Agg canvas, sized for the map plus ``side`` inches."""
+    if figsize is None:
+        long_side = 6.0
+        scale = long_side / max(world.width, world.height)
+        figsize = (
+            max(world.width * scale, 2.5) + side,
+            max(world.height * scale, 2.5) + 1.2,
+        )
+    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _map_axes(fig: Figure, world: World, ticks: bool = True) -> Axes:
+    ax = fig.add_subplot()
+    ax.set_xlim(0, world.width)
+    ax.set_ylim(0, world.height)
+    ax.set_aspect("equal")
+    ax.set_facecolor(COLORS["floor"])
+    if ticks:
+        ax.set_xlabel("x (cells)")
+        ax.set_ylabel("y (cells)")
+        ax.tick_params(labelsize=7)
+    else:
+        ax.set_xticks([])
+        ax.set_yticks([])
+    if max(world.width, world.height) <= 40:  # cell lines help on small maps only
+        ax.set_xticks(np.arange(0, world.width + 1), minor=True)
+        ax.set_yticks(np.arange(0, world.height + 1), minor=True)
+        ax.grid(which="minor", color=COLORS["grid"], linewidth=0.5)
+        ax.tick_params(which="minor", length=0)
+    return ax
+
+
+def _extent(world: World) -> tuple[float, float, float, float]:
+    return (0.0, float(world.width), 0.0, float(world.height))
+
+
+def _mask_image(
+    ax: Axes, world: World, mask: np.ndarray, color: str, alpha: float, zorder: float, **kw: Any
+) -> Any:
+    """Draw the True cells of a [H, W] mask in one colour (transparent elsewhere)."""
+    cmap = ListedColormap([(0, 0, 0, 0), to_rgba(color, alpha)])
+    return ax.imshow(
+        mask.astype(np.uint8),
+        cmap=cmap,
+        vmin=0,
+        vmax=1,
+        origin="lower",
+        extent=_extent(world),
+        interpolation="nearest",
+        zorder=zorder,
+        **kw,
+    )
+
+
+def _nice_length(span: float) -> int:
+    """A round scale-bar length near a fifth of ``span`` cells (1, 2, 5, 10, 20, 50, ...)."""
+    target = max(span / 5.0, 1.0)
+    base = 10 ** math.floor(math.log10(target))
+    for m in (1, 2, 5, 10):
+        if m * base >= target * 0.7:
+            return int(m * base)
+    return int(10 * base)
+
+
+def _scale_bar(ax: Axes, world: World) -> None:
+    n = _nice_length(world.width)
+    bar = AnchoredSizeBar(
+        ax.transData,
+        n,
+        f"{n} cell" + ("s" if n != 1 else ""),
+        loc="lower right",
+        pad=0.3,
+        borderpad=0.4,
+        sep=3,
+        frameon=True,
+        size_vertical=max(world.height / 120.0, 0.08),
+        fontproperties={"size": 7},
+    )
+    bar.patch.set_alpha(0.8)
+    bar.set_zorder(20)
+    bar.set_gid("scale-bar")
+    ax.add_artist(bar)
+
+
+def _wedge_polygon(x: float, y: float, radius: float, heading: float, fov: float) -> np.ndarray:
+    """float [k, 2]: outline of a view cone (a full disc for fov >= 360)."""
+    if fov >= 360.0:
+        a = np.radians(np.linspace(0.0, 360.0, _CONE_POINTS * 2))
+        return np.column_stack([x + radius * np.cos(a), y + radius * np.sin(a)])
+    a = np.radians(np.linspace(heading - fov / 2.0, heading + fov / 2.0, _CONE_POINTS))
+    arc = np.column_stack([x + radius * np.cos(a), y + radius * np.sin(a)])
+    return np.vstack([[x, y], arc, [x, y]])
+
+
+def _camera_sweep(world: World, e: int) -> tuple[float, float] | None:
+    """(from, to) degrees of a sweeping camera, ``None`` for a static one."""
+    if world.enemy_sweep is not None:
+        lo, hi = (float(v) for v in world.enemy_sweep[e])
+        return None if math.isnan(lo) else (lo, hi)
+    # a world file without its sweeps: the span of headings the camera takes
+    h = np.unwrap(np.radians(world.enemies[:, e, 2]))
+    lo, hi = float(np.degrees(h.min())), float(np.degrees(h.max()))
+    return None if hi - lo < 1e-6 else (lo, hi)
+
+
+def _guard_route(world: World, e: int) -> tuple[np.ndarray, str]:
+    """Waypoints (closed for loops) and mode of the guard that is enemy ``e``."""
+    if world.enemy_route is not None and world.enemy_route_mode is not None:
+        pts, mode = world.enemy_route[e], world.enemy_route_mode[e]
+        if len(pts):
+            if mode == "loop" and len(pts) > 2:
+                pts = np.vstack([pts, pts[:1]])
+            return pts, mode
+    # a world file without its routes: the positions the guard takes
+    return world.enemies[:, e, :2], "trace"
+
+
+def _wall_edges(walls: np.ndarray) -> np.ndarray:
+    """float [k, 2, 2]: the unit edges between wall and free cells (outside the map is free)."""
+    padded = np.pad(walls, 1)
+    # horizontal edges at y between rows y-1 and y, vertical ones at x between columns x-1 and x
+    hy, hx = np.nonzero(padded[1:, 1:-1] != padded[:-1, 1:-1])
+    vy, vx = np.nonzero(padded[1:-1, 1:] != padded[1:-1, :-1])
+    horizontal = np.stack([np.column_stack([hx, hy]), np.column_stack([hx + 1, hy])], axis=1)
+    vertical = np.stack([np.column_stack([vx, vy]), np.column_stack([vx, vy + 1])], axis=1)
+    return np.concatenate([horizontal, vertical]).astype(float)
+
+
+def _draw_wall_outlines(ax: Axes, world: World) -> None:
+    """The wall shapes' outlines, or the wall cells' edges when the shapes are unknown."""
+    style = {"color": COLORS["wall_edge"], "lw": 0.6, "alpha": 0.6, "zorder": 3.5}
+    if world.wall_outlines is None:
+        if world.walls.any():
+            ax.add_collection(LineCollection(_wall_edges(world.walls), **style, gid="wall-edges"))
+        return
+    for ring in world.wall_outlines:
+        ax.plot(ring[:, 0], ring[:, 1], **style, clip_on=True)
+
+
+def _draw_level(
+    ax: Axes,
+    world: World,
+    *,
+    t: int | None,
+    seen: str,
+    cones: bool = True,
+    enemies_at: int | None = None,
+    markers: bool = True,
+) -> list[Any]:
+    """Walls, seen cells, goal, start, cameras and guards; returns legend handles."""
+    handles: list[Any] = []
+    if seen == "heat" and world.horizon > 0:
+        share = world.seen_count / world.horizon
+        img = ax.imshow(
+            np.ma.masked_less_equal(share, 0.0),
+            cmap=SEEN_CMAP,
+            vmin=0.0,
+            vmax=1.0,
+            origin="lower",
+            extent=_extent(world),
+            interpolation="nearest",
+            alpha=0.85,
+            zorder=1,
+        )
+        cb = ax.get_figure().colorbar(img, ax=ax, shrink=0.7, pad=0.02)
+        cb.set_label("share of steps seen", fontsize=8)
+        cb.ax.tick_params(labelsize=7)
+        cb.ax.set_gid("colorbar-seen")
+        handles.append(patches.Patch(color=to_rgba("#f03b20", 0.8), label="seen (heat: how often)"))
+    elif seen == "step" and t is not None:
+        _mask_image(ax, world, world.fov[int(time_index(world, t))], COLORS["seen"], 0.55, 1)
+        handles.append(patches.Patch(color=to_rgba(COLORS["seen"], 0.55), label=f"seen at t={t}"))
+
+    _mask_image(ax, world, world.goal, COLORS["goal"], 0.35, 2)
+    _mask_image(ax, world, world.walls, COLORS["wall"], 1.0, 3)
+    handles.append(patches.Patch(color=COLORS["wall"], label="wall"))
+    _draw_wall_outlines(ax, world)
+    gx, gy = (float(v) for v in world.goal_xy)
+    ax.plot(
+        [gx], [gy], marker="*", ms=13, color=COLORS["goal"], mec="black", mew=0.6, ls="", zorder=9
+    )
+    if world.goal_radius > 0:
+        ax.add_patch(
+            patches.Circle(
+                (gx, gy),
+                world.goal_radius,
+                fill=False,
+                ec=COLORS["goal"],
+                lw=1.0,
+                ls=":",
+                zorder=9,
+            )
+        )
+    handles.append(
+        Line2D(
+            [], [], marker="*", ms=11, color=COLORS["goal"], mec="black", ls="", label="goal area"
+        )
+    )
+    sx, sy, sh = (int(v) for v in world.start)
+    ax.plot(
+        [sx + 0.5],
+        [sy + 0.5],
+        marker=_HEADING_MARKER[sh % 4],
+        ms=10,
+        color=COLORS["start"],
+        mec="white",
+        mew=0.8,
+        ls="",
+        zorder=9,
+    )
+    handles.append(
+        Line2D(
+            [],
+            [],
+            marker=_HEADING_MARKER[sh % 4],
+            ms=9,
+            color=COLORS["start"],
+            ls="",
+            label="start",
+        )
+    )
+
+    has_camera = has_guard = False
+    step = 0 if enemies_at is None else int(time_index(world, enemies_at))
+    for e in range(world.n_enemies):
+        x, y, h = (float(v) for v in world.enemies[step, e])
+        rng, fov = float(world.enemy_range[e]), float(world.enemy_fov[e])
+        if world.enemy_kind[e] == CAMERA:
+            has_camera = True
+            color = COLORS["camera"]
+            sweep = _camera_sweep(world, e)
+            if sweep is not None and enemies_at is None:
+                lo, hi = min(sweep), max(sweep)
+                span = min(hi - lo + fov, 360.0)
+                _add_cone(ax, _wedge_polygon(x, y, rng, (lo + hi) / 2.0, span), color, 0.08, "--")
+                _sweep_arc(ax, x, y, 0.65 * rng, sweep[0], sweep[1], color)
+            elif cones:
+                _add_cone(ax, _wedge_polygon(x, y, rng, h, fov), color, 0.10)
+            if markers:
+                ax.plot(
+                    [x], [y], marker="s", ms=7, color=color, mec="white", mew=0.8, ls="", zorder=10
+                )
+        else:
+            has_guard = True
+            color = COLORS["guard"]
+            route, mode = _guard_route(world, e)
+            ax.plot(
+                route[:, 0], route[:, 1], color=color, lw=1.0, ls=(0, (4, 3)), alpha=0.75, zorder=5
+            )
+            _route_arrows(ax, route, mode, color)
+            if cones and enemies_at is not None:
+                _add_cone(ax, _wedge_polygon(x, y, rng, h, fov), color, 0.10)
+            if markers:
+                ax.plot(
+                    [x], [y], marker="o", ms=7, color=color, mec="white", mew=0.8, ls="", zorder=10
+                )
+    if has_camera:
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="s",
+                ms=7,
+                color=COLORS["camera"],
+                ls="",
+                label="camera (cone / sweep)",
+            )
+        )
+    if has_guard:
+        handles.append(
+            Line2D(
+                [],
+                [],
+                marker="o",
+                ms=7,
+                color=COLORS["guard"],
+                ls=(0, (4, 3)),
+                lw=1.0,
+                label="guard (route, direction)",
+            )
+        )
+    return handles
+
+
+def _add_cone(ax: Axes, outline: np.ndarray, color: str, alpha: float, ls: str = "-") -> None:
+    """A view cone (or swept area): translucent fill, outline in the enemy's colour."""
+    ax.add_patch(
+        patches.Polygon(
+            outline, closed=True, fc=color, alpha=alpha, ec=color, ls=ls, lw=0.9, zorder=4
+        )
+    )
+
+
+def _sweep_arc(ax: Axes, x: float, y: float, r: float, a0: float, a1: float, color: str) -> None:
+    """The arc a sweeping camera's heading travels, with arrowheads at both turning points."""
+    a = np.radians(np.linspace(a0, a1, 40))
+    ax.plot(x + r * np.cos(a), y + r * np.sin(a), color=color, lw=1.0, zorder=6)
+    for end, before in ((a[-1], a[-3]), (a[0], a[2])):
+        ax.annotate(
+            "",
+            xy=(x + r * np.cos(end), y + r * np.sin(end)),
+            xytext=(x + r * np.cos(before), y + r * np.sin(before)),
+            arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.0, "mutation_scale": 9},
+            zorder=6,
+        )
+
+
+def _route_arrows(ax: Axes, route: np.ndarray, mode: str, color: str) -> None:
+    """Direction arrows at the middle of each route segment (both ways for pingpong)."""
+    if mode == "trace":  # no waypoints: arrows every so many steps along the recorded positions
+        idx = np.linspace(0, len(route) - 2, num=min(8, max(len(route) - 1, 0)), dtype=int)
+        segs = [(route[i], route[i + 1]) for i in np.unique(idx)]
+    else:
+        segs = list(zip(route[:-1], route[1:], strict=True))
+    style = "<|-|>" if mode == "pingpong" else "-|>"
+    for p, q in segs:
+        d = np.asarray(q, float) - np.asarray(p, float)
+        length = float(np.hypot(*d))
+        if length < 1e-9:
+            continue
+        mid = (np.asarray(p, float) + np.asarray(q, float)) / 2.0
+        u = d / length * min(0.45, length / 3.0)
+        ax.annotate(
+            "",
+            xy=mid + u,
+            xytext=mid - u,
+            arrowprops={"arrowstyle": style, "color": color, "lw": 1.1, "mutation_scale": 10},
+            zorder=6,
+        )
+
+
+def _finish(
+    fig: Figure, ax: Axes, world: World, handles: list[Any], title: str | None, legend: bool
+) -> None:
+    ax.set_title(title if title is not None else world.name, fontsize=10)
+    _scale_bar(ax, world)
+    if legend and handles:
+        fig.legend(handles=handles, loc="outside right upper", fontsize=7, frameon=False)
