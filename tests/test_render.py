@@ -320,3 +320,26 @@ def test_render_command_names_a_trajectory_that_cannot_be_drawn(write_level, tmp
         err = capsys.readouterr().err
         assert exc.value.code == 2 and err.count("\n") == 1
         assert err.startswith(f"error: {path}: ") and message in err
+
+
+def test_render_draws_from_the_world_alone():
+    import ast
+    from pathlib import Path
+
+    files = sorted(Path(render.__file__).parent.glob("*.py"))
+    assert {p.stem for p in files} >= {"map", "paths", "charts", "animate", "files", "style"}
+    for path in files:
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        modules = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        modules |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+        assert not {m for m in modules if m.split(".")[0] == "shapely"}, path
+        assert "stealthsim.world.geometry" not in modules, path  # the shapely geometry
+        assert "stealthsim.level" not in {m.rsplit(".", 1)[0] for m in modules}, path
+        reads_level = [
+            n.lineno
+            for n in ast.walk(tree)
+            if isinstance(n, ast.Attribute) and n.attr == "level"
+            and isinstance(n.value, ast.Name) and n.value.id in ("world", "w")
+        ]  # fmt: skip
+        assert not reads_level, f"{path}:{reads_level}: world.level"
+        assert len(path.read_text(encoding="utf-8").splitlines()) < 600, path
