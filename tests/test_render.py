@@ -11,8 +11,9 @@ from PIL import Image
 from typer.testing import CliRunner
 
 import stealthsim
-from stealthsim import render
+from stealthsim import metrics, render
 from stealthsim.errors import StealthsimError
+from stealthsim.render.animate import _Blitter
 from stealthsim.trajectory import Trajectory, save_trajectories
 from stealthsim.world import World
 
@@ -105,12 +106,30 @@ def test_a_step_shows_what_is_seen_then(yard):
         render.render_level(yard, t=-1)
 
 
-def test_a_world_without_its_level_file_still_draws(yard, tmp_path):
+@pytest.mark.parametrize("t", [None, 5])
+def test_a_world_file_draws_exactly_like_the_compiled_level(yard, tmp_path, t):
     yard.save(tmp_path / "yard.npz")
     world = World.load(tmp_path / "yard.npz")
+    assert world.level is None
+    compiled = render.render_level(yard, t=t, trajectories=[grid_path(WALK)], dpi=40)
+    loaded = render.render_level(world, t=t, trajectories=[grid_path(WALK)], dpi=40)
+    assert render.figure_bytes(loaded) == render.figure_bytes(compiled)
+    assert not by_gid(loaded, "wall-edges")  # the shapes' outlines, not the cells' edges
+
+
+def test_an_old_world_file_draws_its_walls_from_the_grid(yard, tmp_path):
+    yard.save(tmp_path / "yard.npz")
+    with np.load(tmp_path / "yard.npz") as data:  # as written before outlines and routes were kept
+        old = {k: data[k] for k in ("walls", "goal", "fov", "start", "enemies", "meta")}
+    np.savez_compressed(tmp_path / "old.npz", **old)
+    world = World.load(tmp_path / "old.npz")
     fig = render.render_level(world, trajectories=[grid_path(WALK)])
-    render.save_figure(fig, tmp_path / "npz.png", dpi=40)
-    assert (tmp_path / "npz.png").stat().st_size > 0
+    (edges,) = by_gid(fig, "wall-edges")
+    segments = np.array(edges.get_segments())
+    # the rect [5, 0, 1, 6] is the cells x = 5, y = 0..5: two sides of 6 edges, a top and a bottom
+    column = segments[(segments[:, :, 0] >= 5).all(axis=1) & (segments[:, :, 0] <= 6).all(axis=1)]
+    assert len(column) == 14
+    assert render.save_figure(fig, tmp_path / "old.png", dpi=40).stat().st_size > 0
 
 
 @pytest.mark.parametrize(("fmt", "magic"), [("png", b"\x89PNG"), ("svg", b"<?xml"),
@@ -135,11 +154,11 @@ def test_same_picture_same_bytes(yard, tmp_path):
 
 def test_heatmap_counts_runs_and_marks_detections(yard):
     runs = [grid_path(WALK), grid_path(WALK[:5], reason="caught"), RRT]
-    counts = render.visit_counts(yard, runs)
+    counts = metrics.visit_counts(yard, runs)
     assert counts[0, 0] == 3  # every run starts there
     assert counts[6, 3] == 1 and counts[5, 0] == 1  # only the full walk goes there
     assert counts[4, 0] == 2  # the full walk and the caught one, once each despite waiting
-    caught = render.end_counts(yard, runs, "caught")
+    caught = metrics.end_counts(yard, runs, "caught")
     assert caught.sum() == 2 and caught[4, 0] == 1
     fig = render.render_heatmap(yard, runs, overlay=[grid_path(WALK)])
     assert by_gid(fig, "visits") and by_gid(fig, "colorbar-visits")
@@ -221,7 +240,7 @@ def test_animation_runs_past_the_horizon(yard, tmp_path):
 
 
 def test_animation_frames_show_the_seen_cells_move(yard):
-    blit = render._Blitter(yard, [], 30, 5, 0, 11)
+    blit = _Blitter(yard, [], 30, 5, 0, 11)
     a = np.array(blit.frame(0))
     b = np.array(blit.frame(3))
     assert a.shape == b.shape and not np.array_equal(a, b)
@@ -247,12 +266,6 @@ def test_animation_rejects_bad_requests(yard, tmp_path):
         render.animate(yard, tmp_path / "film.avi")
     with pytest.raises(StealthsimError, match="range"):
         render.animate(yard, tmp_path / "film.gif", t0=5, t1=2)
-
-
-def test_bench_render_reports_seconds(yard):
-    result = render.bench_render(yard, frames=4)
-    assert result["animation_frames"] == 4 and result["still_seconds"] > 0
-    assert set(result) >= {"still_seconds", "animation_seconds", "seconds_per_frame"}
 
 
 def test_render_command_writes_picture_and_animation(yard, tmp_path, write_level):
@@ -307,3 +320,26 @@ def test_render_command_names_a_trajectory_that_cannot_be_drawn(write_level, tmp
         err = capsys.readouterr().err
         assert exc.value.code == 2 and err.count("\n") == 1
         assert err.startswith(f"error: {path}: ") and message in err
+
+
+def test_render_draws_from_the_world_alone():
+    import ast
+    from pathlib import Path
+
+    files = sorted(Path(render.__file__).parent.glob("*.py"))
+    assert {p.stem for p in files} >= {"map", "paths", "charts", "animate", "files", "style"}
+    for path in files:
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        modules = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        modules |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+        assert not {m for m in modules if m.split(".")[0] == "shapely"}, path
+        assert "stealthsim.world.geometry" not in modules, path  # the shapely geometry
+        assert "stealthsim.level" not in {m.rsplit(".", 1)[0] for m in modules}, path
+        reads_level = [
+            n.lineno
+            for n in ast.walk(tree)
+            if isinstance(n, ast.Attribute) and n.attr == "level"
+            and isinstance(n.value, ast.Name) and n.value.id in ("world", "w")
+        ]  # fmt: skip
+        assert not reads_level, f"{path}:{reads_level}: world.level"
+        assert len(path.read_text(encoding="utf-8").splitlines()) < 600, path
