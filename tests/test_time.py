@@ -259,7 +259,8 @@ guards:
 
 def test_env_renders_the_frame_the_agent_sees_beyond_the_horizon(monkeypatch):
     pytest.importorskip("gymnasium")
-    from stealthsim import envs, render
+    from stealthsim import envs
+    from stealthsim.render import map as render_map
 
     world = compile_text(ENV_LEVEL)
     assert (world.horizon, world.period) == (10, 3)
@@ -269,13 +270,13 @@ def test_env_renders_the_frame_the_agent_sees_beyond_the_horizon(monkeypatch):
     assert not np.array_equal(world.fov[seen_row], world.fov[t % world.horizon])
 
     drawn: list[np.ndarray] = []
-    original = render._mask_image
+    original = render_map._mask_image
 
     def record(ax, w, mask, *args, **kwargs):  # noqa: ANN001, ANN202
         drawn.append(np.array(mask, dtype=bool))
         return original(ax, w, mask, *args, **kwargs)
 
-    monkeypatch.setattr(render, "_mask_image", record)
+    monkeypatch.setattr(render_map, "_mask_image", record)
     env = envs.StealthEnv(world, render_mode="rgb_array")
     env.reset(options={"phase": t})
     frame = env.render()
