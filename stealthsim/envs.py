@@ -39,9 +39,10 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from stealthsim.agent.dynamics import CAUGHT, COLLISION, GOAL, OUTCOME_NAMES, world_period
+from stealthsim.agent.dynamics import world_period
 from stealthsim.agent.lockstep import encode_into, step_agents
 from stealthsim.agent.sensors import goal_cell, n_inputs, window_offsets
+from stealthsim.constants import CAUGHT, COLLISION, GOAL, OUTCOME_NAMES, Reason
 from stealthsim.errors import StealthsimError
 from stealthsim.world.world import World
 
@@ -243,7 +244,7 @@ class StealthEnv(gym.Env):
             False,
             np.array(self._path, dtype=float),
             list(self._actions),
-            reason="timeout",
+            reason=Reason.TIMEOUT.label,
         )
         fig = render.render_level(
             self.world,

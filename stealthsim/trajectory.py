@@ -19,11 +19,12 @@ from typing import Any
 
 import numpy as np
 
-from stealthsim.constants import ACTION_BY_NAME, ACTION_NAMES
+from stealthsim.constants import ACTION_BY_NAME, ACTION_NAMES, REASON_NAMES, Reason
 from stealthsim.errors import StealthsimError
 from stealthsim.io import read_json, write_json
 
-REASONS = ("goal", "caught", "collision", "timeout", "no_path")
+#: The ``reason`` values (:class:`~stealthsim.constants.Reason`).
+REASONS = REASON_NAMES
 
 
 @dataclass
@@ -52,7 +53,7 @@ class Trajectory:
     success: bool
     points: np.ndarray
     actions: list[int] | None = None
-    reason: str = "goal"
+    reason: str = Reason.GOAL.label
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -110,7 +111,8 @@ class Trajectory:
                     f"{bad} ({len(actions)} actions for {len(points)} points; "
                     "expected one per step between points)"
                 )
-        reason = data.get("reason", "goal" if data["success"] else "timeout")
+        default = Reason.GOAL if data["success"] else Reason.TIMEOUT
+        reason = data.get("reason", default.label)
         known = {"level", "method", "success", "steps", "points", "actions", "reason"}
         return cls(
             level=str(data["level"]),

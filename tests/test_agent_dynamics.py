@@ -6,17 +6,19 @@ import numpy as np
 import pytest
 from conftest import grid_world
 
-from stealthsim.agent.dynamics import (
+import stealthsim.constants as constants
+from stealthsim.agent.dynamics import reward, step_world, time_index
+from stealthsim.constants import (
     CAUGHT,
     COLLISION,
     GOAL,
     OK,
-    reward,
-    step_world,
-    time_index,
-    world_period,
+    Action,
+    Heading,
+    Outcome,
+    turn_left,
+    turn_right,
 )
-from stealthsim.constants import Action
 
 F, S, R, L = Action.FORWARD, Action.STAY, Action.RIGHT, Action.LEFT
 
@@ -73,14 +75,45 @@ def test_caught_reads_the_next_step_and_beats_goal():
     assert step_world(w, 0, 3, 1, 0, F).outcome == GOAL
 
 
+def test_turn_helpers_are_the_turns_of_the_dynamics():
+    w = open_world()
+    for h in Heading:
+        left, right = turn_left(int(h)), turn_right(int(h))
+        assert turn_right(left) == h == turn_left(right)
+        assert step_world(w, 0, 1, 1, int(h), L).heading == left
+        assert step_world(w, 0, 1, 1, int(h), R).heading == right
+    assert [turn_left(int(h)) for h in Heading] == [1, 2, 3, 0]  # east -> north -> west ...
+    assert [turn_right(int(h)) for h in Heading] == [3, 0, 1, 2]  # east -> south -> west ...
+
+
+def test_integer_codes_have_tables_both_ways():
+    assert constants.OUTCOME_NAMES == ("ok", "goal", "collision", "caught")
+    assert (OK, GOAL, COLLISION, CAUGHT) == tuple(Outcome) == (0, 1, 2, 3)
+    assert constants.REASON_NAMES == ("goal", "caught", "collision", "timeout", "no_path")
+    assert constants.ENEMY_KIND_NAMES == ("camera", "guard")
+    assert (constants.CAMERA, constants.GUARD) == (0, 1)
+    for names, by_name in (
+        (constants.HEADING_NAMES, constants.HEADING_BY_NAME),
+        (constants.ACTION_NAMES, constants.ACTION_BY_NAME),
+        (constants.REASON_NAMES, constants.REASON_BY_NAME),
+    ):
+        assert [names[by_name[n]] for n in names] == list(names)
+    reasons = {constants.REASON_NAMES[r] for r in constants.REASON_OF_OUTCOME.values()}
+    assert reasons == {"goal", "collision", "caught"}
+    for h in Heading:  # FORWARD's cell step turns with the heading
+        dx, dy = int(constants.HEADING_DX[h]), int(constants.HEADING_DY[h])
+        nh = turn_left(int(h))
+        assert (int(constants.HEADING_DX[nh]), int(constants.HEADING_DY[nh])) == (-dy, dx)
+
+
 def test_time_beyond_the_horizon():
     assert [time_index(t, 10, 10) for t in (0, 9, 10, 11, 25)] == [0, 9, 0, 1, 5]
     # with a period of 4 inside a horizon of 10, steps >= 10 repeat steps 6..9
     assert [time_index(t, 10, 4) for t in (9, 10, 11, 13, 14)] == [9, 6, 7, 9, 6]
     w = open_world(np.zeros((12, 4, 6), dtype=bool))
-    assert world_period(w) == 12
+    assert w.period == 12
     w.meta["period"] = 3
-    assert world_period(w) == 3
+    assert w.period == 3
     for bad in (0, 13, 2.5, True, "3"):
         w.meta["period"] = bad
-        assert world_period(w) == 12
+        assert w.period == 12

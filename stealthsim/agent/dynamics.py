@@ -31,12 +31,19 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
-from stealthsim.constants import HEADING_DX, HEADING_DY, Action
+from stealthsim.constants import (
+    CAUGHT,
+    COLLISION,
+    GOAL,
+    HEADING_DX,
+    HEADING_DY,
+    OK,
+    OUTCOME_NAMES,
+    Action,
+    turn_left,
+    turn_right,
+)
 from stealthsim.world.world import World
-
-#: Step outcomes.
-OK, GOAL, COLLISION, CAUGHT = 0, 1, 2, 3
-OUTCOME_NAMES = ("ok", "goal", "collision", "caught")
 
 #: Reward values of the paper's Fig. 5.
 REWARD_GOAL = 1.0
@@ -51,6 +58,8 @@ _DY = HEADING_DY
 _FORWARD = int(Action.FORWARD)
 _RIGHT = int(Action.RIGHT)
 _LEFT = int(Action.LEFT)
+_turn_left = nb.njit(cache=True)(turn_left)
+_turn_right = nb.njit(cache=True)(turn_right)
 
 
 def world_period(world: World) -> int:
@@ -93,9 +102,9 @@ def step(walls, goal, fov, horizon, period, t, x, y, heading, action):  # noqa: 
         if nx < 0 or ny < 0 or ny >= walls.shape[0] or nx >= walls.shape[1] or walls[ny, nx]:
             return x, y, heading, COLLISION
     elif action == _RIGHT:
-        h = (heading + 3) % 4
+        h = _turn_right(heading)
     elif action == _LEFT:
-        h = (heading + 1) % 4
+        h = _turn_left(heading)
     if fov[time_index(t + 1, horizon, period), ny, nx]:
         return nx, ny, h, CAUGHT
     if goal[ny, nx]:

@@ -17,6 +17,7 @@ import numpy as np
 
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.replay import entry_phases, simulate, waits_for_guards
+from stealthsim.constants import Reason
 from stealthsim.intervals import success_summary
 from stealthsim.planners.search import entry_safety
 from stealthsim.world.world import World
@@ -79,7 +80,8 @@ def markdown_table(result: dict[str, Any], title: str) -> str:
         for lv in block["levels"]:
             s = lv["success"]
             lo, hi = s["interval"]
-            fails = ", ".join(f"{n} {k}" for k, n in lv["reasons"].items() if k != "goal") or "-"
+            failed = {k: n for k, n in lv["reasons"].items() if k != Reason.GOAL.label}
+            fails = ", ".join(f"{n} {k}" for k, n in failed.items()) or "-"
             safe = "-" if s["safe_success_rate"] is None else f"{s['safe_success_rate']:.0%}"
             lines.append(
                 f"| {name} | {lv['level']} | {s['success_rate']:.0%} ({lo:.0%}-{hi:.0%}) | {safe} "

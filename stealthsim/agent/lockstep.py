@@ -13,17 +13,9 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import (
-    CAUGHT,
-    COLLISION,
-    GOAL,
-    goal_dist2,
-    reward,
-    shaped_reward,
-    step,
-    time_index,
-)
+from stealthsim.agent.dynamics import goal_dist2, reward, shaped_reward, step, time_index
 from stealthsim.agent.sensors import encode_active
+from stealthsim.constants import CAUGHT, COLLISION, GOAL
 
 
 @nb.njit(cache=True)

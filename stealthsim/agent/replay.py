@@ -17,22 +17,13 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import (
-    CAUGHT,
-    COLLISION,
-    GOAL,
-    step,
-    time_index,
-    world_period,
-)
+from stealthsim.agent.dynamics import step, time_index, world_period
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
 from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
+from stealthsim.constants import GUARD, NO_OUTCOME, REASON_NAMES, REASON_OF_OUTCOME, Reason
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
-
-REASON_OF_OUTCOME = {GOAL: "goal", COLLISION: "collision", CAUGHT: "caught"}
-_TIMEOUT = -1
 
 
 @nb.njit(cache=True, error_model="numpy")
@@ -66,13 +57,14 @@ def replay_greedy(
 
     Returns ``(cells int64 [R, max_steps + 1, 3], actions int64 [R, max_steps], length int64 [R],
     outcome int64 [R])``: visited (x, y, heading), actions taken, steps taken and the final outcome
-    (:data:`~stealthsim.agent.dynamics.GOAL`, ``COLLISION``, ``CAUGHT`` or -1 for timeout).
+    (:data:`~stealthsim.constants.GOAL`, ``COLLISION``, ``CAUGHT`` or
+    :data:`~stealthsim.constants.NO_OUTCOME` for a timeout).
     """
     runs = phases.shape[0]
     cells = np.zeros((runs, max_steps + 1, 3), np.int64)
     actions = np.zeros((runs, max_steps), np.int64)
     length = np.zeros(runs, np.int64)
-    outcome = np.full(runs, -1, np.int64)
+    outcome = np.full(runs, NO_OUTCOME, np.int64)
     idx = np.empty(w_in.shape[0], np.int32)
     hid = np.empty(b_hid.shape[0], np.float32)
     q = np.empty(4, np.float32)
@@ -170,12 +162,12 @@ def simulate(
         n = int(length[r])
         t = phases[r] + np.arange(n + 1)
         pts = np.column_stack([t, cells[r, : n + 1, 0] + 0.5, cells[r, : n + 1, 1] + 0.5])
-        reason = REASON_OF_OUTCOME.get(int(outcome[r]), "timeout")
+        reason = REASON_NAMES[REASON_OF_OUTCOME.get(int(outcome[r]), Reason.TIMEOUT)]
         out.append(
             Trajectory(
                 level=world.name,
                 method="qcon",
-                success=reason == "goal",
+                success=reason == Reason.GOAL.label,
                 points=pts.astype(float),
                 actions=[int(a) for a in actions[r, :n]],
                 reason=reason,
@@ -198,8 +190,6 @@ def waits_for_guards(world: World, trajectory: Trajectory, min_wait: int = 3) ->
     ``guard`` (enemy index), ``closest`` (closest guard distance during the wait),
     ``off_line`` (whether the cell lies off the guard's own track, i.e. in an alcove or aside).
     """
-    from stealthsim.world.world import GUARD
-
     pts = np.asarray(trajectory.points)
     if len(pts) < min_wait + 1:
         return []

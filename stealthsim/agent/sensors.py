@@ -43,7 +43,7 @@ import numba as nb
 import numpy as np
 
 from stealthsim.agent.dynamics import time_index
-from stealthsim.constants import HEADING_DX, HEADING_DY
+from stealthsim.constants import HEADING_DX, HEADING_DY, Heading
 from stealthsim.world.world import World
 
 #: Sensor bit of each heading index (0 east, 1 north, 2 west, 3 south) in the paper's E, W, S, N.
@@ -80,10 +80,10 @@ def window_offsets(view: int = 5, world_aligned: bool = False) -> np.ndarray:
     if view < 1 or view % 2 == 0:
         raise ValueError(f"view must be an odd number of cells >= 1, got {view}")
     r = view // 2
-    forward = np.array([[1, 0], [0, 1], [-1, 0], [0, -1]], dtype=np.int64)
     out = np.zeros((4, view * view, 2), dtype=np.int64)
     for h in range(4):
-        fx, fy = forward[1 if world_aligned else h]
+        fh = Heading.NORTH if world_aligned else h
+        fx, fy = int(HEADING_DX[fh]), int(HEADING_DY[fh])
         rx, ry = fy, -fx  # the agent's right: forward turned clockwise
         for row in range(view):
             for col in range(view):

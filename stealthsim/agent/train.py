@@ -34,7 +34,7 @@ import numba as nb
 import numpy as np
 
 from stealthsim.agent.config import START_PHASES, TARGET_MAPS, TrainConfig  # noqa: F401
-from stealthsim.agent.dynamics import CAUGHT, GOAL, OK, potential, world_period
+from stealthsim.agent.dynamics import potential, world_period
 from stealthsim.agent.lockstep import advance
 from stealthsim.agent.qcon import (
     QconModel,
@@ -53,6 +53,7 @@ from stealthsim.agent.sensors import (
     soon_seen,
     window_offsets,
 )
+from stealthsim.constants import CAUGHT, GOAL, OK, EpochStat
 from stealthsim.errors import StealthsimError
 from stealthsim.world.world import World
 
@@ -208,9 +209,12 @@ def boltzmann(q, temperature, u):  # noqa: ANN001
     return 3
 
 
-#: Columns of the per-agent statistics returned by :func:`run_epoch`.
-STAT_STEPS, STAT_REWARD, STAT_COLLISIONS, STAT_CAUGHT, STAT_RESTARTS, STAT_REACHED = range(6)
-N_STATS = 6
+#: Columns of the per-agent statistics returned by :func:`run_epoch`
+#: (:class:`~stealthsim.constants.EpochStat`, as plain ints for the kernel).
+STAT_STEPS, STAT_REWARD, STAT_COLLISIONS, STAT_CAUGHT, STAT_RESTARTS, STAT_REACHED = (
+    int(s) for s in EpochStat
+)
+N_STATS = len(EpochStat)
 #: ``trace`` argument of :func:`run_epoch` that records nothing.
 NO_TRACE = np.zeros((0, 0, 6), dtype=np.int64)
 

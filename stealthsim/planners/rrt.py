@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
+from stealthsim.constants import Reason
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
@@ -123,7 +124,7 @@ class RrtResult:
             self.success,
             np.asarray(points, float),
             None,
-            reason="goal" if self.success else "no_path",
+            reason=(Reason.GOAL if self.success else Reason.NO_PATH).label,
             extra=extra,
         )
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from stealthsim.constants import HEADING_DX, HEADING_DY, Action
+from stealthsim.constants import HEADING_DX, HEADING_DY, Action, Reason, turn_left, turn_right
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
 
@@ -79,11 +79,13 @@ class SearchResult:
         if not self.solvable or self.states is None or self.actions is None:
             x, y, _ = self.start
             points = np.array([[0.0, x + 0.5, y + 0.5]])
-            return Trajectory(level, "optimal", False, points, [], reason="no_path")
+            return Trajectory(level, "optimal", False, points, [], reason=Reason.NO_PATH.label)
         points = np.column_stack(
             [self.states[:, 0], self.states[:, 1] + 0.5, self.states[:, 2] + 0.5]
         ).astype(float)
-        return Trajectory(level, "optimal", True, points, list(self.actions), reason="goal")
+        return Trajectory(
+            level, "optimal", True, points, list(self.actions), reason=Reason.GOAL.label
+        )
 
 
 def _shift_slices(dx: int, dy: int, h: int, w: int) -> tuple[tuple[slice, slice], ...]:
@@ -215,10 +217,10 @@ def _backtrack(frames: list[np.ndarray], goal: np.ndarray) -> tuple[np.ndarray, 
                 px, py, ph = x - int(HEADING_DX[heading]), y - int(HEADING_DY[heading]), heading
             elif action == Action.STAY:
                 px, py, ph = x, y, heading
-            elif action == Action.RIGHT:  # heading = previous - 1
-                px, py, ph = x, y, (heading + 1) % 4
-            else:  # LEFT: heading = previous + 1
-                px, py, ph = x, y, (heading - 1) % 4
+            elif action == Action.RIGHT:  # heading = turn_right(previous)
+                px, py, ph = x, y, turn_left(heading)
+            else:  # LEFT: heading = turn_left(previous)
+                px, py, ph = x, y, turn_right(heading)
             if 0 <= px < w and 0 <= py < h and prev[py, px] & _BIT[ph]:
                 break
         else:  # pragma: no cover - a reachable state always has a reachable predecessor

@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 import stealthsim
-from stealthsim.constants import HEADING_BY_NAME
+from stealthsim.constants import CAMERA, GUARD, HEADING_BY_NAME
 from stealthsim.errors import LevelError, Problem
 from stealthsim.level import Level, LevelSource, read_source, validate_source
 from stealthsim.world.checks import (
@@ -20,7 +20,7 @@ from stealthsim.world.checks import (
 from stealthsim.world.enemies import enemy_poses
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
-from stealthsim.world.world import CAMERA, GUARD, World
+from stealthsim.world.world import World
 
 
 def check_source(source: LevelSource, warnings: list[Problem] | None = None) -> Level:

@@ -15,14 +15,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from stealthsim.constants import CAMERA as CAMERA  # re-exported: the kinds live in constants
+from stealthsim.constants import GUARD as GUARD
 from stealthsim.errors import StealthsimError
 from stealthsim.io import read_npz, write_atomic
 
 if TYPE_CHECKING:
     from stealthsim.level.schema import Level
-
-#: Enemy kind codes in ``World.enemy_kind``.
-CAMERA, GUARD = 0, 1
 
 
 @dataclass(eq=False)
