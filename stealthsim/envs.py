@@ -39,7 +39,6 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from stealthsim.agent.dynamics import world_period
 from stealthsim.agent.lockstep import encode_into, step_agents
 from stealthsim.agent.sensors import goal_cell, n_inputs, window_offsets
 from stealthsim.constants import CAUGHT, COLLISION, GOAL, OUTCOME_NAMES, Reason
@@ -88,7 +87,7 @@ class _Core:
         self.offsets = window_offsets(view, world_aligned)
         self.n_in = n_inputs(view)
         self.horizon = w.horizon
-        self.period = world_period(w)
+        self.period = w.period
         self.start = np.asarray(w.start, dtype=np.int64)[:3].copy()
         self.goal_xy = np.asarray(w.goal_xy, dtype=np.float64)
         self.goal_cell = np.array(goal_cell(w), dtype=np.int64)

@@ -18,7 +18,7 @@ player's position at world step ``t``, ``e`` an enemy, and ``L`` the path's spac
 Per-step sums run over the whole steps ``t0 <= t < t_end`` (each segment contributes its start,
 as in the tool); positions between a trajectory's points are interpolated linearly, so continuous
 RRT paths and cell-centre grid paths are measured alike. World time beyond the compiled horizon
-repeats the enemies' cycle exactly as the agent's dynamics do (:func:`time_index`).
+repeats the enemies' cycle exactly as the agent's dynamics do (:meth:`World.time_index`).
 
 Visibility is never re-derived here: seen cells come from ``World.fov`` and the per-enemy views
 and sight lines from :mod:`stealthsim.world.visibility`.
@@ -97,18 +97,10 @@ _NEAR_DY = np.array([d[1] for d in _NEAR], dtype=np.int64)
 
 
 # -- time and sampling -----------------------------------------------------------------------------
-def world_period(world: World) -> int:
-    """The enemies' cycle used beyond the horizon (:attr:`World.period`)."""
-    return world.period
-
-
-def time_index(world: World, t: np.ndarray | int) -> np.ndarray | int:
-    """Row of ``world.fov`` / ``world.enemies`` showing world step(s) ``t >= 0``.
-
-    :meth:`World.time_index`, the one time rule (steps beyond the horizon ``T`` repeat the last
-    ``period`` steps).
-    """
-    return world.time_index(t)
+# The time rule is World.time_index (stealthsim.world.timing): these two names are that method and
+# property themselves, not copies, kept while callers outside metrics still import them.
+world_period = World.period.fget
+time_index = World.time_index
 
 
 @dataclass

@@ -7,7 +7,7 @@ import pytest
 from conftest import grid_world
 
 import stealthsim.constants as constants
-from stealthsim.agent.dynamics import reward, step_world, time_index
+from stealthsim.agent.dynamics import reward, step_world
 from stealthsim.constants import (
     CAUGHT,
     COLLISION,
@@ -19,6 +19,7 @@ from stealthsim.constants import (
     turn_left,
     turn_right,
 )
+from stealthsim.world.timing import frame_index
 
 F, S, R, L = Action.FORWARD, Action.STAY, Action.RIGHT, Action.LEFT
 
@@ -107,9 +108,9 @@ def test_integer_codes_have_tables_both_ways():
 
 
 def test_time_beyond_the_horizon():
-    assert [time_index(t, 10, 10) for t in (0, 9, 10, 11, 25)] == [0, 9, 0, 1, 5]
+    assert [frame_index(t, 10, 10) for t in (0, 9, 10, 11, 25)] == [0, 9, 0, 1, 5]
     # with a period of 4 inside a horizon of 10, steps >= 10 repeat steps 6..9
-    assert [time_index(t, 10, 4) for t in (9, 10, 11, 13, 14)] == [9, 6, 7, 9, 6]
+    assert [frame_index(t, 10, 4) for t in (9, 10, 11, 13, 14)] == [9, 6, 7, 9, 6]
     w = open_world(np.zeros((12, 4, 6), dtype=bool))
     assert w.period == 12
     w.meta["period"] = 3

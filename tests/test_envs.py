@@ -159,6 +159,56 @@ def test_rgb_array_frames(write_level):
     assert frame.std() > 0  # not a blank image
 
 
+# T = 10 > P = 3: a guard walking 1.5 cells and back at 1 per step (period 3)
+ENV_TIME_LEVEL = """
+version: 1
+name: env-time
+size: [10, 8]
+horizon: 10
+start: {at: [0.5, 6.5], heading: east}
+goal: {at: [9.5, 7.5], radius: 1.0}
+guards:
+  - path: [[1.5, 1.5], [3.0, 1.5]]
+    speed: 1.0
+    mode: pingpong
+    range: 2
+"""
+
+
+def test_env_renders_the_frame_the_agent_sees_beyond_the_horizon(write_level, monkeypatch):
+    from stealthsim import render
+
+    world = load_level(write_level(ENV_TIME_LEVEL))
+    assert (world.horizon, world.period) == (10, 3)
+    t = 10
+    row = world.time_index(t)  # the time rule: T - P + (t - T) mod P
+    assert row == 10 - 3 + (10 - 10) % 3 == 7
+    assert not np.array_equal(world.fov[row], world.fov[t % world.horizon])
+
+    # the agent's enemy sensors at t = 10 read frame 7, not frame 0
+    enemy_bits = slice(26, 52)
+    free = [(int(x), int(y)) for y, x in np.argwhere(~world.walls)]
+    at_t = {c: sense(world, t, *c, 0)[enemy_bits] for c in free}
+    assert all(np.array_equal(at_t[c], sense(world, row, *c, 0)[enemy_bits]) for c in free)
+    assert any(not np.array_equal(at_t[c], sense(world, 0, *c, 0)[enemy_bits]) for c in free)
+
+    drawn: list[np.ndarray] = []
+    original = render._mask_image
+
+    def record(ax, w, mask, *args, **kwargs):  # noqa: ANN001, ANN202
+        drawn.append(np.array(mask, dtype=bool))
+        return original(ax, w, mask, *args, **kwargs)
+
+    monkeypatch.setattr(render, "_mask_image", record)
+    env = StealthEnv(world, render_mode="rgb_array")
+    env.reset(options={"phase": t})
+    frame = env.render()
+    assert frame is not None and frame.ndim == 3
+    assert any(np.array_equal(m, world.fov[row]) for m in drawn)
+    assert not any(np.array_equal(m, world.fov[t % world.horizon]) for m in drawn)
+    env.close()
+
+
 def test_bad_arguments_are_user_errors(write_level):
     world = load_level(write_level(CORRIDOR))
     with pytest.raises(StealthsimError):

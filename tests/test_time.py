@@ -12,14 +12,13 @@ import json
 import numpy as np
 import pytest
 
-from stealthsim.agent import dynamics
-from stealthsim.agent.dynamics import OUTCOME_NAMES, step_world, world_period
+from stealthsim.agent.dynamics import step_world
 from stealthsim.cli import main
+from stealthsim.constants import OUTCOME_NAMES
 from stealthsim.level import read_source, validate_source
-from stealthsim.metrics import time_index as metrics_time_index
-from stealthsim.metrics import world_period as metrics_world_period
 from stealthsim.world import World, compile_level, load_world
 from stealthsim.world.checks import time_plan
+from stealthsim.world.timing import frame_index, frame_indices
 
 # A guard walking a pingpong route of 7 cells at 0.5 per step: period 2 * 7 / 0.5 = 28 steps, and
 # a camera sweeping with period 4: the common period is lcm(28, 4) = 28 > the horizon 10.
@@ -184,21 +183,24 @@ def test_world_time_index_is_the_numba_kernel_formula(make_grid_world, horizon):
     for period in [*range(1, horizon + 3), None, True, 0, -3, 2.0]:
         world = hand_world(make_grid_world, horizon, period)
         p = world.period
-        assert p == metrics_world_period(world) == world_period(world)
         assert 1 <= p <= horizon
         if isinstance(period, int) and not isinstance(period, bool) and 1 <= period <= horizon:
             assert p == period
         else:
             assert p == horizon
-        kernel = np.array([dynamics.time_index(int(s), horizon, p) for s in t])
+        # the rule as stated: its own frame before T, then the last P frames over and over
+        stated = np.where(t < horizon, t, horizon - p + (t - horizon) % p)
+        kernel = np.array([frame_index(int(s), horizon, p) for s in t])
+        np.testing.assert_array_equal(kernel, stated)
+        np.testing.assert_array_equal(frame_indices(t, horizon, p), kernel)
         rows = world.time_index(t)
         assert rows.dtype == np.int64 and rows.shape == t.shape
         np.testing.assert_array_equal(rows, kernel)
-        np.testing.assert_array_equal(metrics_time_index(world, t), kernel)
         np.testing.assert_array_equal(world.time_index(t.reshape(-1, 1)), kernel.reshape(-1, 1))
+        np.testing.assert_array_equal(world.time_index(t.tolist()), kernel)
         for s in (0, horizon - 1, horizon, 3 * horizon + 1, int(t[-1])):
             got = world.time_index(s)
-            assert type(got) is int and got == dynamics.time_index(s, horizon, p)
+            assert type(got) is int and got == frame_index(s, horizon, p)
             assert world.time_index(np.int64(s)) == got
         assert 0 <= rows.min() and rows.max() < horizon
 
@@ -237,52 +239,6 @@ def test_world_files_without_the_new_keys_still_load(tmp_path, period, exact_ste
     assert back.horizon == 10
     assert back.exact_steps == exact_steps
     assert back.period == (period if exact_steps is None else 10)
-
-
-# -- the Gymnasium environment -------------------------------------------------------------------
-
-# T = 10 > P = 3: a guard walking 1.5 cells and back at 1 per step (period 3)
-ENV_LEVEL = """\
-version: 1
-name: env-time
-size: [10, 8]
-horizon: 10
-start: {at: [0.5, 6.5], heading: east}
-goal: {at: [9.5, 7.5], radius: 1.0}
-guards:
-  - path: [[1.5, 1.5], [3.0, 1.5]]
-    speed: 1.0
-    mode: pingpong
-    range: 2
-"""
-
-
-def test_env_renders_the_frame_the_agent_sees_beyond_the_horizon(monkeypatch):
-    pytest.importorskip("gymnasium")
-    from stealthsim import envs, render
-
-    world = compile_text(ENV_LEVEL)
-    assert (world.horizon, world.period) == (10, 3)
-    t = 10
-    seen_row = dynamics.time_index(t, world.horizon, world_period(world))
-    assert seen_row == world.time_index(t) == 7 != t % world.horizon
-    assert not np.array_equal(world.fov[seen_row], world.fov[t % world.horizon])
-
-    drawn: list[np.ndarray] = []
-    original = render._mask_image
-
-    def record(ax, w, mask, *args, **kwargs):  # noqa: ANN001, ANN202
-        drawn.append(np.array(mask, dtype=bool))
-        return original(ax, w, mask, *args, **kwargs)
-
-    monkeypatch.setattr(render, "_mask_image", record)
-    env = envs.StealthEnv(world, render_mode="rgb_array")
-    env.reset(options={"phase": t})
-    frame = env.render()
-    assert frame is not None and frame.ndim == 3
-    assert any(np.array_equal(m, world.fov[seen_row]) for m in drawn)
-    assert not any(np.array_equal(m, world.fov[0]) for m in drawn)
-    env.close()
 
 
 def test_shipped_levels_are_exact_at_every_step():

@@ -9,11 +9,10 @@ step and the world moves on to ``t + 1``:
   (``fov[t + 1, y, x]``); else :data:`GOAL` if that cell is in the goal area; else :data:`OK`.
   Collision and caught take precedence over goal: a caught player did not make it.
 
-World time beyond the compiled horizon ``T`` continues periodically (:func:`time_index`): with the
-enemies' common period ``P`` (``world.meta["period"]``, when the compiler found one and ``P <= T``)
-step ``t >= T`` shows the same picture as ``T - P + (t - T) mod P``, which is exact because the
-world repeats with period ``P``; without a known period the whole horizon is taken as the cycle
-(``t mod T``). Trajectories keep the absolute time ``t``; index ``fov`` with :func:`time_index`.
+World time beyond the compiled horizon ``T`` continues periodically by the one time rule,
+:func:`stealthsim.world.timing.frame_index` (``World.time_index`` in Python): with the cycle
+``P =`` :attr:`World.period <stealthsim.world.world.World.period>` step ``t >= T`` shows the same
+picture as ``T - P + (t - T) mod P``. Trajectories keep the absolute time ``t``.
 
 The reward is the paper's Fig. 5: +1 on reaching the goal, -1 on a collision or a sighting;
 otherwise +0.02 for FORWARD and -0.015 for the other actions, plus 0.6 if the Euclidean distance
@@ -43,6 +42,7 @@ from stealthsim.constants import (
     turn_left,
     turn_right,
 )
+from stealthsim.world.timing import frame_index
 from stealthsim.world.world import World
 
 #: Reward values of the paper's Fig. 5.
@@ -61,18 +61,11 @@ _LEFT = int(Action.LEFT)
 _turn_left = nb.njit(cache=True)(turn_left)
 _turn_right = nb.njit(cache=True)(turn_right)
 
-
-def world_period(world: World) -> int:
-    """The cycle used beyond the horizon, :attr:`World.period` (the ``period`` of :func:`step`)."""
-    return world.period
-
-
-@nb.njit(cache=True)
-def time_index(t, horizon, period):  # noqa: ANN001
-    """Index into ``fov`` of world step ``t`` (``t >= 0``), repeating the last ``period`` steps."""
-    if t < horizon:
-        return t
-    return horizon - period + (t - horizon) % period
+# Old names of the time rule, kept only for callers outside this change (agent/__init__.py,
+# agent/bench.py and their tests): the same objects, not copies. Use ``World.period`` and
+# ``stealthsim.world.timing.frame_index`` (``World.time_index`` in Python).
+world_period = World.period.fget
+time_index = frame_index
 
 
 @nb.njit(cache=True)
@@ -86,7 +79,7 @@ def step(walls, goal, fov, horizon, period, t, x, y, heading, action):  # noqa: 
     fov : bool [>= horizon, H, W]
         Seen cells per step.
     horizon, period
-        Compiled horizon T and the cycle beyond it (:func:`world_period`).
+        Compiled horizon T and the cycle beyond it (:attr:`World.period`).
     t, x, y, heading, action
         Current step, cell, heading index and :class:`~stealthsim.constants.Action`.
 
@@ -105,7 +98,7 @@ def step(walls, goal, fov, horizon, period, t, x, y, heading, action):  # noqa: 
         h = _turn_right(heading)
     elif action == _LEFT:
         h = _turn_left(heading)
-    if fov[time_index(t + 1, horizon, period), ny, nx]:
+    if fov[frame_index(t + 1, horizon, period), ny, nx]:
         return nx, ny, h, CAUGHT
     if goal[ny, nx]:
         return nx, ny, h, GOAL
@@ -195,7 +188,7 @@ def step_world(world: World, t: int, x: int, y: int, heading: int, action: int) 
         world.goal,
         world.fov,
         world.horizon,
-        world_period(world),
+        world.period,
         int(t),
         int(x),
         int(y),

@@ -13,9 +13,10 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import goal_dist2, reward, shaped_reward, step, time_index
+from stealthsim.agent.dynamics import goal_dist2, reward, shaped_reward, step
 from stealthsim.agent.sensors import encode_active
 from stealthsim.constants import CAUGHT, COLLISION, GOAL
+from stealthsim.world.timing import frame_index
 
 
 @nb.njit(cache=True)
@@ -145,7 +146,7 @@ def encode_into(walls, goal, fov, horizon, period, goal_cell, offsets, t, x, y, 
     m = encode_active(
         walls,
         goal,
-        fov[time_index(t, horizon, period)],
+        fov[frame_index(t, horizon, period)],
         x,
         y,
         h,

@@ -2,8 +2,8 @@
 
 A greedy policy is deterministic, so runs differ only by the world time at which the player enters
 the level: run ``i`` of ``N`` enters at step ``floor(i * P / N)`` where ``P`` is the enemies' cycle
-(:func:`~stealthsim.agent.dynamics.world_period`: the common period of all enemies when the
-compiler found one, else the compiled horizon). Run 0 enters at step 0. A run ends
+(:attr:`World.period <stealthsim.world.world.World.period>`: the common period of all enemies
+when the compiler found one, else the compiled horizon). Run 0 enters at step 0. A run ends
 
 * at the goal (``reason="goal"``, success);
 * at the first collision or sighting (``"collision"`` / ``"caught"``): no failure spots here, the
@@ -17,7 +17,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import step, time_index, world_period
+from stealthsim.agent.dynamics import step
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
 from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
 from stealthsim.constants import GUARD, NO_OUTCOME, REASON_NAMES, REASON_OF_OUTCOME, Reason
@@ -114,8 +114,7 @@ def replay_greedy(
 
 def entry_phases(world: World, runs: int) -> np.ndarray:
     """World steps at which the ``runs`` replays enter: spread evenly over the enemies' cycle."""
-    period = world_period(world)
-    return (np.arange(runs, dtype=np.int64) * period) // runs
+    return (np.arange(runs, dtype=np.int64) * world.period) // runs
 
 
 def simulate(
@@ -193,7 +192,6 @@ def waits_for_guards(world: World, trajectory: Trajectory, min_wait: int = 3) ->
     pts = np.asarray(trajectory.points)
     if len(pts) < min_wait + 1:
         return []
-    period = world_period(world)
     guards = [g for g in range(world.n_enemies) if world.enemy_kind[g] == GUARD]
     track = {g: world.enemies[:, g, :2] for g in guards}
     events = []
@@ -204,7 +202,7 @@ def waits_for_guards(world: World, trajectory: Trajectory, min_wait: int = 3) ->
             j += 1
         if j - k >= min_wait and j < len(pts) - 1:  # a wait, followed by a move
             x, y = pts[k, 1], pts[k, 2]
-            ts = [time_index(int(t), world.horizon, period) for t in pts[k : j + 1, 0]]
+            ts = world.time_index(pts[k : j + 1, 0].astype(np.int64))
             for g in guards:
                 pos = world.enemies[ts, g, :2]
                 dist = np.hypot(pos[:, 0] - x, pos[:, 1] - y)

@@ -42,8 +42,8 @@ from typing import Any
 import numba as nb
 import numpy as np
 
-from stealthsim.agent.dynamics import time_index
 from stealthsim.constants import HEADING_DX, HEADING_DY, Heading
+from stealthsim.world.timing import frame_index, frame_indices
 from stealthsim.world.world import World
 
 #: Sensor bit of each heading index (0 east, 1 north, 2 west, 3 south) in the paper's E, W, S, N.
@@ -184,15 +184,13 @@ def sense(
     world
         The compiled level.
     t
-        World time step; beyond the horizon see :func:`~stealthsim.agent.dynamics.time_index`.
+        World time step; beyond the horizon see :meth:`~stealthsim.world.world.World.time_index`.
     x, y, heading
         Agent cell and heading index (0 east, 1 north, 2 west, 3 south).
     view, world_aligned
         Window size and orientation (see the module docstring).
     """
-    from stealthsim.agent.dynamics import world_period
-
-    ti = time_index(int(t), world.horizon, world_period(world))
+    ti = world.time_index(int(t))
     idx = np.zeros(n_inputs(view), dtype=np.int32)
     gx, gy = goal_cell(world)
     m = encode_active(
@@ -321,8 +319,9 @@ def new_memory(n_enemies: int) -> np.ndarray:
 def soon_seen(fov: np.ndarray, period: int, steps: int) -> np.ndarray:
     """bool [T, H, W]: row ``t`` marks the cells seen at any of steps ``t + 1 .. t + steps``.
 
-    Steps past the horizon follow the one time rule (``T - P + (t - T) mod P``), so the row of
-    any step ``t >= T`` is the row of its time index, as for ``fov``. ``steps = 0`` gives none.
+    Steps past the horizon follow the one time rule (:func:`~stealthsim.world.timing.
+    frame_indices`), so the row of any step ``t >= T`` is the row of its time index, as for
+    ``fov``. ``steps = 0`` gives none.
     """
     horizon = fov.shape[0]
     out = np.zeros_like(fov)
@@ -331,8 +330,7 @@ def soon_seen(fov: np.ndarray, period: int, steps: int) -> np.ndarray:
     t = np.arange(horizon, dtype=np.int64)
     for k in range(1, steps + 1):
         u = t + k
-        idx = np.where(u < horizon, u, horizon - period + (u - horizon) % period)
-        out |= fov[idx]
+        out |= fov[frame_indices(u, horizon, period)]
     return out
 
 
@@ -496,7 +494,7 @@ def encode_state(
     a slot are written into it (x, y, heading, t), so one agent's calls must come in time
     order. Returns how many indices were written.
     """
-    ti = time_index(t, horizon, period)
+    ti = frame_index(t, horizon, period)
     m = encode_active(sense_walls, goal, fov[ti], x, y, heading, goal_cx, goal_cy, offsets, out)
     n = offsets.shape[1]
     hgt, wid = walls.shape
@@ -522,8 +520,8 @@ def encode_state(
         base += 5
     slots = spec[2]
     if slots > 0:
-        soon = enemies[time_index(t + spec[4], horizon, period)]
-        after = enemies[time_index(t + 1, horizon, period)]
+        soon = enemies[frame_index(t + spec[4], horizon, period)]
+        after = enemies[frame_index(t + 1, horizon, period)]
         m = _encode_enemies(
             walls,
             enemies[ti],

@@ -34,7 +34,7 @@ import numba as nb
 import numpy as np
 
 from stealthsim.agent.config import START_PHASES, TARGET_MAPS, TrainConfig  # noqa: F401
-from stealthsim.agent.dynamics import potential, world_period
+from stealthsim.agent.dynamics import potential
 from stealthsim.agent.lockstep import advance
 from stealthsim.agent.qcon import (
     QconModel,
@@ -136,7 +136,7 @@ class PackedWorlds:
             sense_fov=sense_fov,
             soon=soon,
             horizon=np.array([w.horizon for w in worlds], dtype=np.int64),
-            period=np.array([world_period(w) for w in worlds], dtype=np.int64),
+            period=np.array([w.period for w in worlds], dtype=np.int64),
             start=np.array([np.asarray(w.start, dtype=np.int64)[:3] for w in worlds]),
             goal_xy=goal_xy,
             goal_cell=np.floor(goal_xy).astype(np.int64),

@@ -276,8 +276,8 @@ def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None)
     ----------
     world
         The compiled world. Steps beyond its horizon continue periodically, as the agent's do
-        (:func:`stealthsim.metrics.time_index`), so late entry phases are judged on the same
-        world the agent plays.
+        (:meth:`~stealthsim.world.world.World.time_index`), so late entry phases are judged on
+        the same world the agent plays.
     phases
         Entry steps (``int [R]``), e.g. :func:`stealthsim.agent.replay.entry_phases`.
     max_steps
@@ -291,8 +291,6 @@ def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None)
         ``bool [R]``: ``True`` when some legal action sequence from the start, entering at that
         phase, reaches the goal area within ``max_steps`` steps without being seen.
     """
-    from stealthsim.metrics import time_index
-
     phases = np.asarray(phases, dtype=np.int64)
     steps = world.horizon_requested if max_steps is None else int(max_steps)
     h, w = world.walls.shape
@@ -303,7 +301,7 @@ def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None)
     nxt = np.empty((h, w), np.uint8)
     for r, p in enumerate(phases):
         bits = np.zeros((h, w), np.uint8)
-        if not world.fov[int(time_index(world, int(p))), sy, sx]:
+        if not world.fov[world.time_index(int(p)), sy, sx]:
             bits[sy, sx] = _BIT[sh % 4]
         for k in range(steps + 1):
             if np.bitwise_and(bits[box], goal_bits).any():
@@ -311,7 +309,7 @@ def entry_safety(world: World, phases: np.ndarray, max_steps: int | None = None)
                 break
             if k == steps or not bits.any():
                 break
-            mask = stepper.free_mask(world.fov[int(time_index(world, int(p) + k + 1))])
+            mask = stepper.free_mask(world.fov[world.time_index(int(p) + k + 1)])
             stepper.step(bits, mask, nxt)
             bits, nxt = nxt, bits
     return out

@@ -127,17 +127,16 @@ class World:
         Steps before the horizon T are their own row; step ``t >= T`` is row
         ``T - P + (t - T) mod P`` with ``P =`` :attr:`period`, which is exact because the enemies
         repeat with period P (the compiler compiles at least P steps when it can). The one time
-        rule: the same formula as the numba kernel helper
-        :func:`stealthsim.agent.dynamics.time_index` (``time_index(t, horizon, period)``), which
-        numba code uses; everything else calls this. An int gives an int, an array (or list) an
-        int64 array of the same shape.
+        rule, :func:`stealthsim.world.timing.frame_index`, which the numba kernels call as
+        ``frame_index(t, horizon, period)``; everything else calls this. An int gives an int, an
+        array (or list) an int64 array of the same shape.
         """
-        horizon, period = self.horizon, self.period
+        from stealthsim.world.timing import frame_index, frame_indices  # numba, on first use
+
         if isinstance(t, (np.ndarray, list, tuple)):
             t = np.asarray(t, dtype=np.int64)
-            return np.where(t < horizon, t, horizon - period + (t - horizon) % period)
-        t = int(t)
-        return t if t < horizon else horizon - period + (t - horizon) % period
+            return frame_indices(t.ravel(), self.horizon, self.period).reshape(t.shape)
+        return int(frame_index(int(t), self.horizon, self.period))
 
     @property
     def n_enemies(self) -> int:
