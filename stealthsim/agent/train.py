@@ -33,6 +33,7 @@ from typing import Any
 import numba as nb
 import numpy as np
 
+from stealthsim import seeding
 from stealthsim.agent.config import START_PHASES, TARGET_MAPS, TrainConfig  # noqa: F401
 from stealthsim.agent.dynamics import potential
 from stealthsim.agent.lockstep import advance
@@ -657,7 +658,7 @@ def train(
             )
     config.validate()
     packed = PackedWorlds.from_worlds(worlds, config)
-    rng = np.random.default_rng(config.seed)
+    rng = seeding.rng(config.seed)
     if resume is not None:
         rng.bit_generator.state = resume.rng_state
         model = resume.model

@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
+from stealthsim import seeding
 from stealthsim.constants import Reason
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
@@ -463,7 +464,7 @@ def rrt_trajectories(
     """
     out = []
     for s in range(seed, seed + runs):
-        result = plan_rrt(world, config, rng=np.random.default_rng(s))
+        result = plan_rrt(world, config, rng=seeding.rng(s))
         result.extra["seed"] = s
         out.append(result.to_trajectory(world.name))
     return out
@@ -531,5 +532,5 @@ def warm_up() -> None:
         enemy_range=np.zeros(0),
         enemy_fov=np.zeros(0),
     )
-    plan_rrt(world, RrtConfig(iterations=8), rng=np.random.default_rng(0))
+    plan_rrt(world, RrtConfig(iterations=8), rng=seeding.rng(0))
     ValidityChecker(world).motion_valid((0.5, 0.5, 0.0), (1.0, 1.0, 1.0))
