@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 from collections import deque
 from pathlib import Path
 
@@ -14,6 +15,7 @@ from hypothesis import strategies as st
 
 import stealthsim
 from stealthsim.constants import Action
+from stealthsim.level.schema import Bound
 from stealthsim.planners import plan_optimal, safe_region
 from stealthsim.world.world import World
 
@@ -253,14 +255,43 @@ def test_shipped_levels_solve_as_expected(path: Path) -> None:
     expect = getattr(world.level, "expect", None)
     if expect is not None and expect.solvable is not None:
         assert result.solvable == expect.solvable
-    if expect is not None and getattr(expect, "optimal_steps", None) is not None:
-        assert result.optimal_steps == expect.optimal_steps
+    if expect is not None and expect.optimal_steps is not None:
+        assert result.solvable and within(result.optimal_steps, expect.optimal_steps)
     if result.solvable:
         x, y, _ = replay(world, result.actions)
         assert world.goal[y, x]
         sx, sy, _ = world.start
         assert safe_region(world)[0, sy, sx]
         _assert_agent_agrees(world, result)
+
+
+def within(value: float, bound: Bound) -> bool:
+    """Whether ``value`` lies in the closed interval ``bound`` (an end may be open)."""
+    return (bound.min is None or value >= bound.min) and (bound.max is None or value <= bound.max)
+
+
+@pytest.mark.parametrize(
+    ("bound", "holds"),
+    [({"min": 7, "max": 7}, True), ({"max": 6}, False), ({"min": 8}, False), ({"min": 1}, True)],
+)
+def test_an_optimal_steps_bound_is_checked_as_an_interval(write_level, bound, holds) -> None:
+    # a straight corridor: 7 FORWARD steps from (0, 0) to the goal cell (7, 0)
+    path = write_level(
+        f"""
+        version: 1
+        name: bounded
+        size: [8, 1]
+        horizon: 20
+        start: {{at: [0.5, 0.5], heading: east}}
+        goal: {{at: [7.5, 0.5], radius: 0}}
+        expect: {{solvable: true, optimal_steps: {json.dumps(bound)}}}
+        """
+    )
+    world = stealthsim.load_level(path)
+    result = plan_optimal(world)
+    assert result.optimal_steps == 7
+    assert isinstance(world.level.expect.optimal_steps, Bound)
+    assert within(result.optimal_steps, world.level.expect.optimal_steps) is holds
 
 
 def _assert_agent_agrees(world: World, result) -> None:  # noqa: ANN001
