@@ -33,8 +33,9 @@ from typing import Any
 import numba as nb
 import numpy as np
 
+from stealthsim import seeding
 from stealthsim.agent.config import START_PHASES, TARGET_MAPS, TrainConfig  # noqa: F401
-from stealthsim.agent.dynamics import CAUGHT, GOAL, OK, potential, world_period
+from stealthsim.agent.dynamics import potential
 from stealthsim.agent.lockstep import advance
 from stealthsim.agent.qcon import (
     QconModel,
@@ -53,6 +54,7 @@ from stealthsim.agent.sensors import (
     soon_seen,
     window_offsets,
 )
+from stealthsim.constants import CAUGHT, GOAL, OK, EpochStat
 from stealthsim.errors import StealthsimError
 from stealthsim.world.world import World
 
@@ -135,7 +137,7 @@ class PackedWorlds:
             sense_fov=sense_fov,
             soon=soon,
             horizon=np.array([w.horizon for w in worlds], dtype=np.int64),
-            period=np.array([world_period(w) for w in worlds], dtype=np.int64),
+            period=np.array([w.period for w in worlds], dtype=np.int64),
             start=np.array([np.asarray(w.start, dtype=np.int64)[:3] for w in worlds]),
             goal_xy=goal_xy,
             goal_cell=np.floor(goal_xy).astype(np.int64),
@@ -208,9 +210,12 @@ def boltzmann(q, temperature, u):  # noqa: ANN001
     return 3
 
 
-#: Columns of the per-agent statistics returned by :func:`run_epoch`.
-STAT_STEPS, STAT_REWARD, STAT_COLLISIONS, STAT_CAUGHT, STAT_RESTARTS, STAT_REACHED = range(6)
-N_STATS = 6
+#: Columns of the per-agent statistics returned by :func:`run_epoch`
+#: (:class:`~stealthsim.constants.EpochStat`, as plain ints for the kernel).
+STAT_STEPS, STAT_REWARD, STAT_COLLISIONS, STAT_CAUGHT, STAT_RESTARTS, STAT_REACHED = (
+    int(s) for s in EpochStat
+)
+N_STATS = len(EpochStat)
 #: ``trace`` argument of :func:`run_epoch` that records nothing.
 NO_TRACE = np.zeros((0, 0, 6), dtype=np.int64)
 
@@ -653,7 +658,7 @@ def train(
             )
     config.validate()
     packed = PackedWorlds.from_worlds(worlds, config)
-    rng = np.random.default_rng(config.seed)
+    rng = seeding.rng(config.seed)
     if resume is not None:
         rng.bit_generator.state = resume.rng_state
         model = resume.model
