@@ -23,7 +23,7 @@ from typing import Any
 
 import stealthsim
 from stealthsim.io import write_bytes, write_json, write_text
-from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, mean_rows, summarize
+from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, summarize, summarize_runs, summary_key
 from stealthsim.trajectory import Trajectory, save_trajectories
 from stealthsim.world.world import CAMERA, World
 
@@ -154,9 +154,11 @@ def write_report(
                     **summarize(tr, world),
                 }
             )
-    means = {
-        m: mean_rows(
-            [r for r in rows if r["method"] == m], [r["success"] for r in rows if r["method"] == m]
+    means = {  # over every run of the method: the table's mean row says so
+        m: summarize_runs(
+            [r["success"] for r in rows if r["method"] == m],
+            [r for r in rows if r["method"] == m],
+            "all",
         )
         for m in methods
     }
@@ -316,14 +318,15 @@ def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:
     head = "".join(f'<th title="{esc(METRIC_HELP[k])}">{esc(k)}</th>' for k in METRIC_KEYS)
     out = [
         '<section id="metrics"><h2>Metrics</h2>',
-        "<p>Means per method first, then every run. Hover a column for its meaning.</p>",
+        "<p>Means per method over all its runs first, then every run. Hover a column for its "
+        "meaning.</p>",
         "<div class=scroll><table><thead><tr><th>method</th><th>run</th><th>success</th>"
         f"<th>reason</th>{head}</tr></thead><tbody>",
     ]
     notes = []
     for method, m in means.items():
         rate = m["success_rate"]
-        cells = "".join(f"<td>{_fmt(m[k])}</td>" for k in METRIC_KEYS)
+        cells = "".join(f"<td>{_fmt(m[summary_key(k, 'all')])}</td>" for k in METRIC_KEYS)
         shown = f"{_fmt(100.0 * rate if rate is not None else None)}%"
         summary = m.get("success")
         if summary is not None:  # the agent: over seeds and phases, with its interval

@@ -71,24 +71,25 @@ __all__ = [
 
 #: Most points one sweep may have (a typo in a count should not queue a million levels).
 MAX_POINTS = 10_000
-#: What the table, the CSV and the plots show per method, in this order.
+#: What the table, the CSV and the plots show per method, in this order: the success rate and
+#: the means over the successful runs (:func:`stealthsim.metrics.summarize_runs`, named so).
 SWEEP_METRICS = (
     "success_rate",
-    "mean_steps",
-    "danger",
-    "danger3",
-    "danger_seen",
-    "line_of_sight",
-    "near_miss",
+    "mean_steps_success",
+    "mean_danger_success",
+    "mean_danger3_success",
+    "mean_danger_seen_success",
+    "mean_line_of_sight_success",
+    "mean_near_miss_success",
 )
 _METRIC_LABEL = {
     "success_rate": "success rate (optimal: solvable)",
-    "mean_steps": "steps to goal (mean over successful runs)",
-    "danger": "danger",
-    "danger3": "danger (1/l^3)",
-    "danger_seen": "danger weighted by exposure",
-    "line_of_sight": "line of sight",
-    "near_miss": "near miss",
+    "mean_steps_success": "steps to goal (mean over successful runs)",
+    "mean_danger_success": "danger (mean over successful runs)",
+    "mean_danger3_success": "danger (1/l^3, mean over successful runs)",
+    "mean_danger_seen_success": "danger weighted by exposure (mean over successful runs)",
+    "mean_line_of_sight_success": "line of sight (mean over successful runs)",
+    "mean_near_miss_success": "near miss (mean over successful runs)",
 }
 _KEY = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*")
 _INDEX = re.compile(r"\[(\d+)\]")
@@ -378,7 +379,7 @@ class SweepResult:
     def columns(self) -> list[str]:
         """The ``sweep.csv`` header."""
         cols = ["point", *(s.path for s in self.sets)]
-        cols += ["solvable", "optimal_steps", "rrt_success", "qcon_success"]
+        cols += ["solvable", "optimal_steps", "rrt_success", "agent_success"]
         for method in self.methods:
             cols += [f"{method}_{m}" for m in SWEEP_METRICS if m != "success_rate"]
         return cols
@@ -428,15 +429,8 @@ def run_sweep(
     for point, summary in zip(points, report.levels, strict=True):
         per_method: dict[str, dict[str, Any]] = {}
         for method, s in summary["methods"].items():
-            values = {
-                "success_rate": s["success_rate"],
-                "mean_steps": s["mean_steps"],
-                "runs": s["runs"],
-            }
-            for m in SWEEP_METRICS[2:]:
-                values[m] = s["metrics"].get(m)
-            values["metrics"] = s["metrics"]
-            per_method[method] = values
+            # every figure of the method's summary: runs, success rate, means over successes
+            per_method[method] = {k: v for k, v in s.items() if not isinstance(v, (dict, list))}
         result.rows.append(
             {
                 "point": point.index,
@@ -444,7 +438,7 @@ def run_sweep(
                 "solvable": summary["solvable"],
                 "optimal_steps": summary["optimal_steps"],
                 "rrt_success": summary["rrt_success"],
-                "qcon_success": summary["qcon_success"],
+                "agent_success": summary["agent_success"],
                 "methods": per_method,
             }
         )
@@ -458,7 +452,7 @@ def sweep_csv(result: SweepResult) -> str:
     writer.writerow(result.columns())
     for row in result.rows:
         cells: list[Any] = [row["point"], *(row["params"][s.path] for s in result.sets)]
-        cells += [row["solvable"], row["optimal_steps"], row["rrt_success"], row["qcon_success"]]
+        cells += [row["solvable"], row["optimal_steps"], row["rrt_success"], row["agent_success"]]
         for method in result.methods:
             cells += [result.value(row, method, m) for m in SWEEP_METRICS if m != "success_rate"]
         writer.writerow(["" if c is None else _csv_value(c) for c in cells])

@@ -7,6 +7,7 @@ import textwrap
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from stealthsim.batch import (
@@ -137,7 +138,7 @@ def test_failing_expectation_exit_1_with_junit_and_json(folder, tmp_path, capsys
     rrt = easy["methods"]["rrt"]
     assert rrt["runs"] == 4 and rrt["seeds"] == [0, 1, 2, 3]
     assert rrt["success_rate"] == easy["rrt_success"] >= 0.5
-    assert easy["methods"]["optimal"]["metrics"]["steps"] == 9
+    assert easy["methods"]["optimal"]["mean_steps_success"] == 9
     verdict = {v["name"]: v for v in hard["expect"]}["optimal_steps"]
     assert (verdict["status"], verdict["measured"]) == ("fail", 9)
 
@@ -168,7 +169,7 @@ def test_expect_evaluation_bounds_and_skips():
         "solvable": False,
         "optimal_steps": None,
         "rrt_success": 0.5,
-        "qcon_success": None,
+        "agent_success": None,
         "methods": {"optimal": {}, "rrt": {}},
     }
     expect = {
@@ -262,8 +263,8 @@ def test_corrupt_cache_entry_is_a_miss(tmp_path):
 def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     from stealthsim import load_level
     from stealthsim.agent import QconModel, entry_phases, simulate
-    from stealthsim.level.schema import Expect
     from stealthsim.planners.search import entry_safety
+    from stealthsim.trajectory import load_trajectories
 
     monkeypatch.chdir(tmp_path)
     level = tmp_path / "easy.yaml"
@@ -278,34 +279,36 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     per_seed = [[t.success for t in simulate(m, world, runs=4)] for m in models]
     rate = sum(map(sum, per_seed)) / 8
     share = float(entry_safety(world, entry_phases(world, 10)).mean())
-    has_safe_phases = "safe_phases" in getattr(Expect, "model_fields", {})
 
     def batch(bound: str) -> tuple[int, dict, str]:
-        extra = {"agent_success": bound}
-        if has_safe_phases:  # the expect key another part of the schema adds
-            extra["safe_phases"] = f"{{min: {share}}}"
+        extra = {"agent_success": bound, "safe_phases": f"{{min: {share}}}"}
         level.write_text(room("easy", **PASSING, **extra))
         code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model", "agent",
-                               "--json", "r.json")  # fmt: skip
+                               "--json", "r.json", "--out", "out")  # fmt: skip
         return code, json.loads(Path("r.json").read_text()), err
 
     # a band around the independent value holds, one beside it fails: the verdict is checked
     code, doc, err = batch(f"{{min: {max(rate - 0.01, 0)}, max: {min(rate + 0.01, 1)}}}")
     assert code == 0, err
+    # each replay the batch kept, judged from the world's grids alone: it ends in a goal cell
+    # and no point of it stands in a cell seen at its time
+    kept = load_trajectories("out/easy/qcon.json")
+    judged = [_reaches_goal_unseen(world, t) for t in kept]
+    assert len(kept) == 8 and [t.success for t in kept] == judged
+    assert sum(judged) / 8 == pytest.approx(rate)
     lv = doc["levels"][0]
     qcon = lv["methods"]["qcon"]
     assert qcon["runs"] == 8 and qcon["model_seeds"] == [0, 1]
-    assert lv["qcon_success"] == qcon["success_rate"] == pytest.approx(rate)
+    assert lv["agent_success"] == qcon["success_rate"] == pytest.approx(rate)
     success = qcon["success"]
     assert success["seeds"] == 2 and success["per_seed"] == [sum(o) / 4 for o in per_seed]
-    assert lv["qcon_interval"] == success["interval"]
+    assert lv["agent_interval"] == success["interval"]
     assert success["interval_method"] == "bootstrap over seeds"
     assert lv["safe_phase_share"] == pytest.approx(share)
     verdicts = {v["name"]: v for v in lv["expect"]}
     assert verdicts["agent_success"]["status"] == "pass"
     assert verdicts["agent_success"]["measured"] == pytest.approx(rate)
-    if has_safe_phases:
-        assert verdicts["safe_phases"]["status"] == "pass"
+    assert verdicts["safe_phases"]["status"] == "pass"
     wrong = f"{{min: {rate + 0.05}}}" if rate <= 0.9 else f"{{max: {rate - 0.05}}}"
     code, doc, err = batch(wrong)
     assert code == 1, err
@@ -327,6 +330,15 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     assert code == 2 and len(err.strip().splitlines()) == 1 and "no model.npz" in err
 
 
+def _reaches_goal_unseen(world, trajectory) -> bool:
+    """Success as a player would check it: the last cell is a goal cell, no cell was seen."""
+    pts = np.asarray(trajectory.points)
+    t = pts[:, 0].astype(np.int64)
+    x, y = np.floor(pts[:, 1]).astype(np.int64), np.floor(pts[:, 2]).astype(np.int64)
+    seen = world.fov[world.time_index(t), y, x].any()
+    return bool(world.goal[y[-1], x[-1]]) and not bool(seen)
+
+
 def test_safe_phases_expectation():
     result = {
         "level": "x",
@@ -335,7 +347,7 @@ def test_safe_phases_expectation():
         "optimal_steps": 9,
         "safe_phase_share": 0.3,
         "rrt_success": None,
-        "qcon_success": None,
+        "agent_success": None,
         "methods": {"optimal": {}},
     }
     (v,) = evaluate_expect({"safe_phases": {"min": 0.5}}, result, {"safe_phases": 12})
@@ -376,3 +388,66 @@ def test_results_from_other_stealthsim_code_are_used_but_not_cached(tmp_path):
     assert stats.foreign == 1 and cache.get(jobs[0].key) is None
     results, stats = run_jobs(jobs, InProcessExecutor(), cache)
     assert stats.foreign == 0 and cache.get(jobs[0].key) == results[0]
+
+
+def test_the_expectations_table_is_the_schema_and_the_docs():
+    from pydantic import ValidationError
+
+    from stealthsim.batch import EXPECTATIONS, expectations_markdown
+    from stealthsim.level.schema import Expect
+
+    assert {e.name for e in EXPECTATIONS} == set(Expect.model_fields)
+    for e in EXPECTATIONS:
+        if e.comparison == "equals":
+            assert Expect.model_validate({e.name: True}).model_dump()[e.name] is True
+            with pytest.raises(ValidationError):
+                Expect.model_validate({e.name: {"min": 1}})
+        else:
+            assert e.comparison == "within"
+            Expect.model_validate({e.name: {"min": 0.5}})
+            with pytest.raises(ValidationError):
+                Expect.model_validate({e.name: True})
+            # a share's bound outside 0..1 is refused, any other bound is not
+            if e.share:
+                with pytest.raises(ValidationError, match="within 0..1"):
+                    Expect.model_validate({e.name: {"min": 1.5}})
+            else:
+                Expect.model_validate({e.name: {"min": 1.5}})
+    doc = (Path(__file__).parents[1] / "docs" / "batch.md").read_text(encoding="utf-8")
+    start = "<!-- expectations: generated from stealthsim.batch.EXPECTATIONS -->\n"
+    body = doc.split(start, 1)[1].split("<!-- /expectations -->", 1)[0]
+    assert body == expectations_markdown(), (
+        "docs/batch.md's table of expect keys is stale; paste stealthsim.batch."
+        "expectations_markdown() between its markers"
+    )
+
+
+def test_every_expectation_key_is_checked_against_its_figure():
+    from stealthsim.batch import EXPECTATIONS
+
+    result = {
+        "level": "x",
+        "file": "x.yaml",
+        "methods": {e.method: {} for e in EXPECTATIONS},
+        **{e.measured: (True if e.comparison == "equals" else 0.5) for e in EXPECTATIONS},
+    }
+    expect = {e.name: True if e.comparison == "equals" else {"min": 0.6} for e in EXPECTATIONS}
+    verdicts = evaluate_expect(expect, result)
+    assert [v.name for v in verdicts] == [e.name for e in EXPECTATIONS]
+    assert [v.status for v in verdicts] == [
+        "pass" if e.comparison == "equals" else "fail" for e in EXPECTATIONS
+    ]
+    assert [v.measured for v in verdicts] == [result[e.measured] for e in EXPECTATIONS]
+
+
+def test_the_rrt_budget_help_is_true(capsys):
+    from stealthsim.batch import BATCH_RRT_ITERATIONS
+    from stealthsim.planners.rrt import RrtConfig
+
+    assert MethodOptions().rrt_iterations == BATCH_RRT_ITERATIONS
+    assert BATCH_RRT_ITERATIONS < RrtConfig().iterations  # a budget of its own, and smaller
+    code, out, _ = run_cli(capsys, "batch", "--help")
+    assert code == 0
+    text = " ".join(out.replace("│", " ").split())  # rich's box, wrapped at any width
+    assert f"Default {BATCH_RRT_ITERATIONS:,}: batch's own budget" in text
+    assert f"planner's {RrtConfig().iterations:,}" in text

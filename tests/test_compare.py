@@ -126,25 +126,30 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
     assert set(report["methods"]) == {"optimal", "rrt"}
     optimal, rrt = report["methods"]["optimal"], report["methods"]["rrt"]
     assert optimal["runs"] == 1 and optimal["success_rate"] == 1.0
-    assert optimal["stats"]["steps"] == report["optimal_steps"]
-    assert optimal["success_stats"]["action_changes"] == optimal["stats"]["action_changes"] > 0
+    assert optimal["mean_steps_all"] == optimal["mean_steps_success"] == report["optimal_steps"]
+    assert optimal["mean_action_changes_success"] == optimal["mean_action_changes_all"] > 0
     assert rrt["runs"] == 4 and rrt["seeds"] == [3, 4, 5, 6]
     assert [t["seed"] for t in rrt["trajectories"]] == [3, 4, 5, 6]
     assert rrt["success_rate"] == sum(t["success"] for t in rrt["trajectories"]) / 4
     core = {"steps", "path_length", "action_changes", "still_steps", "danger", "near_miss"}
     for entry in (optimal, rrt):
-        assert core <= set(entry["stats"]) and core <= set(entry["success_stats"])
+        assert {f"mean_{k}_{over}" for k in core for over in ("all", "success")} <= set(entry)
         assert all(core <= set(t["metrics"]) for t in entry["trajectories"])
-    assert rrt["stats"]["action_changes"] is None  # no discrete actions ...
+    assert rrt["mean_action_changes_all"] is None  # no discrete actions ...
     segments = [len(t["points"]) - 1 for t in rrt["trajectories"] if t["success"]]
-    assert rrt["success_stats"]["segments"] == sum(segments) / len(segments)  # ... but segments
+    assert rrt["mean_segments_success"] == pytest.approx(sum(segments) / len(segments))  # segments
+    # the two averages are what their names say: over every run, over the successful ones
+    steps = [t["steps"] for t in rrt["trajectories"]]
+    won = [t["steps"] for t in rrt["trajectories"] if t["success"]]
+    assert rrt["mean_steps_all"] == pytest.approx(sum(steps) / len(steps))
+    assert rrt["mean_steps_success"] == pytest.approx(sum(won) / len(won))
     # At one cell a step the RRT needs at least 10 - 1.5 steps to enter the goal cell at x = 10.
     assert all(t["points"][-1][0] >= 8.5 for t in rrt["trajectories"] if t["success"])
     assert "rrt" in stdout and "optimal" in stdout
     # Same seeds, same answer.
     code, _, _ = run([*argv, "--out", str(tmp_path / "again")], capsys)
     again = json.loads((tmp_path / "again" / "compare.json").read_text())
-    for key in ("trajectories", "stats", "success_stats", "success_rate"):
+    for key in ("trajectories", "mean_danger_all", "mean_steps_success", "success_rate"):
         assert again["methods"]["rrt"][key] == rrt[key]
 
 
@@ -231,3 +236,15 @@ def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa
     code, _, stderr = run(["compare", str(hall), "--model", str(out / "agent"), "--seeds", "2",
                            "--out", str(tmp_path / "x")], capsys)  # fmt: skip
     assert code == 2 and "not with --model" in stderr
+
+
+def test_compare_help_states_the_planner_defaults(capsys) -> None:  # noqa: ANN001
+    from stealthsim.methods import RrtOptions
+
+    code, out, _ = run(["compare", "--help"], capsys)
+    assert code == 0
+    text = " ".join(out.replace("│", " ").split())
+    defaults = RrtOptions()
+    assert f"(default: the planner's own, {defaults.iterations:,})" in text
+    assert f"(default: the planner's own, {defaults.goal_bias:g})" in text
+    assert f"(default: the planner's own, {defaults.max_speed:g})" in text

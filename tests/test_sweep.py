@@ -144,9 +144,14 @@ def test_sweep_writes_csv_json_and_plots(level, tmp_path, capsys, monkeypatch):
     assert [(r["guards[0].speed"], r["cameras[0].range"]) for r in rows][:3] == [
         ("0.5", "1"), ("0.5", "2"), ("0.5", "3"),
     ]  # fmt: skip
-    assert {"solvable", "optimal_steps", "rrt_success", "qcon_success", "rrt_danger"} <= set(
-        rows[0]
-    )
+    assert {
+        "solvable",
+        "optimal_steps",
+        "rrt_success",
+        "agent_success",
+        "rrt_mean_danger_success",
+        "rrt_mean_steps_success",
+    } <= set(rows[0])
     doc = json.loads(Path("out/sweep.json").read_text())
     assert [p["path"] for p in doc["parameters"]] == ["guards[0].speed", "cameras[0].range"]
     assert len(doc["points"]) == 6
@@ -160,7 +165,7 @@ def test_sweep_writes_csv_json_and_plots(level, tmp_path, capsys, monkeypatch):
         "success_rate-vs-guards-0-speed.png",
         "success_rate-vs-cameras-0-range.png",
         "success_rate-heatmap.png",
-        "mean_steps-heatmap.png",
+        "mean_steps_success-heatmap.png",
     } <= plots
     assert all(p.stat().st_size > 1000 for p in Path("out/plots").iterdir())
 

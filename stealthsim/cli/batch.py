@@ -34,7 +34,13 @@ _MODEL = typer.Option(
     "train` (every seed's model; success is the mean over seeds and entry phases).",
 )
 _RUNS = typer.Option(10, "--runs", "-n", help="RRT runs (seeds 0..N-1) and QCON replays per level.")
-_RRT_ITERATIONS = typer.Option(20_000, "--rrt-iterations", help="Samples per RRT run.")
+_RRT_ITERATIONS = typer.Option(
+    None,
+    "--rrt-iterations",
+    help="Samples per RRT run. Default 20,000: batch's own budget, smaller than the planner's "
+    "100,000 (compare, report), as a batch runs levels x seeds of them.",
+    show_default=False,
+)
 _WORKERS = typer.Option(
     None,
     "--workers",
@@ -60,7 +66,7 @@ _CACHE_DIR = typer.Option(
 
 
 def _prepare(
-    methods: str, model: Path | None, runs: int, rrt_iterations: int
+    methods: str, model: Path | None, runs: int, rrt_iterations: int | None
 ) -> tuple[tuple[str, ...], MethodOptions, list[bytes] | None]:
     """The methods, their options and the QCON models' bytes (one per training seed)."""
     from stealthsim.batch import MethodOptions, parse_methods
@@ -77,7 +83,8 @@ def _prepare(
             sha = hashlib.sha256(blobs[0]).hexdigest()
         else:  # a training folder: the hash of its models' hashes, in seed order
             sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
-    options = MethodOptions(runs=runs, rrt_iterations=rrt_iterations, model_sha256=sha)
+    budget = {} if rrt_iterations is None else {"rrt_iterations": rrt_iterations}
+    options = MethodOptions(runs=runs, model_sha256=sha, **budget)
     options.validate()
     return chosen, options, blobs
 
@@ -125,7 +132,7 @@ def _qcon_cell(level: dict[str, Any]) -> str:
     """QCON success with its 95 % interval over seeds and phases ("1 seed" when single)."""
     success = level["methods"].get("qcon", {}).get("success")
     if success is None:
-        return _pct(level["qcon_success"])
+        return _pct(level["agent_success"])
     lo, hi = success["interval"]
     label = "1 seed" if success["single_seed"] else f"{success['seeds']} seeds"
     return f"{_pct(success['success_rate'])} [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
@@ -354,7 +361,11 @@ def _print_sweep_table(result: Any) -> None:
     from rich.markup import escape
     from rich.table import Table
 
-    table = Table(title=f"stealthsim sweep: {result.level}", title_justify="left")
+    table = Table(
+        title=f"stealthsim sweep: {result.level}",
+        title_justify="left",
+        caption="danger: the mean over each method's successful runs",
+    )
     table.add_column("point", justify="right")
     for s in result.sets:
         table.add_column(escape(s.path), justify="right")
@@ -374,9 +385,9 @@ def _print_sweep_table(result: Any) -> None:
         if "rrt" in result.methods:
             cells.append(_pct(row["rrt_success"]))
         if "qcon" in result.methods:
-            cells.append(_pct(row["qcon_success"]))
+            cells.append(_pct(row["agent_success"]))
         for method in result.methods:
-            d = result.value(row, method, "danger")
+            d = result.value(row, method, "mean_danger_success")
             cells.append("–" if d is None else f"{d:.3g}")
         table.add_row(*cells)
     print_table(table)

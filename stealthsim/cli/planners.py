@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import time
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -166,9 +167,24 @@ def compare(
     seed: int = typer.Option(
         0, "--seed", min=0, help="RRT runs use seeds S .. S+N-1; QCON trains seeds S .. S+K-1."
     ),
-    iterations: int = typer.Option(None, "--iterations", help="RRT samples per run."),
-    goal_bias: float = typer.Option(None, "--goal-bias", help="RRT goal-sample probability."),
-    max_speed: float = typer.Option(1.0, "--max-speed", help="RRT maximum speed, cells per step."),
+    iterations: int = typer.Option(
+        None,
+        "--iterations",
+        help="RRT samples per run (default: the planner's own, 100,000).",
+        show_default=False,
+    ),
+    goal_bias: float = typer.Option(
+        None,
+        "--goal-bias",
+        help="RRT goal-sample probability (default: the planner's own, 0.05).",
+        show_default=False,
+    ),
+    max_speed: float = typer.Option(
+        None,
+        "--max-speed",
+        help="RRT maximum speed, cells per step (default: the planner's own, 1).",
+        show_default=False,
+    ),
     extend: float = typer.Option(
         None, "--extend", help="RRT: extend at most this many steps instead of connecting."
     ),
@@ -178,8 +194,7 @@ def compare(
     ),
 ) -> None:
     """Optimal path vs RRT vs QCON on one level: success rates, path statistics, the paths."""
-    from stealthsim.planners.rrt import RrtConfig, rrt_trajectories
-    from stealthsim.planners.search import plan_optimal
+    from stealthsim import methods as registry
 
     if model is not None and train_levels:
         raise StealthsimError("give either --model or --train, not both")
@@ -187,30 +202,28 @@ def compare(
         raise StealthsimError("--seeds and --preset choose how to train: not with --model")
     if not (rrt or qcon):
         raise StealthsimError("nothing to compare with: pass --rrt, or keep --qcon")
+    chosen = {"iterations": iterations, "goal_bias": goal_bias, "max_speed": max_speed}
+    rrt_options = registry.RrtOptions(
+        runs=runs, seed=seed, extend=extend, **{k: v for k, v in chosen.items() if v is not None}
+    )
     world = _load_world(level)
     methods: dict[str, dict[str, Any]] = {}
     timings: dict[str, float] = {}
 
     t0 = time.perf_counter()
-    search = plan_optimal(world)
+    search = registry.solve("optimal", world)
     timings["optimal"] = time.perf_counter() - t0
-    methods["optimal"] = _method_entry(world, [search.to_trajectory(world.name)])
+    methods["optimal"] = _method_entry(world, search.trajectories)
 
     if rrt:
-        overrides: dict[str, Any] = {"max_speed": max_speed, "max_edge_steps": extend}
-        if iterations is not None:
-            overrides["iterations"] = iterations
-        if goal_bias is not None:
-            overrides["goal_bias"] = goal_bias
-        config = RrtConfig(**overrides)
-        config.validate()
+        rrt_options.validate()
         t0 = time.perf_counter()
         with err.status(f"RRT: {runs} runs on {world.name}"):
-            trajectories = rrt_trajectories(world, runs, seed, config)
+            found = registry.solve("rrt", world, rrt_options)
         timings["rrt"] = time.perf_counter() - t0
-        methods["rrt"] = _method_entry(world, trajectories)
-        methods["rrt"]["seeds"] = list(range(seed, seed + runs))
-        methods["rrt"]["config"] = {k: getattr(config, k) for k in config.__dataclass_fields__}
+        methods["rrt"] = _method_entry(world, found.trajectories)
+        methods["rrt"]["seeds"] = found.facts["seeds"]
+        methods["rrt"]["config"] = asdict(rrt_options.config())
 
     if qcon:
         t0 = time.perf_counter()
@@ -224,15 +237,15 @@ def compare(
     report: dict[str, Any] = {
         "level": world.name,
         "file": str(level),
-        "solvable": search.solvable,
-        "optimal_steps": search.optimal_steps,
+        "solvable": search.facts["solvable"],
+        "optimal_steps": search.facts["optimal_steps"],
         "methods": methods,
     }
     if plot:
         with err.status("drawing the paths"):
             report["plots"] = _plot(world, methods, out_dir)
     write_json(out_dir / "compare.json", report)
-    _print_compare_table(world.name, search, methods)
+    _print_compare_table(world.name, search.facts, methods)
     err.print(f"wrote {out_dir / 'compare.json'}")
 
 
@@ -253,10 +266,9 @@ def _run_qcon(
     The entry holds every seed's runs (``seed`` in each trajectory) and ``success``, the success
     over seeds and entry phases with its interval and over the phases where the start is safe.
     """
-    from stealthsim.agent import entry_phases, simulate
+    from stealthsim import methods as registry
     from stealthsim.agent.seeds import load_models
     from stealthsim.intervals import success_summary
-    from stealthsim.planners.search import entry_safety
 
     if model_path is not None:
         source_path = model_path
@@ -267,17 +279,10 @@ def _run_qcon(
         _train_qcon(paths, source_path, seed, seeds, preset, epochs)
         source = {"model": str(source_path), "trained_on": [str(p) for p in paths]}
     models = load_models(source_path)
-    trajectories = []
-    outcomes = []
-    for _, model in models:
-        replays = simulate(model, world, runs=runs)
-        for t in replays:
-            t.extra["seed"] = int(model.config.seed)
-        trajectories.extend(replays)
-        outcomes.append([t.success for t in replays])
-    safe = entry_safety(world, entry_phases(world, runs))
-    entry = _method_entry(world, trajectories)
-    entry["success"] = success_summary(outcomes, safe)
+    options = registry.QconOptions(models=tuple(m for _, m in models), runs=runs)
+    replays = registry.solve("qcon", world, options)
+    entry = _method_entry(world, replays.trajectories)
+    entry["success"] = success_summary(replays.facts["outcomes"], replays.facts["entry_safe"])
     entry["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
     entry.update(source)
     return entry
@@ -325,11 +330,12 @@ def _train_qcon(
 def _method_entry(world: Any, trajectories: list[Trajectory]) -> dict[str, Any]:
     """``runs``, ``success_rate``, metric means and every trajectory with its own metrics.
 
-    ``stats`` are the metrics module's means over all runs; ``success_stats`` the same over the
-    successful runs only (steps to goal means something only there). RRT rows also count their
+    The means come from :func:`stealthsim.metrics.summarize_runs` twice, named by what they
+    average: ``mean_<metric>_all`` over every run and ``mean_<metric>_success`` over the
+    successful ones (steps to goal means something only there). RRT rows also count their
     straight ``segments``, the paper's "it chose only three actions".
     """
-    from stealthsim.metrics import mean_rows, summarize
+    from stealthsim.metrics import METRIC_KEYS, summarize, summarize_runs
 
     rows, metrics, successes = [], [], []
     for trajectory in trajectories:
@@ -341,33 +347,37 @@ def _method_entry(world: Any, trajectories: list[Trajectory]) -> dict[str, Any]:
         rows.append(record)
         metrics.append(summary)
         successes.append(bool(trajectory.success))
-    ok = [m for m, s in zip(metrics, successes, strict=True) if s]
+    keys = [*METRIC_KEYS, *(["segments"] if any("segments" in m for m in metrics) else [])]
+    every = summarize_runs(successes, metrics, "all", keys=keys)
+    ok = summarize_runs(successes, metrics, "success", keys=keys)
     entry: dict[str, Any] = {
-        "runs": len(rows),
-        "success_rate": (sum(successes) / len(rows)) if rows else 0.0,
-        "stats": mean_rows(metrics, successes),
-        "success_stats": mean_rows(ok, [True] * len(ok)),
+        "runs": every["runs"],
+        "successes": every["successes"],
+        "success_rate": every["success_rate"] if rows else 0.0,
     }
-    if any("segments" in m for m in metrics):
-        seg = [m["segments"] for m in ok]
-        entry["success_stats"]["segments"] = sum(seg) / len(seg) if seg else None
+    entry.update({k: v for k, v in every.items() if k.startswith("mean_")})
+    entry.update({k: v for k, v in ok.items() if k.startswith("mean_")})
     entry["trajectories"] = rows
     return entry
 
 
-def _print_compare_table(name: str, search: Any, methods: dict[str, dict[str, Any]]) -> None:
+def _print_compare_table(
+    name: str, search: dict[str, Any], methods: dict[str, dict[str, Any]]
+) -> None:
     from rich.table import Table
 
+    from stealthsim.metrics import summary_key
+
     title = f"{name}: " + (
-        f"solvable in {search.optimal_steps} steps" if search.solvable else "not solvable"
+        f"solvable in {search['optimal_steps']} steps" if search["solvable"] else "not solvable"
     )
     table = Table(title=title, caption="means over the successful runs")
     table.add_column("method")
     for col in ("runs", "success", *TABLE_STATS.values(), "time"):
         table.add_column(col, justify="right")
     for method, entry in methods.items():
-        stats = entry["success_stats"]
-        cells = [f"{stats[k]:.3g}" if stats.get(k) is not None else "-" for k in TABLE_STATS]
+        means = [entry.get(summary_key(k, "success")) for k in TABLE_STATS]
+        cells = [f"{v:.3g}" if v is not None else "-" for v in means]
         table.add_row(
             method,
             str(entry["runs"]),

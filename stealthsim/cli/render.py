@@ -301,20 +301,21 @@ def report(
 
 def _plan(world: Any, rrt_runs: int) -> tuple[list[Any], list[str]]:
     """The exact search's optimal path and ``rrt_runs`` RRT paths, with a note on each."""
-    from stealthsim import planners
+    from stealthsim import methods
 
     found: list[Any] = []
     notes: list[str] = []
     with err.status("exact search..."):
-        result = planners.plan_optimal(world)
-    if result.solvable:
-        found.append(result.to_trajectory(world.name))
-        notes.append(f"Exact search: solvable, earliest arrival at step {result.optimal_steps}.")
+        result = methods.solve("optimal", world)
+    if result.facts["solvable"]:
+        found.extend(result.trajectories)
+        steps = result.facts["optimal_steps"]
+        notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
     else:
         notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
     if rrt_runs > 0:
         with err.status(f"RRT x {rrt_runs}..."):
-            runs = planners.rrt_trajectories(world, rrt_runs, seed=0)
+            runs = methods.run("rrt", world, methods.RrtOptions(runs=rrt_runs, seed=0))
         wins = sum(r.success for r in runs)
         found.extend(runs)
         notes.append(f"RRT: {wins} of {rrt_runs} runs (seeds 0..{rrt_runs - 1}) reached the goal.")

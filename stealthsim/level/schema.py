@@ -171,7 +171,12 @@ class Bound(_Model):
 
 
 class Expect(_Model):
-    """Expectations checked by ``stealthsim batch`` in CI."""
+    """Expectations checked by ``stealthsim batch`` in CI.
+
+    One field per entry of :data:`stealthsim.batch.EXPECTATIONS` (the table that checks them and
+    documents them; a test keeps the two in step): a ``bool`` for ``equals``, a :class:`Bound`
+    for ``within``, within 0..1 for a share.
+    """
 
     solvable: Annotated[bool, BeforeValidator(lambda v: _bool(v))] | None = None
     optimal_steps: Bound | None = None
