@@ -170,13 +170,11 @@ class Bound(_Model):
         return self
 
 
+# One field per entry of stealthsim.batch.EXPECTATIONS, the table that checks and documents them
+# (tests/test_batch.py keeps the two in step): a bool for "equals", a Bound for "within", within
+# 0..1 for a share. The docstring below is the JSON Schema's description: keep it as shipped.
 class Expect(_Model):
-    """Expectations checked by ``stealthsim batch`` in CI.
-
-    One field per entry of :data:`stealthsim.batch.EXPECTATIONS` (the table that checks them and
-    documents them; a test keeps the two in step): a ``bool`` for ``equals``, a :class:`Bound`
-    for ``within``, within 0..1 for a share.
-    """
+    """Expectations checked by ``stealthsim batch`` in CI."""
 
     solvable: Annotated[bool, BeforeValidator(lambda v: _bool(v))] | None = None
     optimal_steps: Bound | None = None
