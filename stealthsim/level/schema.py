@@ -170,6 +170,9 @@ class Bound(_Model):
         return self
 
 
+# One field per entry of stealthsim.batch.EXPECTATIONS, the table that checks and documents them
+# (tests/test_batch.py keeps the two in step): a bool for "equals", a Bound for "within", within
+# 0..1 for a share. The docstring below is the JSON Schema's description: keep it as shipped.
 class Expect(_Model):
     """Expectations checked by ``stealthsim batch`` in CI."""
 
