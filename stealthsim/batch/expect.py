@@ -1,12 +1,11 @@
-"""The ``expect`` block: one table of expectation keys, and the verdicts checked against it.
+"""The ``expect`` block checked: verdicts read from the one table of expectation keys.
 
-:data:`EXPECTATIONS` is the only list of keys: each entry names the key a level file writes, the
-method that measures it, the level-summary figure it is checked against, how (``equals`` a
-boolean, or ``within`` a ``{min, max}`` bound) and a one-line meaning. The checking
-(:func:`evaluate_expect`), the JUnit test case names, the skip messages and the table of keys in
-``docs/batch.md`` (:func:`expectations_markdown`) are all read from it; the level schema's
-``Expect`` model declares the same fields (a test keeps the two in step: the schema sits below the
-batch layer and cannot import it). A new key is one entry here and one field there.
+:data:`~stealthsim.level.expectations.EXPECTATIONS` is the only list of keys: each entry names the
+key a level file writes, the method that measures it, the level-summary figure it is checked
+against, how (``equals`` a boolean, or ``within`` a ``{min, max}`` bound) and a one-line meaning.
+The checking (:func:`evaluate_expect`), the JUnit test case names, the skip messages, the table
+of keys in ``docs/batch.md`` (:func:`expectations_markdown`) and the level schema's ``Expect``
+model are all read from it. A new key is one entry there.
 """
 
 from __future__ import annotations
@@ -14,68 +13,21 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from stealthsim.level.expectations import EXPECTATIONS, SAFE_PHASE_RUNS, Expectation
+
 __all__ = [
     "EXPECTATIONS",
     "EXPECT_METHOD",
+    "SAFE_PHASE_RUNS",
     "Expectation",
     "Verdict",
     "evaluate_expect",
     "expectations_markdown",
 ]
 
-#: Entry phases at which the exact search judges whether the start is safe (``safe_phases``).
-SAFE_PHASE_RUNS = 10
 _EPS = 1e-9
 
 
-@dataclass(frozen=True)
-class Expectation:
-    """One key of a level's ``expect`` block."""
-
-    name: str
-    """The key in the level file (and the verdict's and JUnit test case's name)."""
-    method: str
-    """The method whose results measure it (the key is skipped when that method did not run)."""
-    measured: str
-    """The figure of the level summary (:func:`~stealthsim.batch.summarize_level`) it checks."""
-    comparison: str
-    """``"equals"``: the figure equals a boolean; ``"within"``: it lies within ``{min, max}``."""
-    doc: str
-    """What the figure is, in one line (the docs' table)."""
-    share: bool = False
-    """The figure is a share (0..1), so a bound outside 0..1 is refused by the schema."""
-    none_means: str = "no result"
-    """Why the figure can be missing although its method ran."""
-
-
-#: Every expectation key, in the order verdicts are reported.
-EXPECTATIONS: tuple[Expectation, ...] = (
-    Expectation(
-        "solvable", "optimal", "solvable", "equals",
-        "the exact search reaches the goal unseen within the horizon",
-    ),
-    Expectation(
-        "optimal_steps", "optimal", "optimal_steps", "within",
-        "the exact search's earliest arrival, in steps from t = 0",
-        none_means="the level is unsolvable",
-    ),
-    Expectation(
-        "safe_phases", "optimal", "safe_phase_share", "within",
-        f"share of {SAFE_PHASE_RUNS} entry phases spread over the enemies' cycle from which the "
-        "exact search reaches the goal unseen",
-        share=True,
-    ),
-    Expectation(
-        "rrt_success", "rrt", "rrt_success", "within",
-        "share of RRT runs (seeds 0 .. runs-1) reaching the goal",
-        share=True,
-    ),
-    Expectation(
-        "agent_success", "qcon", "agent_success", "within",
-        "share of QCON greedy replays reaching the goal, over model seeds and entry phases",
-        share=True,
-    ),
-)  # fmt: skip
 #: Which method measures each key (read from :data:`EXPECTATIONS`).
 EXPECT_METHOD: dict[str, str] = {e.name: e.method for e in EXPECTATIONS}
 

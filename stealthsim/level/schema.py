@@ -17,9 +17,12 @@ from pydantic import (
     ConfigDict,
     Field,
     ValidationInfo,
+    create_model,
     field_validator,
     model_validator,
 )
+
+from stealthsim.level.expectations import EXPECTATIONS, Expectation
 
 FORMAT_VERSION = 1
 SLUG_PATTERN = r"^[A-Za-z0-9._-]+$"
@@ -170,31 +173,37 @@ class Bound(_Model):
         return self
 
 
-# One field per entry of stealthsim.batch.EXPECTATIONS, the table that checks and documents them
-# (tests/test_batch.py keeps the two in step): a bool for "equals", a Bound for "within", within
-# 0..1 for a share. The docstring below is the JSON Schema's description: keep it as shipped.
-class Expect(_Model):
-    """Expectations checked by ``stealthsim batch`` in CI."""
+def _check_share(bound: Bound | None, info: ValidationInfo) -> Bound | None:
+    # a share (a success rate, a share of phases) lies in [0, 1]: a bound outside it could never
+    # hold (or never fail)
+    what = _SHARES[info.field_name]
+    for end in (bound.min, bound.max) if bound is not None else ():
+        if end is not None and not 0 <= end <= 1:
+            raise ValueError(f"{what} is within 0..1, got {end:g}")
+    return bound
 
-    solvable: Annotated[bool, BeforeValidator(lambda v: _bool(v))] | None = None
-    optimal_steps: Bound | None = None
-    rrt_success: Bound | None = None
-    agent_success: Bound | None = None
-    safe_phases: Bound | None = Field(
-        None,
-        description="Share (0..1) of the entry phases spread over the enemies' cycle from which "
-        "the exact search reaches the goal unseen.",
+
+def _expect_field(e: Expectation) -> tuple[Any, Any]:
+    kind: Any = (
+        Annotated[bool, BeforeValidator(lambda v: _bool(v))] if e.comparison == "equals" else Bound
     )
+    return (kind | None, Field(None, description=e.doc[0].upper() + e.doc[1:] + "."))
 
-    @field_validator("rrt_success", "agent_success", "safe_phases")
-    @classmethod
-    def _share(cls, bound: Bound | None, info: ValidationInfo) -> Bound | None:
-        # a success rate (a share) lies in [0, 1]: a bound outside it could never hold (or fail)
-        what = "a share of entry phases" if info.field_name == "safe_phases" else "a success rate"
-        for end in (bound.min, bound.max) if bound is not None else ():
-            if end is not None and not 0 <= end <= 1:
-                raise ValueError(f"{what} is within 0..1, got {end:g}")
-        return bound
+
+_SHARES = {e.name: e.share for e in EXPECTATIONS if e.share}
+
+#: The ``expect`` block, one field per entry of :data:`~stealthsim.level.expectations.EXPECTATIONS`
+#: (the table that the batch checks and documents them from): a bool for "equals", a
+#: :class:`Bound` for "within", refused outside 0..1 for a share.
+Expect = create_model(
+    "Expect",
+    __base__=_Model,
+    __doc__="Expectations checked by ``stealthsim batch`` in CI.",
+    __validators__={
+        "_share": field_validator(*_SHARES)(_check_share),
+    },
+    **{e.name: _expect_field(e) for e in EXPECTATIONS},
+)
 
 
 def _bool(value: Any) -> Any:
