@@ -98,10 +98,6 @@ _NEAR_DY = np.array([d[1] for d in _NEAR], dtype=np.int64)
 
 
 # -- time and sampling -----------------------------------------------------------------------------
-# The time rule is World.time_index (stealthsim.world.timing): these two names are that method and
-# property themselves, not copies, kept while callers outside metrics still import them.
-world_period = World.period.fget
-time_index = World.time_index
 
 
 @dataclass
@@ -367,7 +363,7 @@ def _near_miss_terms(
     for sign in (-1, 1):
         when = t[:, None] + sign * k[None, :]
         valid = when >= 0  # before step 0 there is no world; beyond T it repeats
-        rows = time_index(world, np.where(valid, when, 0))
+        rows = world.time_index(np.where(valid, when, 0))
         seen = world.fov[rows, y, x] & valid
         total += seen @ weight
     return total
@@ -408,7 +404,7 @@ def step_series(
     """
     pts = np.asarray(trajectory.points, dtype=float).reshape(-1, 3)
     t, xy, cell = sample_points(pts, world)
-    ti = time_index(world, t)
+    ti = world.time_index(t)
     n = len(t)
     counted = t < pts[-1, 0] - 1e-6 if n > 1 else np.zeros(n, dtype=bool)
 
@@ -642,8 +638,6 @@ __all__ = [
     "stats_from_series",
     "summarize",
     "summarize_many",
-    "time_index",
-    "world_period",
 ]
 
 # the dataclass and the key list must agree (a cheap guard against editing one without the other)

@@ -34,7 +34,6 @@ from stealthsim.agent.dynamics import (
     shaped_reward,
     step,
     step_world,
-    time_index,
 )
 from stealthsim.agent.sensors import (
     PAPER_SPEC,
@@ -55,6 +54,7 @@ from stealthsim.agent.sensors import (
 )
 from stealthsim.constants import Action
 from stealthsim.planners.search import entry_safety, plan_optimal
+from stealthsim.world.timing import frame_index
 from stealthsim.world.world import CAMERA, GUARD, World
 
 VIEW = 5
@@ -752,7 +752,7 @@ def test_paper_spec_is_exactly_encode_active(case):
     dist = goal_distances(walls, goal)
     want = np.full(n + 4, -7, np.int32)
     m_want = encode_active(
-        walls, goal, fov[time_index(t, horizon, period)], x, y, heading, gx, gy, offsets, want
+        walls, goal, fov[frame_index(t, horizon, period)], x, y, heading, gx, gy, offsets, want
     )
     e = enemies.shape[1]
     enemy_fov, enemy_range = np.full(e, 90.0), np.full(e, 5.0)

@@ -163,5 +163,9 @@ def test_heavy_libraries_stay_in_their_room(library):
 
 
 def test_the_cycle_finder_finds_a_cycle():
-    graph = {"stealthsim.a": {"stealthsim.b"}, "stealthsim.b": {"stealthsim.a"}, "stealthsim.c": set()}
+    graph = {
+        "stealthsim.a": {"stealthsim.b"},
+        "stealthsim.b": {"stealthsim.a"},
+        "stealthsim.c": set(),
+    }
     assert _cycles(graph) == [["stealthsim.a", "stealthsim.b"]]

@@ -185,13 +185,13 @@ def test_grid_distances_walk_around_walls(make_grid_world):
 
 
 def test_time_beyond_the_horizon_repeats_like_the_dynamics(corridor):
-    from stealthsim.agent import dynamics
+    from stealthsim.world.timing import frame_index
 
-    period = dynamics.world_period(corridor)
-    assert metrics.world_period(corridor) == period == 20
+    period = corridor.period
+    assert period == 20
     ts = np.arange(0, 130)
-    want = [dynamics.time_index(int(t), corridor.horizon, period) for t in ts]
-    assert metrics.time_index(corridor, ts).tolist() == want
+    want = [frame_index(int(t), corridor.horizon, period) for t in ts]
+    assert corridor.time_index(ts).tolist() == want
 
 
 def test_heading_changes_are_quarter_turns_per_cell():

@@ -14,7 +14,7 @@
 
 from __future__ import annotations
 
-from stealthsim.agent.dynamics import step, step_world, time_index, world_period
+from stealthsim.agent.dynamics import step, step_world
 from stealthsim.agent.lockstep import advance, step_agents
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.replay import entry_phases, simulate, waits_for_guards
@@ -34,8 +34,6 @@ __all__ = [
     "step",
     "step_agents",
     "step_world",
-    "time_index",
     "train",
     "waits_for_guards",
-    "world_period",
 ]

@@ -61,12 +61,6 @@ _LEFT = int(Action.LEFT)
 _turn_left = nb.njit(cache=True)(turn_left)
 _turn_right = nb.njit(cache=True)(turn_right)
 
-# Old names of the time rule, kept only for callers outside this change (agent/__init__.py,
-# agent/bench.py and their tests): the same objects, not copies. Use ``World.period`` and
-# ``stealthsim.world.timing.frame_index`` (``World.time_index`` in Python).
-world_period = World.period.fget
-time_index = frame_index
-
 
 @nb.njit(cache=True)
 def step(walls, goal, fov, horizon, period, t, x, y, heading, action):  # noqa: ANN001

@@ -24,7 +24,6 @@ from stealthsim.agent.dynamics import (
     goal_dist2,
     reward,
     step,
-    world_period,
 )
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, window_offsets
@@ -66,17 +65,17 @@ class _DenseSensors:
         self.off = window_offsets(view, world_aligned)
         self.gx, self.gy = goal_cell(world)
         self.heading_bit = HEADING_SENSOR_BIT
-        self.horizon, self.period = world.horizon, world_period(world)
+        self.horizon, self.period = world.horizon, world.period
 
     def __call__(self, t: int, x: int, y: int, h: int) -> np.ndarray:
-        from stealthsim.agent.dynamics import time_index
+        from stealthsim.world.timing import frame_index
 
         n = self.n
         cx = self.off[h, :, 0] + x + self.pad
         cy = self.off[h, :, 1] + y + self.pad
         v = np.zeros(3 * (n + 1) + 10)
         for g, grid in enumerate(
-            (self.walls, self.fov[time_index(t, self.horizon, self.period)], self.goal)
+            (self.walls, self.fov[frame_index(t, self.horizon, self.period)], self.goal)
         ):
             cells = grid[cy, cx]
             v[g * (n + 1) : g * (n + 1) + n] = cells
@@ -106,7 +105,7 @@ def reference_epoch(
     b_hid = model.b_hidden.astype(np.float64)  # [4, H]
     w_out = model.w_out.astype(np.float64)  # [4, H]
     b_out = model.b_out.astype(np.float64)  # [4]
-    period = world_period(world)
+    period = world.period
     gx, gy = float(world.goal_xy[0]), float(world.goal_xy[1])
     rng = SplitMix64(seed)
     q_lo, q_span = cfg.q_range()

@@ -23,7 +23,6 @@ from typing import Any
 import numpy as np
 
 from stealthsim.agent.config import TrainConfig
-from stealthsim.agent.dynamics import world_period
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.reference import kernel_epoch, reference_epoch
 from stealthsim.agent.sensors import n_inputs
@@ -79,7 +78,7 @@ def measure_training(
     model = QconModel.initial(cfg, rng)
     weights = model.packed()
     packed = PackedWorlds.from_worlds([world], cfg)
-    period = world_period(world)
+    period = world.period
     episode = 2000
 
     def compiled(n_agents: int, total: int) -> float:

@@ -33,7 +33,6 @@ from stealthsim.errors import StealthsimError
 from stealthsim.io import atomic_path
 from stealthsim.metrics import (
     step_series,
-    time_index,
 )
 from stealthsim.render.files import ANIMATION_FORMATS
 from stealthsim.render.map import (
@@ -228,7 +227,7 @@ class _Blitter:
     def frame(self, t: int) -> np.ndarray:
         """uint8 [h, w, 4]: the picture at world step ``t`` (a view of the canvas buffer)."""
         world = self.world
-        row = int(time_index(world, t))
+        row = int(world.time_index(t))
         self.canvas.restore_region(self.background)
         self._draw_seen(row)
         poses = world.enemies[row]

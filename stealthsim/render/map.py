@@ -21,9 +21,6 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
-from stealthsim.metrics import (
-    time_index,
-)
 from stealthsim.render.style import (
     _CONE_POINTS,
     _HEADING_MARKER,
@@ -206,7 +203,7 @@ def _draw_level(
         cb.ax.set_gid("colorbar-seen")
         handles.append(patches.Patch(color=to_rgba("#f03b20", 0.8), label="seen (heat: how often)"))
     elif seen == "step" and t is not None:
-        _mask_image(ax, world, world.fov[int(time_index(world, t))], COLORS["seen"], 0.55, 1)
+        _mask_image(ax, world, world.fov[int(world.time_index(t))], COLORS["seen"], 0.55, 1)
         handles.append(patches.Patch(color=to_rgba(COLORS["seen"], 0.55), label=f"seen at t={t}"))
 
     _mask_image(ax, world, world.goal, COLORS["goal"], 0.35, 2)
@@ -259,7 +256,7 @@ def _draw_level(
     )
 
     has_camera = has_guard = False
-    step = 0 if enemies_at is None else int(time_index(world, enemies_at))
+    step = 0 if enemies_at is None else int(world.time_index(enemies_at))
     for e in range(world.n_enemies):
         x, y, h = (float(v) for v in world.enemies[step, e])
         rng, fov = float(world.enemy_range[e]), float(world.enemy_fov[e])
