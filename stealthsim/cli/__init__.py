@@ -20,6 +20,7 @@ from stealthsim.cli import (  # noqa: F401 (registers the commands)
     planners,
     render,
     reproduce,
+    tiled,
 )
 from stealthsim.cli.app import app, state
 from stealthsim.errors import LevelError, StealthsimError

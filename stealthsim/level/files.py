@@ -1,4 +1,8 @@
-"""Finding level files: folders are searched recursively for ``*.yaml`` and ``*.yml``."""
+"""Finding level files: folders are searched recursively for ``*.yaml``, ``*.yml`` and Tiled maps.
+
+Tiled maps are ``*.tmj``, ``*.tmx``, and ``*.json`` files with a Tiled map's keys (other JSON in a
+folder, such as batch results, is not a level).
+"""
 
 from __future__ import annotations
 
@@ -6,8 +10,9 @@ import os
 from pathlib import Path
 
 from stealthsim.errors import LevelError
+from stealthsim.level.tiled import TILED_SUFFIXES, is_tiled_file
 
-LEVEL_SUFFIXES = (".yaml", ".yml")
+LEVEL_SUFFIXES = (".yaml", ".yml", *TILED_SUFFIXES)
 
 
 def find_level_files(paths: list[str | os.PathLike[str]]) -> list[Path]:
@@ -23,12 +28,16 @@ def find_level_files(paths: list[str | os.PathLike[str]]) -> list[Path]:
             files = sorted(
                 f
                 for f in p.rglob("*")
-                if f.suffix in LEVEL_SUFFIXES
+                if (f.suffix in LEVEL_SUFFIXES or (f.suffix == ".json" and is_tiled_file(f)))
                 and f.is_file()
                 and not any(part.startswith(".") for part in f.relative_to(p).parts)
             )
             if not files:
-                raise LevelError(str(p), 1, "no level files (*.yaml, *.yml) in this folder")
+                raise LevelError(
+                    str(p),
+                    1,
+                    "no level files (*.yaml, *.yml, Tiled *.tmj, *.tmx, *.json) in this folder",
+                )
             found.extend(files)
         elif p.exists():
             found.append(p)

@@ -154,7 +154,12 @@ class _Loader(_SafeLoader):  # type: ignore[misc, valid-type]
 
 
 def read_source(path: str | os.PathLike[str], text: str | None = None) -> LevelSource:
-    """Read and safely parse a level file into a :class:`LevelSource` (no validation yet)."""
+    """Read and safely parse a level file into a :class:`LevelSource` (no validation yet).
+
+    A Tiled map (``.tmj``, ``.tmx``, or ``.json`` with a map's keys) is read by
+    :func:`stealthsim.level.tiled.read_map` instead, which validates it too (to name the objects
+    in its problems). ``text`` is always YAML.
+    """
     spath = str(path)
     if text is None:
         try:
@@ -174,6 +179,10 @@ def read_source(path: str | os.PathLike[str], text: str | None = None) -> LevelS
             raise LevelError(spath, 1, f"cannot read: {exc.strerror}") from None
         if raw.startswith(b"PK\x03\x04"):  # what `stealthsim compile` writes, or another zip
             raise LevelError(spath, 1, "a compiled world (.npz) or other archive, not a level file")
+        from stealthsim.level import tiled  # a Tiled map is read into the same level data
+
+        if tiled.is_tiled_file(spath, raw):
+            return tiled.read_map(spath, raw)
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError as exc:

@@ -1,0 +1,69 @@
+"""Tiled map commands: ``import`` (map -> YAML level) and ``export`` (level -> Tiled JSON map)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from stealthsim.cli.app import app, err
+from stealthsim.errors import StealthsimError
+
+
+@app.command("import")
+def import_cmd(
+    map_path: Path = typer.Argument(
+        ..., metavar="MAP", help="Tiled map (.tmj, .json or .tmx).", show_default=False
+    ),
+    output: Path = typer.Option(
+        None, "--output", "-o", help="Level file to write (default: NAME.yaml)."
+    ),
+) -> None:
+    """Convert a Tiled map to a commented YAML level (the mapping: docs/tiled.md)."""
+    from stealthsim.io import write_text
+    from stealthsim.level.loader import read_source
+    from stealthsim.level.tiled import TiledSource, level_yaml
+
+    source = read_source(map_path)
+    if not isinstance(source, TiledSource):
+        raise StealthsimError(f"{map_path}: not a Tiled map (.tmj, .tmx, or Tiled .json)")
+    target = output or Path(f"{source.data['name']}.yaml")
+    if target.suffix not in (".yaml", ".yml"):
+        raise StealthsimError(f"{target}: the level file must end in .yaml or .yml")
+    write_text(target, level_yaml(source))
+    data = source.data
+    err.print(
+        f"wrote {target}: {data['size'][0]}x{data['size'][1]}, {len(data.get('walls', []))} walls, "
+        f"{len(data.get('cameras', []))} cameras, {len(data.get('guards', []))} guards",
+        soft_wrap=True,
+        highlight=False,
+    )
+
+
+@app.command("export")
+def export_cmd(
+    level: Path = typer.Argument(..., help="Level file (or Tiled map).", show_default=False),
+    output: Path = typer.Option(
+        None, "--output", "-o", help="Tiled JSON map to write (.tmj or .json; default NAME.tmj)."
+    ),
+    tile_px: int = typer.Option(
+        32, "--tile-size", min=1, max=1024, help="Tile width and height in pixels."
+    ),
+) -> None:
+    """Convert a level to a Tiled JSON map: walls as shapes, enemies, start and goal as objects."""
+    from stealthsim.io import write_text
+    from stealthsim.level.loader import read_source, validate_source
+    from stealthsim.level.tiled import map_json
+
+    # schema-valid is enough: a level with a misplaced start can be opened and fixed in the editor
+    lvl = validate_source(read_source(level))
+    target = output or Path(f"{lvl.name}.tmj")
+    if target.suffix not in (".tmj", ".json"):
+        raise StealthsimError(f"{target}: a Tiled JSON map must end in .tmj or .json")
+    write_text(target, map_json(lvl, tile_px))
+    err.print(
+        f"wrote {target}: {lvl.width}x{lvl.height} tiles of {tile_px} px, {len(lvl.walls)} walls, "
+        f"{len(lvl.cameras)} cameras, {len(lvl.guards)} guards",
+        soft_wrap=True,
+        highlight=False,
+    )
