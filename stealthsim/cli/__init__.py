@@ -21,6 +21,7 @@ from stealthsim.cli import (  # noqa: F401 (registers the commands)
     render,
     reproduce,
     tiled,
+    watch,
 )
 from stealthsim.cli.app import app, state
 from stealthsim.errors import LevelError, StealthsimError
