@@ -428,9 +428,13 @@ def test_every_shipped_level_passes_check(path, capsys):
 
 
 def test_check_searches_a_folder(capsys):
+    from stealthsim.level.files import find_level_files
+
     code, _, err = run(["check", REPO / "levels"], capsys)
     assert code == 0, err
-    assert err.count("ok ") == len(SHIPPED)
+    everything = find_level_files([REPO / "levels"])  # the YAML levels and the Tiled samples
+    assert len(everything) > len(SHIPPED)
+    assert err.count("ok ") == len(everything)
 
 
 def test_shipped_levels_give_no_warning_or_note(capsys):
