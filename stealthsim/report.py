@@ -1,10 +1,13 @@
-"""A self-contained HTML report of one level: pictures, paths, metrics, heatmap, animation.
+"""Two self-contained HTML pages of one level: the level over time, and pictures with a film.
 
-:func:`write_report` writes ``DIR/index.html`` with every image embedded as a ``data:`` URI (PNG
-stills, the GIF animation), inline CSS and no script, so the page can be mailed or archived as one
-file and opens offline. Beside it go the same pictures as files, ``stats.json`` (every metric of
-every path and the per-method means) and ``trajectories.json`` (the paths shown). The page holds
-no date or host name: the same inputs give the same bytes.
+:func:`write_report` writes ``DIR/index.html``, the page a designer opens: the interactive viewer
+of :mod:`stealthsim.interactive` (the level, a time slider over the seen cells, enemies and every
+run, a toggle per method, each cell's share of seen steps on hover), then the metrics table. Beside
+it, ``DIR/static.html`` (:data:`STATIC_PAGE`) holds the stills (level, paths per method, heatmap)
+and the GIF film as ``data:`` URIs, with no script. Both pages use no network, so they can be
+mailed or archived as single files; the same pictures go beside them as files, with
+``stats.json`` (every metric of every path and the per-method means) and ``trajectories.json``
+(the paths shown). The pages hold no date or host name: the same inputs give the same bytes.
 
 QCON runs (``stealthsim simulate``'s trajectories, tagged with their training ``seed`` and entry
 ``phase``) get their success over seeds and phases with its 95 % interval, labelled *single seed*
@@ -29,6 +32,8 @@ from stealthsim.world.world import CAMERA, World
 
 #: Frames at most in the report's animation (the page embeds it; longer runs are cut).
 REPORT_FRAMES = 400
+#: The page with the pictures and the film, beside the interactive ``index.html``.
+STATIC_PAGE = "static.html"
 
 
 def _png(fig: Any, dpi: float) -> bytes:
@@ -104,7 +109,7 @@ def write_report(
     dpi: float = 100,
     progress: Callable[[str, int, int], None] | None = None,
 ) -> Path:
-    """Write ``out_dir/index.html`` (self-contained) and its companion files.
+    """Write ``out_dir/index.html`` (interactive), ``out_dir/static.html`` and their files.
 
     Parameters
     ----------
@@ -119,7 +124,7 @@ def write_report(
     notes
         Extra lines shown under the title (e.g. how the paths were produced).
     animation
-        Embed a GIF of one run per method (at most ``max_frames`` steps).
+        Embed a GIF of one run per method (at most ``max_frames`` steps) in ``static.html``.
     dpi
         Resolution of the stills.
     progress
@@ -128,7 +133,7 @@ def write_report(
     Returns
     -------
     Path
-        The ``index.html`` written.
+        The ``index.html`` written (the interactive page).
     """
     from stealthsim import render
 
@@ -230,19 +235,14 @@ def write_report(
     )
     if trajectories:
         save_trajectories(out / "trajectories.json", trajectories)
-    page = _page(world, title or world.name, notes, pictures, rows, means, gif)
+    name = title or world.name
+    write_text(out / STATIC_PAGE, _page(world, name, notes, pictures, rows, means, gif))
+    page = _interactive_page(world, name, notes, methods, rows, means)
     return write_text(out / "index.html", page)
 
 
-def _page(
-    world: World,
-    title: str,
-    notes: Sequence[str],
-    pictures: list[tuple[str, str, bytes]],
-    rows: list[dict[str, Any]],
-    means: dict[str, dict[str, Any]],
-    gif: bytes | None,
-) -> str:
+def _head(world: World, title: str, notes: Sequence[str], css: str) -> list[str]:
+    """The start of either page: document head, title, the level's facts and the notes."""
     esc = html.escape
     n_cam = int((world.enemy_kind == CAMERA).sum())
     n_guard = world.n_enemies - n_cam
@@ -256,12 +256,55 @@ def _page(
         '<html lang="en"><head><meta charset="utf-8">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
         f"<title>{esc(title)} – stealthsim report</title>",
-        f"<style>{_CSS}</style></head><body>",
+        f"<style>{css}</style></head><body>",
         f"<header><h1>{esc(title)}</h1><p class=facts>{esc(facts)}</p>",
     ]
     parts += [f"<p class=note>{esc(n)}</p>" for n in notes]
+    return parts
+
+
+def _interactive_page(
+    world: World,
+    title: str,
+    notes: Sequence[str],
+    methods: dict[str, list[Trajectory]],
+    rows: list[dict[str, Any]],
+    means: dict[str, dict[str, Any]],
+) -> str:
+    """``index.html``: the time-scrubbing viewer of every run, then the metrics."""
+    from stealthsim.interactive import VIEWER_CSS, viewer_html
+
+    parts = _head(world, title, notes, _CSS + VIEWER_CSS)
     parts.append(
-        '<nav><a href="#level">level</a> · <a href="#metrics">metrics</a>'
+        '<nav><a href="#viewer">over time</a> · <a href="#metrics">metrics</a> · '
+        f'<a href="{STATIC_PAGE}">pictures and film</a></nav></header><main>'
+    )
+    parts.append(
+        '<section id="viewer"><h2>The level over time</h2>'
+        + viewer_html(world, methods)
+        + "</section>"
+    )
+    parts.append(_table(rows, means))
+    parts.append(_help())
+    parts.append(_footer(world))
+    return "\n".join(parts) + "\n"
+
+
+def _page(
+    world: World,
+    title: str,
+    notes: Sequence[str],
+    pictures: list[tuple[str, str, bytes]],
+    rows: list[dict[str, Any]],
+    means: dict[str, dict[str, Any]],
+    gif: bytes | None,
+) -> str:
+    """``static.html``: the pictures (level, paths per method, heatmap), metrics and the film."""
+    esc = html.escape
+    parts = _head(world, title, notes, _CSS)
+    parts.append(
+        '<nav><a href="index.html">over time</a> · '
+        '<a href="#level">level</a> · <a href="#metrics">metrics</a>'
         + (' · <a href="#heatmap">heatmap</a>' if any(p[0] == "heatmap" for p in pictures) else "")
         + (' · <a href="#animation">animation</a>' if gif else "")
         + "</nav></header><main>"
@@ -293,7 +336,14 @@ def _page(
             "<figcaption>Seen cells, enemies and one run per method over time."
             "</figcaption></figure></section>"
         )
-    parts.append("<section><h2>What the numbers mean</h2><dl>")
+    parts.append(_help())
+    parts.append(_footer(world))
+    return "\n".join(parts) + "\n"
+
+
+def _help() -> str:
+    esc = html.escape
+    parts = ["<section><h2>What the numbers mean</h2><dl>"]
     for key in METRIC_KEYS:
         parts.append(f"<dt>{esc(key)}</dt><dd>{esc(METRIC_HELP[key])}</dd>")
     parts.append(
@@ -301,10 +351,13 @@ def _page(
         "“Measuring Risk in Stealth Games” (FDG 2014), normalised by the path's "
         "space-time length; formulas and choices in docs/metrics.md.</p></section>"
     )
+    return "\n".join(parts)
+
+
+def _footer(world: World) -> str:
     sha = str(world.meta.get("source_sha256") or "")
     footer = f"stealthsim {stealthsim.__version__}" + (f" · level sha256 {sha[:12]}" if sha else "")
-    parts.append(f"</main><footer>{esc(footer)}</footer></body></html>")
-    return "\n".join(parts) + "\n"
+    return f"</main><footer>{html.escape(footer)}</footer></body></html>"
 
 
 def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:
@@ -373,4 +426,4 @@ dl{display:grid;grid-template-columns:max-content 1fr;gap:.2rem 1rem}dt{font-fam
 dd{margin:0;color:#444}footer{color:#888;font-size:.8rem;padding:2rem 1.2rem}
 """
 
-__all__ = ["REPORT_FRAMES", "agent_success", "write_report"]
+__all__ = ["REPORT_FRAMES", "STATIC_PAGE", "agent_success", "write_report"]

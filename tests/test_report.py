@@ -1,4 +1,4 @@
-"""The HTML report: one self-contained page that a real browser renders with every image."""
+"""The HTML report: two self-contained pages; a real browser renders the static one's images."""
 
 from __future__ import annotations
 
@@ -68,14 +68,28 @@ def page(tmp_path_factory) -> Path:
                         dpi=50)  # fmt: skip
 
 
-def test_page_is_self_contained(page):
+@pytest.fixture(scope="module")
+def static(page) -> Path:
+    return page.parent / "static.html"
+
+
+def _refs(path: Path) -> list[tuple[str, str, str]]:
+    """A page's references; each is embedded, an anchor, or a link to the other page."""
     parser = _Resources()
-    parser.feed(page.read_text(encoding="utf-8"))
-    images = [v for tag, name, v in parser.refs if tag == "img"]
+    parser.feed(path.read_text(encoding="utf-8"))
+    for tag, name, value in parser.refs:
+        sibling = tag == "a" and value in ("index.html", "static.html")
+        assert value.startswith(("data:", "#")) or sibling, f"<{tag} {name}> loads {value[:60]}"
+    return parser.refs
+
+
+def test_page_is_self_contained(page, static):
+    # index.html draws on a canvas from embedded data; it loads no image
+    assert [v for tag, _, v in _refs(page) if tag in ("img", "script")] == []
+    assert "<canvas" in page.read_text(encoding="utf-8")
+    images = [v for tag, name, v in _refs(static) if tag == "img"]
     # the level, one picture per method (qcon, optimal, rrt), the heatmap, the animation
     assert len(images) == 6
-    for tag, name, value in parser.refs:
-        assert value.startswith(("data:", "#")), f"<{tag} {name}> loads {value[:60]}"
     for uri in images:
         head, data = uri.split(",", 1)
         mime = head[len("data:") : -len(";base64")]
@@ -84,11 +98,12 @@ def test_page_is_self_contained(page):
             im.load()  # the whole image decodes
 
 
-def test_page_holds_the_metrics_table(page):
-    text = page.read_text(encoding="utf-8")
-    assert "<table>" in text and "mean of 1" in text
-    for key in ("danger", "line_of_sight", "near_miss", "min_enemy_distance", "hides"):
-        assert f">{key}</th>" in text
+def test_page_holds_the_metrics_table(page, static):
+    for path in (page, static):
+        text = path.read_text(encoding="utf-8")
+        assert "<table>" in text and "mean of 1" in text
+        for key in ("danger", "line_of_sight", "near_miss", "min_enemy_distance", "hides"):
+            assert f">{key}</th>" in text
     stats = json.loads((page.parent / "stats.json").read_text())
     assert [r["method"] for r in stats["rows"]] == ["qcon", "optimal", "rrt"]
     assert set(stats["means"]) == {"qcon", "optimal", "rrt"}
@@ -96,10 +111,11 @@ def test_page_holds_the_metrics_table(page):
     assert (page.parent / "heatmap.png").stat().st_size > 0
 
 
-def test_same_inputs_same_page(page, tmp_path):
+def test_same_inputs_same_page(page, static, tmp_path):
     world = stealthsim.load_level(page.parent.parent / "hall.yaml")
     again = write_report(world, tmp_path, [walk(), walk("optimal"), RRT], notes=["a test"], dpi=50)
     assert again.read_bytes() == page.read_bytes()
+    assert (tmp_path / "static.html").read_bytes() == static.read_bytes()
 
 
 def _browser() -> str | None:
@@ -129,8 +145,9 @@ _CHECK = """<script>window.addEventListener('load', function () {
 
 
 @pytest.mark.skipif(_browser() is None, reason="Chromium is not installed")
-def test_a_browser_renders_every_image(page, tmp_path):
+def test_a_browser_renders_every_image(static, tmp_path):
     browser = _browser()
+    page = static
     # a copy with a check that runs after every image has loaded (the page itself has no script)
     check = page.parent / "check.html"
     check.write_text(
@@ -184,8 +201,12 @@ def test_report_command_runs_the_planners(tmp_path):
     stats = json.loads((out / "stats.json").read_text())
     methods = [r["method"] for r in stats["rows"]]
     assert methods.count("optimal") == 1 and methods.count("rrt") == 1 and "qcon" in methods
-    text = (out / "index.html").read_text(encoding="utf-8")
+    text = (out / "static.html").read_text(encoding="utf-8")
     assert "Exact search: solvable" in text and "image/gif" not in text
+    text = (out / "index.html").read_text(encoding="utf-8")
+    assert "Exact search: solvable" in text and 'id="ss-data"' in text
+    for method in ("optimal", "rrt", "qcon"):
+        assert f'"name":"{method}"' in text
 
 
 def test_report_command_user_error_exits_2(tmp_path, capsys):
