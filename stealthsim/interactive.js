@@ -95,7 +95,7 @@
   var play = document.getElementById("ss-play"), speed = document.getElementById("ss-speed");
   var tip = document.getElementById("ss-tip");
   slider.max = String(D.steps - 1);
-  var shown = {}, t = 0, timer = null, hover = null;
+  var shown = {}, onMap = {}, t = 0, timer = null, hover = null;
 
   var box = document.getElementById("ss-methods");
   D.methods.forEach(function (m) {
@@ -108,11 +108,15 @@
     var sw = document.createElement("span");
     sw.className = "ss-swatch"; sw.style.borderTopColor = m.color;
     if (m.dash.length) sw.style.borderTopStyle = "dashed";
+    var now = document.createElement("span");
+    now.className = "ss-now"; now.setAttribute("data-method", m.name);
     label.appendChild(input); label.appendChild(sw);
     label.appendChild(document.createTextNode(
       m.name + " (" + m.runs.length + " run" + (m.runs.length === 1 ? "" : "s") + ", " +
-      wins + " reached the goal)"));
+      wins + " reached the goal"));
+    label.appendChild(now); label.appendChild(document.createTextNode(")"));
     box.appendChild(label);
+    onMap[m.name] = now;
   });
 
   function at(run, step) {  // index into run.xy at world step, or -1 before the run starts
@@ -162,6 +166,9 @@
   function drawRuns(step) {
     var drawn = [], R = S.run;
     D.methods.forEach(function (m) {
+      // runs enter at their own step (QCON at its entry phases): say how many are on the map
+      var entered = m.runs.filter(function (run) { return step >= run.t0; }).length;
+      onMap[m.name].textContent = entered < m.runs.length ? "; " + entered + " entered by t" : "";
       if (!shown[m.name]) return;
       m.runs.forEach(function (run, ri) {
         var i = at(run, step);
@@ -208,7 +215,11 @@
     b.setAttribute("data-t", String(t));
     b.setAttribute("data-row", String(row));
     b.setAttribute("data-positions", JSON.stringify(drawn));
-    if (hover) showTip(hover);
+    if (hover) {
+      ctx.strokeStyle = "#111"; ctx.lineWidth = 1.5;
+      ctx.strokeRect(px(hover[0]) + 0.75, py(hover[1] + 1) + 0.75, cs - 1.5, cs - 1.5);
+      showTip(hover);
+    }
   }
 
   function setT(value, fromHash) {
@@ -247,7 +258,9 @@
     }
     tip.textContent = text; tip.hidden = false;
     tip.setAttribute("data-cell", x + "," + y);
-    tip.style.left = Math.min(px(x + 1) + 6, W * cs - 40) + "px";
+    var left = px(x + 1) + 6;
+    if (left + tip.offsetWidth > W * cs) left = Math.max(0, px(x) - 6 - tip.offsetWidth);
+    tip.style.left = left + "px";
     tip.style.top = Math.max(0, py(y + 1) - 28) + "px";
   }
 
@@ -260,9 +273,9 @@
     var x = Math.floor((ev.clientX - rect.left) / rect.width * W);
     var y = H - 1 - Math.floor((ev.clientY - rect.top) / rect.height * H);
     if (x < 0 || y < 0 || x >= W || y >= H) return;
-    hover = [x, y]; showTip(hover);
+    if (!hover || hover[0] !== x || hover[1] !== y) { hover = [x, y]; draw(); }
   });
-  canvas.addEventListener("mouseleave", function () { hover = null; tip.hidden = true; });
+  canvas.addEventListener("mouseleave", function () { hover = null; tip.hidden = true; draw(); });
   document.addEventListener("keydown", function (ev) {
     var tag = ev.target && ev.target.tagName;
     if (tag === "INPUT" || tag === "SELECT" || tag === "BUTTON") return;  // they handle keys
