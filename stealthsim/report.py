@@ -199,7 +199,8 @@ def write_report(
         pictures.append(
             (
                 "heatmap",
-                "Risk heatmap: share of all runs through each cell, and where runs were caught.",
+                "Risk heatmap, one panel per method (methods are never pooled): share of the "
+                "method's runs through each cell, and where its runs were caught.",
                 _png(fig, dpi),
             )
         )

@@ -81,19 +81,109 @@ def test_level_picture_has_the_layers(yard):
     assert ax.get_aspect() == 1.0  # square cells
 
 
-def test_trajectories_are_coloured_by_time_with_a_colour_bar(yard):
-    fig = render.render_level(yard, trajectories=[grid_path(WALK), RRT])
+def label_boxes(fig) -> list:
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    return [
+        (a.get_text(), a.get_bbox_patch().get_window_extent(renderer))
+        for ax in fig.axes
+        for a in ax.texts
+        if a.get_gid() == "label"
+    ]
+
+
+def disjoint(boxes) -> bool:
+    return all(
+        not (a.x0 < b.x1 and b.x0 < a.x1 and a.y0 < b.y1 and b.y0 < a.y1)
+        for i, (_, a) in enumerate(boxes)
+        for _, b in boxes[i + 1 :]
+    )
+
+
+def shifted(tr: Trajectory, dt: float) -> Trajectory:
+    pts = tr.points.copy()
+    pts[:, 0] += dt
+    return Trajectory(tr.level, tr.method, tr.success, pts, tr.actions, tr.reason)
+
+
+def test_one_methods_runs_are_coloured_by_steps_since_entry(yard):
+    late = shifted(grid_path(WALK), 7)  # entered at t = 7, as QCON enters at its phase
+    short = grid_path(WALK[:5], reason="caught")
+    fig = render.render_level(yard, trajectories=[late, short])
     paths = by_gid(fig, "trajectory-")
     assert len(paths) == 2
-    walk = paths[0]
-    assert walk.get_array().tolist() == list(range(len(WALK) - 1))  # segment colour = its step
-    assert by_gid(fig, "colorbar-time")
+    assert paths[0].get_array().tolist() == list(range(len(WALK) - 1))  # steps since entry
+    (cbar,) = by_gid(fig, "colorbar-time")
+    assert cbar.get_xlim() == (0.0, len(WALK) - 1.0)  # 0 .. the longest run of the method
     assert len(by_gid(fig, "still")) == 1  # the three-step wait, not every pause
-    labels = [t.get_text() for t in fig.axes[0].texts]
-    assert any(text.startswith("waits 3") for text in labels)
-    assert any(text.startswith("caught t=12") for text in labels)
+    labels = [text for text, _ in label_boxes(fig)]
+    assert "waits 3" in labels
+    assert "caught after 4 steps" in labels
+    assert any(text.startswith("reached the goal after 13 steps (entered t=7)") for text in labels)
     legend = {t.get_text() for t in fig.legends[0].get_texts()}
-    assert {"qcon", "rrt", "ended: caught", "ended: goal"} <= legend
+    assert {"qcon: 1 run reached the goal", "qcon: 1 run did not reach it"} <= legend
+    assert {"ended: caught", "ended: reached the goal"} <= legend
+
+
+def test_methods_compared_each_in_their_own_colour_and_line_style(yard):
+    fig = render.render_level(yard, trajectories=[grid_path(WALK), RRT])
+    assert not by_gid(fig, "colorbar-time")  # time is dots along each path, not one shared colour
+    for i, method in enumerate(("qcon", "rrt")):
+        (line,) = by_gid(fig, f"trajectory-{i}")
+        color, ls = render.method_style(method)
+        assert line.get_color() == color and line.get_linestyle() == ls
+        (entry,) = [h for h in fig.legends[0].legend_handles if h.get_label().startswith(method)]
+        assert entry.get_color() == color and entry.get_linestyle() == ls
+    # dots every k steps since entry, k per method: 13 grid steps -> every 2, 12 RRT steps -> 2
+    dots = by_gid(fig, "time-dots-trajectory-0")[0]
+    assert len(dots.get_xdata()) == len(range(2, len(WALK), 2))
+
+
+def test_a_method_panel_draws_every_run_and_says_which_is_bold(yard):
+    wins = [grid_path(WALK), shifted(grid_path(WALK[:-2] + [(4, 6), (4, 6)]), 3)]
+    losses = [grid_path(WALK[:5], reason="caught"), grid_path(WALK[:8], reason="timeout")]
+    fig = render.render_method_runs(yard, "qcon", [*losses, *wins])
+    assert len(by_gid(fig, "trajectory-")) == 4
+    assert len(by_gid(fig, "end-caught")) == 1 and len(by_gid(fig, "end-timeout")) == 1
+    title = fig.axes[0].get_title()
+    assert "2 of 4 runs reached the goal (50 %)" in title
+    assert "median-length success" in title
+    assert render.pick_run([*losses, *wins]) == (2, "median-length success")
+    assert render.pick_run(losses)[1].startswith("median-length failure")
+    (cbar,) = by_gid(fig, "colorbar-time")
+    assert cbar.get_xlim() == (0.0, float(max(tr.steps for tr in [*losses, *wins])))
+
+
+def test_compare_labels_never_collide(yard):
+    # three methods ending in the same cell at different times: fig9's "goal t=86" pile-up
+    ends = [grid_path(WALK, "optimal"), shifted(grid_path(WALK, "qcon"), 30),
+            Trajectory("yard", "rrt", True, np.array([[0, 0.5, 0.5], [600, 4.5, 6.5]]), None,
+                       "goal")]  # fmt: skip
+    fig = render.render_comparison(yard, {tr.method: [tr] for tr in ends})
+    boxes = label_boxes(fig)
+    assert len(boxes) >= 3 and disjoint(boxes)
+    axes_box = fig.axes[0].get_window_extent()
+    assert all(axes_box.x0 <= b.x0 and b.x1 <= axes_box.x1 for _, b in boxes)
+
+
+def test_a_long_wait_before_a_timeout_reads_sanely(yard):
+    cells = [(0, 0)] * 200 + [(0, y) for y in range(1, 5)]
+    run = grid_path(cells, reason="timeout")
+    fig = render.render_level(yard, trajectories=[run])
+    texts = [t for t, _ in label_boxes(fig)]
+    assert "waits 199" in texts and "timed out after 203 steps" in texts
+    assert disjoint(label_boxes(fig))
+    (ring,) = by_gid(fig, "still")
+    assert ring.get_markersize() <= 6.0  # a 200-step wait does not cover the corridor
+
+
+def test_one_step_pauses_get_no_rings(yard):
+    cells, actions = [], []
+    for y in range(7):  # the optimal path's habit: a one-step STAY at every cell
+        cells += [(0, y), (0, y)]
+        actions += [0, 1]
+    fig = render.render_level(yard, trajectories=[grid_path(cells, actions=actions[:-1])])
+    assert not by_gid(fig, "still")
 
 
 def test_a_step_shows_what_is_seen_then(yard):
@@ -160,11 +250,21 @@ def test_heatmap_counts_runs_and_marks_detections(yard):
     assert counts[4, 0] == 2  # the full walk and the caught one, once each despite waiting
     caught = metrics.end_counts(yard, runs, "caught")
     assert caught.sum() == 2 and caught[4, 0] == 1
-    fig = render.render_heatmap(yard, runs, overlay=[grid_path(WALK)])
+    fig = render.render_heatmap(yard, runs[:2], overlay=[grid_path(WALK)])
     assert by_gid(fig, "visits") and by_gid(fig, "colorbar-visits")
     assert by_gid(fig, "ends-caught")
     assert len(by_gid(fig, "trajectory-")) == 1
-    assert "3 runs, 33% reached the goal" in fig.axes[0].get_title()
+    assert "2 runs, 50 % reached the goal" in fig.axes[0].get_title()
+
+
+def test_heatmaps_never_pool_methods(yard):
+    runs = [grid_path(WALK), grid_path(WALK[:5], reason="caught"), RRT]  # 2 qcon, 1 rrt
+    fig = render.render_heatmap(yard, runs)
+    assert by_gid(fig, "visits-qcon") and by_gid(fig, "visits-rrt")
+    titles = [ax.get_title() for ax in fig.axes if ax.get_title()]
+    assert "qcon: 2 runs, 50 % reached the goal" in titles
+    assert "rrt: 1 run, 0 % reached the goal" in titles
+    assert not any("3 runs" in t for t in titles)
 
 
 def test_learning_curve_averages_levels_per_epoch(tmp_path):
@@ -343,3 +443,90 @@ def test_render_draws_from_the_world_alone():
         ]  # fmt: skip
         assert not reads_level, f"{path}:{reads_level}: world.level"
         assert len(path.read_text(encoding="utf-8").splitlines()) < 600, path
+
+
+BIG = """
+version: 1
+name: big
+size: [60, 40]
+horizon: 20
+start: {at: [1.5, 38.5], heading: east}
+goal: {at: [58.5, 1.5], radius: 1.5}
+walls:
+  - rect: [0, 0, 20, 6]
+guards:
+  - {path: [[10.5, 20.5], [40.5, 20.5]], speed: 1, mode: pingpong, range: 3, fov: 90}
+"""
+
+
+def bar_cells(fig, ax):
+    """The data box of the scale bar on ``ax``."""
+    fig.draw_without_rendering()
+    (bar,) = [a for a in ax.get_children() if a.get_gid() == "scale-bar"]
+    box = bar.get_window_extent(fig.canvas.get_renderer())
+    return ax.transData.inverted().transform([(box.x0, box.y0), (box.x1, box.y1)])
+
+
+@pytest.mark.parametrize("picture", ["still", "step", "heatmap", "compare"])
+def test_the_scale_bar_never_covers_the_goal(write_level, picture):
+    world = stealthsim.load_level(write_level(BIG))
+    run = Trajectory("big", "qcon", True, np.array([[0, 1.5, 38.5], [80, 58.5, 1.5]]), None)
+    fig = {
+        "still": lambda: render.render_level(world),
+        "step": lambda: render.render_level(world, t=5),
+        "heatmap": lambda: render.render_heatmap(world, [run]),
+        "compare": lambda: render.render_comparison(world, {"qcon": [run]}),
+    }[picture]()
+    ax = fig.axes[0]
+    (x0, y0), (x1, y1) = bar_cells(fig, ax)
+    gy, gx = np.nonzero(world.goal)
+    assert not ((gx + 1 > x0) & (gx < x1) & (gy + 1 > y0) & (gy < y1)).any()
+    # and it covers only solid wall, or stays outside the map
+    inside = slice(max(0, int(y0)), max(0, int(np.ceil(y1)))), slice(int(x0), int(np.ceil(x1)))
+    assert y1 <= 0 or world.walls[inside].all()
+    boxes = label_boxes(fig)
+    renderer = fig.canvas.get_renderer()
+    (bar,) = [a for a in ax.get_children() if a.get_gid() == "scale-bar"]
+    assert disjoint([*boxes, ("bar", bar.get_window_extent(renderer))])
+
+
+def test_the_bar_sits_on_solid_wall_when_a_corner_has_it(write_level):
+    world = stealthsim.load_level(write_level(BIG))
+    fig = render.render_level(world)
+    (x0, y0), (x1, y1) = bar_cells(fig, fig.axes[0])
+    assert 0 <= x0 and x1 <= 20 and 0 <= y0 and y1 <= 6  # the lower-left wall block
+
+
+def test_no_text_is_clipped_at_the_figure_edge(write_level):
+    world = stealthsim.load_level(write_level(BIG))
+    fig = render.render_level(world, t=40)
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    ax = fig.axes[0]
+    for text in (ax.yaxis.label, ax.xaxis.label, ax.title):
+        box = text.get_window_extent(renderer)
+        assert box.x0 >= 0 and box.y0 >= 0 and box.x1 <= fig.bbox.x1 and box.y1 <= fig.bbox.y1
+
+
+def test_an_unsolvable_level_says_why(write_level):
+    sealed = BIG.replace("walls:\n", "walls:\n  - rect: [50, 0, 1, 10]\n  - rect: [50, 9, 10, 1]\n")
+    world = stealthsim.load_level(write_level(sealed))
+    none = Trajectory("big", "optimal", False, np.array([[0.0, 1.5, 38.5]]), [], "no_path")
+    fig = render.render_level(world, trajectories=[none])
+    texts = [t for t, _ in label_boxes(fig)]
+    assert texts == ["no path: walls seal the goal off from the start"]
+    assert render.no_path_reason(stealthsim.load_level(write_level(BIG))).startswith(
+        "no path: enemies see every way"
+    )
+
+
+def test_films_are_800_pixels_wide_and_say_how_long_they_play(yard, tmp_path, write_level):
+    result = render.animate(yard, tmp_path / "film.gif", [grid_path(WALK)], fps=5)
+    assert result.size[0] >= 800
+    assert result.duration == pytest.approx(len(WALK) / 5)
+    from stealthsim.cli.app import app
+
+    out = CliRunner().invoke(app, ["render", str(write_level(LEVEL)), "--animate",
+                                   str(tmp_path / "cli.gif"), "--fps", "5"])  # fmt: skip
+    assert out.exit_code == 0, out.output
+    assert f"a {24 / 5:.1f} s film, 24 frames at 5 fps" in " ".join(out.output.split())

@@ -399,21 +399,22 @@ def _success_cell(entry: dict[str, Any]) -> str:
 
 
 def _plot(world: Any, methods: dict[str, dict[str, Any]], out_dir: Path) -> dict[str, str]:
-    """The paths of the methods, like the paper's Fig. 9: one picture with all of them and one
-    panel per method (each method's first successful run, else its first run)."""
+    """The paths of the methods, like the paper's Fig. 9: one picture with one run of each
+    (its median-length success, else its median-length failure) and one panel per method with
+    every run."""
     from stealthsim import render
 
-    chosen = {}
-    for method, entry in methods.items():
-        records = entry["trajectories"]
-        best = next((r for r in records if r["success"]), records[0] if records else None)
-        if best is not None:
-            chosen[method] = Trajectory.from_dict(best)
+    runs = {
+        method: [Trajectory.from_dict(r) for r in entry["trajectories"]]
+        for method, entry in methods.items()
+        if entry["trajectories"]
+    }
     files = {}
-    names = " vs ".join(chosen)
-    fig = render.render_level(world, None, list(chosen.values()), title=f"{world.name}: {names}")
+    if not runs:
+        return files
+    fig = render.render_comparison(world, runs)
     files["all"] = render.save_figure(fig, out_dir / "compare.png").name
-    for method, trajectory in chosen.items():
-        fig = render.render_level(world, None, [trajectory], title=f"{world.name}: {method}")
+    for method, trajectories in runs.items():
+        fig = render.render_method_runs(world, method, trajectories)
         files[method] = render.save_figure(fig, out_dir / f"compare-{method}.png").name
     return files

@@ -93,7 +93,7 @@ def render(
         None,
         "--heatmap",
         help="Trajectory JSON of many runs: draw where they went "
-        "and where they were caught (repeatable).",
+        "and where they were caught, one panel per method (repeatable).",
     ),
     animate: Path = typer.Option(
         None,
@@ -151,8 +151,8 @@ def render(
         finally:
             bar.close()
         err.print(
-            f"wrote {animate}: {result.frames} frames, {result.size[0]}x{result.size[1]}, "
-            f"{result.seconds:.1f} s"
+            f"wrote {animate}: a {result.duration:.1f} s film, {result.frames} frames at "
+            f"{result.fps:g} fps, {result.size[0]}x{result.size[1]} px"
         )
 
 

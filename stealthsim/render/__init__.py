@@ -13,6 +13,9 @@ world loaded from ``.npz`` draws exactly like one compiled from YAML. One module
 - :mod:`~stealthsim.render.map`: figure and axes, the level (walls, seen cells, cones, sweep arcs,
   guard routes, goal, start, scale bar);
 - :mod:`~stealthsim.render.paths`: trajectories on the map, and :func:`render_level`;
+- :mod:`~stealthsim.render.runs`: one method's runs (:func:`render_method_runs`) and one run of
+  each method (:func:`render_comparison`);
+- :mod:`~stealthsim.render.layout`: the scale bar and labels placed where they hide nothing;
 - :mod:`~stealthsim.render.charts`: :func:`render_heatmap` (many runs), the learning curve of
   ``stealthsim train`` and the plots of ``stealthsim sweep``;
 - :mod:`~stealthsim.render.animate`: GIF and MP4 films (:func:`animate`);
@@ -23,7 +26,8 @@ What the heatmaps count (:func:`~stealthsim.metrics.visit_counts`,
 
 Conventions: y points up and cells are square (``aspect="equal"``, extent ``0..W`` x ``0..H`` in
 world units, so a cell ``(x, y)`` covers ``[x, x+1] x [y, y+1]``); time is shown with one colour
-map (``viridis``) and methods with their own colour and line style; files are written atomically
+map (``viridis``, steps since each run's entry) for one method's runs, and methods with their own
+colour and line style (time as dots) when several are compared; files are written atomically
 (:func:`stealthsim.io.atomic_path`).
 """
 
@@ -48,7 +52,8 @@ from stealthsim.render.files import (
     figure_rgb,
     save_figure,
 )
-from stealthsim.render.paths import render_level
+from stealthsim.render.paths import no_path_reason, render_level
+from stealthsim.render.runs import pick_run, render_comparison, render_method_runs
 from stealthsim.render.style import COLORS, METHOD_STYLE, method_style
 
 # None of the imports above loads pyplot. Choose Agg before anything can, unless a backend was
@@ -67,9 +72,13 @@ __all__ = [
     "figure_bytes",
     "figure_rgb",
     "method_style",
+    "no_path_reason",
+    "pick_run",
+    "render_comparison",
     "render_heatmap",
     "render_learning_curve",
     "render_level",
+    "render_method_runs",
     "render_sweep_heatmap",
     "render_sweep_lines",
     "save_figure",

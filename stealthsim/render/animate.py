@@ -50,6 +50,9 @@ from stealthsim.render.style import (
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import CAMERA, GUARD, World
 
+#: Default width of a film's frames, at least (pixels).
+MIN_FRAME_WIDTH = 800
+
 
 @dataclass
 class AnimationResult:
@@ -59,7 +62,14 @@ class AnimationResult:
     frames: int
     writer: str
     seconds: float
+    """Wall-clock seconds the rendering took (not the film's length: :attr:`duration`)."""
     size: tuple[int, int]
+    fps: float = 10.0
+
+    @property
+    def duration(self) -> float:
+        """The film's length in seconds when played: frames / fps."""
+        return self.frames / self.fps
 
 
 class _Blitter:
@@ -69,7 +79,7 @@ class _Blitter:
         self,
         world: World,
         trajectories: Sequence[Trajectory],
-        dpi: float,
+        dpi: float | None,
         trail: int,
         t0: int,
         t1: int,
@@ -82,6 +92,8 @@ class _Blitter:
         scale = long_side / max(world.width, world.height)
         w_in = max(world.width * scale, 3.0) + 2.6
         h_in = max(world.height * scale, 3.0) + 0.9
+        if dpi is None:  # frames at least MIN_FRAME_WIDTH pixels wide
+            dpi = max(80.0, math.ceil(MIN_FRAME_WIDTH / w_in))
         # even pixel sizes (H.264 needs them), and a size that dpi times inches reproduces exactly
         self.px = (int(round(w_in * dpi / 2)) * 2, int(round(h_in * dpi / 2)) * 2)
         fig = Figure(figsize=(self.px[0] / dpi, self.px[1] / dpi), dpi=dpi, layout="constrained")
@@ -162,12 +174,12 @@ class _Blitter:
         # the counter's box is static (drawn once); only its text changes per frame
         width = len(f"t = {t1} / {t1}")
         ax.text(
-            0.01,
-            0.99,
+            1.0,
+            1.01,
             "t = " + "0" * (width - 4),
             transform=ax.transAxes,
-            va="top",
-            ha="left",
+            va="bottom",
+            ha="right",
             fontsize=9,
             family="monospace",
             zorder=29,
@@ -175,18 +187,19 @@ class _Blitter:
             bbox={"boxstyle": "round,pad=0.25", "fc": "white", "ec": "#888888", "alpha": 0.9},
         )
         self.clock = ax.text(
-            0.01,
-            0.99,
+            1.0,
+            1.01,
             "",
             transform=ax.transAxes,
-            va="top",
-            ha="left",
+            va="bottom",
+            ha="right",
             fontsize=9,
             family="monospace",
             zorder=30,
             animated=True,
         )
-        _finish(fig, ax, world, handles, world.name, legend=True)
+        points = [s.xy for s in self.series] if trajectories else []
+        _finish(fig, ax, world, handles, world.name, True, points=points, title_loc="left")
         self.animated = [self.cones, self.cams, self.guards, *self.trails, *self.heads, self.clock]
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(fig.bbox)
@@ -356,7 +369,7 @@ def animate(
     t0: int = 0,
     t1: int | None = None,
     fps: float = 10.0,
-    dpi: float = 80,
+    dpi: float | None = None,
     trail: int = 15,
     progress: Callable[[int, int], None] | None = None,
 ) -> AnimationResult:
@@ -377,7 +390,8 @@ def animate(
         First and last step (inclusive); ``t1`` defaults to the last step of the trajectories, or
         the horizon's last step without any. Steps beyond the horizon repeat the enemies' cycle.
     fps, dpi
-        Playback speed and resolution.
+        Playback speed and resolution; the default resolution makes frames at least
+        :data:`MIN_FRAME_WIDTH` (800) pixels wide.
     trail
         Steps of trail behind each agent.
     progress
@@ -425,7 +439,9 @@ def animate(
                 writer.grab_frame()
                 if progress is not None:
                     progress(done, total)
-    return AnimationResult(target, total, name, time.perf_counter() - start, (width, height))
+    return AnimationResult(
+        target, total, name, time.perf_counter() - start, (width, height), float(fps)
+    )
 
 
 def _palette(blit: _Blitter, steps: range) -> Any:

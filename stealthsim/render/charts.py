@@ -21,10 +21,10 @@ from stealthsim.render.map import (
     _draw_level,
     _extent,
     _figure,
-    _finish,
+    _furnish,
     _map_axes,
 )
-from stealthsim.render.paths import _overlay
+from stealthsim.render.paths import _legend_parts, _overlay
 from stealthsim.render.style import (
     COLORS,
     SWEEP_CMAP,
@@ -45,7 +45,10 @@ def render_heatmap(
     figsize: tuple[float, float] | None = None,
     dpi: float = 100,
 ) -> Figure:
-    """Where many runs went (share of runs through each cell) and where they were caught.
+    """Where many runs went (share of runs through each cell) and where they ended badly.
+
+    Methods are never pooled: runs of several methods give one panel per method, each titled with
+    its own run count and success rate, on one shared colour scale.
 
     Parameters
     ----------
@@ -54,19 +57,68 @@ def render_heatmap(
     trajectories
         The runs (e.g. every training episode, or many RRT seeds).
     overlay
-        Trajectories to draw on top, as in :func:`render_level`.
+        Trajectories to draw on top of every panel, as in :func:`render_level`.
     title, legend, figsize, dpi
-        Figure options.
+        Figure options (``title`` is the figure's, above the panels).
 
     Returns
     -------
     matplotlib.figure.Figure
     """
-    fig = _figure(world, figsize, dpi, side=2.4)
-    ax = _map_axes(fig, world)
-    n = len(trajectories)
-    visits = visit_counts(world, trajectories)
-    share = visits / max(n, 1)
+    by_method: dict[str, list[Trajectory]] = {}
+    for tr in trajectories:
+        by_method.setdefault(tr.method, []).append(tr)
+    if not by_method:
+        by_method[""] = []
+    k = len(by_method)
+    wide = world.width >= 1.6 * world.height
+    rows, cols = (k, 1) if wide else (1, k)
+    if figsize is None and k > 1:
+        one = _figure(world, None, dpi, side=0.0).get_size_inches()
+        figsize = (one[0] * cols + 2.6, (one[1] - 0.4) * rows + 0.6)
+    fig = _figure(world, figsize, dpi, side=2.6)
+    grid = fig.add_gridspec(rows, cols)
+    axes = [_map_axes(fig, world, where=grid[i // cols, i % cols]) for i in range(k)]
+    handles: list[Any] = []
+    labelled: list[tuple[Any, list[Any], list[np.ndarray]]] = []
+    img = None
+    for ax, (method, runs) in zip(axes, by_method.items(), strict=True):
+        img = _heat_panel(ax, world, method, runs, handles)
+        drawn = _overlay(ax, world, overlay, labels=None)
+        handles += [h for h in drawn.handles if not _has_label(handles, h)]
+        labelled.append((ax, drawn.labels, drawn.points))
+        if k > 1 or title is None:
+            n = len(runs)
+            rate = f", {100.0 * sum(bool(tr.success) for tr in runs) / n:.0f} % reached the goal"
+            who = f"{method}: " if method else ""
+            ax.set_title(f"{who}{n} run{'s' if n != 1 else ''}{rate if n else ''}", fontsize=9)
+    cb = fig.colorbar(img, ax=axes, shrink=0.7 if k == 1 else 0.5, pad=0.02)
+    cb.set_label("share of runs through the cell", fontsize=8)
+    cb.ax.tick_params(labelsize=7)
+    cb.ax.set_gid("colorbar-visits")
+    if k == 1 and title is None:
+        axes[0].set_title(f"{world.name}: {axes[0].get_title()}", fontsize=10)
+    elif title is not None or k > 1:
+        fig.suptitle(title if title is not None else world.name, fontsize=10)
+    plain, handler_map = _legend_parts(handles)
+    if legend and plain:
+        fig.legend(handles=plain, handler_map=handler_map, loc="outside right upper",
+                   fontsize=7, frameon=False)  # fmt: skip
+    for ax, labels, points in labelled:
+        _furnish(fig, ax, world, labels, points)
+    return fig
+
+
+def _has_label(handles: list[Any], h: Any) -> bool:
+    label = (h[0] if isinstance(h, tuple) else h).get_label()
+    return any((o[0] if isinstance(o, tuple) else o).get_label() == label for o in handles)
+
+
+def _heat_panel(
+    ax: Any, world: World, method: str, runs: Sequence[Trajectory], handles: list[Any]
+) -> Any:
+    """One method's share of runs through each cell and its bad ends; adds legend handles."""
+    share = visit_counts(world, runs) / max(len(runs), 1)
     img = ax.imshow(
         np.ma.masked_less_equal(share, 0.0),
         cmap=VISITS_CMAP,
@@ -77,15 +129,11 @@ def render_heatmap(
         interpolation="nearest",
         zorder=1,
     )
-    img.set_gid("visits")
-    cb = fig.colorbar(img, ax=ax, shrink=0.7, pad=0.02)
-    cb.set_label("share of runs through the cell", fontsize=8)
-    cb.ax.tick_params(labelsize=7)
-    cb.ax.set_gid("colorbar-visits")
-    handles = _draw_level(ax, world, t=None, seen="none")
-    successes = sum(bool(tr.success) for tr in trajectories)
+    img.set_gid(f"visits-{method}" if method else "visits")
+    level = _draw_level(ax, world, t=None, seen="none")
+    handles += [h for h in level if not _has_label(handles, h)]
     for reason, marker, color in (("caught", "X", COLORS["caught"]), ("collision", "x", "black")):
-        ends = end_counts(world, trajectories, reason)
+        ends = end_counts(world, runs, reason)
         ys, xs = np.nonzero(ends)
         if len(xs) == 0:
             continue
@@ -101,23 +149,18 @@ def render_heatmap(
             zorder=15,
             gid=f"ends-{reason}",
         )
-        handles.append(
-            Line2D(
-                [],
-                [],
-                marker=marker,
-                ms=8,
-                color=color,
-                ls="",
-                label=f"{reason} ({int(ends.sum())} runs)",
-            )
+        h = Line2D(
+            [],
+            [],
+            marker=marker,
+            ms=8,
+            color=color,
+            ls="",
+            label=f"{reason} here (size: how many runs)",
         )
-    handles += _overlay(ax, world, overlay, labels=None)
-    if title is None:
-        rate = f", {100.0 * successes / n:.0f}% reached the goal" if n else ""
-        title = f"{world.name}: {n} runs{rate}"
-    _finish(fig, ax, world, handles, title, legend)
-    return fig
+        if not _has_label(handles, h):
+            handles.append(h)
+    return img
 
 
 def _chart(figsize: tuple[float, float], dpi: float) -> Figure:

@@ -9,6 +9,7 @@ and direction arrows, and the scale bar. Everything comes from the :class:`~stea
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -19,11 +20,12 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import ListedColormap, to_rgba
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
+from matplotlib.ticker import MaxNLocator
 
 from stealthsim.metrics import (
     time_index,
 )
+from stealthsim.render.layout import LabelRequest, place_labels, place_scale_bar
 from stealthsim.render.style import (
     _CONE_POINTS,
     _HEADING_MARKER,
@@ -36,19 +38,20 @@ from stealthsim.world.world import CAMERA, World
 def _figure(world: World, figsize: tuple[float, float] | None, dpi: float, side: float) -> Figure:
     """A constrained-layout figure on an Agg canvas, sized for the map plus ``side`` inches."""
     if figsize is None:
-        long_side = 6.0
-        scale = long_side / max(world.width, world.height)
+        # about 6 inches on the long side; a long, thin map grows so its short side reads (2.5 in)
+        long_, short = max(world.width, world.height), min(world.width, world.height)
+        scale = max(6.0 / long_, min(2.5 / short, 10.0 / long_))
         figsize = (
             max(world.width * scale, 2.5) + side,
             max(world.height * scale, 2.5) + 1.2,
         )
-    fig = Figure(figsize=figsize, dpi=dpi, layout="constrained")
+    fig = Figure(figsize=figsize, dpi=dpi, layout="compressed")
     FigureCanvasAgg(fig)
     return fig
 
 
-def _map_axes(fig: Figure, world: World, ticks: bool = True) -> Axes:
-    ax = fig.add_subplot()
+def _map_axes(fig: Figure, world: World, ticks: bool = True, where: Any = None) -> Axes:
+    ax = fig.add_subplot() if where is None else fig.add_subplot(where)
     ax.set_xlim(0, world.width)
     ax.set_ylim(0, world.height)
     ax.set_aspect("equal")
@@ -57,6 +60,8 @@ def _map_axes(fig: Figure, world: World, ticks: bool = True) -> Axes:
         ax.set_xlabel("x (cells)")
         ax.set_ylabel("y (cells)")
         ax.tick_params(labelsize=7)
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))  # cells are whole numbers
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))
     else:
         ax.set_xticks([])
         ax.set_yticks([])
@@ -88,36 +93,6 @@ def _mask_image(
         zorder=zorder,
         **kw,
     )
-
-
-def _nice_length(span: float) -> int:
-    """A round scale-bar length near a fifth of ``span`` cells (1, 2, 5, 10, 20, 50, ...)."""
-    target = max(span / 5.0, 1.0)
-    base = 10 ** math.floor(math.log10(target))
-    for m in (1, 2, 5, 10):
-        if m * base >= target * 0.7:
-            return int(m * base)
-    return int(10 * base)
-
-
-def _scale_bar(ax: Axes, world: World) -> None:
-    n = _nice_length(world.width)
-    bar = AnchoredSizeBar(
-        ax.transData,
-        n,
-        f"{n} cell" + ("s" if n != 1 else ""),
-        loc="lower right",
-        pad=0.3,
-        borderpad=0.4,
-        sep=3,
-        frameon=True,
-        size_vertical=max(world.height / 120.0, 0.08),
-        fontproperties={"size": 7},
-    )
-    bar.patch.set_alpha(0.8)
-    bar.set_zorder(20)
-    bar.set_gid("scale-bar")
-    ax.add_artist(bar)
 
 
 def _wedge_polygon(x: float, y: float, radius: float, heading: float, fov: float) -> np.ndarray:
@@ -367,10 +342,44 @@ def _route_arrows(ax: Axes, route: np.ndarray, mode: str, color: str) -> None:
         )
 
 
+def _keep_visible(world: World, points: Sequence[np.ndarray] = ()) -> np.ndarray:
+    """bool [H, W]: cells furniture must not cover: every free cell, every cell an enemy is in
+    at some step, and the cells under ``points`` (float ``[k, 2]`` x, y arrays, e.g. paths)."""
+    keep = ~world.walls.copy()
+    h, w = keep.shape
+    for xy in [world.enemies[..., :2].reshape(-1, 2), *points]:
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        cx = np.clip(np.floor(xy[:, 0]).astype(np.intp), 0, w - 1)
+        cy = np.clip(np.floor(xy[:, 1]).astype(np.intp), 0, h - 1)
+        keep[cy, cx] = True
+    return keep
+
+
 def _finish(
-    fig: Figure, ax: Axes, world: World, handles: list[Any], title: str | None, legend: bool
+    fig: Figure,
+    ax: Axes,
+    world: World,
+    handles: list[Any],
+    title: str | None,
+    legend: bool,
+    labels: Sequence[LabelRequest] = (),
+    points: Sequence[np.ndarray] = (),
+    title_loc: str = "center",
 ) -> None:
-    ax.set_title(title if title is not None else world.name, fontsize=10)
-    _scale_bar(ax, world)
+    """Title and legend, then the scale bar and the labels where they hide nothing."""
+    ax.set_title(title if title is not None else world.name, fontsize=10, loc=title_loc)
     if legend and handles:
         fig.legend(handles=handles, loc="outside right upper", fontsize=7, frameon=False)
+    _furnish(fig, ax, world, labels, points)
+
+
+def _furnish(
+    fig: Figure,
+    ax: Axes,
+    world: World,
+    labels: Sequence[LabelRequest] = (),
+    points: Sequence[np.ndarray] = (),
+) -> None:
+    """The scale bar and the labels of one map panel (after everything else is on the figure)."""
+    bar = place_scale_bar(fig, ax, world, _keep_visible(world, points))
+    place_labels(fig, ax, list(labels), [bar] if bar is not None else [])

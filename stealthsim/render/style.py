@@ -45,4 +45,15 @@ def _end_marker(reason: str) -> tuple[str, str, float]:
         "caught": ("X", COLORS["caught"], 10.0),
         "collision": ("x", "black", 9.0),
         "timeout": ("s", "#7f7f7f", 7.0),
+        "no_path": ("o", "white", 9.0),
     }.get(reason, ("o", "#7f7f7f", 6.0))
+
+
+#: How a run's end reads in a label and a legend.
+END_WORDS: dict[str, str] = {
+    "goal": "reached the goal",
+    "caught": "caught",
+    "collision": "hit a wall",
+    "timeout": "timed out",
+    "no_path": "no path",
+}
