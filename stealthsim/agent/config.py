@@ -91,6 +91,8 @@ class TrainConfig:
     """Show cells seen at every step (static cones) to the sensors as walls, not as seen cells."""
     gap: float = 0.0
     """Advantage learning: targets lowered by ``gap * (V(s) - Q(s, a))``, gaps grow 1/(1-gap)."""
+    patience: int = 0
+    """Add patience: steps since the agent last got closer to the goal, 4 bins up to P (0: off)."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""
@@ -129,11 +131,18 @@ class TrainConfig:
         need(0 <= self.ahead <= 100, "ahead must be in 0..100 steps")
         need(0 <= self.anticipate <= 100, "anticipate must be in 0..100 steps")
         need(0 <= self.memory <= 100_000, "memory must be in 0..100000 steps")
+        need(0 <= self.patience <= 100_000, "patience must be in 0..100000 steps")
 
     def spec(self) -> np.ndarray:
         """The sensor ``spec`` the kernels take (:func:`stealthsim.agent.sensors.make_spec`)."""
         return make_spec(
-            self.anticipate, self.route, self.enemy_slots, self.sight, self.ahead, self.memory
+            self.anticipate,
+            self.route,
+            self.enemy_slots,
+            self.sight,
+            self.ahead,
+            self.memory,
+            self.patience,
         )
 
     @property

@@ -194,6 +194,20 @@ def padded_hidden(hidden: int) -> int:
     return -(-hidden // SIMD) * SIMD
 
 
+#: Fields added after the golden hashes were pinned: left out of ``meta`` while at their
+#: default (off), so models that do not use them keep their bytes; loading fills the default.
+_OMIT_AT_DEFAULT = {"patience": 0}
+
+
+def _stored_config(config: Any) -> dict[str, Any]:
+    """The configuration as ``model.npz`` stores it (:data:`_OMIT_AT_DEFAULT` left out)."""
+    values = asdict(config)
+    for name, default in _OMIT_AT_DEFAULT.items():
+        if values.get(name) == default:
+            del values[name]
+    return values
+
+
 @dataclass(eq=False)
 class QconModel:
     """Four QCON networks plus the configuration that trained them.
@@ -285,7 +299,7 @@ class QconModel:
             "format": MODEL_FORMAT,
             "version": MODEL_VERSION,
             "stealthsim": stealthsim.__version__,
-            "config": asdict(self.config),
+            "config": _stored_config(self.config),
             "info": self.info,
         }
         return {

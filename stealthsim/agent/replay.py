@@ -76,7 +76,7 @@ def replay_greedy(
     idx = np.empty(w_in.shape[0], np.int32)
     hid = np.empty(b_hid.shape[0], np.float32)
     q = np.empty(4, np.float32)
-    mem = np.zeros((max(1, enemies.shape[1]), 4))
+    mem = np.zeros((max(1, enemies.shape[1]) + 1, 4))  # sensors.new_memory
     for r in range(runs):
         mem[:, :3] = 0.0
         mem[:, 3] = NEVER_SEEN  # every run enters with an empty memory

@@ -232,6 +232,10 @@ def sense(
 # 5 MEMORY    memory: the most recently seen enemy that is in no slot now, if seen within
 #             MEMORY steps -- where it was last seen, which way it faced, how long ago
 #             (needs SLOTS > 0; the kernels keep each agent's last sightings)
+# 6 PATIENCE  patience: how long since the agent last got closer to the goal than ever before
+#             in this entry (walking distance), in 4 bins: 0, 1 .. P/4 - 1, P/4 .. P - 1, >= P
+#             steps (P = PATIENCE; 16 gives 0, 1-3, 4-15, >= 16): 4. What lets a deterministic
+#             policy break a waiting cycle (the kernels keep each agent's best distance)
 # ==========  ==========================================================================
 #
 # An enemy slot holds, one-hot per group: its direction from the player (8 sectors of 45 degrees,
@@ -241,8 +245,10 @@ def sense(
 #
 # All in the agent's turning frame, like the window. With every entry 0 the inputs are the
 # paper's 88, in the paper's order, and the kernels compute exactly what they did before.
-SPEC_NEXT, SPEC_ROUTE, SPEC_SLOTS, SPEC_SIGHT, SPEC_AHEAD, SPEC_MEMORY = range(6)
-SPEC_LEN = 6
+SPEC_NEXT, SPEC_ROUTE, SPEC_SLOTS, SPEC_SIGHT, SPEC_AHEAD, SPEC_MEMORY, SPEC_PATIENCE = range(7)
+SPEC_LEN = 7
+#: Patience bins (spec[6] > 0).
+PATIENCE_BITS = 4
 #: Enemy-slot layout: 8 directions x 4 distance bands, heading now, heading soon, in cone, in
 #: range, moving, none.
 N_SECTORS, N_BANDS = 8, 4
@@ -267,10 +273,17 @@ PAPER_SPEC = np.zeros(SPEC_LEN, dtype=np.int64)
 
 
 def make_spec(
-    anticipate: int, route: bool, enemy_slots: int, sight: int, ahead: int = 4, memory: int = 0
+    anticipate: int,
+    route: bool,
+    enemy_slots: int,
+    sight: int,
+    ahead: int = 4,
+    memory: int = 0,
+    patience: int = 0,
 ) -> np.ndarray:
     """The int64 sensor ``spec`` of a configuration (see the table above)."""
     spec = np.zeros(SPEC_LEN, dtype=np.int64)
+    spec[SPEC_PATIENCE] = int(patience)
     spec[SPEC_MEMORY] = int(memory) if enemy_slots > 0 else 0
     spec[SPEC_AHEAD] = int(ahead)
     spec[SPEC_NEXT] = int(anticipate)
@@ -288,6 +301,7 @@ def spec_inputs(view: int, spec: np.ndarray) -> int:
     total += 5 if spec[SPEC_ROUTE] else 0
     total += int(spec[SPEC_SLOTS]) * ENEMY_BITS
     total += MEMORY_BITS if spec[SPEC_MEMORY] > 0 else 0
+    total += PATIENCE_BITS if spec[SPEC_PATIENCE] > 0 else 0
     return total
 
 
@@ -308,12 +322,21 @@ def spec_names(view: int, spec: np.ndarray) -> list[str]:
         names += [f"memory_dir{d}_band{b}" for d in range(N_SECTORS) for b in range(N_BANDS)]
         names += [f"memory_faced_{r}" for r in ("same", "left", "opposite", "right")]
         names += ["memory_age1", "memory_age2", "memory_age3", "memory_age4", "memory_none"]
+    if spec[SPEC_PATIENCE] > 0:
+        names += ["patience_0", "patience_1", "patience_2", "patience_3"]
     return names
 
 
+def memory_rows(n_enemies: int) -> int:
+    """Rows of an agent's memory array: one per enemy (at least one), then the patience row."""
+    return max(1, n_enemies) + 1
+
+
 def new_memory(n_enemies: int) -> np.ndarray:
-    """A fresh sighting memory for one agent: float64 [max(1, n), 4] of x, y, heading, t."""
-    mem = np.zeros((max(1, n_enemies), 4), dtype=np.float64)
+    """A fresh memory for one agent: float64 [max(1, n) + 1, 4]; row e < n is enemy e's last
+    sighting (x, y, heading, t), the last row the patience state (best distance, step it was
+    reached, -, entry step); ``t = NEVER_SEEN`` marks a row never written."""
+    mem = np.zeros((memory_rows(n_enemies), 4), dtype=np.float64)
     mem[:, 3] = NEVER_SEEN
     return mem
 
@@ -492,9 +515,9 @@ def encode_state(
     its :func:`soon_seen` for ``spec[0]`` steps (any array when that group is off), ``dist``
     its :func:`goal_distances`, ``enemies`` its ``[T, E, 3]`` poses (the first ``n_enemies`` are
     real) and ``enemy_fov`` the cone angles in degrees. ``mem`` (float64 ``[>= n_enemies, 4]``,
-    :func:`new_memory`) is the agent's sighting memory: with ``spec[5] > 0`` the enemies put in
-    a slot are written into it (x, y, heading, t), so one agent's calls must come in time
-    order. Returns how many indices were written.
+    :func:`new_memory`) is the agent's memory: with ``spec[5] > 0`` the enemies put in
+    a slot are written into it (x, y, heading, t), with ``spec[6] > 0`` its last row keeps the
+    patience state, so one agent's calls must come in time order. Returns how many indices were written.
     """
     ti = time_index(t, horizon, period)
     m = encode_active(sense_walls, goal, fov[ti], x, y, heading, goal_cx, goal_cy, offsets, out)
@@ -544,7 +567,32 @@ def encode_state(
             mem,
             spec[5],
         )
+        base += slots * ENEMY_BITS + (MEMORY_BITS if spec[5] > 0 else 0)
+    if spec[6] > 0:
+        m = _encode_patience(dist[y, x], t, mem[mem.shape[0] - 1], spec[6], base, out, m)
     return m
+
+
+@nb.njit(cache=True, error_model="numpy")
+def _encode_patience(d, t, row, patience, base, out, m):  # noqa: ANN001
+    """The patience bin: steps since the walking distance ``d`` last fell below its best of
+    this entry. ``row`` (the memory's last row) keeps the best distance and the step it was
+    reached; a row marked ``NEVER_SEEN`` (a new entry or a restart) starts again at ``t``."""
+    if row[3] == NEVER_SEEN:
+        row[0], row[1], row[3] = d if d >= 0 else 1e18, t, t
+    elif d >= 0 and d < row[0]:
+        row[0], row[1] = d, t
+    wait = t - row[1]
+    if wait <= 0:
+        k = 0
+    elif wait < max(2, patience // 4):
+        k = 1
+    elif wait < patience:
+        k = 2
+    else:
+        k = 3
+    out[m] = base + k
+    return m + 1
 
 
 @nb.njit(cache=True, error_model="numpy")

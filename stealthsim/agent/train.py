@@ -287,7 +287,8 @@ def run_epoch(
     delta = np.zeros(n_agents, np.float32)
     active = np.empty(n_agents, np.int64)
     w_out_old = np.empty(width, np.float32)
-    mem = np.zeros((n_agents, max(1, enemies.shape[2]), 4))  # sighting memory per agent
+    # memory per agent: the enemies' last sightings, then the patience row (sensors.new_memory)
+    mem = np.zeros((n_agents, max(1, enemies.shape[2]) + 1, 4))
     mem[:, :, 3] = NEVER_SEEN
     # the episode so far, for lesson replay: states (active inputs), actions, rewards, terminal
     keep = n_agents if replay > 0 else 0
@@ -381,6 +382,7 @@ def run_epoch(
                     stats[i, STAT_CAUGHT] += 1.0
                 if restarted:
                     stats[i, STAT_RESTARTS] += 1.0
+                    mem[i, mem.shape[1] - 1, 3] = NEVER_SEEN  # patience starts again
             if trace.shape[0] > 0:
                 k_step = int(stats[i, STAT_STEPS]) - 1
                 if k_step < trace.shape[1]:

@@ -29,9 +29,15 @@ def reproduce_command(
     epochs: int = typer.Option(None, "--epochs", min=1, help="Epochs (the preset's default)."),
     runs: int = typer.Option(10, "--runs", min=1, max=1000, help="Entry phases per level."),
     workers: int = typer.Option(None, "--workers", min=1, help="Processes (default: cores)."),
+    options: list[str] = typer.Option(
+        [],
+        "--set",
+        help="FIELD=VALUE: a training option over the preset's (repeatable; e.g. patience=16).",
+    ),
 ) -> None:
     """Train SEEDS seeds of PRESET and print success per level over seeds and entry phases."""
     import glob
+    import json
 
     from stealthsim.agent.evaluate import evaluate_models, markdown_table
     from stealthsim.agent.presets import preset_config
@@ -59,7 +65,18 @@ def reproduce_command(
         overlap = sorted(trained & {w.name for w in ws})
         if overlap:
             raise StealthsimError(f"--eval {name} holds training levels: {', '.join(overlap)}")
-    configs = [preset_config(preset, seed=s, epochs=epochs) for s in range(seeds)]
+    overrides = {}
+    for spec in options:
+        key, sep, text = spec.partition("=")
+        if not sep or not key:
+            raise StealthsimError(f"--set {spec!r}: expected FIELD=VALUE")
+        try:
+            overrides[key] = json.loads(text)
+        except ValueError:
+            overrides[key] = text
+    configs = [
+        preset_config(preset, seed=s, epochs=epochs, **overrides) for s in range(seeds)
+    ]
     for c in configs:
         c.validate()
     n = min(seeds, workers or default_workers())
@@ -72,6 +89,7 @@ def reproduce_command(
     title = (
         f"{preset} preset, {seeds} seeds x {runs} entry phases, trained on "
         f"{len(worlds)} levels ({configs[0].epochs} epochs)"
+        + "".join(f", {k}={v}" for k, v in overrides.items())
     )
     table = markdown_table(result, title)
     timing = {"agent_steps": summary["agent_steps"], "seconds": summary["seconds"]}
