@@ -324,7 +324,7 @@ def set_enemies(world: World, poses, kinds, fovs, ranges=None) -> World:
 
 def test_layout_of_the_extra_groups():
     spec = make_spec(1, True, 2, 12, 4)
-    assert spec.tolist() == [1, 1, 2, 12, 4, 0, 0]
+    assert spec.tolist() == [1, 1, 2, 12, 4, 0, 0, 0]
     assert spec_inputs(VIEW, spec) == PAPER + (N + 1) + 5 + 2 * SLOT_BITS
     names = spec_names(VIEW, spec)
     assert len(names) == spec_inputs(VIEW, spec)

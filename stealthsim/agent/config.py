@@ -93,6 +93,8 @@ class TrainConfig:
     """Advantage learning: targets lowered by ``gap * (V(s) - Q(s, a))``, gaps grow 1/(1-gap)."""
     patience: int = 0
     """Add patience: steps since the agent last got closer to the goal, 4 bins up to P (0: off)."""
+    soon_position: bool = False
+    """Each enemy slot also shows where its enemy will be ``ahead`` steps later (how it closes)."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""
@@ -143,6 +145,7 @@ class TrainConfig:
             self.ahead,
             self.memory,
             self.patience,
+            self.soon_position,
         )
 
     @property

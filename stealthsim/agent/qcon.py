@@ -196,7 +196,7 @@ def padded_hidden(hidden: int) -> int:
 
 #: Fields added after the golden hashes were pinned: left out of ``meta`` while at their
 #: default (off), so models that do not use them keep their bytes; loading fills the default.
-_OMIT_AT_DEFAULT = {"patience": 0}
+_OMIT_AT_DEFAULT = {"patience": 0, "soon_position": False}
 
 
 def _stored_config(config: Any) -> dict[str, Any]:

@@ -236,6 +236,8 @@ def sense(
 #             in this entry (walking distance), in 4 bins: 0, 1 .. P/4 - 1, P/4 .. P - 1, >= P
 #             steps (P = PATIENCE; 16 gives 0, 1-3, 4-15, >= 16): 4. What lets a deterministic
 #             policy break a waiting cycle (the kernels keep each agent's best distance)
+# 7 SOONPOS   each enemy slot also shows where its enemy will be AHEAD steps later (direction x
+#             distance band from the player's cell now): how fast it closes in. +32 per slot
 # ==========  ==========================================================================
 #
 # An enemy slot holds, one-hot per group: its direction from the player (8 sectors of 45 degrees,
@@ -246,7 +248,8 @@ def sense(
 # All in the agent's turning frame, like the window. With every entry 0 the inputs are the
 # paper's 88, in the paper's order, and the kernels compute exactly what they did before.
 SPEC_NEXT, SPEC_ROUTE, SPEC_SLOTS, SPEC_SIGHT, SPEC_AHEAD, SPEC_MEMORY, SPEC_PATIENCE = range(7)
-SPEC_LEN = 7
+SPEC_SOONPOS = 7
+SPEC_LEN = 8
 #: Patience bins (spec[6] > 0).
 PATIENCE_BITS = 4
 #: Enemy-slot layout: 8 directions x 4 distance bands, heading now, heading soon, in cone, in
@@ -280,9 +283,11 @@ def make_spec(
     ahead: int = 4,
     memory: int = 0,
     patience: int = 0,
+    soon_position: bool = False,
 ) -> np.ndarray:
     """The int64 sensor ``spec`` of a configuration (see the table above)."""
     spec = np.zeros(SPEC_LEN, dtype=np.int64)
+    spec[SPEC_SOONPOS] = int(bool(soon_position)) if enemy_slots > 0 else 0
     spec[SPEC_PATIENCE] = int(patience)
     spec[SPEC_MEMORY] = int(memory) if enemy_slots > 0 else 0
     spec[SPEC_AHEAD] = int(ahead)
@@ -293,13 +298,18 @@ def make_spec(
     return spec
 
 
+def slot_bits(spec: np.ndarray) -> int:
+    """Inputs per enemy slot: :data:`ENEMY_BITS`, plus the position soon with ``spec[7]``."""
+    return ENEMY_BITS + (N_SECTORS * N_BANDS if spec[SPEC_SOONPOS] else 0)
+
+
 def spec_inputs(view: int, spec: np.ndarray) -> int:
     """Length of the input vector for window ``view`` and sensor ``spec``."""
     n = view * view
     total = n_inputs(view)
     total += (n + 1) if spec[SPEC_NEXT] else 0
     total += 5 if spec[SPEC_ROUTE] else 0
-    total += int(spec[SPEC_SLOTS]) * ENEMY_BITS
+    total += int(spec[SPEC_SLOTS]) * slot_bits(spec)
     total += MEMORY_BITS if spec[SPEC_MEMORY] > 0 else 0
     total += PATIENCE_BITS if spec[SPEC_PATIENCE] > 0 else 0
     return total
@@ -318,6 +328,10 @@ def spec_names(view: int, spec: np.ndarray) -> list[str]:
         names += [f"enemy{s}_faces_{r}" for r in rel]
         names += [f"enemy{s}_soon_faces_{r}" for r in rel]
         names += [f"enemy{s}_in_cone", f"enemy{s}_in_range", f"enemy{s}_moves", f"enemy{s}_none"]
+        if spec[SPEC_SOONPOS]:
+            names += [
+                f"enemy{s}_soon_dir{d}_band{b}" for d in range(N_SECTORS) for b in range(N_BANDS)
+            ]
     if spec[SPEC_MEMORY] > 0:
         names += [f"memory_dir{d}_band{b}" for d in range(N_SECTORS) for b in range(N_BANDS)]
         names += [f"memory_faced_{r}" for r in ("same", "left", "opposite", "right")]
@@ -514,10 +528,11 @@ def encode_state(
     :func:`sensed_world` static cones as well), ``fov`` the sensed ``[T, H, W]`` grid, ``soon``
     its :func:`soon_seen` for ``spec[0]`` steps (any array when that group is off), ``dist``
     its :func:`goal_distances`, ``enemies`` its ``[T, E, 3]`` poses (the first ``n_enemies`` are
-    real) and ``enemy_fov`` the cone angles in degrees. ``mem`` (float64 ``[>= n_enemies, 4]``,
-    :func:`new_memory`) is the agent's memory: with ``spec[5] > 0`` the enemies put in
-    a slot are written into it (x, y, heading, t), with ``spec[6] > 0`` its last row keeps the
-    patience state, so one agent's calls must come in time order. Returns how many indices were written.
+    real) and ``enemy_fov`` the cone angles in degrees. ``mem`` (float64
+    ``[max(1, n_enemies) + 1, 4]``, :func:`new_memory`) is the agent's memory: with
+    ``spec[5] > 0`` the enemies put in a slot are written into it (x, y, heading, t), with
+    ``spec[6] > 0`` its last row keeps the patience state, so one agent's calls must come in
+    time order. Returns how many indices were written.
     """
     ti = time_index(t, horizon, period)
     m = encode_active(sense_walls, goal, fov[ti], x, y, heading, goal_cx, goal_cy, offsets, out)
@@ -566,8 +581,10 @@ def encode_state(
             t,
             mem,
             spec[5],
+            spec[7],
         )
-        base += slots * ENEMY_BITS + (MEMORY_BITS if spec[5] > 0 else 0)
+        width = ENEMY_BITS + (N_SECTORS * N_BANDS if spec[7] != 0 else 0)
+        base += slots * width + (MEMORY_BITS if spec[5] > 0 else 0)
     if spec[6] > 0:
         m = _encode_patience(dist[y, x], t, mem[mem.shape[0] - 1], spec[6], base, out, m)
     return m
@@ -633,8 +650,10 @@ def _encode_enemies(
     t,
     mem,
     memory,
+    soon_pos,
 ):  # noqa: ANN001
     """The enemy slots (nearest visible enemies first) and the memory slot, one-hot groups."""
+    width = ENEMY_BITS + (N_SECTORS * N_BANDS if soon_pos != 0 else 0)
     px, py = x + 0.5, y + 0.5
     agent_deg = 90.0 * heading
     sight2 = float(sight) * float(sight)
@@ -667,7 +686,7 @@ def _encode_enemies(
         if e < 0:
             out[m] = base + ENEMY_BITS - 1
             m += 1
-            base += ENEMY_BITS
+            base += width
             continue
         ex, ey, edeg = poses[e, 0], poses[e, 1], poses[e, 2]
         d = math.sqrt(best_d2)
@@ -689,7 +708,12 @@ def _encode_enemies(
         if after[e, 0] != ex or after[e, 1] != ey:
             out[m] = base + _E_MOVES
             m += 1
-        base += ENEMY_BITS
+        if soon_pos != 0:  # where it will be AHEAD steps later, seen from the player's cell now
+            sx, sy = soon[e, 0], soon[e, 1]
+            ds = math.sqrt((sx - px) ** 2 + (sy - py) ** 2)
+            out[m] = base + ENEMY_BITS + _where(px, py, agent_deg, sx, sy, ds)
+            m += 1
+        base += width
         if memory > 0:
             mem[e, 0], mem[e, 1], mem[e, 2], mem[e, 3] = ex, ey, edeg, t
     if memory <= 0:

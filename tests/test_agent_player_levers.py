@@ -1,19 +1,26 @@
-"""The patience input: steps since the agent last got closer to the goal than ever before.
+"""Two measured levers of the player preset that are off in both presets (docs/agent.md).
 
-A plain-Python reference of the documented bins (0, 1 .. P/4 - 1, P/4 .. P - 1, >= P) against
-:func:`stealthsim.agent.sensors.encode_state` along hand-made walks, the memory row's reset, and
-that a model without patience stores no trace of the field (the paper's bytes are unchanged).
+* Patience: steps since the agent last got closer to the goal than ever before. A plain-Python
+  reference of the documented bins (0, 1 .. P/4 - 1, P/4 .. P - 1, >= P) against
+  :func:`stealthsim.agent.sensors.encode_state` along hand-made walks, and the memory row's reset.
+* The enemy's position soon: each slot's extra sector x band of the enemy ``ahead`` steps later,
+  against the documented meaning.
+* A model with both off stores no trace of them (the golden bytes are unchanged).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pytest
 
 import stealthsim
+from stealthsim.agent.dynamics import time_index
 from stealthsim.agent.presets import preset_config
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.sensors import (
+    BAND_EDGES,
     NEVER_SEEN,
     encode_state,
     level_sensors,
@@ -83,11 +90,54 @@ def test_a_memory_row_marked_never_seen_starts_again(fig9):
     assert spec_names(cfg.view, cfg.spec())[idx[n - 1]] == "patience_0"
 
 
-def test_patience_off_is_not_stored_and_loads_back(tmp_path):
+def test_the_soon_position_is_where_the_enemy_will_be(fig9):
+    cfg = preset_config("player", soon_position=True)
+    assert cfg.inputs == preset_config("player").inputs + 2 * 32
+    sensors = level_sensors(fig9, cfg)
+    names = spec_names(cfg.view, cfg.spec())
+    idx = np.zeros(cfg.inputs, np.int32)
+    checked = 0
+    for t in range(0, 200, 5):
+        ex, ey, _ = fig9.enemies[time_index(t, fig9.horizon, fig9.period), 0]
+        for dx in (-5, -2, 2, 5):
+            x, y = int(ex) + dx, int(ey)
+            if not (0 <= x < fig9.walls.shape[1]) or fig9.walls[y, x]:
+                continue
+            n = encode_state(*sensors, t, x, y, 0, new_memory(fig9.n_enemies), idx)
+            got = [names[i] for i in idx[:n] if names[i].startswith("enemy0_")]
+            assert np.all(np.diff(idx[:n]) > 0)
+            if "enemy0_none" in got:
+                continue
+            slot = [g for g in got if "_dir" in g and "soon" not in g][0]
+            soon = [g for g in got if g.startswith("enemy0_soon_dir")]
+            # the nearest enemy in sight is slot 0: find it among the enemies by its sector/band
+            for e in range(fig9.n_enemies):
+                px, py = x + 0.5, y + 0.5
+                ex, ey, _ = fig9.enemies[time_index(t, fig9.horizon, fig9.period), e]
+                sx, sy, _ = fig9.enemies[time_index(t + cfg.ahead, fig9.horizon, fig9.period), e]
+                want = f"enemy0_soon_{sector_band(px, py, sx, sy)}"
+                if f"enemy0_{sector_band(px, py, ex, ey)}" == slot and soon == [want]:
+                    checked += 1
+                    break
+            else:
+                raise AssertionError(f"t {t} cell {x, y}: {got}")
+    assert checked >= 5
+
+
+def sector_band(px, py, ex, ey):
+    """``dir<sector>_band<band>`` of a point seen from (px, py) facing east (heading 0)."""
+    d = math.hypot(ex - px, ey - py)
+    band = sum(d >= edge for edge in BAND_EDGES)
+    bearing = math.degrees(math.atan2(ey - py, ex - px))
+    return f"dir{int(((bearing + 22.5) % 360) // 45) % 8}_band{band}"
+
+
+def test_levers_off_are_not_stored_and_load_back(tmp_path):
     for preset in ("paper", "player"):
         cfg = preset_config(preset)
         model = QconModel.initial(cfg, np.random.default_rng(0))
         assert '"patience"' not in str(model.arrays()["meta"])
+        assert '"soon_position"' not in str(model.arrays()["meta"])
         model.save(tmp_path / "m.npz")
         assert QconModel.load(tmp_path / "m.npz").config.patience == 0
     cfg = preset_config("player", patience=16)
