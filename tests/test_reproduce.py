@@ -61,3 +61,39 @@ def test_reproduce_refuses_to_judge_on_its_training_levels(tmp_path, capsys):
         capsys,
     )
     assert code == 2 and "holds training levels: t3-pillar-hall" in err
+
+
+def test_reproduce_sets_options_and_the_first_seed(tmp_path, capsys):
+    out = tmp_path / "repro"
+    code, stdout, _ = run(
+        [
+            "reproduce",
+            "--out",
+            str(out),
+            "--seeds",
+            "1",
+            "--seed",
+            "3",
+            "--epochs",
+            "2",
+            "--runs",
+            "2",
+            "--set",
+            "patience=16",
+            "--train",
+            str(LEVELS / "train" / "t3-pillar-hall.yaml"),
+            "--eval",
+            f"paper={LEVELS / 'paper' / 'fig9.yaml'}",
+        ],
+        capsys,
+    )
+    assert code == 0
+    assert "patience=16" in (out / "reproduce.md").read_text()
+    from stealthsim.agent.seeds import load_models
+
+    [(_, model)] = load_models(out / "agent")
+    assert model.config.seed == 3 and model.config.patience == 16
+    code, _, err = run(
+        ["reproduce", "--out", str(tmp_path / "r"), "--set", "nonsense=1"], capsys
+    )
+    assert code != 0 and "nonsense" in err

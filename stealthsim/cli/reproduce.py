@@ -17,7 +17,8 @@ from stealthsim.cli.app import app, err, out
 def reproduce_command(
     out_dir: Path = typer.Option(..., "--out", help="Output folder."),
     preset: str = typer.Option("player", "--preset", help="Agent preset: player or paper."),
-    seeds: int = typer.Option(10, "--seeds", min=1, max=1000, help="Training seeds 0..K-1."),
+    seeds: int = typer.Option(10, "--seeds", min=1, max=1000, help="Training seeds S..S+K-1."),
+    first_seed: int = typer.Option(0, "--seed", min=0, help="First training seed S."),
     train_levels: list[Path] = typer.Option(
         [Path("levels/train")], "--train", help="Training levels or folders (repeatable)."
     ),
@@ -75,7 +76,8 @@ def reproduce_command(
         except ValueError:
             overrides[key] = text
     configs = [
-        preset_config(preset, seed=s, epochs=epochs, **overrides) for s in range(seeds)
+        preset_config(preset, seed=s, epochs=epochs, **overrides)
+        for s in range(first_seed, first_seed + seeds)
     ]
     for c in configs:
         c.validate()
@@ -87,7 +89,9 @@ def reproduce_command(
     result = evaluate_models(models, sets, runs=runs)
     # the table holds only figures the same command reproduces exactly (no timings)
     title = (
-        f"{preset} preset, {seeds} seeds x {runs} entry phases, trained on "
+        f"{preset} preset, {seeds} seeds"
+        + (f" from {first_seed}" if first_seed else "")
+        + f" x {runs} entry phases, trained on "
         f"{len(worlds)} levels ({configs[0].epochs} epochs)"
         + "".join(f", {k}={v}" for k, v in overrides.items())
     )
