@@ -11,7 +11,9 @@ One module per job, in the order a batch flows through them:
   :func:`run_jobs` (the cache in front of any of them);
 * :mod:`~stealthsim.batch.expect`: the :data:`EXPECTATIONS` table and the verdicts;
 * :mod:`~stealthsim.batch.reports`: :func:`run_batch`, each level's summary,
-  :class:`BatchReport`, JUnit and the per-level files.
+  :class:`BatchReport`, JUnit and the per-level files;
+* :mod:`~stealthsim.batch.baseline`: :func:`compare_batches` (a batch against an earlier one)
+  and the ``--fail-on`` rules.
 
 Results never depend on which worker ran what or in which order results came back
 (``--workers 1`` and ``--workers 8`` write identical files).
@@ -19,6 +21,15 @@ Results never depend on which worker ran what or in which order results came bac
 
 from __future__ import annotations
 
+from stealthsim.batch.baseline import (
+    FIGURES,
+    Comparison,
+    FailRule,
+    FigureChange,
+    compare_batches,
+    compare_levels,
+    parse_fail_on,
+)
 from stealthsim.batch.cache import DEFAULT_CACHE_DIR, ResultCache, code_fingerprint
 from stealthsim.batch.executors import (
     DaskExecutor,
@@ -68,12 +79,16 @@ __all__ = [
     "DEFAULT_CACHE_DIR",
     "EXPECTATIONS",
     "EXPECT_METHOD",
+    "FIGURES",
     "METHODS",
     "SAFE_PHASE_RUNS",
     "BatchReport",
+    "Comparison",
     "DaskExecutor",
     "Executor",
     "Expectation",
+    "FailRule",
+    "FigureChange",
     "InProcessExecutor",
     "Job",
     "JobStats",
@@ -83,6 +98,8 @@ __all__ = [
     "ResultCache",
     "Verdict",
     "code_fingerprint",
+    "compare_batches",
+    "compare_levels",
     "default_workers",
     "evaluate_expect",
     "expectations_markdown",
@@ -91,6 +108,7 @@ __all__ = [
     "load_levels",
     "make_executor",
     "model_blobs",
+    "parse_fail_on",
     "parse_methods",
     "plan_jobs",
     "run_batch",

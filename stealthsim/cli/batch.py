@@ -182,11 +182,32 @@ def batch(
     scheduler: str = _SCHEDULER,
     no_cache: bool = _NO_CACHE,
     cache_dir: Path = _CACHE_DIR,
+    baseline: Path = typer.Option(
+        None,
+        "--baseline",
+        help="Compare every level's figures with an earlier batch's JSON (e.g. the pull "
+        "request's base); prints what changed, by how much, and whether beyond noise.",
+    ),
+    fail_on: list[str] = typer.Option(
+        None,
+        "--fail-on",
+        help="With --baseline: exit 1 when this change happens. NAME (any change beyond noise), "
+        "NAME>X% (by more than X % of the old value) or NAME>X (by more than X); repeat or "
+        "comma-separate, e.g. --fail-on solvable --fail-on 'optimal_steps>10%'.",
+        show_default=False,
+    ),
+    fmt: str = typer.Option(
+        "table",
+        "--format",
+        help="table, csv, json or markdown: how the results (with --baseline: the comparison) "
+        "are printed on stdout.",
+    ),
 ) -> None:
     """Check every level under FOLDERS: solvable, difficulty band, simulated success (expect).
 
-    Exit code 0 when every expectation holds, 1 when any fails, 2 for invalid input (every
-    invalid file is reported as FILE:LINE: message and nothing runs).
+    Exit code 0 when every expectation holds (and, with --baseline, no --fail-on change
+    happens), 1 when any fails, 2 for invalid input (every invalid file is reported as
+    FILE:LINE: message and nothing runs).
     """
     from stealthsim.batch import (
         BatchReport,
@@ -197,6 +218,7 @@ def batch(
         write_junit,
     )
 
+    old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt)
     chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
     specs, problems, labels = load_levels(folders)
     if problems:
@@ -229,7 +251,10 @@ def batch(
         )
         description = executor.description
     report.labels = labels
-    _print_batch_table(report)
+    if fmt == "table":
+        _print_batch_table(report)
+    elif old_doc is None:
+        _print_rows(*_batch_rows(report), fmt=fmt, document=report.to_dict())
     for v in report.failures:  # FILE:LINE: lines, for CI logs and problem matchers
         err.print(str(v), style="red", highlight=False, soft_wrap=True)
     err.print(_jobs_line(report.stats, description), highlight=False)
@@ -251,10 +276,113 @@ def batch(
     if skipped:
         verdict += f" ({len(skipped)} not measured: {_skip_reasons(skipped)})"
     err.print(verdict, highlight=False)
+    if old_doc is not None and _report_baseline(old_doc, report.to_dict(), rules, fmt):
+        raise SystemExit(max(report.exit_code, 1))
     if report.exit_code:
         # SystemExit, not typer.Exit: it keeps its code however the app is invoked (click in
         # standalone_mode=False returns an Exit's code instead of exiting with it).
         raise SystemExit(report.exit_code)
+
+
+_FORMATS = ("table", "csv", "json", "markdown")
+
+
+def _baseline_inputs(
+    baseline: Path | None, fail_on: list[str], fmt: str
+) -> tuple[dict[str, Any] | None, tuple[Any, ...]]:
+    """The baseline document and the --fail-on rules, checked before anything runs."""
+    from stealthsim.batch.baseline import parse_fail_on, validate_batch_document
+    from stealthsim.errors import StealthsimError
+    from stealthsim.io import read_json
+
+    if fmt not in _FORMATS:
+        raise StealthsimError(f"--format must be one of {', '.join(_FORMATS)}, not {fmt!r}")
+    rules = parse_fail_on(fail_on)
+    if rules and baseline is None:
+        raise StealthsimError("--fail-on needs --baseline OLD.json (the batch to compare with)")
+    if baseline is None:
+        return None, rules
+    return validate_batch_document(read_json(baseline), str(baseline)), rules
+
+
+def _report_baseline(
+    old: dict[str, Any], new: dict[str, Any], rules: tuple[Any, ...], fmt: str
+) -> bool:
+    """Print the comparison with the baseline on stdout; True when a --fail-on rule fails."""
+    from stealthsim.batch.baseline import compare_batches
+
+    comparison = compare_batches(old, new)
+    headers, rows = comparison.rows(rules)
+    if fmt == "markdown":
+        sys.stdout.write(comparison.to_markdown(rules))
+    elif fmt == "table":
+        from rich.markup import escape
+        from rich.table import Table
+
+        sys.stdout.write(f"against the baseline: {comparison.summary_line()}\n")
+        if rows:
+            table = Table()
+            for h in headers:
+                table.add_column(h, overflow="fold")
+            for row in rows:
+                table.add_row(*(escape(c) for c in row))
+            print_table(table)
+    else:
+        _print_rows(headers, rows, fmt=fmt, document=comparison.to_dict(rules))
+    for note in comparison.notes:
+        err.print(f"[yellow]note:[/] {note}", highlight=False)
+    failing = comparison.failing(rules)
+    for rule, change in failing:
+        err.print(
+            f"{change.level}: --fail-on {rule}: {change.describe()}",
+            style="red",
+            highlight=False,
+            soft_wrap=True,
+        )
+    if rules:
+        err.print(
+            f"[red]{len(failing)} --fail-on changes[/]" if failing else "no --fail-on change",
+            highlight=False,
+        )
+    return bool(failing)
+
+
+def _print_rows(headers: list[str], rows: list[list[str]], fmt: str, document: Any) -> None:
+    """Rows on stdout as csv or markdown, or ``document`` as JSON."""
+    if fmt == "json":
+        sys.stdout.write(json.dumps(document, indent=2) + "\n")
+    elif fmt == "csv":
+        import csv
+
+        writer = csv.writer(sys.stdout, lineterminator="\n")
+        writer.writerow(headers)
+        writer.writerows(rows)
+    else:
+        from stealthsim.batch.baseline import markdown_table
+
+        sys.stdout.write(markdown_table(headers, rows))
+
+
+def _batch_rows(report: Any) -> tuple[list[str], list[list[str]]]:
+    """The batch table as plain text cells (csv, markdown)."""
+    headers = ["level", "solvable", "optimal steps", "RRT success", "QCON success", "expect"]
+    rows = []
+    for level in report.levels:
+        verdicts = [v for v in report.verdicts if v.file == level["file"]]
+        failed = [v.message for v in verdicts if v.status == "fail"]
+        n_pass = sum(v.status == "pass" for v in verdicts)
+        solvable = level["solvable"]
+        rows.append(
+            [
+                level["file"],
+                "" if solvable is None else ("yes" if solvable else "no"),
+                "" if level["optimal_steps"] is None else str(level["optimal_steps"]),
+                _pct(level["rrt_success"]).replace("–", ""),
+                _qcon_cell(level).replace("–", "") if level["agent_success"] is not None else "",
+                "; ".join(failed) if failed else (f"{n_pass} hold" if verdicts else ""),
+            ]
+        )
+    return headers, rows
 
 
 def _skip_reasons(skipped: list[Any]) -> str:
