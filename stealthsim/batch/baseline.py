@@ -42,6 +42,7 @@ __all__ = [
     "compare_batches",
     "compare_levels",
     "fail_on_markdown",
+    "level_figure_rows",
     "markdown_table",
     "parse_fail_on",
     "validate_batch_document",
@@ -238,6 +239,32 @@ def compare_levels(
         beyond, why = _noise(fig, old, new)
         changes.append(FigureChange(label, fig.name, a, b, delta, relative, beyond, why))
     return changes, skipped
+
+
+def level_figure_rows(
+    old: dict[str, Any], new: dict[str, Any]
+) -> tuple[list[str], list[list[str]]]:
+    """Every figure of two summaries of one level, changed or not (``stealthsim diff``'s table).
+
+    A figure whose method ran in neither is left out; one that ran in only one shows ``not run``
+    on the other side.
+    """
+    changes, _ = compare_levels(old, new)
+    by_name = {c.figure: c for c in changes}
+    headers = ["figure", "old", "new", "change", "beyond noise"]
+    rows: list[list[str]] = []
+    for fig in FIGURES:
+        ran_old, ran_new = _ran(old, fig.method), _ran(new, fig.method)
+        if not (ran_old or ran_new):
+            continue
+        a = _show(_get(old, fig.path), fig.name) if ran_old else "not run"
+        b = _show(_get(new, fig.path), fig.name) if ran_new else "not run"
+        c = by_name.get(fig.name)
+        if c is not None:
+            rows.append([fig.name, a, b, _change_text(c), _noise_text(c)])
+        else:
+            rows.append([fig.name, a, b, "" if ran_old and ran_new else "not compared", ""])
+    return headers, rows
 
 
 # -- --fail-on -----------------------------------------------------------------------------------

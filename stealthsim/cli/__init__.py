@@ -16,6 +16,7 @@ from stealthsim.cli import (  # noqa: F401 (registers the commands)
     agent,
     batch,
     bench,
+    diff,
     level,
     planners,
     render,

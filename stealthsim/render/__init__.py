@@ -41,6 +41,7 @@ from stealthsim.render.charts import (
     render_sweep_heatmap,
     render_sweep_lines,
 )
+from stealthsim.render.diff import render_diff as render_diff
 from stealthsim.render.files import (
     ANIMATION_FORMATS,
     FORMATS,
