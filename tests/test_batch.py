@@ -451,3 +451,48 @@ def test_the_rrt_budget_help_is_true(capsys):
     text = " ".join(out.replace("│", " ").split())  # rich's box, wrapped at any width
     assert f"Default {BATCH_RRT_ITERATIONS:,}: batch's own budget" in text
     assert f"planner's {RrtConfig().iterations:,}" in text
+
+
+def test_an_internal_error_is_a_junit_error_and_the_other_levels_still_run(
+    tmp_path, capsys, monkeypatch
+):
+    from stealthsim import methods as registry
+
+    monkeypatch.chdir(tmp_path)
+    root = tmp_path / "levels"
+    root.mkdir()
+    for name in ("a", "bad", "c"):
+        (root / f"{name}.yaml").write_text(room(name, solvable="true"))
+    solve = registry.solve
+
+    def buggy(method, world, options=None):
+        if world.name == "bad" and method == "optimal":
+            raise ZeroDivisionError("a bug in one job")
+        return solve(method, world, options)
+
+    monkeypatch.setattr(registry, "solve", buggy)
+    junit, report = tmp_path / "report.xml", tmp_path / "results.json"
+    code, _, err = run_cli(
+        capsys, "batch", root, "--methods", "optimal", "-j", "1", "--junit", junit,
+        "--json", report,
+    )  # fmt: skip
+    assert code == 1
+    assert "bad.yaml: internal error in optimal: ZeroDivisionError: a bug in one job" in err
+    suite = ET.parse(junit).getroot()
+    assert (suite.get("tests"), suite.get("failures"), suite.get("errors")) == ("4", "0", "1")
+    cases = {(c.get("classname"), c.get("name")): c for c in suite.iter("testcase")}
+    error = cases[("bad.yaml", "internal error")].find("error")
+    assert error.get("type") == "ZeroDivisionError"
+    assert "optimal: ZeroDivisionError: a bug in one job" in error.get("message")
+    assert "Traceback" in error.text and "buggy" in error.text
+    assert cases[("bad.yaml", "solvable")].find("skipped") is not None  # not measured
+    for ok in ("a.yaml", "c.yaml"):  # the other levels ran and passed
+        case = cases[(ok, "solvable")]
+        assert case.find("failure") is None and case.find("skipped") is None
+    doc = json.loads(report.read_text())
+    assert doc["counts"]["errors"] == 1
+    levels = {lv["file"]: lv for lv in doc["levels"]}
+    assert levels["a.yaml"]["solvable"] is True and "errors" not in levels["a.yaml"]
+    assert levels["bad.yaml"]["errors"][0]["type"] == "ZeroDivisionError"
+    cached = list((tmp_path / ".stealthsim-cache").rglob("*.json"))
+    assert len(cached) == 2  # the two good jobs are cached, the broken one is not

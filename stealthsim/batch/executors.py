@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from stealthsim.batch.cache import ResultCache
-from stealthsim.batch.jobs import Job, run_job
+from stealthsim.batch.jobs import Job, run_job_guarded
 from stealthsim.errors import StealthsimError
 
 __all__ = [
@@ -236,6 +236,8 @@ class JobStats:
     run: list[Job] = field(default_factory=list)
     foreign: int = 0
     """Jobs run by workers whose stealthsim code differs from this process's (not cached)."""
+    errors: int = 0
+    """Jobs that hit an internal error (reported per level, not cached)."""
 
 
 def run_jobs(
@@ -260,7 +262,8 @@ def run_jobs(
     Returns
     -------
     results, stats
-        ``results[i]`` belongs to ``jobs[i]``.
+        ``results[i]`` belongs to ``jobs[i]``; a job that hit an internal error has an
+        ``error`` entry instead of its figures (:func:`~stealthsim.batch.jobs.run_job_guarded`).
     """
     results: list[dict[str, Any] | None] = [None] * len(jobs)
     stats = JobStats(total=len(jobs))
@@ -277,10 +280,12 @@ def run_jobs(
             pending.setdefault(key, []).append(i)
     todo = [jobs[idx[0]] for idx in pending.values()]
     stats.run = list(todo)
-    for n, result in executor.imap(run_job, todo):
+    for n, result in executor.imap(run_job_guarded, todo):
         job = todo[n]
         worker_code = result.pop("code", None)
-        if worker_code != job.code:
+        if "error" in result:  # an internal error: reported, never cached
+            stats.errors += 1
+        elif worker_code != job.code:
             stats.foreign += 1
         elif cache is not None:
             cache.put(job.key, result)

@@ -45,6 +45,7 @@ __all__ = [
     "parse_methods",
     "plan_jobs",
     "run_job",
+    "run_job_guarded",
 ]
 
 #: Every method a batch can run, in report order (the methods layer's registry).
@@ -308,6 +309,33 @@ def run_job(job: Job) -> dict[str, Any]:
     out["metrics"] = [_numbers(summarize(t, world)) for t in trajectories]
     out["code"] = code_fingerprint()  # checked (and removed) by run_jobs
     return out
+
+
+def run_job_guarded(job: Job) -> dict[str, Any]:
+    """:func:`run_job`, with an internal error (a bug, not a user error) returned as a result.
+
+    A job that raises anything but a :class:`StealthsimError` gives ``{"method", "seed",
+    "error": {"type", "message", "traceback"}}`` instead of stopping the whole batch: its level
+    is reported with an error case (JUnit ``<error>``) and every other level still runs. User
+    errors (a worker with another stealthsim) still stop the batch, as one line.
+    """
+    try:
+        return run_job(job)
+    except StealthsimError:
+        raise
+    except Exception as exc:  # a bug in one job must not lose the other levels' results
+        import traceback
+
+        return {
+            "method": job.method,
+            "seed": job.seed,
+            "error": {
+                "type": type(exc).__name__,
+                "message": str(exc).splitlines()[0] if str(exc) else type(exc).__name__,
+                "traceback": traceback.format_exc(),
+            },
+            "code": code_fingerprint(),
+        }
 
 
 def _entry_safe(world: Any, runs: int) -> list[bool]:

@@ -57,11 +57,16 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
     measure), named so: ``mean_steps_success``, ``mean_danger_success``, ...; ``None`` when there
     were none. The level's own figures are ``solvable``, ``optimal_steps``, ``safe_phase_share``,
     ``rrt_success``, ``agent_success`` (QCON's success over seeds and entry phases) and
-    ``agent_interval`` (its 95 % interval).
+    ``agent_interval`` (its 95 % interval). A method whose job hit an internal error is left
+    out of ``methods`` (its expectations are skipped) and the level gets ``errors``: each failed
+    job's ``method``, ``seed``, exception ``type``, ``message`` and ``traceback``.
     """
+    errors = [r for r in results if "error" in r]
+    broken = {r["method"] for r in errors}  # a method with an internal error is not summarized
     by_method: dict[str, list[dict[str, Any]]] = {}
     for r in results:
-        by_method.setdefault(r["method"], []).append(r)
+        if r["method"] not in broken:
+            by_method.setdefault(r["method"], []).append(r)
     methods: dict[str, Any] = {}
     for method in METHODS:
         rs = by_method.get(method)
@@ -95,7 +100,7 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         methods[method] = summary
     opt = methods.get("optimal", {})
     qcon = methods.get("qcon", {})
-    return {
+    summary = {
         "level": spec.name,
         "file": spec.label,
         "source": spec.file,
@@ -108,6 +113,12 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         "agent_interval": qcon["success"]["interval"] if "success" in qcon else None,
         "methods": methods,
     }
+    if errors:
+        summary["errors"] = [
+            {"method": r["method"], "seed": r["seed"], **r["error"]}
+            for r in sorted(errors, key=lambda r: (METHODS.index(r["method"]), r["seed"] or 0))
+        ]
+    return summary
 
 
 def _aggregate(trajectories: list[dict[str, Any]], metrics: list[dict[str, Any]]) -> dict[str, Any]:
@@ -149,11 +160,17 @@ class BatchReport:
         return [v for v in self.verdicts if v.status == "skip"]
 
     @property
+    def errors(self) -> list[tuple[str, dict[str, Any]]]:
+        """Every job that hit an internal error: ``(level file, error)``."""
+        return [(lv["file"], e) for lv in self.levels for e in lv.get("errors", [])]
+
+    @property
     def exit_code(self) -> int:
-        """0 when every expectation holds, 1 when any fails, 2 for invalid input."""
+        """0 when every expectation holds, 1 when any fails or a job hit an internal error, 2 for
+        invalid input."""
         if self.problems:
             return 2
-        return 1 if self.failures else 0
+        return 1 if self.failures or self.errors else 0
 
     def to_dict(self) -> dict[str, Any]:
         """The ``--json`` document (deterministic: no times, no cache statistics)."""
@@ -171,6 +188,7 @@ class BatchReport:
                 "expectations": len(self.verdicts),
                 "failed": len(self.failures),
                 "skipped": len(self.skipped),
+                "errors": len(self.errors),
             },
             "problems": [str(p) for p in self.problems],
             "levels": [
@@ -272,8 +290,10 @@ def junit_xml(report: BatchReport, suite: str = "stealthsim batch") -> str:
 
     A failed expectation is a ``<failure>`` whose message has the measured value and the bound;
     an expectation whose method was not run is ``<skipped>``; an invalid file is an ``<error>``
-    with its ``FILE:LINE: message`` lines. A level without an ``expect`` block gets one passing
-    testcase, ``completed``, so every level checked shows up in the CI report.
+    with its ``FILE:LINE: message`` lines. A level whose job hit an internal error gets an
+    ``<error>`` testcase, ``internal error``, with the exception and its traceback. A level
+    without an ``expect`` block (and without errors) gets one passing testcase, ``completed``, so
+    every level checked shows up in the CI report.
     """
     root = ET.Element("testsuites", name="stealthsim")
     ts = ET.SubElement(root, "testsuite", name=suite)
@@ -293,7 +313,24 @@ def junit_xml(report: BatchReport, suite: str = "stealthsim batch") -> str:
 
     for level in report.levels:
         verdicts = [v for v in report.verdicts if v.file == level["file"]]
-        if not verdicts:
+        errors = level.get("errors", [])
+        if errors:
+            case = ET.SubElement(
+                ts, "testcase", classname=level["file"], name="internal error", file=level["source"]
+            )
+            first = errors[0]
+            error = ET.SubElement(
+                case,
+                "error",
+                message=f"{first['method']}: {first['type']}: {first['message']}",
+                type=first["type"],
+            )
+            error.text = "\n".join(
+                f"{e['method']} seed {e['seed']}:\n{e['traceback']}" for e in errors
+            )
+            counts["tests"] += 1
+            counts["errors"] += 1
+        if not verdicts and not errors:
             ET.SubElement(
                 ts, "testcase", classname=level["file"], name="completed", file=level["source"]
             )

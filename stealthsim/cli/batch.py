@@ -257,6 +257,14 @@ def batch(
         _print_rows(*_batch_rows(report), fmt=fmt, document=report.to_dict())
     for v in report.failures:  # FILE:LINE: lines, for CI logs and problem matchers
         err.print(str(v), style="red", highlight=False, soft_wrap=True)
+    for file, e in report.errors:  # bugs: the level is an error case, the others still ran
+        what = f"{e['method']}" + ("" if e["seed"] is None else f" seed {e['seed']}")
+        err.print(
+            f"{file}: internal error in {what}: {e['type']}: {e['message']}",
+            style="red",
+            highlight=False,
+            soft_wrap=True,
+        )
     err.print(_jobs_line(report.stats, description), highlight=False)
     if out_dir:
         from stealthsim.batch import write_level_outputs
