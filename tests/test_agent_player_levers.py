@@ -16,7 +16,6 @@ import numpy as np
 import pytest
 
 import stealthsim
-from stealthsim.agent.dynamics import time_index
 from stealthsim.agent.presets import preset_config
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.sensors import (
@@ -27,6 +26,7 @@ from stealthsim.agent.sensors import (
     new_memory,
     spec_names,
 )
+from stealthsim.world.timing import frame_index as time_index
 
 
 def reference_bins(dists: list[int], patience: int) -> list[int]:
