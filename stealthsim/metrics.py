@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from stealthsim.constants import Action
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.visibility import enemy_view, line_of_sight
@@ -60,8 +61,8 @@ METRIC_KEYS: tuple[str, ...] = (
     "steps",
     "path_length",
     "heading_changes",
-    "still_steps",
-    "action_changes",
+    "turns",
+    "waits",
     "min_enemy_distance",
     "near_seen_steps",
     "hides",
@@ -77,11 +78,11 @@ METRIC_HELP: dict[str, str] = {
     "steps": "world steps from the first point to the last",
     "path_length": "2-D length of the path, cells",
     "heading_changes": "direction changes of the motion, 90-degree turns per cell walked",
-    "still_steps": "steps without moving (waiting or turning on the spot)",
-    "action_changes": "times the action differs from the previous one (grid methods only)",
+    "turns": "turns on the spot, 90 degrees each (grid methods only; RRT: heading_changes)",
+    "waits": "steps standing in place without turning",
     "min_enemy_distance": "smallest straight-line distance to any enemy, cells",
     "near_seen_steps": f"steps within {NEAR_SEEN_CELLS:g} cells of a seen cell",
-    "hides": f"waits of >= {HIDE_MIN_STEPS} still steps with a view within "
+    "hides": f"stops of >= {HIDE_MIN_STEPS} steps in place (waiting or turning) with a view within "
     f"{NEAR_SEEN_CELLS:g} cells",
 }
 
@@ -497,7 +498,7 @@ def heading_changes(points: np.ndarray) -> float:
 class TrajectoryStats:
     """Every metric of one trajectory (see :data:`METRIC_HELP` and ``docs/metrics.md``).
 
-    ``action_changes`` is ``None`` for methods without discrete actions (RRT) and
+    ``turns`` is ``None`` for methods without discrete actions (RRT) and
     ``min_enemy_distance`` is ``None`` in a level without enemies.
     """
 
@@ -509,8 +510,8 @@ class TrajectoryStats:
     steps: int
     path_length: float
     heading_changes: float
-    still_steps: int
-    action_changes: int | None
+    turns: int | None
+    waits: int
     min_enemy_distance: float | None
     near_seen_steps: int
     hides: int
@@ -529,10 +530,10 @@ def stats_from_series(series: StepSeries, trajectory: Trajectory) -> TrajectoryS
         return float(v.sum() / length) if length > 0 else 0.0
 
     actions = trajectory.actions
-    changes = None
+    n_turns = None
     if actions is not None:
         a = np.asarray(actions, dtype=np.int64)
-        changes = int(np.count_nonzero(a[1:] != a[:-1])) if len(a) > 1 else 0
+        n_turns = int(np.count_nonzero((a == Action.LEFT) | (a == Action.RIGHT)))
     near = series.near_seen
     hides = sum(1 for a, b in still_runs(series.still, HIDE_MIN_STEPS) if near[a : b + 1].any())
     finite = series.enemy_distance[np.isfinite(series.enemy_distance)]
@@ -546,8 +547,9 @@ def stats_from_series(series: StepSeries, trajectory: Trajectory) -> TrajectoryS
         steps=int(trajectory.steps),
         path_length=series.path_length,
         heading_changes=turns / series.path_length if series.path_length > 0 else 0.0,
-        still_steps=int(np.count_nonzero(series.still)),
-        action_changes=changes,
+        turns=n_turns,
+        # a turn on the spot is a still step too; a wait is one that does not turn
+        waits=int(np.count_nonzero(series.still)) - (n_turns or 0),
         min_enemy_distance=float(finite.min()) if len(finite) else None,
         near_seen_steps=int(np.count_nonzero(near & series.counted)),
         hides=int(hides),
@@ -591,38 +593,6 @@ def summarize(
     return compute_stats(trajectory, world, near_miss_window).to_dict()
 
 
-def summarize_many(
-    trajectories: list[Trajectory] | tuple[Trajectory, ...],
-    world: World,
-    near_miss_window: int = NEAR_MISS_WINDOW,
-) -> dict[str, Any]:
-    """Means of every metric over several runs, with the run count and success rate.
-
-    Returns
-    -------
-    dict
-        ``runs``, ``successes``, ``success_rate`` and, for each key of :data:`METRIC_KEYS`, the
-        mean over the runs where it is defined (``None`` when it is defined for none, or when
-        there are no runs).
-    """
-    rows = [summarize(t, world, near_miss_window) for t in trajectories]
-    return mean_rows(rows, [bool(t.success) for t in trajectories])
-
-
-def mean_rows(rows: list[dict[str, Any]], successes: list[bool]) -> dict[str, Any]:
-    """Means of :data:`METRIC_KEYS` over summary rows (``None`` values skipped)."""
-    n = len(rows)
-    out: dict[str, Any] = {
-        "runs": n,
-        "successes": int(sum(successes)),
-        "success_rate": (sum(successes) / n) if n else None,
-    }
-    for key in METRIC_KEYS:
-        vals = [r[key] for r in rows if r.get(key) is not None]
-        out[key] = float(np.mean(vals)) if vals else None
-    return out
-
-
 __all__ = [
     "HIDE_MIN_STEPS",
     "METRIC_HELP",
@@ -635,13 +605,11 @@ __all__ = [
     "cone_weight",
     "grid_distances",
     "heading_changes",
-    "mean_rows",
     "sample_points",
     "step_series",
     "still_runs",
     "stats_from_series",
     "summarize",
-    "summarize_many",
     "time_index",
     "world_period",
 ]

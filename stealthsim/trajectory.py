@@ -135,12 +135,29 @@ def _num(v: float) -> float | int:
 
 
 def load_trajectories(path: str | os.PathLike[str]) -> list[Trajectory]:
-    """Read a trajectory file: one object, a list, or ``{"trajectories": [...]}``."""
+    """Read a trajectory file: every reader of trajectories (render, stats, report) uses this.
+
+    Accepted: one trajectory object, a list of them (``trajectories.json`` of ``compare``,
+    ``simulate`` and ``batch --out``), ``{"trajectories": [...]}``, or a ``compare.json``, whose
+    ``methods`` each hold their runs under ``trajectories`` (read in the file's method order).
+    """
     data = read_json(path)
     if isinstance(data, dict) and "trajectories" in data:
         data = data["trajectories"]
+    elif _is_compare_report(data):
+        data = [run for entry in data["methods"].values() for run in entry["trajectories"]]
     items = data if isinstance(data, list) else [data]
     return [Trajectory.from_dict(d, str(path)) for d in items]
+
+
+def _is_compare_report(data: Any) -> bool:
+    """Whether ``data`` is ``stealthsim compare``'s ``compare.json``."""
+    methods = data.get("methods") if isinstance(data, dict) else None
+    if not isinstance(methods, dict) or not methods:
+        return False
+    return all(
+        isinstance(m, dict) and isinstance(m.get("trajectories"), list) for m in methods.values()
+    )
 
 
 def save_trajectories(path: str | os.PathLike[str], trajectories: list[Trajectory]) -> None:

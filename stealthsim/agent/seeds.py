@@ -116,6 +116,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     from stealthsim.agent.train import CSV_COLUMNS
     from stealthsim.intervals import success_summary
     from stealthsim.io import make_dirs, write_json, write_text
+    from stealthsim.metrics import summarize_runs
 
     config = job.config
     out = Path(job.out)
@@ -176,7 +177,10 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         )
         render.save_figure(fig, out / sub / "trajectory.png")
         outcomes = [bool(t.success) for t in trs]
-        ok = [t.steps for t in trs if t.success]
+        # the one summary function: the mean steps of the successful runs, named so
+        means = summarize_runs(
+            outcomes, [{"steps": t.steps} for t in trs], "success", keys=["steps"]
+        )
         reasons: dict[str, int] = {}
         for t in trs:
             reasons[t.reason] = reasons.get(t.reason, 0) + 1
@@ -186,7 +190,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
                 "level": world.name,
                 "runs": len(trs),
                 "greedy_success_rate": sum(outcomes) / len(outcomes),
-                "mean_steps": sum(ok) / len(ok) if ok else None,
+                "mean_steps_success": means["mean_steps_success"],
                 "reasons": dict(sorted(reasons.items())),
                 "phases": [int(t.extra["phase"]) for t in trs],
                 "outcomes": outcomes,

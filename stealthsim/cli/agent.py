@@ -20,6 +20,15 @@ from typing import Any
 import typer
 
 from stealthsim.cli.app import app, err, load_world
+from stealthsim.cli.options import (
+    Column,
+    Format,
+    emit,
+    format_option,
+    json_option,
+    out_dir_option,
+    resolve_format,
+)
 
 
 def _level_paths(paths: list[Path]) -> list[Path]:
@@ -44,13 +53,19 @@ def level_summary(
     the exact search reaches the goal unseen from there).
     """
     from stealthsim.intervals import success_summary
+    from stealthsim.metrics import summarize_runs
 
     by_seed: dict[Any, list[Any]] = {}
     for t in trajectories:
         by_seed.setdefault(t.extra.get("seed"), []).append(t)
     runs = next(iter(by_seed.values()))
     summary = success_summary([[t.success for t in ts] for ts in by_seed.values()], safe)
-    ok = [t for t in trajectories if t.success]
+    means = summarize_runs(
+        [t.success for t in trajectories],
+        [{"steps": t.steps} for t in trajectories],
+        "success",
+        keys=["steps"],
+    )
     reasons: dict[str, int] = {}
     for t in trajectories:
         reasons[t.reason] = reasons.get(t.reason, 0) + 1
@@ -59,7 +74,7 @@ def level_summary(
         "method": "qcon",
         "runs": len(runs),
         "success_rate": summary["success_rate"],
-        "mean_steps": sum(t.steps for t in ok) / len(ok) if ok else None,
+        "mean_steps_success": means["mean_steps_success"],
         "reasons": dict(sorted(reasons.items())),
         "phases": [t.extra.get("phase") for t in runs],
         "success": summary,
@@ -81,7 +96,7 @@ def train_command(
         help="Training level files (.yaml), compiled worlds (.npz) or folders of levels, "
         "cycled through.",
     ),
-    out: Path = typer.Option(..., "--out", "-o", help="Output folder."),
+    out: Path = out_dir_option("Output folder.", required=True),
     preset: str = typer.Option(
         None, "--preset", help="Training preset: player (the default) or paper.", show_default=False
     ),
@@ -122,6 +137,8 @@ def train_command(
     checkpoint_every: int = typer.Option(
         100, "--checkpoint-every", min=1, help="Epochs between checkpoints."
     ),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
 ) -> None:
     """Train the QCON agent on LEVEL... over seeds and replay it greedily on each level."""
     from stealthsim.agent import TrainConfig, TrainState
@@ -131,6 +148,7 @@ def train_command(
     from stealthsim.errors import StealthsimError
     from stealthsim.io import make_dirs
 
+    fmt = resolve_format(fmt, as_json)
     if resume is not None and seeds is not None and seeds > 1:
         raise StealthsimError(
             "--resume continues one seed's checkpoint; it cannot be combined with --seeds "
@@ -229,7 +247,7 @@ def train_command(
             )
         raise
     seconds = time.perf_counter() - t0
-    _print_train_summary(summary, out, seconds, n_seeds)
+    _print_train_summary(summary, out, seconds, n_seeds, fmt)
 
 
 def _progress_bars(configs: list[Any], state: Any) -> tuple[Any, dict[int, Any]]:
@@ -266,9 +284,10 @@ def _progress_bars(configs: list[Any], state: Any) -> tuple[Any, dict[int, Any]]
     return progress, bars
 
 
-def _print_train_summary(summary: dict[str, Any], out: Path, seconds: float, k: int) -> None:
-    from rich.markup import escape
-
+def _print_train_summary(
+    summary: dict[str, Any], out: Path, seconds: float, k: int, fmt: Format
+) -> None:
+    """Notes on the training on stderr; the greedy replay per level as the results table."""
     from stealthsim.intervals import format_success
 
     reached = summary["training_reached_rate"]
@@ -280,17 +299,35 @@ def _print_train_summary(summary: dict[str, Any], out: Path, seconds: float, k: 
     if k > 1:
         per_seed = ", ".join(_pct(s["training_reached_rate"]) for s in summary["per_seed"])
         line += f" (mean of {per_seed})"
-    err.print(line, highlight=False, soft_wrap=True)
+    err.print(line, highlight=False, soft_wrap=True, markup=False)
+    rows = []
     for g in summary["greedy"]:
-        text = f"greedy replay: {escape(g['level'])} {format_success(g['success'])}"
+        row = {
+            "level": g["level"],
+            "success_rate": g["success"]["success_rate"],
+            "success": format_success(g["success"]),
+        }
         if k == 1:
-            text += f"; phase 0: {g['phase0_reason']} in {g['phase0_steps']} steps"
-        err.print(text, highlight=False, soft_wrap=True)
+            row["phase0"] = f"{g['phase0_reason']} in {g['phase0_steps']} steps"
+            row["mean_steps_success"] = g["mean_steps_success"]
+        rows.append(row)
+    columns = [
+        Column("level", "level", justify="left"),
+        Column("success_rate", "success", show=_pct),
+        Column("success", "over seeds and entry phases", justify="left"),
+    ]
+    if k == 1:
+        columns += [
+            Column("mean_steps_success", "steps (successes)"),
+            Column("phase0", "phase 0", justify="left"),
+        ]
+    emit(rows, columns, fmt, document=summary, title="greedy replay after training")
     what = f"{out}/model.npz" if k == 1 else f"{k} models to {out}/seed-*/"
     err.print(
         f"wrote {what} ({summary['agent_steps']:,} agent-steps in {seconds:.1f} s)",
         highlight=False,
         soft_wrap=True,
+        markup=False,
     )
 
 
@@ -306,7 +343,7 @@ def simulate_command(
         metavar="LEVEL",
         help="Level files (.yaml), compiled worlds (.npz) or folders of levels to replay on.",
     ),
-    out: Path = typer.Option(..., "--out", "-o", help="Output folder."),
+    out: Path = out_dir_option("Output folder.", required=True),
     runs: int = typer.Option(
         10,
         "--runs",
@@ -320,6 +357,8 @@ def simulate_command(
         min=1,
         help="Steps before a run times out (default: the level file's horizon).",
     ),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
 ) -> None:
     """Replay trained models greedily on LEVEL... (runs differ by entry phase and seed)."""
     from rich.markup import escape
@@ -332,8 +371,10 @@ def simulate_command(
     from stealthsim.planners.search import entry_safety
     from stealthsim.trajectory import save_trajectories
 
+    fmt = resolve_format(fmt, as_json)
     models = load_models(model_path)
     worlds = _load_levels(levels)
+    summaries = []
     for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):
         trs = []
         for _, model in models:
@@ -352,9 +393,24 @@ def simulate_command(
             world, None, trs, title=f"{world.name}: {summary['success_rate']:.0%} of {runs_text}"
         )
         render.save_figure(fig, out / sub / "trajectories.png")
-        steps = f", mean {summary['mean_steps']:.0f} steps" if summary["mean_steps"] else ""
-        err.print(
-            f"{escape(world.name)}: {format_success(s)}{steps} -> {escape(str(out / sub))}",
-            highlight=False,
-            soft_wrap=True,
-        )
+        summary["folder"] = str(out / sub)
+        summaries.append(summary)
+        err.print(f"wrote {escape(str(out / sub))}/", highlight=False, soft_wrap=True)
+    rows = [
+        {
+            "level": m["level"],
+            "success_rate": m["success_rate"],
+            "success": format_success(m["success"]),
+            "mean_steps_success": m["mean_steps_success"],
+            "folder": m["folder"],
+        }
+        for m in summaries
+    ]
+    columns = [
+        Column("level", "level", justify="left"),
+        Column("success_rate", "success", show=_pct),
+        Column("success", "over seeds and entry phases", justify="left"),
+        Column("mean_steps_success", "steps (successes)"),
+        Column("folder", "folder", justify="left"),
+    ]
+    emit(rows, columns, fmt, document=summaries, title="greedy replay")

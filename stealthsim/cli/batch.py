@@ -7,14 +7,23 @@ processes or a Dask cluster) with a progress bar over the jobs on stderr, and pr
 from __future__ import annotations
 
 import hashlib
-import json
-import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import typer
 
-from stealthsim.cli.app import app, err, print_table
+from stealthsim.cli.app import app, err
+from stealthsim.cli.options import (
+    Column,
+    Format,
+    emit,
+    format_option,
+    json_option,
+    out_dir_option,
+    output_option,
+    resolve_format,
+    write_output,
+)
 from stealthsim.errors import LevelError
 
 if TYPE_CHECKING:
@@ -150,15 +159,6 @@ def _jobs_line(stats: Any, description: str) -> str:
     return line
 
 
-def _write_json_out(path: Path, document: dict[str, Any]) -> None:
-    from stealthsim.io import write_json
-
-    if str(path) == "-":
-        sys.stdout.write(json.dumps(document, indent=2) + "\n")
-    else:
-        write_json(path, document)
-
-
 # -- batch ----------------------------------------------------------------------------------------
 @app.command()
 def batch(
@@ -169,15 +169,18 @@ def batch(
     model: Path = _MODEL,
     runs: int = _RUNS,
     rrt_iterations: int = _RRT_ITERATIONS,
-    out_dir: Path = typer.Option(
-        None, "--out", help="Keep per-level trajectories, summaries and path pictures here."
+    out_dir: Path = out_dir_option(
+        "Keep per-level trajectories, summaries and path pictures here."
     ),
     junit: Path = typer.Option(
-        None, "--junit", help="Write JUnit XML (one testcase per level x expectation) for CI."
+        None,
+        "--junit",
+        dir_okay=False,
+        help="Write JUnit XML (one testcase per level x expectation) for CI.",
     ),
-    json_path: Path = typer.Option(
-        None, "--json", help="Write the full results as JSON ('-' for stdout)."
-    ),
+    output: Path = output_option("Write the full results as JSON to this file."),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
     workers: int = _WORKERS,
     scheduler: str = _SCHEDULER,
     no_cache: bool = _NO_CACHE,
@@ -197,6 +200,7 @@ def batch(
         write_junit,
     )
 
+    fmt = resolve_format(fmt, as_json)
     chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
     specs, problems, labels = load_levels(folders)
     if problems:
@@ -204,8 +208,9 @@ def batch(
         report = BatchReport(methods=chosen, options=options, problems=problems, labels=labels)
         if junit:
             write_junit(junit, report)
-        if json_path:
-            _write_json_out(json_path, report.to_dict())
+        write_output(output, report.to_dict())
+        if fmt is Format.json:
+            emit([], [], fmt, document=report.to_dict())
         err.print(
             f"[red]{bad} of {len(labels)} level files invalid[/]; nothing was run:",
             highlight=False,
@@ -229,7 +234,7 @@ def batch(
         )
         description = executor.description
     report.labels = labels
-    _print_batch_table(report)
+    _print_batch_table(report, fmt)
     for v in report.failures:  # FILE:LINE: lines, for CI logs and problem matchers
         err.print(str(v), style="red", highlight=False, soft_wrap=True)
     err.print(_jobs_line(report.stats, description), highlight=False)
@@ -240,8 +245,7 @@ def batch(
         err.print(f"wrote per-level results to {out_dir}/", highlight=False)
     if junit:
         write_junit(junit, report)
-    if json_path:
-        _write_json_out(json_path, report.to_dict())
+    write_output(output, report.to_dict())
     failed, skipped = report.failures, report.skipped
     verdict = (
         f"[red]{len(failed)} of {len(report.verdicts)} expectations failed[/]"
@@ -262,35 +266,56 @@ def _skip_reasons(skipped: list[Any]) -> str:
     return ", ".join(names)
 
 
-def _print_batch_table(report: Any) -> None:
+def _print_batch_table(report: Any, fmt: Format) -> None:
+    """One row per level: solvable, optimal steps, success per method, the expectations."""
     from rich.markup import escape
-    from rich.table import Table
 
-    table = Table(title="stealthsim batch", title_justify="left")
-    table.add_column("level", overflow="fold")
-    table.add_column("solvable")
-    table.add_column("optimal steps", justify="right")
-    table.add_column("RRT success", justify="right")
-    table.add_column("QCON success", justify="right")
-    table.add_column("expect")
+    rows = []
     for level in report.levels:
         verdicts = [v for v in report.verdicts if v.file == level["file"]]
         passed = [v for v in verdicts if v.status == "pass"]
-        cells = [f"[red]✗ {escape(v.message)}[/]" for v in verdicts if v.status == "fail"]
-        cells += [f"[dim]- {v.name} not measured[/]" for v in verdicts if v.status == "skip"]
+        cells = [f"✗ {v.message}" for v in verdicts if v.status == "fail"]
+        cells += [f"- {v.name} not measured" for v in verdicts if v.status == "skip"]
         if passed:
             n = len(passed)
-            cells.insert(0, f"[green]✓ {'all ' if n == len(verdicts) else ''}{n} hold[/]")
-        solvable = level["solvable"]
-        table.add_row(
-            escape(level["file"]),
-            "–" if solvable is None else ("yes" if solvable else "[red]no[/]"),
-            "–" if level["optimal_steps"] is None else str(level["optimal_steps"]),
-            _pct(level["rrt_success"]),
-            _qcon_cell(level),
-            "\n".join(cells) or "[dim](no expect)[/]",
+            cells.insert(0, f"✓ {'all ' if n == len(verdicts) else ''}{n} hold")
+        rows.append(
+            {
+                "file": level["file"],
+                "solvable": level["solvable"],
+                "optimal_steps": level["optimal_steps"],
+                "rrt_success": level["rrt_success"],
+                "qcon_success": level["agent_success"],
+                "qcon": _qcon_cell(level),
+                "expect": "\n".join(cells) or "(no expect)",
+                "failed": sum(v.status == "fail" for v in verdicts),
+            }
         )
-    print_table(table)
+
+    def expect_cell(text: str) -> str:
+        styles = {"✗": "red", "✓": "green", "-": "dim", "(": "dim"}
+        lines = text.split("\n")
+        return "\n".join(f"[{styles.get(t[:1], 'dim')}]{escape(t)}[/]" for t in lines)
+
+    columns = [
+        Column("file", "level", justify="left"),
+        Column(
+            "solvable",
+            "solvable",
+            show=lambda v: "–" if v is None else ("yes" if v else "no"),
+            rich=lambda v: "–" if v is None else ("yes" if v else "[red]no[/]"),
+            justify="left",
+        ),
+        Column("optimal_steps", "optimal steps", show=lambda v: "–" if v is None else str(v)),
+        Column("rrt_success", "RRT success", show=_pct),
+        Column("qcon", "QCON success"),
+        Column("expect", "expect", rich=expect_cell, justify="left"),
+    ]
+    if fmt is Format.csv:  # numbers for machines, beside the text
+        columns = [c for c in columns if c.key not in ("qcon",)]
+        columns.insert(4, Column("qcon_success", "qcon_success"))
+        columns.append(Column("failed", "failed"))
+    emit(rows, columns, fmt, document=report.to_dict(), title="stealthsim batch")
 
 
 # -- sweep ----------------------------------------------------------------------------------------
@@ -308,13 +333,13 @@ def sweep(
     model: Path = _MODEL,
     runs: int = _RUNS,
     rrt_iterations: int = _RRT_ITERATIONS,
-    out_dir: Path = typer.Option(
-        ..., "--out", help="Folder for sweep.csv, sweep.json and plots/.", show_default=False
-    ),
+    out_dir: Path = out_dir_option("Folder for sweep.csv, sweep.json and plots/.", required=True),
     workers: int = _WORKERS,
     scheduler: str = _SCHEDULER,
     no_cache: bool = _NO_CACHE,
     cache_dir: Path = _CACHE_DIR,
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
 ) -> None:
     """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots."""
     from stealthsim.batch import make_executor, plan_jobs
@@ -322,6 +347,7 @@ def sweep(
     from stealthsim.sweep import parse_set, plan_sweep, run_sweep, write_sweep
     from stealthsim.world import check_source
 
+    fmt = resolve_format(fmt, as_json)
     chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
     source = read_source(level)
     check_source(source)  # the file itself first: its problems are the file's, not a --set's
@@ -350,47 +376,61 @@ def sweep(
             ),
         )
         description = executor.description
-    _print_sweep_table(result)
     if result.report is not None:
         err.print(_jobs_line(result.report.stats, description), highlight=False)
     written = write_sweep(result, out_dir)
+    _print_sweep_table(result, fmt)
     err.print(f"wrote {len(written)} files to {out_dir}/ (sweep.csv, sweep.json, plots/)")
 
 
-def _print_sweep_table(result: Any) -> None:
-    from rich.markup import escape
-    from rich.table import Table
-
-    table = Table(
+def _print_sweep_table(result: Any, fmt: Format) -> None:
+    """One row per grid point: its values, solvable, success and danger per method."""
+    rows = []
+    for row in result.rows:
+        shown: dict[str, Any] = {"point": row["point"]}
+        shown.update({s.path: row["params"][s.path] for s in result.sets})
+        shown.update(
+            solvable=row["solvable"],
+            optimal_steps=row["optimal_steps"],
+            rrt_success=row["rrt_success"],
+            qcon_success=row["agent_success"],
+        )
+        for method in result.methods:
+            danger = result.value(row, method, "mean_danger_success")
+            shown[f"{method}_mean_danger_success"] = danger
+        rows.append(shown)
+    dash = "–"
+    columns = [
+        Column("point", "point"),
+        *(Column(s.path, s.path, show=_show) for s in result.sets),
+        Column(
+            "solvable",
+            "solvable",
+            show=lambda v: dash if v is None else ("yes" if v else "no"),
+            justify="left",
+        ),
+        Column("optimal_steps", "optimal steps", show=lambda v: dash if v is None else str(v)),
+    ]
+    if "rrt" in result.methods:
+        columns.append(Column("rrt_success", "RRT success", show=_pct))
+    if "qcon" in result.methods:
+        columns.append(Column("qcon_success", "QCON success", show=_pct))
+    for method in result.methods:
+        columns.append(
+            Column(
+                f"{method}_mean_danger_success",
+                f"{method} danger (successes)",
+                show=lambda v: dash if v is None else f"{v:.3g}",
+            )
+        )
+    emit(
+        rows,
+        columns,
+        fmt,
+        document=result.to_dict(),
         title=f"stealthsim sweep: {result.level}",
-        title_justify="left",
         caption="danger: the mean over each method's successful runs",
     )
-    table.add_column("point", justify="right")
-    for s in result.sets:
-        table.add_column(escape(s.path), justify="right")
-    table.add_column("solvable")
-    table.add_column("optimal steps", justify="right")
-    if "rrt" in result.methods:
-        table.add_column("RRT success", justify="right")
-    if "qcon" in result.methods:
-        table.add_column("QCON success", justify="right")
-    for method in result.methods:
-        table.add_column(f"{method} danger", justify="right")
-    for row in result.rows:
-        cells = [str(row["point"]), *(_show(row["params"][s.path]) for s in result.sets)]
-        solvable = row["solvable"]
-        cells.append("–" if solvable is None else ("yes" if solvable else "no"))
-        cells.append("–" if row["optimal_steps"] is None else str(row["optimal_steps"]))
-        if "rrt" in result.methods:
-            cells.append(_pct(row["rrt_success"]))
-        if "qcon" in result.methods:
-            cells.append(_pct(row["agent_success"]))
-        for method in result.methods:
-            d = result.value(row, method, "mean_danger_success")
-            cells.append("–" if d is None else f"{d:.3g}")
-        table.add_row(*cells)
-    print_table(table)
 
 
 def _show(v: Any) -> str:

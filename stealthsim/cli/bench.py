@@ -6,7 +6,17 @@ from pathlib import Path
 
 import typer
 
-from stealthsim.cli.app import app, err, print_table
+from stealthsim.cli.app import app, err
+from stealthsim.cli.options import (
+    Column,
+    Format,
+    emit,
+    format_option,
+    json_option,
+    output_option,
+    resolve_format,
+    write_output,
+)
 
 
 def _number(value: float) -> str:
@@ -16,7 +26,9 @@ def _number(value: float) -> str:
 
 @app.command()
 def bench(
-    json_path: Path = typer.Option(None, "--json", help="Write every row and the ratios as JSON."),
+    output: Path = output_option("Write every row and the ratios as JSON to this file."),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
     quick: bool = typer.Option(
         False, "--quick", help="Small budgets, one repeat (under a minute)."
     ),
@@ -28,23 +40,37 @@ def bench(
     About a minute on two cores; --quick 10-20 seconds. See docs/performance.md.
     """
     from rich.markup import escape
-    from rich.table import Table
 
     from stealthsim import bench as b
-    from stealthsim.io import write_json
 
+    fmt = resolve_format(fmt, as_json)
     with err.status("benchmarking...") as status:
         report = b.run_bench(quick, progress=lambda text: status.update(f"benchmarking: {text}"))
-    table = Table(title="stealthsim bench" + (" (quick)" if quick else ""))
-    for col in ("case", "value", "baseline", "ratio", "target"):
-        table.add_column(col, justify="right" if col in ("value", "ratio") else "left")
+    rows = []
     for r in report.rows:
         base = f"{_number(r.baseline)} " if r.baseline is not None else ""
         base += f"({r.baseline_name})" if r.baseline_name else ""
-        value = "n/a" if r.value is None else f"{_number(r.value)} {r.unit}"
-        ratio = "" if r.ratio is None else f"{r.ratio:,.1f}x"
-        table.add_row(r.case, value, base, ratio, r.target)
-    print_table(table)
+        rows.append(
+            {
+                **r.to_dict(),
+                "shown_value": "n/a" if r.value is None else f"{_number(r.value)} {r.unit}",
+                "shown_baseline": base,
+                "shown_ratio": "" if r.ratio is None else f"{r.ratio:,.1f}x",
+            }
+        )
+    if fmt is Format.csv:
+        keys = ("case", "value", "unit", "baseline", "baseline_name", "ratio", "target")
+        columns = [Column(k, k) for k in keys]
+    else:
+        columns = [
+            Column("case", "case", justify="left"),
+            Column("shown_value", "value"),
+            Column("shown_baseline", "baseline", justify="left"),
+            Column("shown_ratio", "ratio"),
+            Column("target", "target", justify="left"),
+        ]
+    title = "stealthsim bench" + (" (quick)" if quick else "")
+    emit(rows, columns, fmt, document=report.to_dict(), title=title)
     for r in report.rows:
         if r.note:
             err.print(f"[dim]{escape(r.case)}: {escape(r.note)}[/dim]", highlight=False)
@@ -53,6 +79,4 @@ def bench(
         f"{info['processor']}, {info['cpus']} cpus, {info['system']}, Python {info['python']}, "
         f"load {info['load_average']} -> {info['load_average_end']}, {report.seconds:.0f} s"
     )
-    if json_path:
-        write_json(json_path, report.to_dict())
-        err.print(f"wrote {json_path}")
+    write_output(output, report.to_dict())

@@ -9,6 +9,7 @@ from typing import Any
 import typer
 
 from stealthsim.cli.app import app, err, out
+from stealthsim.cli.options import out_dir_option, output_option
 from stealthsim.errors import LevelError, StealthsimError
 
 
@@ -58,7 +59,7 @@ def check(
 @app.command("compile")
 def compile_cmd(
     level: Path = typer.Argument(..., help="Level file.", show_default=False),
-    output: Path = typer.Option(None, "--output", "-o", help="World file (default: NAME.npz)."),
+    output: Path = output_option("World file (default: NAME.npz)."),
 ) -> None:
     """Compile a level to a time-stepped occupancy grid (.npz: walls, goal, fov, enemies, ...)."""
     import stealthsim
@@ -78,7 +79,7 @@ def compile_cmd(
 
 @app.command()
 def schema(
-    output: Path = typer.Option(None, "--output", "-o", help="Write to a file instead of stdout."),
+    output: Path = output_option("Write to a file instead of stdout."),
 ) -> None:
     """Print the JSON Schema of the level format (for editors' YAML language server)."""
     from stealthsim.io import write_text
@@ -93,13 +94,10 @@ def schema(
 
 @app.command()
 def generate(
-    folder: Path = typer.Option(
-        ...,
-        "--out",
-        "-o",
-        help="Output folder (created when missing). Files of the same names are replaced; "
+    folder: Path = out_dir_option(
+        "Output folder (created when missing). Files of the same names are replaced; "
         "other files in it are left alone.",
-        show_default=False,
+        required=True,
     ),
     count: int = typer.Option(10, "--count", "-n", min=1, max=100_000, help="Levels to write."),
     seed: int = typer.Option(

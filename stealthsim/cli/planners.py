@@ -14,20 +14,35 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, out, print_table
+from stealthsim.cli.app import app, err, out
 from stealthsim.cli.app import load_world as _load_world
+from stealthsim.cli.options import (
+    Column,
+    Format,
+    emit,
+    format_option,
+    json_option,
+    out_dir_option,
+    resolve_format,
+)
 from stealthsim.errors import StealthsimError
 from stealthsim.io import write_atomic, write_json
-from stealthsim.trajectory import Trajectory
+from stealthsim.trajectory import Trajectory, save_trajectories
 
-#: The statistics ``compare`` shows in its table (compare.json has every metric).
+#: The statistics ``compare`` shows in its table, and their headers (compare.json has them all).
 TABLE_STATS = {
     "steps": "steps",
-    "path_length": "length",
-    "action_changes": "changes",
-    "still_steps": "still",
+    "path_length": "length, cells",
+    "turns": "turns",
+    "waits": "waits",
     "danger": "danger",
 }
+
+#: What an RRT's ``steps`` is: said next to the number in compare's table and JSON.
+RRT_STEPS_NOTE = (
+    "arrival time: the RRT samples time up to the horizon, so a path may creep or wait long "
+    "before it arrives; path_length is the walk in cells and waits the steps it stands still"
+)
 
 
 def _level_paths(paths: list[Path]) -> list[Path]:
@@ -44,19 +59,21 @@ def solve(
     levels: list[Path] = typer.Argument(
         ..., help="Level files, compiled .npz worlds, or folders of levels.", show_default=False
     ),
-    as_json: bool = typer.Option(
-        False, "--json", help="One JSON object per level per line on stdout instead of a table."
-    ),
-    out_dir: Path = typer.Option(
-        None,
-        "--out",
-        help="Also write NAME.optimal.json and the safe-region mask NAME.safe.npz per level here.",
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
+    out_dir: Path = out_dir_option(
+        "Also write NAME.optimal.json and the safe-region mask NAME.safe.npz per level here."
     ),
 ) -> None:
-    """Exact space-time search: is each level solvable, in how few steps, and by which path."""
+    """Exact space-time search: is each level solvable, in how few steps, and by which path.
+
+    JSON is one object per level per line (with the path), the table one row per level.
+    """
+    from stealthsim.constants import Action
     from stealthsim.planners.search import plan_optimal, safe_region
 
-    rows = []
+    fmt = resolve_format(fmt, as_json)
+    rows, table = [], []
     for path in _level_paths(levels):
         world = _load_world(path)
         t0 = time.perf_counter()
@@ -78,52 +95,54 @@ def solve(
             write_atomic(safe_path, lambda fh, s=safe: _save_safe(fh, s))
             row["safe_region"] = str(safe_path)
             row["safe_cells_at_start"] = int(safe[0].sum())
-        if as_json:
-            out.print(json.dumps(row, allow_nan=False), markup=False, highlight=False, emoji=False)
-        rows.append((row, result, seconds))
-    if not as_json:
-        _print_solve_table(rows)
+        rows.append(row)
+        actions = result.actions or []
+        counted = result.solvable
+        table.append(
+            {
+                "level": world.name,
+                "solvable": result.solvable,
+                "optimal_steps": result.optimal_steps,
+                # the same words as the metrics: a turn is on the spot, a wait stands still
+                "forward": actions.count(Action.FORWARD) if counted else None,
+                "turns": actions.count(Action.LEFT) + actions.count(Action.RIGHT)
+                if counted
+                else None,
+                "waits": actions.count(Action.STAY) if counted else None,
+                "horizon": world.horizon,
+                "ms": round(seconds * 1000, 1),
+            }
+        )
+    emit(
+        table,
+        SOLVE_COLUMNS,
+        fmt,
+        document=rows,
+        json_lines=True,
+        title="exact space-time search",
+    )
+
+
+def _yes_no(v: Any) -> str:
+    return "[green]yes[/]" if v else "[red]no[/]"
+
+
+SOLVE_COLUMNS = (
+    Column("level", "level", justify="left"),
+    Column("solvable", "solvable", rich=_yes_no),
+    Column("optimal_steps", "optimal steps"),
+    Column("forward", "forward"),
+    Column("turns", "turns"),
+    Column("waits", "waits"),
+    Column("horizon", "horizon"),
+    Column("ms", "time", show=lambda v: f"{v:.1f} ms"),
+)
 
 
 def _save_safe(fh: Any, safe: Any) -> None:
     import numpy as np
 
     np.savez_compressed(fh, safe=safe)
-
-
-def _print_solve_table(rows: list[tuple[dict[str, Any], Any, float]]) -> None:
-    from rich.table import Table
-
-    from stealthsim.constants import Action
-
-    table = Table(title="exact space-time search")
-    for col in (
-        "level",
-        "solvable",
-        "optimal steps",
-        "forward",
-        "turns",
-        "stay",
-        "horizon",
-        "time",
-    ):
-        table.add_column(col, justify="left" if col == "level" else "right")
-    for row, result, seconds in rows:
-        actions = result.actions or []
-        counts = [
-            str(actions.count(Action.FORWARD)),
-            str(actions.count(Action.LEFT) + actions.count(Action.RIGHT)),
-            str(actions.count(Action.STAY)),
-        ]
-        table.add_row(
-            row["level"],
-            "[green]yes[/]" if result.solvable else "[red]no[/]",
-            "-" if result.optimal_steps is None else str(result.optimal_steps),
-            *(counts if result.solvable else ["-"] * 3),
-            str(row["horizon"]),
-            f"{seconds * 1000:.1f} ms",
-        )
-    print_table(table)
 
 
 # -- compare ------------------------------------------------------------------------------------
@@ -134,18 +153,24 @@ def compare(
     level: Path = typer.Argument(
         ..., help="Level file or compiled .npz world.", show_default=False
     ),
-    out_dir: Path = typer.Option(..., "--out", help="Folder for compare.json and the pictures."),
+    out_dir: Path = out_dir_option(
+        "Folder for compare.json, each method's runs (METHOD/trajectories.json) and the pictures.",
+        required=True,
+    ),
     rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),
     qcon: bool = typer.Option(True, "--qcon/--no-qcon", help="Include the QCON agent."),
     model: Path = typer.Option(
         None,
         "--model",
-        help="A trained QCON model.npz, or a training folder (every seed's model), to replay.",
+        help="A trained QCON model.npz, or a training folder (every seed's model), to replay: "
+        "e.g. DIR/agent of an earlier compare, or the --out of `stealthsim train`.",
     ),
     train_levels: list[Path] = typer.Option(
         None,
         "--train",
-        help="Train QCON on these levels or folders first (default: the compared level).",
+        help="Train QCON on these levels or folders first (default: the compared level). The "
+        "trained models are cached by the levels' content and the training options, so the "
+        "same call trains once; they are also copied to DIR/agent, to replay with --model.",
     ),
     seeds: int = typer.Option(
         None,
@@ -192,10 +217,23 @@ def compare(
     plot: bool = typer.Option(
         True, "--plot/--no-plot", help="Write compare.png and one compare-METHOD.png per method."
     ),
+    no_cache: bool = typer.Option(
+        False, "--no-cache", help="Train QCON again even when a cached model fits; store nothing."
+    ),
+    cache_dir: Path = typer.Option(
+        Path(".stealthsim-cache"),
+        "--cache-dir",
+        envvar="STEALTHSIM_CACHE_DIR",
+        file_okay=False,
+        help="The cache batch uses; trained models go to its models/ folder.",
+    ),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
 ) -> None:
     """Optimal path vs RRT vs QCON on one level: success rates, path statistics, the paths."""
     from stealthsim import methods as registry
 
+    fmt = resolve_format(fmt, as_json)
     if model is not None and train_levels:
         raise StealthsimError("give either --model or --train, not both")
     if model is not None and (seeds is not None or preset is not None):
@@ -227,13 +265,21 @@ def compare(
 
     if qcon:
         t0 = time.perf_counter()
+        cache = None if no_cache else cache_dir / "models"
         methods["qcon"] = _run_qcon(
-            world, level, model, train_levels, runs, seed, epochs, out_dir, seeds, preset
+            world, level, model, train_levels, runs, seed, epochs, out_dir, seeds, preset, cache
         )
         timings["qcon"] = time.perf_counter() - t0
 
     for name, seconds in timings.items():
         methods[name]["seconds"] = round(seconds, 4)
+    if "rrt" in methods:
+        methods["rrt"]["steps_are"] = RRT_STEPS_NOTE
+    for name, entry in methods.items():  # each method's runs, for render, stats and report
+        save_trajectories(
+            out_dir / name / "trajectories.json",
+            [Trajectory.from_dict(r) for r in entry["trajectories"]],
+        )
     report: dict[str, Any] = {
         "level": world.name,
         "file": str(level),
@@ -245,8 +291,13 @@ def compare(
         with err.status("drawing the paths"):
             report["plots"] = _plot(world, methods, out_dir)
     write_json(out_dir / "compare.json", report)
-    _print_compare_table(world.name, search.facts, methods)
-    err.print(f"wrote {out_dir / 'compare.json'}")
+    _print_compare_table(world.name, search.facts, methods, fmt, report)
+    err.print(
+        f"wrote {out_dir / 'compare.json'} and {', '.join(f'{m}/' for m in methods)} "
+        f"(trajectories.json) in {out_dir}",
+        highlight=False,
+        soft_wrap=True,
+    )
 
 
 def _run_qcon(
@@ -260,6 +311,7 @@ def _run_qcon(
     out_dir: Path,
     seeds: int | None,
     preset: str | None,
+    cache: Path | None = None,
 ) -> dict[str, Any]:
     """Replay the QCON agent (training it first, over seeds, when no model is given).
 
@@ -276,8 +328,10 @@ def _run_qcon(
     else:
         paths = _level_paths(list(train_levels)) if train_levels else [level]
         source_path = out_dir / "agent"
-        _train_qcon(paths, source_path, seed, seeds, preset, epochs)
+        cached = _train_cached(paths, source_path, seed, seeds, preset, epochs, cache)
         source = {"model": str(source_path), "trained_on": [str(p) for p in paths]}
+        if cached:
+            source["cached"] = True
     models = load_models(source_path)
     options = registry.QconOptions(models=tuple(m for _, m in models), runs=runs)
     replays = registry.solve("qcon", world, options)
@@ -286,6 +340,56 @@ def _run_qcon(
     entry["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
     entry.update(source)
     return entry
+
+
+def _train_cached(
+    paths: list[Path],
+    out: Path,
+    seed: int,
+    seeds: int | None,
+    preset: str | None,
+    epochs: int | None,
+    cache: Path | None,
+) -> bool:
+    """Train into ``out``, or copy the models an identical earlier call trained; True if cached.
+
+    The key is the training levels' bytes, the training options, the version and the code
+    (:func:`~stealthsim.batch.code_fingerprint`): the same seeds train the same models, so a
+    cached model is the one this call would train.
+    """
+    import hashlib
+    import shutil
+    import tempfile
+
+    import stealthsim
+    from stealthsim.batch.cache import code_fingerprint
+
+    if cache is None:
+        _train_qcon(paths, out, seed, seeds, preset, epochs)
+        return False
+    digest = hashlib.sha256()
+    for p in paths:
+        digest.update(hashlib.sha256(p.read_bytes()).digest())
+    options = {"seed": seed, "seeds": seeds, "preset": preset, "epochs": epochs}
+    digest.update(json.dumps(options, sort_keys=True).encode())
+    digest.update(f"{stealthsim.__version__}\0{code_fingerprint()}".encode())
+    entry = cache / digest.hexdigest()[:32]
+    hit = (entry / "summary.json").is_file()
+    if hit:
+        err.print(f"QCON: the models trained earlier on these levels ({entry})", highlight=False)
+    else:
+        cache.mkdir(parents=True, exist_ok=True)
+        scratch = Path(tempfile.mkdtemp(prefix=".training-", dir=cache))
+        try:
+            _train_qcon(paths, scratch, seed, seeds, preset, epochs)
+            try:
+                scratch.rename(entry)  # atomic: a cache entry is whole or absent
+            except OSError:  # another call stored the same entry first
+                pass
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
+    shutil.copytree(entry, out, dirs_exist_ok=True)
+    return hit
 
 
 def _train_qcon(
@@ -362,31 +466,55 @@ def _method_entry(world: Any, trajectories: list[Trajectory]) -> dict[str, Any]:
 
 
 def _print_compare_table(
-    name: str, search: dict[str, Any], methods: dict[str, dict[str, Any]]
+    name: str,
+    search: dict[str, Any],
+    methods: dict[str, dict[str, Any]],
+    fmt: Format,
+    report: dict[str, Any],
 ) -> None:
-    from rich.table import Table
-
+    """One row per method; the means are over its successful runs, as the headers say."""
     from stealthsim.metrics import summary_key
 
     title = f"{name}: " + (
         f"solvable in {search['optimal_steps']} steps" if search["solvable"] else "not solvable"
     )
-    table = Table(title=title, caption="means over the successful runs")
-    table.add_column("method")
-    for col in ("runs", "success", *TABLE_STATS.values(), "time"):
-        table.add_column(col, justify="right")
+    rows = []
     for method, entry in methods.items():
-        means = [entry.get(summary_key(k, "success")) for k in TABLE_STATS]
-        cells = [f"{v:.3g}" if v is not None else "-" for v in means]
-        table.add_row(
-            method,
-            str(entry["runs"]),
-            _success_cell(entry),
-            *cells,
-            f"{entry.get('seconds', 0.0):.2f}s",
-        )
-    print_table(table)
-    if "success" in methods.get("qcon", {}):
+        row: dict[str, Any] = {
+            "method": method,
+            "runs": entry["runs"],
+            "success_rate": entry["success_rate"],
+            "success": _success_cell(entry),
+        }
+        for k in TABLE_STATS:
+            row[summary_key(k, "success")] = entry.get(summary_key(k, "success"))
+        row["steps_are"] = "arrival time" if method == "rrt" else "steps walked"
+        row["seconds"] = entry.get("seconds", 0.0)
+        rows.append(row)
+    columns = [
+        Column("method", "method", justify="left"),
+        Column("runs", "runs"),
+        Column("success", "success"),
+        Column(
+            summary_key("steps", "success"),
+            "steps (successes)",
+            show=lambda v: "-" if v is None else f"{v:.3g}",
+        ),
+        Column("steps_are", "steps are", justify="left"),
+        *(
+            Column(summary_key(k, "success"), f"{header} (successes)")
+            for k, header in TABLE_STATS.items()
+            if k != "steps"
+        ),
+        Column("seconds", "time", show=lambda v: f"{v:.2f}s"),
+    ]
+    caption = "means over each method's successful runs"
+    if "rrt" in methods:
+        caption += "; rrt's steps are its arrival time (compare.json: steps_are)"
+    if fmt is Format.csv:  # the success rate as a number, beside the text with its interval
+        columns.insert(3, Column("success_rate", "success_rate"))
+    emit(rows, columns, fmt, document=report, title=title, caption=caption)
+    if fmt is Format.table and "success" in methods.get("qcon", {}):
         from stealthsim.intervals import format_success
 
         out.print(

@@ -2,16 +2,23 @@
 
 from __future__ import annotations
 
-import csv
-import io
-import json
 from pathlib import Path
 from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, out, print_table
+from stealthsim.cli.app import app, err
 from stealthsim.cli.app import load_world as _load_world
+from stealthsim.cli.options import (
+    Column,
+    Format,
+    emit,
+    format_option,
+    json_option,
+    out_dir_option,
+    output_option,
+    resolve_format,
+)
 from stealthsim.errors import StealthsimError
 
 
@@ -74,12 +81,7 @@ def render(
     level: Path = typer.Argument(
         ..., help="Level file (.yaml) or compiled world (.npz).", show_default=False
     ),
-    output: Path = typer.Option(
-        None,
-        "--output",
-        "-o",
-        help="Picture to write (default NAME.png; none with only --animate).",
-    ),
+    output: Path = output_option("Picture to write (default NAME.png; none with only --animate)."),
     t: int = typer.Option(
         None,
         "--t",
@@ -87,7 +89,10 @@ def render(
         "(default: how often each cell is seen over the horizon).",
     ),
     trajectory: list[Path] = typer.Option(
-        None, "--trajectory", help="Trajectory JSON to overlay (repeatable)."
+        None,
+        "--trajectory",
+        help="Trajectory file to overlay: a trajectory JSON, trajectories.json or compare.json "
+        "(repeatable).",
     ),
     heatmap: list[Path] = typer.Option(
         None,
@@ -159,20 +164,25 @@ def render(
 @app.command()
 def stats(
     trajectories: list[Path] = typer.Argument(
-        ..., help="Trajectory JSON files.", show_default=False
+        ...,
+        help="Trajectory files: a trajectory JSON, a list of them (trajectories.json), or a "
+        "compare.json (every method's runs).",
+        show_default=False,
     ),
     level: Path = typer.Option(
         ..., "--level", "-l", help="The level they ran in (.yaml/.npz).", show_default=False
     ),
-    as_json: bool = typer.Option(False, "--json", help="Print JSON on stdout."),
-    csv_path: Path = typer.Option(None, "--csv", help="Write one CSV row per trajectory."),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
 ) -> None:
-    """Risk metrics (danger, line of sight, near miss, ...) of trajectories of any method."""
-    from stealthsim.io import write_text
-    from stealthsim.metrics import METRIC_KEYS, mean_rows, summarize
+    """Risk metrics (danger, line of sight, near miss, ...) of trajectories of any method.
 
-    if as_json and csv_path is not None:
-        raise StealthsimError("choose one of --json or --csv")
+    The table shows each run, or with many runs each method's means over all its runs; CSV has
+    one row per run, JSON both (``rows`` and ``by_method``, with ``mean_<metric>_all``).
+    """
+    from stealthsim.metrics import METRIC_KEYS, summarize, summarize_runs
+
+    fmt = resolve_format(fmt, as_json)
     world = _load_world(level)
     rows: list[dict[str, Any]] = []
     for path in trajectories:
@@ -194,37 +204,28 @@ def stats(
                 }
             )
     methods = list(dict.fromkeys(r["method"] for r in rows))
-    by_method = {
-        m: mean_rows(
-            [r for r in rows if r["method"] == m], [r["success"] for r in rows if r["method"] == m]
-        )
-        for m in methods
-    }
-    if as_json:
+    by_method = {}
+    for m in methods:  # the one summary function, over every run (as the keys say)
+        mine = [r for r in rows if r["method"] == m]
+        by_method[m] = summarize_runs([r["success"] for r in mine], mine, "all")
+    if fmt is Format.json:
         doc = {"level": world.name, "keys": list(METRIC_KEYS), "rows": rows, "by_method": by_method}
-        out.print(json.dumps(doc, indent=2, allow_nan=False), markup=False, highlight=False)
-        return
-    if csv_path is not None:
-        buf = io.StringIO()
+        emit(rows, [], fmt, document=doc)
+    elif fmt is Format.csv:
         columns = ["file", "index", "level", "method", "success", "reason", *METRIC_KEYS]
-        writer = csv.DictWriter(buf, fieldnames=columns, lineterminator="\n")
-        writer.writeheader()
-        for r in rows:
-            writer.writerow({k: ("" if r[k] is None else r[k]) for k in columns})
-        write_text(csv_path, buf.getvalue())
-        err.print(f"wrote {csv_path}: {len(rows)} rows")
-        return
-    _print_table(world.name, rows, by_method)
+        emit(rows, [Column(k, k) for k in columns], fmt)
+    else:
+        _print_stats_table(world.name, rows, by_method, fmt)
 
 
-def _print_table(name: str, rows: list[dict[str, Any]], by_method: dict[str, Any]) -> None:
+def _print_stats_table(
+    name: str, rows: list[dict[str, Any]], by_method: dict[str, Any], fmt: Format
+) -> None:
     """Metrics down, runs across (a dozen metrics do not fit across a terminal); with many runs,
-    one column per method with its means."""
-    from rich.table import Table
+    one column per method with its means over all its runs."""
+    from stealthsim.metrics import METRIC_KEYS, summary_key
 
-    from stealthsim.metrics import METRIC_KEYS
-
-    def cell(v: Any) -> str:
+    def show(v: Any) -> str:
         if v is None:
             return "-"
         if isinstance(v, float):
@@ -232,23 +233,35 @@ def _print_table(name: str, rows: list[dict[str, Any]], by_method: dict[str, Any
         return str(v)
 
     per_run = len(rows) <= 6
-    title = f"{name}: {len(rows)} trajectories" + ("" if per_run else " (means per method)")
-    table = Table(title=title, header_style="bold")
-    table.add_column("metric")
+    title = f"{name}: {_count(len(rows), 'trajectory', 'trajectories')}" + (
+        "" if per_run else " (means over all runs, per method)"
+    )
     if per_run:
-        columns = [(f"{r['method']} #{r['index']}\n{r['reason']}", r) for r in rows]
+        heads = [(f"{r['method']} #{r['index']}\n{r['reason']}", r, "") for r in rows]
     else:
-        columns = [
-            (f"{m}\n{v['runs']} runs, {100 * (v['success_rate'] or 0):.0f}% goal", v)
+        heads = [
+            (
+                f"{m}\n{_count(v['runs'], 'run')}, {100 * (v['success_rate'] or 0):.0f}% goal",
+                v,
+                "all",
+            )
             for m, v in by_method.items()
         ]
-    for header, _ in columns:
-        table.add_column(header, justify="right")
+    table = []
     for k in METRIC_KEYS:
-        table.add_row(k, *(cell(values[k]) for _, values in columns))
-    print_table(table)
+        row = {"metric": k if per_run else f"{k} (all)"}
+        for i, (_, values, over) in enumerate(heads):
+            row[f"c{i}"] = values[summary_key(k, over) if over else k]
+        table.append(row)
+    columns = [Column("metric", "metric", justify="left")]
+    columns += [Column(f"c{i}", head, show=show) for i, (head, _, _) in enumerate(heads)]
+    emit(table, columns, fmt, title=title)
     if not per_run:
-        err.print("per-run values: --json or --csv FILE")
+        err.print("per-run values: --format csv or --json")
+
+
+def _count(n: int, word: str, plural: str | None = None) -> str:
+    return f"{n} {word}" if n == 1 else f"{n} {plural or word + 's'}"
 
 
 @app.command()
@@ -256,11 +269,12 @@ def report(
     level: Path = typer.Argument(
         ..., help="Level file (.yaml) or compiled world (.npz).", show_default=False
     ),
-    out_dir: Path = typer.Option(
-        ..., "--out", help="Folder for index.html and its files.", show_default=False
-    ),
+    out_dir: Path = out_dir_option("Folder for index.html and its files.", required=True),
     trajectory: list[Path] = typer.Option(
-        None, "--trajectory", help="Trajectory JSON to include (repeatable)."
+        None,
+        "--trajectory",
+        help="Trajectory file to include: a trajectory JSON, trajectories.json or compare.json "
+        "(repeatable).",
     ),
     planners: bool = typer.Option(
         True, "--planners/--no-planners", help="Run the exact search and a few RRT runs too."

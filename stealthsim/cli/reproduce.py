@@ -7,15 +7,27 @@ files it writes (``DIR/reproduce.json``, ``DIR/reproduce.md``, the seeds' traini
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, out
+from stealthsim.cli.app import app, err
+from stealthsim.cli.options import (
+    Column,
+    Format,
+    emit,
+    format_option,
+    json_option,
+    out_dir_option,
+    resolve_format,
+)
 
 
 @app.command("reproduce")
 def reproduce_command(
-    out_dir: Path = typer.Option(..., "--out", help="Output folder."),
+    out_dir: Path = out_dir_option(
+        "Output folder (reproduce.json, reproduce.md, the seeds' training folders).", required=True
+    ),
     preset: str = typer.Option("player", "--preset", help="Agent preset: player or paper."),
     seeds: int = typer.Option(10, "--seeds", min=1, max=1000, help="Training seeds 0..K-1."),
     train_levels: list[Path] = typer.Option(
@@ -29,6 +41,8 @@ def reproduce_command(
     epochs: int = typer.Option(None, "--epochs", min=1, help="Epochs (the preset's default)."),
     runs: int = typer.Option(10, "--runs", min=1, max=1000, help="Entry phases per level."),
     workers: int = typer.Option(None, "--workers", min=1, help="Processes (default: cores)."),
+    fmt: Format = format_option(),
+    as_json: bool = json_option(),
 ) -> None:
     """Train SEEDS seeds of PRESET and print success per level over seeds and entry phases."""
     import glob
@@ -41,6 +55,7 @@ def reproduce_command(
     from stealthsim.errors import StealthsimError
     from stealthsim.io import write_json, write_text
 
+    fmt = resolve_format(fmt, as_json)
     worlds = _load_levels(train_levels)
     sets = {}
     for spec in eval_sets:
@@ -75,9 +90,60 @@ def reproduce_command(
     )
     table = markdown_table(result, title)
     timing = {"agent_steps": summary["agent_steps"], "seconds": summary["seconds"]}
-    write_json(
-        out_dir / "reproduce.json",
-        {"preset": preset, "title": title, "training": timing, "sets": result},
-    )
+    document = {"preset": preset, "title": title, "training": timing, "sets": result}
+    write_json(out_dir / "reproduce.json", document)
     write_text(out_dir / "reproduce.md", table)
-    out.print(table, markup=False, highlight=False)
+    if fmt is Format.markdown:  # the table of docs/reproduction.md, as reproduce.md holds it
+        print(table, end="")
+        return
+    emit(_level_rows(result), LEVEL_COLUMNS, fmt, document=document, title=title)
+
+
+def _pct(v: float | None) -> str:
+    return "-" if v is None else f"{v:.0%}"
+
+
+#: The columns of the table (csv: the same keys, as numbers).
+LEVEL_COLUMNS = (
+    Column("set", "set", justify="left"),
+    Column("level", "level", justify="left"),
+    Column("success_rate", "success", show=_pct),
+    Column("interval", "95 % interval", justify="left"),
+    Column("safe_success_rate", "over safe phases", show=_pct),
+    Column("safe_phases", "safe phases", justify="left"),
+    Column("failures", "failures", justify="left"),
+    Column("waiting", "successes that wait for a guard", justify="left"),
+)
+
+
+def _level_rows(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """One row per level of every set, then the set's mean (what reproduce.md shows)."""
+    from stealthsim.constants import Reason
+
+    rows = []
+    for name, block in result.items():
+        for lv in block["levels"]:
+            s = lv["success"]
+            lo, hi = s["interval"]
+            failed = {k: n for k, n in lv["reasons"].items() if k != Reason.GOAL.label}
+            rows.append(
+                {
+                    "set": name,
+                    "level": lv["level"],
+                    "success_rate": s["success_rate"],
+                    "interval": f"{lo:.0%}-{hi:.0%}",
+                    "safe_success_rate": s["safe_success_rate"],
+                    "safe_phases": f"{s['safe_phases']}/{s['runs_per_seed']}",
+                    "failures": ", ".join(f"{n} {k}" for k, n in failed.items()) or "-",
+                    "waiting": f"{lv['successes_waiting_for_guards']}/{lv['successes']}",
+                }
+            )
+        rows.append(
+            {
+                "set": name,
+                "level": f"mean of {len(block['levels'])} levels",
+                "success_rate": block["mean_success"],
+                "safe_success_rate": block["mean_safe_success"],
+            }
+        )
+    return rows

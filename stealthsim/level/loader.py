@@ -178,7 +178,11 @@ def read_source(path: str | os.PathLike[str], text: str | None = None) -> LevelS
             text = raw.decode("utf-8")
         except UnicodeDecodeError as exc:
             line = raw[: exc.start].count(b"\n") + 1
-            raise LevelError(spath, line, "not UTF-8 text") from None
+            raise LevelError(spath, line, "not UTF-8 text (a binary file?)") from None
+    nul = text.find("\x00")
+    if nul >= 0:  # YAML's reader would say so in two lines, placed at line 1
+        line = text.count("\n", 0, nul) + 1
+        raise LevelError(spath, line, "a NUL byte: binary data, not level text")
     sha = hashlib.sha256(text.encode("utf-8")).hexdigest()
     loader = _Loader(text)
     try:
@@ -193,6 +197,11 @@ def read_source(path: str | os.PathLike[str], text: str | None = None) -> LevelS
         if mark is not None and _char_at(text, mark.line, mark.column) == "\t":
             msg = "a tab character; YAML indents with spaces only"
         raise LevelError(spath, line, f"YAML syntax error: {msg}") from None
+    except yaml.reader.ReaderError as exc:  # a control character: one line, at its own line
+        line = text.count("\n", 0, max(exc.position, 0)) + 1
+        raise LevelError(
+            spath, line, f"character #x{exc.character:04x}: control characters are not allowed"
+        ) from None
     except yaml.YAMLError as exc:
         raise LevelError(spath, 1, f"YAML syntax error: {exc}") from None
     except RecursionError:  # the pure-Python composer (no libyaml) recurses once per level
