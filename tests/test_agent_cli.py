@@ -59,7 +59,7 @@ FAST = ["--epochs", "20", "--time-samples", "60"]
 def test_train_then_simulate(tmp_path, write_level, capsys):
     level = write_level(TINY, "tiny.yaml")
     out = tmp_path / "train"
-    code, _, err = run(
+    code, stdout, err = run(
         [
             "train",
             str(level),
@@ -106,17 +106,23 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
     assert traj["method"] == "qcon" and traj["points"][0] == [0, 0.5, 2.5]
     assert greedy["phase0_reason"] == traj["reason"]
     assert "epoch 60/60" in err and "reached (failures forgiven)" in err
-    lines = err.strip().splitlines()
-    assert any(line.startswith("greedy replay: tiny success") for line in lines)
-    assert "(single seed)" in err and "training (failures forgiven)" in err
+    # the greedy replay is the result (stdout); the training's progress and notes are stderr
+    assert "greedy replay after training" in stdout and "tiny" in stdout
+    assert "(single seed)" in stdout and "phase 0" in stdout
+    assert "training (failures forgiven)" in err and "(single seed)" not in err
 
     sim = tmp_path / "sim"
-    code, _, err = run(
-        ["simulate", str(out / "model.npz"), str(level), "--out", str(sim), "--runs", "4"], capsys
-    )
+    argv = ["simulate", str(out / "model.npz"), str(level), "--out", str(sim), "--runs", "4"]
+    code, stdout, err = run([*argv, "--json"], capsys)
     assert code == 0, err
     summary = json.loads((sim / "tiny/summary.json").read_text())
-    assert {"level", "method", "runs", "success_rate", "mean_steps"} <= set(summary)
+    assert {"level", "method", "runs", "success_rate", "mean_steps_success"} <= set(summary)
+    ok = [r["steps"] for r in json.loads((sim / "tiny/trajectories.json").read_text())
+          if r["success"]]  # fmt: skip
+    assert summary["mean_steps_success"] == (sum(ok) / len(ok) if ok else None)
+    printed = json.loads(stdout)
+    assert [p["level"] for p in printed] == ["tiny"]
+    assert printed[0]["success_rate"] == summary["success_rate"]
     assert summary["runs"] == 4 and summary["method"] == "qcon"
     assert summary["success"]["single_seed"] and summary["success"]["seeds"] == 1
     runs = json.loads((sim / "tiny/trajectories.json").read_text())
@@ -125,7 +131,8 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
     first = json.loads((sim / "tiny/trajectory.json").read_text())
     assert first == runs[0]
     assert first["points"] == traj["points"]  # the same greedy run as after training
-    assert "over 4 phases (single seed)" in err
+    code, table, _ = run(argv, capsys)  # the same replay as a table, on stdout
+    assert code == 0 and "over 4 phases (single seed)" in table and "steps (successes)" in table
 
     # resuming a finished run with more epochs extends it (one seed without --seeds)
     code, _, err = run(
@@ -152,7 +159,9 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys)
 
     level = write_level(BLINK, "blink.yaml")
     out = tmp_path / "train"
-    code, _, err = run(["train", str(level), "--out", str(out), *FAST, "--seeds", "2"], capsys)
+    code, stdout, err = run(
+        ["train", str(level), "--out", str(out), *FAST, "--seeds", "2"], capsys
+    )
     assert code == 0, err
     for s in (0, 1):
         for name in (
@@ -183,11 +192,11 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys)
     safe = entry_safety(world, entry_phases(world, 10))
     assert 0 < safe.sum() < 10  # the level has safe and unsafe entry phases
     assert success["safe_phases"] == int(safe.sum())
-    assert "seed 0" in err and "seed 1" in err and "over 2 seeds x 10 phases" in err
-    assert err.strip().splitlines()[-2].startswith("greedy replay: blink success")
+    assert "seed 0" in err and "seed 1" in err and "over 2 seeds x 10 phases" in stdout
+    assert "blink" in stdout
 
     sim = tmp_path / "sim"
-    code, _, err = run(["simulate", str(out), str(level), "--out", str(sim), "--runs", "6"],
+    code, stdout, err = run(["simulate", str(out), str(level), "--out", str(sim), "--runs", "6"],
                        capsys)  # fmt: skip
     assert code == 0, err
     summary = json.loads((sim / "blink/summary.json").read_text())
@@ -201,7 +210,7 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys)
     assert [r["seed"] for r in runs] == [0] * 6 + [1] * 6
     assert [r["phase"] for r in runs[:6]] == summary["phases"] == [r["phase"] for r in runs[6:]]
     assert s["per_seed"] == [sum(r["success"] for r in runs[k * 6 : k * 6 + 6]) / 6 for k in (0, 1)]
-    assert "over 2 seeds x 6 phases; " in err and f"({s['safe_phases']}/6 safe)" in err
+    assert "over 2 seeds x 6 phases; " in stdout and f"({s['safe_phases']}/6 safe)" in stdout
 
 
 def test_train_takes_a_folder_and_refuses_agents(tmp_path, capsys):
@@ -230,7 +239,7 @@ def test_train_takes_a_folder_and_refuses_agents(tmp_path, capsys):
         (["train", "{tmp}/missing.yaml", "--out", "{tmp}/t"], "missing.yaml"),
         (["train", "{level}", "--out", "{tmp}/t", "--epochs", "0"], "epochs"),
         (["train", "{level}", "--out", "{tmp}/t", "--resume", "{level}"], "QCON model"),
-        (["train", "{level}", "--out", "{tmp}/file", "--epochs", "1"], "file is a file"),
+        (["train", "{level}", "--out", "{tmp}/file", "--epochs", "1"], "file' is a file"),
         (["train", "{level}", "--out", "{tmp}/file/sub", "--epochs", "1"], "file is a file"),
         (["train", "{level}", "--out", "{tmp}/t", "--epochs", "-3"], "'--epochs'"),
         (["simulate", "{tmp}/file", "{level}", "--out", "{tmp}/s"], "not an .npz archive"),

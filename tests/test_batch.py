@@ -86,7 +86,7 @@ def run_cli(capsys: pytest.CaptureFixture[str], *args: object) -> tuple[int, str
 def test_invalid_file_is_reported_and_nothing_runs(folder, tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     junit = tmp_path / "report.xml"
-    code, _, err = run_cli(capsys, "batch", folder, *FAST, "--junit", junit, "--json", "r.json")
+    code, _, err = run_cli(capsys, "batch", folder, *FAST, "--junit", junit, "-o", "r.json")
     assert code == 2
     assert f"{folder / 'broken.yaml'}:7: unknown key 'sped'" in err
     assert "nothing was run" in err
@@ -103,7 +103,7 @@ def test_failing_expectation_exit_1_with_junit_and_json(folder, tmp_path, capsys
     (folder / "broken.yaml").unlink()
     junit, report = tmp_path / "report.xml", tmp_path / "results.json"
     code, _, err = run_cli(
-        capsys, "batch", folder, *FAST, "-j", "1", "--junit", junit, "--json", report
+        capsys, "batch", folder, *FAST, "-j", "1", "--junit", junit, "-o", report
     )
     assert code == 1
     hard = folder / "sub" / "hard.yaml"
@@ -204,7 +204,7 @@ def test_workers_1_and_2_give_identical_results(folder, tmp_path, capsys, monkey
     monkeypatch.chdir(tmp_path)
     for n in ("1", "2"):
         code, _, err = run_cli(
-            capsys, "batch", folder, *FAST, "-j", n, "--no-cache", "--json", f"w{n}.json"
+            capsys, "batch", folder, *FAST, "-j", n, "--no-cache", "-o", f"w{n}.json"
         )
         assert code == 1, err
     assert "2 local processes" in err
@@ -284,7 +284,7 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
         extra = {"agent_success": bound, "safe_phases": f"{{min: {share}}}"}
         level.write_text(room("easy", **PASSING, **extra))
         code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model", "agent",
-                               "--json", "r.json", "--out", "out")  # fmt: skip
+                               "-o", "r.json", "--out", "out")  # fmt: skip
         return code, json.loads(Path("r.json").read_text()), err
 
     # a band around the independent value holds, one beside it fails: the verdict is checked
@@ -317,7 +317,7 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
 
     # one seed's model file: a single seed, labelled so
     code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model",
-                           "agent/seed-1/model.npz", "--json", "one.json")  # fmt: skip
+                           "agent/seed-1/model.npz", "-o", "one.json")  # fmt: skip
     one = json.loads(Path("one.json").read_text())["levels"][0]["methods"]["qcon"]
     assert one["success"]["single_seed"] and one["success"]["per_seed"] == [sum(per_seed[1]) / 4]
 

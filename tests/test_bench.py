@@ -28,7 +28,7 @@ S.........
 def test_quick_bench_writes_every_row_and_the_headline_ratios(tmp_path):
     out = tmp_path / "bench.json"
     proc = subprocess.run(
-        [str(STEALTHSIM), "bench", "--quick", "--json", str(out)],
+        [str(STEALTHSIM), "bench", "--quick", "-o", str(out)],
         capture_output=True,
         text=True,
         timeout=180,

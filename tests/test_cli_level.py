@@ -596,7 +596,7 @@ def test_outputs_onto_a_folder_or_under_a_file_are_one_line(write_level, capsys,
     (tmp_path / "out.npz").mkdir()
     (tmp_path / "file").write_text("")
     for argv, message in [
-        (["compile", level, "-o", tmp_path / "out.npz"], "it is a folder"),
+        (["compile", level, "-o", tmp_path / "out.npz"], "is a directory"),
         (["schema", "-o", tmp_path / "file" / "s.json"], "file is a file, not a folder"),
     ]:
         code, _, err = run(argv, capsys)

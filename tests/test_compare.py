@@ -127,15 +127,17 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
     optimal, rrt = report["methods"]["optimal"], report["methods"]["rrt"]
     assert optimal["runs"] == 1 and optimal["success_rate"] == 1.0
     assert optimal["mean_steps_all"] == optimal["mean_steps_success"] == report["optimal_steps"]
-    assert optimal["mean_action_changes_success"] == optimal["mean_action_changes_all"] > 0
+    assert optimal["mean_turns_success"] == optimal["mean_turns_all"] > 0
     assert rrt["runs"] == 4 and rrt["seeds"] == [3, 4, 5, 6]
     assert [t["seed"] for t in rrt["trajectories"]] == [3, 4, 5, 6]
     assert rrt["success_rate"] == sum(t["success"] for t in rrt["trajectories"]) / 4
-    core = {"steps", "path_length", "action_changes", "still_steps", "danger", "near_miss"}
+    core = {"steps", "path_length", "turns", "waits", "danger", "near_miss"}
     for entry in (optimal, rrt):
         assert {f"mean_{k}_{over}" for k in core for over in ("all", "success")} <= set(entry)
         assert all(core <= set(t["metrics"]) for t in entry["trajectories"])
-    assert rrt["mean_action_changes_all"] is None  # no discrete actions ...
+    assert rrt["mean_turns_all"] is None  # no discrete actions ...
+    assert rrt["mean_waits_all"] is not None  # ... but it can stand still
+    assert "arrival time" in rrt["steps_are"] and "steps_are" not in optimal
     segments = [len(t["points"]) - 1 for t in rrt["trajectories"] if t["success"]]
     assert rrt["mean_segments_success"] == pytest.approx(sum(segments) / len(segments))  # segments
     # the two averages are what their names say: over every run, over the successful ones
@@ -145,7 +147,20 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
     assert rrt["mean_steps_success"] == pytest.approx(sum(won) / len(won))
     # At one cell a step the RRT needs at least 10 - 1.5 steps to enter the goal cell at x = 10.
     assert all(t["points"][-1][0] >= 8.5 for t in rrt["trajectories"] if t["success"])
-    assert "rrt" in stdout and "optimal" in stdout
+    assert "rrt" in stdout and "optimal" in stdout and "arrival time" in stdout
+    assert "steps (successes)" in stdout
+    # each method's runs as a trajectory file, which stats reads, and compare.json as well
+    for method in ("optimal", "rrt"):
+        saved = json.loads((out / method / "trajectories.json").read_text())
+        assert saved == [{k: v for k, v in t.items() if k != "metrics"}
+                         for t in report["methods"][method]["trajectories"]]  # fmt: skip
+    for source in (out / "compare.json", out / "rrt" / "trajectories.json"):
+        code, stats_out, stderr = run(["stats", str(source), "-l", str(hall), "--json"], capsys)
+        assert code == 0, stderr
+        doc = json.loads(stats_out)
+        assert len(doc["rows"]) == (5 if source.name == "compare.json" else 4)
+        by = doc["by_method"]["rrt"]
+        assert by["mean_steps_all"] == pytest.approx(rrt["mean_steps_all"])
     # Same seeds, same answer.
     code, _, _ = run([*argv, "--out", str(tmp_path / "again")], capsys)
     again = json.loads((tmp_path / "again" / "compare.json").read_text())

@@ -130,7 +130,7 @@ def test_cli_scheduler_local(levels, tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     argv = [
         "batch", str(levels), "--runs", "2", "--rrt-iterations", "400", "--no-cache",
-        "--scheduler", "local", "--workers", "1", "--json", "r.json",
+        "--scheduler", "local", "--workers", "1", "-o", "r.json",
     ]  # fmt: skip
     try:
         main(argv)

@@ -107,8 +107,8 @@ def test_path_statistics(corridor):
     assert s["steps"] == 14
     assert s["path_length"] == pytest.approx(10.0)
     assert s["heading_changes"] == 0.0
-    assert s["still_steps"] == 4  # t = 6 -> 7 -> 8 -> 9 -> 10
-    assert s["action_changes"] == 2  # FORWARD -> STAY -> FORWARD
+    assert s["waits"] == 4  # t = 6 -> 7 -> 8 -> 9 -> 10
+    assert s["turns"] == 0  # FORWARD and STAY only
     assert s["min_enemy_distance"] == pytest.approx(1.0)  # cell 10 next to the camera
     # within 2 cells of a seen cell: t = 10 (cell 7 seen next door) and t = 13 (cell 11)
     assert s["near_seen_steps"] == 2
@@ -120,7 +120,7 @@ def test_summary_keys_are_stable_and_json_ready(corridor):
     s = metrics.summarize(grid_run(), corridor)
     assert list(s) == [
         "danger", "danger3", "danger_seen", "line_of_sight", "near_miss", "steps",
-        "path_length", "heading_changes", "still_steps", "action_changes",
+        "path_length", "heading_changes", "turns", "waits",
         "min_enemy_distance", "near_seen_steps", "hides",
     ]  # fmt: skip
     assert list(s) == list(metrics.METRIC_KEYS) == list(metrics.METRIC_HELP)
@@ -133,9 +133,9 @@ def test_a_continuous_path_is_sampled_at_whole_steps(corridor):
     pts = np.array([[0, 0.5, 0.5], [6, 6.5, 0.5], [10, 6.5, 0.5], [14, 10.5, 0.5]])
     rrt = Trajectory("corridor", "rrt", True, pts, None, "goal")
     got, want = metrics.summarize(rrt, corridor), metrics.summarize(grid_run(), corridor)
-    assert got["action_changes"] is None
+    assert got["turns"] is None
     for key in metrics.METRIC_KEYS:
-        if key != "action_changes":
+        if key != "turns":
             assert got[key] == pytest.approx(want[key]), key
 
 
@@ -167,7 +167,7 @@ def test_walls_block_sight_and_walking(write_level):
     assert s["line_of_sight"] == 0.0  # the wall hides the player
     assert s["near_miss"] == 0.0
     assert s["min_enemy_distance"] == pytest.approx(6.0)  # straight-line, through the wall
-    assert s["still_steps"] == 3
+    assert s["waits"] == 3
     assert s["hides"] == 0  # waited, but far from any view
 
 
@@ -200,13 +200,22 @@ def test_heading_changes_are_quarter_turns_per_cell():
     assert metrics.heading_changes(u_turn) == 2.0
 
 
-def test_summarize_many_means(corridor):
+def test_turns_are_on_the_spot_and_waits_stand_still(corridor):
+    # FORWARD, LEFT, RIGHT (two turns on the spot), STAY twice, FORWARD: 4 still steps
+    run = grid_run(cells=[0, 1, 1, 1, 1, 1, 2], actions=[1, 3, 2, 0, 0, 1], reason="timeout")
+    s = metrics.summarize(run, corridor)
+    assert s["turns"] == 2 and s["waits"] == 2
+
+
+def test_summarize_runs_says_what_it_averages(corridor):
     runs = [grid_run(), grid_run(cells=CELLS[:8], actions=ACTIONS[:7], reason="timeout")]
     rows = [metrics.summarize(r, corridor) for r in runs]
-    m = metrics.summarize_many(runs, corridor)
-    assert m["runs"] == 2 and m["successes"] == 1 and m["success_rate"] == 0.5
-    assert m["danger"] == pytest.approx((rows[0]["danger"] + rows[1]["danger"]) / 2)
-    assert metrics.summarize_many([], corridor)["danger"] is None
+    ok = [r.success for r in runs]
+    every = metrics.summarize_runs(ok, rows, "all")
+    assert every["runs"] == 2 and every["successes"] == 1 and every["success_rate"] == 0.5
+    assert every["mean_danger_all"] == pytest.approx((rows[0]["danger"] + rows[1]["danger"]) / 2)
+    assert metrics.summarize_runs(ok, rows, "success")["mean_steps_success"] == rows[0]["steps"]
+    assert not hasattr(metrics, "mean_rows") and not hasattr(metrics, "summarize_many")
 
 
 @pytest.mark.parametrize(
@@ -252,18 +261,21 @@ def test_stats_json_is_parseable(corridor_files):
     assert doc["level"] == "corridor" and len(doc["rows"]) == 2
     assert doc["rows"][0]["near_miss"] == pytest.approx(194 / L)
     assert set(doc["by_method"]) == {"qcon", "optimal"}
+    # the one summary function, over every run, named so
+    qcon = doc["by_method"]["qcon"]
+    assert qcon["runs"] == 1 and qcon["mean_near_miss_all"] == pytest.approx(194 / L)
+    assert "near_miss" not in qcon
 
 
 def test_stats_csv(corridor_files, tmp_path):
     from stealthsim.cli.app import app
 
     level, runs = corridor_files
-    out = tmp_path / "stats.csv"
     result = CliRunner().invoke(
-        app, ["stats", str(runs), "--level", str(level), "--csv", str(out)], catch_exceptions=False
+        app, ["stats", str(runs), "--level", str(level), "--format", "csv"], catch_exceptions=False
     )
     assert result.exit_code == 0
-    lines = out.read_text().splitlines()
+    lines = result.stdout.splitlines()
     assert lines[0].split(",")[:7] == ["file", "index", "level", "method", "success", "reason",
                                        "danger"]  # fmt: skip
     assert len(lines) == 3
@@ -275,7 +287,7 @@ def test_stats_csv(corridor_files, tmp_path):
         ["stats", "missing.json", "--level", "{level}"],
         ["stats", "{bad}", "--level", "{level}"],
         ["stats", "{runs}", "--level", "missing.yaml"],
-        ["stats", "{runs}", "--level", "{level}", "--json", "--csv", "x.csv"],
+        ["stats", "{runs}", "--level", "{level}", "--json", "--format", "csv"],
         ["stats", "{offmap}", "--level", "{level}"],
     ],
 )

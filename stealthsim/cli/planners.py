@@ -278,7 +278,10 @@ def compare(
     for name, entry in methods.items():  # each method's runs, for render, stats and report
         save_trajectories(
             out_dir / name / "trajectories.json",
-            [Trajectory.from_dict(r) for r in entry["trajectories"]],
+            [
+                Trajectory.from_dict({k: v for k, v in r.items() if k != "metrics"})
+                for r in entry["trajectories"]
+            ],
         )
     report: dict[str, Any] = {
         "level": world.name,
