@@ -159,9 +159,7 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys)
 
     level = write_level(BLINK, "blink.yaml")
     out = tmp_path / "train"
-    code, stdout, err = run(
-        ["train", str(level), "--out", str(out), *FAST, "--seeds", "2"], capsys
-    )
+    code, stdout, err = run(["train", str(level), "--out", str(out), *FAST, "--seeds", "2"], capsys)
     assert code == 0, err
     for s in (0, 1):
         for name in (

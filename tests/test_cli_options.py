@@ -6,7 +6,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-
 from enum import Enum
 from typing import Any
 

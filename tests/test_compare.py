@@ -32,6 +32,12 @@ guards:
 """
 
 
+@pytest.fixture(autouse=True)
+def _own_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """compare --train caches its models: in this test's folder, never the working directory."""
+    monkeypatch.setenv("STEALTHSIM_CACHE_DIR", str(tmp_path / "cache"))
+
+
 def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
     try:
         main(argv)
@@ -219,6 +225,32 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
     replayed = json.loads((again / "compare.json").read_text())["methods"]["qcon"]
     assert replayed["trajectories"] == qcon["trajectories"]
     assert replayed["model"] == str(out / "agent" / "model.npz")
+
+
+def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+    base = ["compare", str(hall), "--runs", "2", "--epochs", "10", "--seeds", "1", "--no-plot"]
+    code, _, stderr = run([*base, "--out", str(tmp_path / "a")], capsys)
+    assert code == 0, stderr and "trained earlier" not in stderr
+    first = json.loads((tmp_path / "a" / "compare.json").read_text())["methods"]["qcon"]
+    assert "cached" not in first
+    models = list((tmp_path / "cache" / "models").glob("*/model.npz"))
+    assert len(models) == 1
+    # the same levels and options: no training, the same model and the same runs
+    code, _, stderr = run([*base, "--out", str(tmp_path / "b")], capsys)
+    assert code == 0 and "trained earlier" in stderr, stderr
+    second = json.loads((tmp_path / "b" / "compare.json").read_text())["methods"]["qcon"]
+    assert second["cached"] is True and second["trajectories"] == first["trajectories"]
+    assert (tmp_path / "b" / "agent" / "model.npz").read_bytes() == models[0].read_bytes()
+    # other options, or an edited level, train again
+    code, _, stderr = run([*base, "--seed", "1", "--out", str(tmp_path / "c")], capsys)
+    assert code == 0 and "trained earlier" not in stderr
+    hall.write_text(hall.read_text() + "\n# edited\n")
+    code, _, stderr = run([*base, "--out", str(tmp_path / "d")], capsys)
+    assert code == 0 and "trained earlier" not in stderr
+    assert len(list((tmp_path / "cache" / "models").glob("*/model.npz"))) == 3
+    code, _, stderr = run([*base, "--no-cache", "--out", str(tmp_path / "e")], capsys)
+    assert code == 0 and "trained earlier" not in stderr
+    assert len(list((tmp_path / "cache" / "models").iterdir())) == 3
 
 
 def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001

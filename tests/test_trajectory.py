@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 
 from stealthsim.errors import StealthsimError
@@ -53,3 +54,28 @@ def test_a_record_survives_a_round_trip(tmp_path):
         "steps": 1,
         "reason": "goal",
     }
+
+
+def test_compare_json_is_a_trajectory_file(tmp_path):
+    from stealthsim.io import write_json
+    from stealthsim.trajectory import load_trajectories
+
+    one = Trajectory("l", "optimal", True, np.array([[0, 0.5, 0.5], [1, 1.5, 0.5]]), [1])
+    two = Trajectory("l", "rrt", False, np.array([[0, 0.5, 0.5], [3, 0.9, 0.5]]), None, "timeout")
+    report = {
+        "level": "l",
+        "methods": {
+            "optimal": {"runs": 1, "trajectories": [{**one.to_dict(), "metrics": {"steps": 1}}]},
+            "rrt": {"runs": 1, "trajectories": [two.to_dict()]},
+        },
+    }
+    write_json(tmp_path / "compare.json", report)
+    got = load_trajectories(tmp_path / "compare.json")
+    assert [(t.method, t.success, t.reason) for t in got] == [
+        ("optimal", True, "goal"),
+        ("rrt", False, "timeout"),
+    ]
+    assert got[1].points.tolist() == two.points.tolist()
+    write_json(tmp_path / "other.json", {"methods": {"x": {"runs": 1}}})
+    with pytest.raises(StealthsimError, match="not a stealthsim trajectory"):
+        load_trajectories(tmp_path / "other.json")
