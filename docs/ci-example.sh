@@ -29,7 +29,7 @@ stealthsim --version
 
 status=0
 # shellcheck disable=SC2086  # STEALTHSIM_ARGS is a list of options on purpose
-stealthsim batch "$LEVELS" --junit report.xml --json results.json --out batch-out \
+stealthsim batch "$LEVELS" --junit report.xml -o results.json --out batch-out \
     ${STEALTHSIM_ARGS:-} || status=$?
 
 case "$status" in

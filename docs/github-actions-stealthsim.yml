@@ -43,7 +43,7 @@ jobs:
           restore-keys: stealthsim-${{ env.STEALTHSIM_SPEC }}-
 
       - name: Check levels
-        run: stealthsim batch levels/ --junit report.xml --json results.json --out batch-out
+        run: stealthsim batch levels/ --junit report.xml -o results.json --out batch-out
 
       - name: Publish the report
         if: ${{ !cancelled() }}
