@@ -37,6 +37,8 @@ def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, capsys):
             str(LEVELS / "train" / "t3-pillar-hall.yaml"),
             "--eval",
             f"paper={LEVELS / 'paper' / 'fig9.yaml'},{LEVELS / 'paper' / 'fig6.yaml'}",
+            "--format",
+            "markdown",  # on stdout, the table reproduce.md holds
         ],
         capsys,
     )
