@@ -63,7 +63,7 @@ fi
 
 status=0
 if [ ${#compare[@]} -gt 0 ]; then
-    stealthsim batch "$LEVELS" --junit report.xml --json results.json --out batch-out \
+    stealthsim batch "$LEVELS" --junit report.xml -o results.json --out batch-out \
         "${compare[@]}" "${extra[@]}" >changes.md || status=$?
     if [ -n "${GITHUB_STEP_SUMMARY:-}" ]; then
         cat changes.md >>"$GITHUB_STEP_SUMMARY"
@@ -73,7 +73,7 @@ if [ ${#compare[@]} -gt 0 ]; then
             echo "stealthsim: could not comment on pull request $PR_NUMBER" >&2
     fi
 else
-    stealthsim batch "$LEVELS" --junit report.xml --json results.json --out batch-out \
+    stealthsim batch "$LEVELS" --junit report.xml -o results.json --out batch-out \
         "${extra[@]}" || status=$?
 fi
 

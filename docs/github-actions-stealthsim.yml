@@ -62,7 +62,7 @@ jobs:
 
       - name: Check levels
         run: |
-          args=(--junit report.xml --json results.json --out batch-out)
+          args=(--junit report.xml -o results.json --out batch-out)
           if [ -s base.json ]; then
             args+=(--baseline base.json --format markdown)
             for change in $FAIL_ON; do args+=(--fail-on "$change"); done

@@ -32,6 +32,12 @@ guards:
 """
 
 
+@pytest.fixture(autouse=True)
+def _own_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """compare --train caches its models: in this test's folder, never the working directory."""
+    monkeypatch.setenv("STEALTHSIM_CACHE_DIR", str(tmp_path / "cache"))
+
+
 def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
     try:
         main(argv)
@@ -127,15 +133,17 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
     optimal, rrt = report["methods"]["optimal"], report["methods"]["rrt"]
     assert optimal["runs"] == 1 and optimal["success_rate"] == 1.0
     assert optimal["mean_steps_all"] == optimal["mean_steps_success"] == report["optimal_steps"]
-    assert optimal["mean_action_changes_success"] == optimal["mean_action_changes_all"] > 0
+    assert optimal["mean_turns_success"] == optimal["mean_turns_all"] > 0
     assert rrt["runs"] == 4 and rrt["seeds"] == [3, 4, 5, 6]
     assert [t["seed"] for t in rrt["trajectories"]] == [3, 4, 5, 6]
     assert rrt["success_rate"] == sum(t["success"] for t in rrt["trajectories"]) / 4
-    core = {"steps", "path_length", "action_changes", "still_steps", "danger", "near_miss"}
+    core = {"steps", "path_length", "turns", "waits", "danger", "near_miss"}
     for entry in (optimal, rrt):
         assert {f"mean_{k}_{over}" for k in core for over in ("all", "success")} <= set(entry)
         assert all(core <= set(t["metrics"]) for t in entry["trajectories"])
-    assert rrt["mean_action_changes_all"] is None  # no discrete actions ...
+    assert rrt["mean_turns_all"] is None  # no discrete actions ...
+    assert rrt["mean_waits_all"] is not None  # ... but it can stand still
+    assert "arrival time" in rrt["steps_are"] and "steps_are" not in optimal
     segments = [len(t["points"]) - 1 for t in rrt["trajectories"] if t["success"]]
     assert rrt["mean_segments_success"] == pytest.approx(sum(segments) / len(segments))  # segments
     # the two averages are what their names say: over every run, over the successful ones
@@ -145,7 +153,20 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
     assert rrt["mean_steps_success"] == pytest.approx(sum(won) / len(won))
     # At one cell a step the RRT needs at least 10 - 1.5 steps to enter the goal cell at x = 10.
     assert all(t["points"][-1][0] >= 8.5 for t in rrt["trajectories"] if t["success"])
-    assert "rrt" in stdout and "optimal" in stdout
+    assert "rrt" in stdout and "optimal" in stdout and "arrival time" in stdout
+    assert "steps (successes)" in stdout
+    # each method's runs as a trajectory file, which stats reads, and compare.json as well
+    for method in ("optimal", "rrt"):
+        saved = json.loads((out / method / "trajectories.json").read_text())
+        assert saved == [{k: v for k, v in t.items() if k != "metrics"}
+                         for t in report["methods"][method]["trajectories"]]  # fmt: skip
+    for source in (out / "compare.json", out / "rrt" / "trajectories.json"):
+        code, stats_out, stderr = run(["stats", str(source), "-l", str(hall), "--json"], capsys)
+        assert code == 0, stderr
+        doc = json.loads(stats_out)
+        assert len(doc["rows"]) == (5 if source.name == "compare.json" else 4)
+        by = doc["by_method"]["rrt"]
+        assert by["mean_steps_all"] == pytest.approx(rrt["mean_steps_all"])
     # Same seeds, same answer.
     code, _, _ = run([*argv, "--out", str(tmp_path / "again")], capsys)
     again = json.loads((tmp_path / "again" / "compare.json").read_text())
@@ -204,6 +225,32 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
     replayed = json.loads((again / "compare.json").read_text())["methods"]["qcon"]
     assert replayed["trajectories"] == qcon["trajectories"]
     assert replayed["model"] == str(out / "agent" / "model.npz")
+
+
+def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+    base = ["compare", str(hall), "--runs", "2", "--epochs", "10", "--seeds", "1", "--no-plot"]
+    code, _, stderr = run([*base, "--out", str(tmp_path / "a")], capsys)
+    assert code == 0, stderr and "trained earlier" not in stderr
+    first = json.loads((tmp_path / "a" / "compare.json").read_text())["methods"]["qcon"]
+    assert "cached" not in first
+    models = list((tmp_path / "cache" / "models").glob("*/model.npz"))
+    assert len(models) == 1
+    # the same levels and options: no training, the same model and the same runs
+    code, _, stderr = run([*base, "--out", str(tmp_path / "b")], capsys)
+    assert code == 0 and "trained earlier" in stderr, stderr
+    second = json.loads((tmp_path / "b" / "compare.json").read_text())["methods"]["qcon"]
+    assert second["cached"] is True and second["trajectories"] == first["trajectories"]
+    assert (tmp_path / "b" / "agent" / "model.npz").read_bytes() == models[0].read_bytes()
+    # other options, or an edited level, train again
+    code, _, stderr = run([*base, "--seed", "1", "--out", str(tmp_path / "c")], capsys)
+    assert code == 0 and "trained earlier" not in stderr
+    hall.write_text(hall.read_text() + "\n# edited\n")
+    code, _, stderr = run([*base, "--out", str(tmp_path / "d")], capsys)
+    assert code == 0 and "trained earlier" not in stderr
+    assert len(list((tmp_path / "cache" / "models").glob("*/model.npz"))) == 3
+    code, _, stderr = run([*base, "--no-cache", "--out", str(tmp_path / "e")], capsys)
+    assert code == 0 and "trained earlier" not in stderr
+    assert len(list((tmp_path / "cache" / "models").iterdir())) == 3
 
 
 def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
