@@ -68,7 +68,7 @@ def levels(tmp_path: Path) -> Path:
 
 def _baseline(capsys, levels: Path, tmp_path: Path) -> Path:
     old = tmp_path / "old.json"
-    code, _, _ = run_cli(capsys, "batch", levels, *FAST, "--json", old)
+    code, _, _ = run_cli(capsys, "batch", levels, *FAST, "-o", old)
     assert code == 0
     return old
 
@@ -214,7 +214,7 @@ def test_bad_baseline_and_fail_on_without_baseline_are_user_errors(levels, tmp_p
     code, _, err = run_cli(capsys, "batch", levels, *FAST, "--baseline", bogus)
     assert code == 2 and "not a stealthsim batch JSON" in err
     code, _, err = run_cli(capsys, "batch", levels, *FAST, "--format", "html")
-    assert code == 2 and "--format must be one of" in err
+    assert code == 2 and "'html' is not one of 'table', 'csv', 'json', 'markdown'" in err
     assert len(err.strip().splitlines()) == 1
 
 

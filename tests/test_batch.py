@@ -474,7 +474,7 @@ def test_an_internal_error_is_a_junit_error_and_the_other_levels_still_run(
     junit, report = tmp_path / "report.xml", tmp_path / "results.json"
     code, _, err = run_cli(
         capsys, "batch", root, "--methods", "optimal", "-j", "1", "--junit", junit,
-        "--json", report,
+        "-o", report,
     )  # fmt: skip
     assert code == 1
     assert "bad.yaml: internal error in optimal: ZeroDivisionError: a bug in one job" in err

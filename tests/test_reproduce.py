@@ -95,7 +95,5 @@ def test_reproduce_sets_options_and_the_first_seed(tmp_path, capsys):
 
     [(_, model)] = load_models(out / "agent")
     assert model.config.seed == 3 and model.config.patience == 16
-    code, _, err = run(
-        ["reproduce", "--out", str(tmp_path / "r"), "--set", "nonsense=1"], capsys
-    )
+    code, _, err = run(["reproduce", "--out", str(tmp_path / "r"), "--set", "nonsense=1"], capsys)
     assert code != 0 and "nonsense" in err

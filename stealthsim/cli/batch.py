@@ -290,9 +290,6 @@ def batch(
         raise SystemExit(report.exit_code)
 
 
-_FORMATS = ("table", "csv", "json", "markdown")
-
-
 def _baseline_inputs(
     baseline: Path | None, fail_on: list[str], fmt: str
 ) -> tuple[dict[str, Any] | None, tuple[Any, ...]]:
@@ -301,8 +298,6 @@ def _baseline_inputs(
     from stealthsim.errors import StealthsimError
     from stealthsim.io import read_json
 
-    if fmt not in _FORMATS:
-        raise StealthsimError(f"--format must be one of {', '.join(_FORMATS)}, not {fmt!r}")
     rules = parse_fail_on(fail_on)
     if rules and baseline is None:
         raise StealthsimError("--fail-on needs --baseline OLD.json (the batch to compare with)")

@@ -20,6 +20,7 @@ from stealthsim.cli.batch import (
     _prepare,
     _print_rows,
 )
+from stealthsim.cli.options import out_dir_option
 from stealthsim.errors import StealthsimError
 
 _FORMATS = ("table", "csv", "json", "markdown")
@@ -29,9 +30,7 @@ _FORMATS = ("table", "csv", "json", "markdown")
 def diff(
     old: Path = typer.Argument(..., help="The level before the change.", show_default=False),
     new: Path = typer.Argument(..., help="The level after the change.", show_default=False),
-    out_dir: Path = typer.Option(
-        ..., "--out", help="Folder for diff.png, diff.json and diff.md.", show_default=False
-    ),
+    out_dir: Path = out_dir_option("Folder for diff.png, diff.json and diff.md.", required=True),
     methods: str = _METHODS,
     model: Path = _MODEL,
     runs: int = _RUNS,

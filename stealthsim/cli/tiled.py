@@ -7,6 +7,7 @@ from pathlib import Path
 import typer
 
 from stealthsim.cli.app import app, err
+from stealthsim.cli.options import output_option
 from stealthsim.errors import StealthsimError
 
 
@@ -15,9 +16,7 @@ def import_cmd(
     map_path: Path = typer.Argument(
         ..., metavar="MAP", help="Tiled map (.tmj, .json or .tmx).", show_default=False
     ),
-    output: Path = typer.Option(
-        None, "--output", "-o", help="Level file to write (default: NAME.yaml)."
-    ),
+    output: Path = output_option("Level file to write (default: NAME.yaml)."),
 ) -> None:
     """Convert a Tiled map to a commented YAML level (the mapping: docs/tiled.md)."""
     from stealthsim.io import write_text
@@ -43,9 +42,7 @@ def import_cmd(
 @app.command("export")
 def export_cmd(
     level: Path = typer.Argument(..., help="Level file (or Tiled map).", show_default=False),
-    output: Path = typer.Option(
-        None, "--output", "-o", help="Tiled JSON map to write (.tmj or .json; default NAME.tmj)."
-    ),
+    output: Path = output_option("Tiled JSON map to write (.tmj or .json; default NAME.tmj)."),
     tile_px: int = typer.Option(
         32, "--tile-size", min=1, max=1024, help="Tile width and height in pixels."
     ),

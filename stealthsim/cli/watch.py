@@ -18,6 +18,7 @@ from typing import Any
 import typer
 
 from stealthsim.cli.app import app, err
+from stealthsim.cli.options import output_option
 from stealthsim.errors import LevelError, StealthsimError
 
 
@@ -166,11 +167,13 @@ def watch_level(
 @app.command()
 def watch(
     level: Path = typer.Argument(..., help="Level file or Tiled map to watch.", show_default=False),
-    output: Path = typer.Option(
-        None, "--output", "-o", help="Picture to redraw on every save (png, svg or pdf)."
-    ),
+    output: Path = output_option("Picture to redraw on every save (png, svg or pdf)."),
     report_dir: Path = typer.Option(
-        None, "--report", help="Folder for an HTML report rewritten on every save."
+        None,
+        "--report",
+        file_okay=False,
+        metavar="DIR",
+        help="Folder for an HTML report rewritten on every save.",
     ),
     agent: Path = typer.Option(
         None, "--agent", help="Trained model (or training folder) to replay; never retrained."
