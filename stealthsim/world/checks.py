@@ -208,7 +208,8 @@ def design_warnings(level: Level, source: LevelSource) -> list[Problem]:
     """Likely design mistakes in a level that passed :func:`check_level` (``warning:`` messages).
 
     Enemies inside walls (a camera, or a guard waypoint, in a wall cell), a guard path segment that
-    crosses a wall cell, and a start that cannot walk to the goal area even with no enemies.
+    crosses a wall cell, two enemies in one cell facing the same way at t = 0 (a copied enemy),
+    and a start that cannot walk to the goal area even with no enemies.
     """
     walls = rasterize_walls(level)
     out: list[Problem] = []
@@ -242,10 +243,44 @@ def design_warnings(level: Level, source: LevelSource) -> list[Problem]:
                     f"entering it at [{entry[0]:.2f}, {entry[1]:.2f}]",
                 )
 
+    poses = _start_poses(level)
+    for a in range(len(poses)):
+        for b in range(a + 1, len(poses)):
+            (name_a, loc_a, cell_a, head_a), (name_b, _, cell_b, head_b) = poses[a], poses[b]
+            if cell_a == cell_b and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
+                add(
+                    loc_a,
+                    f"{name_a} and {name_b} stand in the same cell [{cell_a[0]}, {cell_a[1]}] "
+                    "facing the same way at t = 0 (one enemy copied twice?)",
+                )
+
     reach = _reachability_warning(level, walls)
     if reach is not None:
         add(*reach)
 
+    return out
+
+
+def _start_poses(level: Level) -> list[tuple[str, tuple, tuple[int, int], float]]:
+    """Every enemy's name, file location, cell and heading (degrees) at t = 0.
+
+    A camera faces its static heading or its sweep's ``from``; a guard stands on its first
+    waypoint facing the next different one (a stationary guard: its ``heading``).
+    """
+    out = []
+    for i, cam in enumerate(level.cameras):
+        heading = cam.heading_deg if cam.sweep is None else cam.sweep.from_deg
+        cell = (int(np.floor(cam.at[0])), int(np.floor(cam.at[1])))
+        out.append((f"cameras[{i}]", ("cameras", i, "at"), cell, float(heading)))
+    for i, guard in enumerate(level.guards):
+        x0, y0 = guard.path[0]
+        ahead = next((p for p in guard.path[1:] if tuple(p) != tuple(guard.path[0])), None)
+        if ahead is None:
+            heading = float(guard.heading_deg or 0.0)
+        else:
+            heading = float(np.degrees(np.arctan2(ahead[1] - y0, ahead[0] - x0)))
+        cell = (int(np.floor(x0)), int(np.floor(y0)))
+        out.append((f"guards[{i}]", ("guards", i, "path", 0), cell, heading))
     return out
 
 
