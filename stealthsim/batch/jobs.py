@@ -160,6 +160,9 @@ class LevelSpec:
         The ``expect`` block as plain data (``None`` when absent).
     expect_lines
         The file's line of each ``expect`` entry (verdicts point there).
+    warnings
+        ``stealthsim check``'s warnings about the level (``FILE:LINE: warning: ...``), which
+        never stop it from running; not part of the cache key.
     """
 
     file: str
@@ -168,6 +171,7 @@ class LevelSpec:
     data: dict[str, Any]
     expect: dict[str, Any] | None = None
     expect_lines: dict[str, int] = field(default_factory=dict)
+    warnings: tuple[str, ...] = ()
 
     @property
     def key(self) -> str:
@@ -176,7 +180,11 @@ class LevelSpec:
 
 
 def level_spec(
-    level: Level, file: str, label: str | None = None, source: LevelSource | None = None
+    level: Level,
+    file: str,
+    label: str | None = None,
+    source: LevelSource | None = None,
+    warnings: Sequence[str] = (),
 ) -> LevelSpec:
     """The :class:`LevelSpec` of a validated level (``source`` gives the lines of ``expect``)."""
     data = level.model_dump(mode="json", by_alias=True, exclude={"expect"}, exclude_none=True)
@@ -186,7 +194,7 @@ def level_spec(
         else None
     )
     lines = {k: source.line_of(("expect", k)) for k in expect or {}} if source else {}
-    return LevelSpec(file, label or file, level.name, data, expect, lines)
+    return LevelSpec(file, label or file, level.name, data, expect, lines, tuple(warnings))
 
 
 @dataclass(frozen=True)

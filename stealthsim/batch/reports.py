@@ -59,7 +59,8 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
     ``rrt_success``, ``agent_success`` (QCON's success over seeds and entry phases) and
     ``agent_interval`` (its 95 % interval). A method whose job hit an internal error is left
     out of ``methods`` (its expectations are skipped) and the level gets ``errors``: each failed
-    job's ``method``, ``seed``, exception ``type``, ``message`` and ``traceback``.
+    job's ``method``, ``seed``, exception ``type``, ``message`` and ``traceback``. A level that
+    ``stealthsim check`` warns about has ``warnings``: its ``FILE:LINE: warning: ...`` lines.
     """
     errors = [r for r in results if "error" in r]
     broken = {r["method"] for r in errors}  # a method with an internal error is not summarized
@@ -113,6 +114,8 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         "agent_interval": qcon["success"]["interval"] if "success" in qcon else None,
         "methods": methods,
     }
+    if spec.warnings:
+        summary["warnings"] = list(spec.warnings)
     if errors:
         summary["errors"] = [
             {"method": r["method"], "seed": r["seed"], **r["error"]}
@@ -226,13 +229,15 @@ def load_levels(
                 label = f.as_posix()
             used.add(label)
             labels[str(f)] = label
+            found: list[Problem] = []
             try:
                 source = read_source(f)
-                level = check_source(source)
+                level = check_source(source, warnings=found)
             except LevelError as exc:
                 problems.extend(exc.problems)
                 continue
-            specs.append(level_spec(level, str(f), label, source))
+            warnings = [str(w) for w in found if w.message.startswith("warning:")]
+            specs.append(level_spec(level, str(f), label, source, warnings))
     return specs, problems, labels
 
 

@@ -221,6 +221,9 @@ def batch(
     old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt.value)
     chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
     specs, problems, labels = load_levels(folders)
+    for spec in specs:  # check's design warnings: worth a look, never a failure
+        for line in spec.warnings:
+            err.print(line, style="yellow", highlight=False, soft_wrap=True)
     if problems:
         bad = len({p.path for p in problems})
         report = BatchReport(methods=chosen, options=options, problems=problems, labels=labels)
