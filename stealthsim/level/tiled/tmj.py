@@ -1,0 +1,98 @@
+"""Reading a Tiled JSON map (``.tmj``/``.json``): vetted, then parsed into typed layers.
+
+The JSON is decoded with the standard library, its header checked by
+:func:`~stealthsim.level.tiled.vet._header`, and every tile layer and object vetted (no object
+templates, tile data of the map's size, bounded decompression) before ``pytiled-parser``'s JSON
+layer parser sees it; problems name the layer or object, and all of a map's come together.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from stealthsim.level.tiled.common import (
+    _TEMPLATE,
+    _fatal,
+    _Header,
+    _is_map_dict,
+    _layer_where,
+    _object_where,
+    _Problems,
+    _why,
+)
+from stealthsim.level.tiled.vet import _header, _vet_tiles
+
+
+def _read_json(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
+    """Vet and parse a Tiled JSON map: its header, then its layers through pytiled-parser."""
+    from pytiled_parser.parsers.json import layer as json_layer
+    from pytiled_parser.parsers.json import properties as json_properties
+
+    try:
+        data = json.loads(raw)
+    except UnicodeDecodeError:
+        raise _fatal(path, "not UTF-8 text") from None
+    except json.JSONDecodeError as exc:
+        raise _fatal(path, f"invalid JSON (line {exc.lineno}): {exc.msg}") from None
+    except RecursionError:
+        raise _fatal(path, "invalid JSON: nested too deeply") from None
+    if not _is_map_dict(data):
+        raise _fatal(path, "not a Tiled map (no 'layers' and 'orientation' keys)")
+    try:
+        props = json_properties.parse(data.get("properties") or [])
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise _fatal(path, f"invalid map properties ({_why(exc)})") from None
+    header = _header(
+        path,
+        data.get("orientation"),
+        data.get("infinite", False),
+        data.get("width"),
+        data.get("height"),
+        data.get("tilewidth"),
+        data.get("tileheight"),
+        props,
+    )
+    raw_layers = data["layers"]
+    if not isinstance(raw_layers, list):
+        raise _fatal(path, "invalid map: 'layers' is not a list")
+    problems = _Problems(path)
+    _vet_json_layers(problems, raw_layers, header)
+    problems.raise_if_any()
+    layers = []
+    for i, raw_layer in enumerate(raw_layers):
+        try:
+            layers.append(json_layer.parse(raw_layer, "utf-8", None))
+        except (KeyError, TypeError, ValueError, AttributeError, AssertionError) as exc:
+            problems.add(_layer_where(raw_layer, i), f"not a valid Tiled layer ({_why(exc)})")
+    problems.raise_if_any()
+    return header, layers
+
+
+def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header) -> None:
+    """Refuse what pytiled-parser would follow or inflate: templates, oversized tile data."""
+    for i, raw_layer in enumerate(raw_layers):
+        if not isinstance(raw_layer, dict):
+            problems.add(f"layer {i}", "not a layer (an object was expected)")
+            continue
+        where = _layer_where(raw_layer, i)
+        kind = raw_layer.get("type")
+        if kind == "group":
+            _vet_json_layers(problems, raw_layer.get("layers") or [], header)
+        elif kind == "tilelayer":
+            if "chunks" in raw_layer:
+                continue  # an infinite map: refused with the header's problems
+            message = _vet_tiles(
+                raw_layer.get("data"),
+                raw_layer.get("encoding"),
+                raw_layer.get("compression", ""),
+                raw_layer.get("width"),
+                raw_layer.get("height"),
+                header,
+            )
+            if message:
+                problems.add(where, message)
+        elif kind == "objectgroup":
+            for obj in raw_layer.get("objects") or []:
+                if isinstance(obj, dict) and obj.get("template"):
+                    problems.add(_object_where(obj.get("id"), obj.get("name"), where), _TEMPLATE)
