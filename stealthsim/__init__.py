@@ -9,17 +9,17 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from stealthsim.errors import LevelError, StealthsimError  # noqa: E402
+from stealthsim.errors import LevelError, StealthsimError
 
 
-def load_level(path):  # noqa: ANN001 - thin re-export, documented in stealthsim.world
+def load_level(path):  # untyped: a thin re-export, documented in stealthsim.world
     """Load, validate and compile a level file into a :class:`~stealthsim.world.World`."""
     from stealthsim.world import load_world
 
     return load_world(path)
 
 
-def compile_level(level):  # noqa: ANN001
+def compile_level(level):
     """Compile a validated :class:`~stealthsim.level.Level` into a ``World``."""
     from stealthsim.world import compile_level as _compile
 

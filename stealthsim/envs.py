@@ -97,7 +97,7 @@ class _Core:
         self.max_failures = int(max_failures)
         self.idx = np.empty(self.n_in, np.int32)
 
-    def step(self, t, x, y, h, fails, actions, obs):  # noqa: ANN001, ANN201
+    def step(self, t, x, y, h, fails, actions, obs):
         w = self.world
         return step_agents(
             w.walls,

@@ -63,7 +63,7 @@ _turn_right = nb.njit(cache=True)(turn_right)
 
 
 @nb.njit(cache=True)
-def step(walls, goal, fov, horizon, period, t, x, y, heading, action):  # noqa: ANN001
+def step(walls, goal, fov, horizon, period, t, x, y, heading, action):
     """Apply ``action`` to the agent at cell (x, y) with ``heading`` at world step ``t``.
 
     Parameters
@@ -100,7 +100,7 @@ def step(walls, goal, fov, horizon, period, t, x, y, heading, action):  # noqa: 
 
 
 @nb.njit(cache=True)
-def reward(outcome, action, closer):  # noqa: ANN001
+def reward(outcome, action, closer):
     """The paper's reinforcement value for one step (Fig. 5).
 
     Parameters
@@ -121,7 +121,7 @@ def reward(outcome, action, closer):  # noqa: ANN001
 
 
 @nb.njit(cache=True)
-def shaped_reward(outcome, phi_from, phi_to, step_cost, gamma):  # noqa: ANN001
+def shaped_reward(outcome, phi_from, phi_to, step_cost, gamma):
     """The player preset's reward: a base reward plus potential-based shaping.
 
     Base: +1 at the goal, -1 on a collision or a sighting, ``-step_cost`` otherwise -- standing
@@ -153,7 +153,7 @@ def potential(dist: np.ndarray, step_cost: float, gamma: float) -> np.ndarray:
 
 
 @nb.njit(cache=True)
-def goal_dist2(x, y, goal_x, goal_y):  # noqa: ANN001
+def goal_dist2(x, y, goal_x, goal_y):
     """Squared distance from the centre of cell (x, y) to the goal point (world coordinates)."""
     dx = x + 0.5 - goal_x
     dy = y + 0.5 - goal_y

@@ -39,7 +39,7 @@ def advance(
     shaped,
     step_cost,
     gamma,
-):  # noqa: ANN001
+):
     """Apply ``action`` under the training protocol.
 
     ``shaped`` selects the reward: False is the paper's Fig. 5
@@ -97,7 +97,7 @@ def step_agents(
     actions,
     max_failures,
     obs,
-):  # noqa: ANN001
+):
     """Advance every agent of a batch by one step (in place) and write its next observation.
 
     ``t, x, y, h, fails`` are int64 [N] state arrays updated in place; ``obs`` (uint8 or int8
@@ -140,7 +140,7 @@ def step_agents(
 
 
 @nb.njit(cache=True)
-def encode_into(walls, goal, fov, horizon, period, goal_cell, offsets, t, x, y, h, idx, row):  # noqa: ANN001
+def encode_into(walls, goal, fov, horizon, period, goal_cell, offsets, t, x, y, h, idx, row):
     """Write the dense observation of state (t, x, y, h) into ``row`` (zeroed first)."""
     row[:] = 0
     m = encode_active(

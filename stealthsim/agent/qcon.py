@@ -61,7 +61,7 @@ _TANH_CLAMP = np.float32(7.90531110763549805)
 
 
 @nb.njit(inline="always", **_JIT)
-def sigmoid(z):  # noqa: ANN001
+def sigmoid(z):
     """Logistic function of a float32, vectorisable (rational tanh, Eigen's coefficients)."""
     x = np.float32(0.5) * z
     x = x if x < _TANH_CLAMP else _TANH_CLAMP
@@ -83,7 +83,7 @@ def sigmoid(z):  # noqa: ANN001
 
 
 @nb.njit(inline="always", **_JIT)
-def _dot(hid, h0, w, o, hp):  # noqa: ANN001
+def _dot(hid, h0, w, o, hp):
     """``sum(hid[h0 + j] * w[o + j] for j < hp)`` in a fixed order, the same bits everywhere.
 
     ``hp`` is a multiple of :data:`SIMD`. Eight running sums take every eighth term, then they
@@ -105,7 +105,7 @@ def _dot(hid, h0, w, o, hp):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):  # noqa: ANN001
+def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):
     """Q of all four actions for the state whose active inputs are ``idx[:n]``.
 
     ``w_in`` is ``[inputs, 4 * Hp]``, ``b_hid`` and ``w_out`` ``[4 * Hp]``; ``hid`` (``[4 * Hp]``)
@@ -126,7 +126,7 @@ def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):  # noqa: ANN001
+def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):
     """Q of action ``a`` only; ``hid`` (``[Hp]``) receives that network's hidden activations."""
     hp = hid.shape[0]
     o = a * hp
@@ -142,7 +142,7 @@ def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def td_delta(q, target, alpha, lr, q_lo, q_span):  # noqa: ANN001
+def td_delta(q, target, alpha, lr, q_lo, q_span):
     """Output error signal of one update: ``lr * (y - q) * q * (1 - q)``.
 
     ``q`` is the network output, standing for the value ``q_lo + q_span * q``; ``target`` is
@@ -159,7 +159,7 @@ def td_delta(q, target, alpha, lr, q_lo, q_span):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, delta):  # noqa: ANN001
+def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, delta):
     """Back-propagate ``delta`` through network ``a`` at state ``idx[:n]`` (activations ``hid``).
 
     ``w_out_old`` is the output layer the activations were computed with (a copy, so that several
@@ -181,7 +181,7 @@ def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, del
 
 
 @nb.njit(**_JIT)
-def greedy(q):  # noqa: ANN001
+def greedy(q):
     """Index of the largest of four Q values (eq. 3); ties go to the lowest action index."""
     best = 0
     for a in range(1, 4):

@@ -52,7 +52,7 @@ def replay_greedy(
     b_out,
     phases,
     max_steps,
-):  # noqa: ANN001
+):
     """Greedy runs from ``start`` entering at each of ``phases``.
 
     Returns ``(cells int64 [R, max_steps + 1, 3], actions int64 [R, max_steps], length int64 [R],

@@ -90,7 +90,7 @@ class SeedJob:
 def _put(progress: Any, message: dict[str, Any]) -> None:
     try:
         progress.put(message)
-    except Exception:  # noqa: BLE001 - progress is best effort; it must never stop a training
+    except Exception:  # progress is best effort; it must never stop a training
         pass
 
 
@@ -420,13 +420,13 @@ def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:
     while True:
         try:
             message = channel.get()
-        except Exception:  # noqa: BLE001 - the manager went away (interrupted): stop quietly
+        except Exception:  # the manager went away (interrupted): stop quietly
             return
         if message is None:
             return
         try:
             callback(message)
-        except Exception:  # noqa: BLE001 - a progress display must not kill the drain
+        except Exception:  # a progress display must not kill the drain
             pass
 
 

@@ -142,7 +142,7 @@ def _ompl_rrt_runs(
     class ForwardMotion(ob.MotionValidator):
         """Forward in time, within the speed, every point free: our RRT's edge test."""
 
-        def checkMotion(self, a, b) -> bool:  # noqa: ANN001, N802 - OMPL's API
+        def checkMotion(self, a, b) -> bool:  # camelCase: OMPL's API
             ok = checker.motion_valid((a[0], a[1], a[2]), (b[0], b[1], b[2]))
             calls[0] += 1
             calls[1] += ok
@@ -157,10 +157,10 @@ def _ompl_rrt_runs(
             self.pool: list[list[float]] = []
             self.setThreshold(0.5)
 
-        def distanceGoal(self, s) -> float:  # noqa: ANN001, N802
+        def distanceGoal(self, s) -> float:
             return 0.0 if checker.in_goal(s[0], s[1]) else 1.0
 
-        def sampleGoal(self, s) -> None:  # noqa: ANN001, N802
+        def sampleGoal(self, s) -> None:
             if not self.pool:  # small batches: a numpy call per sample cost OMPL 15% of its time
                 u = self.rng.random((256, 4))
                 cells = goal_cells[(u[:, 0] * len(goal_cells)).astype(np.int64)]
@@ -170,7 +170,7 @@ def _ompl_rrt_runs(
                 self.pool = u[:, :3].tolist()
             s[0], s[1], s[2] = self.pool.pop()
 
-        def maxSampleCount(self) -> int:  # noqa: N802
+        def maxSampleCount(self) -> int:
             return 1 << 30
 
     motion = ForwardMotion(si)

@@ -134,7 +134,7 @@ class RrtResult:
 
 
 @numba.njit(cache=True)
-def _point_free(walls, fov, x, y, t):  # noqa: ANN001, ANN202 - numba kernel
+def _point_free(walls, fov, x, y, t):  # numba kernel (untyped)
     """Inside the map and horizon, not a wall, not seen at step floor(t)."""
     h, w = walls.shape
     if not (x >= 0.0 and y >= 0.0 and t >= 0.0 and x < w and y < h and t < fov.shape[0]):
@@ -144,7 +144,7 @@ def _point_free(walls, fov, x, y, t):  # noqa: ANN001, ANN202 - numba kernel
 
 
 @numba.njit(cache=True)
-def _next_crossing(p0, d, c):  # noqa: ANN001, ANN202
+def _next_crossing(p0, d, c):
     """Parameter s in [0, inf) at which p0 + s*d leaves voxel index c along one axis."""
     if d > 0.0:
         return (c + 1.0 - p0) / d
@@ -154,7 +154,7 @@ def _next_crossing(p0, d, c):  # noqa: ANN001, ANN202
 
 
 @numba.njit(cache=True)
-def _segment_free(walls, fov, x0, y0, t0, x1, y1, t1):  # noqa: ANN001, ANN202
+def _segment_free(walls, fov, x0, y0, t0, x1, y1, t1):
     """True when every point of the segment is free (exact voxel walk, floor semantics).
 
     A point exactly on a boundary belongs to the voxel above it (floor), so a positive-going axis
@@ -193,7 +193,7 @@ def _segment_free(walls, fov, x0, y0, t0, x1, y1, t1):  # noqa: ANN001, ANN202
 
 
 @numba.njit(cache=True)
-def _motion_valid(walls, fov, x0, y0, t0, x1, y1, t1, max_speed):  # noqa: ANN001, ANN202
+def _motion_valid(walls, fov, x0, y0, t0, x1, y1, t1, max_speed):
     """Forward in time, no faster than ``max_speed``, and every point free."""
     dt = t1 - t0
     if not dt > 0.0:
@@ -214,7 +214,7 @@ _LEAF = 16
 
 
 @numba.njit(cache=True)
-def _kd_new(n_points):  # noqa: ANN001, ANN202
+def _kd_new(n_points):
     """Empty tree for up to ``n_points`` points: (lo, hi, child, axis, split, items, fill, size)."""
     m = 2 * (n_points // (_LEAF // 2) + 2)
     lo = np.full((m, 3), np.inf)
@@ -229,14 +229,14 @@ def _kd_new(n_points):  # noqa: ANN001, ANN202
 
 
 @numba.njit(cache=True)
-def _kd_grow_box(lo, hi, k, pts, i):  # noqa: ANN001, ANN202
+def _kd_grow_box(lo, hi, k, pts, i):
     for d in range(3):
         lo[k, d] = min(lo[k, d], pts[i, d])
         hi[k, d] = max(hi[k, d], pts[i, d])
 
 
 @numba.njit(cache=True)
-def _kd_insert(tree, pts, i):  # noqa: ANN001, ANN202
+def _kd_insert(tree, pts, i):
     """Add point ``pts[i]`` (rows x, y, tau) to the tree."""
     lo, hi, child, axis, split, items, fill, size = tree
     k = 0
@@ -268,7 +268,7 @@ def _kd_insert(tree, pts, i):  # noqa: ANN001, ANN202
 
 
 @numba.njit(cache=True)
-def _kd_nearest(tree, pts, qx, qy, qtau, stack):  # noqa: ANN001, ANN202
+def _kd_nearest(tree, pts, qx, qy, qtau, stack):
     """Index of the point closest to (qx, qy, qtau) among those with tau < qtau and
     |xy - q_xy| <= qtau - tau (the sample's backward cone); -1 when there is none."""
     lo, hi, child, axis, split, items, fill, size = tree
@@ -313,7 +313,7 @@ def _kd_nearest(tree, pts, qx, qy, qtau, stack):  # noqa: ANN001, ANN202
 
 
 @numba.njit(cache=True)
-def _grow(walls, goal, fov, samples, tree_state, state, max_speed, max_edge_steps, stop_at_goal):  # noqa: ANN001, ANN202
+def _grow(walls, goal, fov, samples, tree_state, state, max_speed, max_edge_steps, stop_at_goal):
     """Run the RRT loop over one chunk of pre-drawn samples ``[k, 3]`` of (x, y, t).
 
     ``tree_state`` is ``(nodes, pts, parents, kd, stack)``, grown in place; ``state`` holds

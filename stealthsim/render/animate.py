@@ -304,7 +304,7 @@ class _StreamingGifWriter(PillowWriter):
 
     def setup(self, fig: Figure, outfile: Any, dpi: float | None = None) -> None:
         super().setup(fig, outfile, dpi)
-        self._fh = open(outfile, "wb")  # noqa: SIM115 - closed in finish()
+        self._fh = open(outfile, "wb")  # closed in finish()
         self._prev = None
 
     def grab_frame(self, **savefig_kwargs: Any) -> None:

@@ -46,7 +46,7 @@ def _format(fmt: str | None, target: Path | None = None) -> str:
     return name
 
 
-def figure_bytes(fig: Figure, format: str = "png", dpi: float | None = None) -> bytes:  # noqa: A002
+def figure_bytes(fig: Figure, format: str = "png", dpi: float | None = None) -> bytes:
     """The figure encoded as PNG, SVG or PDF, in memory (for embedding in reports)."""
     import io
 
@@ -65,7 +65,7 @@ def figure_rgb(fig: Figure) -> np.ndarray:
 def save_figure(
     fig: Figure,
     path: str | os.PathLike[str],
-    format: str | None = None,  # noqa: A002 - matplotlib's own name for it
+    format: str | None = None,  # matplotlib's own name for it
     dpi: float | None = None,
 ) -> Path:
     """Write a figure atomically as PNG, SVG or PDF (format from ``format`` or the suffix).
