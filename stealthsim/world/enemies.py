@@ -22,7 +22,13 @@ from stealthsim.level.schema import Camera, Guard, Level
 
 
 def camera_poses(camera: Camera, times: np.ndarray) -> np.ndarray:
-    """float [len(times), 3]: x, y, heading (degrees) of a camera."""
+    """Pose of a camera at each of ``times`` (world steps); a sweep is a triangle wave.
+
+    Returns
+    -------
+    np.ndarray
+        float [len(times), 3]: x, y, heading (degrees).
+    """
     out = np.empty((len(times), 3))
     out[:, 0], out[:, 1] = camera.at
     if camera.sweep is None:
@@ -47,7 +53,14 @@ def _clean_path(guard: Guard) -> np.ndarray:
 
 
 def guard_poses(guard: Guard, times: np.ndarray) -> np.ndarray:
-    """float [len(times), 3]: x, y, heading (degrees) of a guard."""
+    """Pose of a guard at each of ``times`` (world steps), walking its path at its speed.
+
+    Returns
+    -------
+    np.ndarray
+        float [len(times), 3]: x, y, heading (degrees): the direction of travel, or
+        ``heading_deg`` for a guard with a single waypoint.
+    """
     pts = _clean_path(guard)
     out = np.empty((len(times), 3))
     if len(pts) == 1:
@@ -82,7 +95,13 @@ def guard_poses(guard: Guard, times: np.ndarray) -> np.ndarray:
 
 
 def enemy_poses(level: Level, times: np.ndarray) -> np.ndarray:
-    """float [len(times), n, 3] for every enemy, cameras first, then guards, in file order."""
+    """Poses of every enemy at each of ``times``: cameras first, then guards, in file order.
+
+    Returns
+    -------
+    np.ndarray
+        float [len(times), n, 3]: x, y, heading (degrees) of each of the ``n`` enemies.
+    """
     poses = [camera_poses(c, times) for c in level.cameras]
     poses += [guard_poses(g, times) for g in level.guards]
     if not poses:

@@ -28,7 +28,13 @@ def cell_centres(width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def rasterize_walls(level: Level) -> np.ndarray:
-    """bool [H, W]: cells whose centre is inside or on a wall shape."""
+    """Wall cells of ``level``: those whose centre is inside or on a wall shape.
+
+    Returns
+    -------
+    np.ndarray
+        bool [H, W], ``[y, x]``.
+    """
     walls = np.zeros((level.height, level.width), dtype=bool)
     if not level.walls:
         return walls
@@ -46,7 +52,13 @@ def rasterize_walls(level: Level) -> np.ndarray:
 
 
 def goal_area(level: Level, walls: np.ndarray) -> np.ndarray:
-    """bool [H, W]: free cells whose centre is within the goal radius, plus the goal's own cell."""
+    """Goal cells: free cells whose centre is within the goal radius, plus the goal's own cell.
+
+    Returns
+    -------
+    np.ndarray
+        bool [H, W], ``[y, x]``; never true on a cell of ``walls``.
+    """
     gx, gy = level.goal.at
     cx, cy = cell_centres(level.width, level.height)
     area = (cx - gx) ** 2 + (cy - gy) ** 2 <= level.goal.radius**2 + 1e-9

@@ -28,7 +28,7 @@ _CHUNK_RAYS = 1 << 16
 
 
 def line_of_sight(walls: np.ndarray, origins: np.ndarray, targets: np.ndarray) -> np.ndarray:
-    """bool [n]: whether the segment origins[i] -> targets[i] touches no wall cell.
+    """Whether each segment ``origins[i] -> targets[i]`` touches no wall cell.
 
     Parameters
     ----------
@@ -36,6 +36,11 @@ def line_of_sight(walls: np.ndarray, origins: np.ndarray, targets: np.ndarray) -
         bool [H, W], ``[y, x]``; outside the map counts as wall.
     origins, targets
         float [n, 2] world points (x, y).
+
+    Returns
+    -------
+    np.ndarray
+        bool [n]: true where the line of sight is clear.
     """
     origins = np.asarray(origins, dtype=float).reshape(-1, 2)
     targets = np.asarray(targets, dtype=float).reshape(-1, 2)
@@ -176,9 +181,21 @@ def field_of_view(
     ranges: np.ndarray,
     fovs: np.ndarray,
 ) -> np.ndarray:
-    """bool [T, H, W]: cells seen by any enemy at each step.
+    """Cells seen by any enemy at each step.
 
-    ``enemies`` is float [T, n, 3] (x, y, heading in degrees); ``ranges`` and ``fovs`` are [n].
+    Parameters
+    ----------
+    walls
+        bool [H, W], ``[y, x]``.
+    enemies
+        float [T, n, 3]: x, y, heading (degrees) of each enemy at each step.
+    ranges, fovs
+        float [n]: each enemy's view range (cells) and field of view (degrees).
+
+    Returns
+    -------
+    np.ndarray
+        bool [T, H, W], ``[t, y, x]``.
     """
     n_t = enemies.shape[0]
     h, w = walls.shape

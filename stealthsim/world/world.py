@@ -87,24 +87,31 @@ class World:
 
     @property
     def name(self) -> str:
+        """The level's name (``meta["name"]``; ``"level"`` when unknown)."""
         return str(self.meta.get("name", "level"))
 
     @property
     def width(self) -> int:
+        """Map width W in cells."""
         return int(self.walls.shape[1])
 
     @property
     def height(self) -> int:
+        """Map height H in cells."""
         return int(self.walls.shape[0])
 
     @property
     def horizon(self) -> int:
+        """Compiled steps T (the rows of ``fov`` and ``enemies``)."""
         return int(self.fov.shape[0])
 
     @property
     def period(self) -> int:
-        """The cycle used beyond the horizon: ``meta["period"]`` when it is an integer in 1..T,
-        else T (then steps from T on wrap at T, an approximation: :attr:`exact_steps`)."""
+        """The cycle used beyond the horizon.
+
+        ``meta["period"]`` when it is an integer in 1..T, else T (then steps from T on wrap at T,
+        an approximation: :attr:`exact_steps`).
+        """
         period = self.meta.get("period")
         if isinstance(period, (int, np.integer)) and not isinstance(period, bool):
             if 1 <= int(period) <= self.horizon:
@@ -113,9 +120,9 @@ class World:
 
     @property
     def horizon_requested(self) -> int:
-        """The level file's horizon (``meta.horizon_requested``), which may be shorter than the
-        compiled :attr:`horizon` (compiled to a whole enemy period); the horizon when unknown.
+        """The level file's horizon (``meta.horizon_requested``); the horizon when unknown.
 
+        It may be shorter than the compiled :attr:`horizon` (compiled to a whole enemy period).
         It is what bounds a greedy replay's time-out and the exact verdict per entry phase by
         default: the designer's horizon, not the length of the enemies' cycle.
         """
@@ -157,11 +164,12 @@ class World:
 
     @property
     def n_enemies(self) -> int:
+        """Number of enemies n (cameras and guards)."""
         return int(self.enemies.shape[1])
 
     @cached_property
     def seen_count(self) -> np.ndarray:
-        """int32 [H, W]: at how many steps each cell is seen over the horizon."""
+        """At how many steps each cell is seen over the horizon: int32 [H, W]."""
         return self.fov.sum(axis=0, dtype=np.int32)
 
     def free_at(self, t: int, x: int, y: int) -> bool:
