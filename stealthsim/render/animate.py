@@ -238,7 +238,7 @@ class _Blitter:
         block[mask] = (px * (1.0 - self._alpha) + self._tint * self._alpha + 0.5).astype(np.uint8)
 
     def frame(self, t: int) -> np.ndarray:
-        """uint8 [h, w, 4]: the picture at world step ``t`` (a view of the canvas buffer)."""
+        """The picture at world step ``t``: uint8 [h, w, 4], a view of the canvas buffer."""
         world = self.world
         row = int(world.time_index(t))
         self.canvas.restore_region(self.background)

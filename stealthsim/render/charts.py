@@ -1,5 +1,8 @@
-"""Charts: where many runs went (:func:`render_heatmap`), the learning curve of ``stealthsim
-train`` and the plots of ``stealthsim sweep``, drawn from plain numbers."""
+"""Charts drawn from plain numbers.
+
+Where many runs went (:func:`render_heatmap`), the learning curve of ``stealthsim train`` and
+the plots of ``stealthsim sweep``.
+"""
 
 from __future__ import annotations
 

@@ -36,8 +36,11 @@ _LABEL_PAD = 0.2  # the round box's pad, in font sizes
 
 @dataclass
 class LabelRequest:
-    """A label to place: its text, the point it describes (data coordinates), its priority
-    (lower first) and its text colour."""
+    """A label to place.
+
+    Its text, the point it describes (data coordinates), its priority (lower first) and its
+    text colour.
+    """
 
     x: float
     y: float

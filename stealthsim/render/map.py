@@ -93,7 +93,7 @@ def _mask_image(
 
 
 def _wedge_polygon(x: float, y: float, radius: float, heading: float, fov: float) -> np.ndarray:
-    """float [k, 2]: outline of a view cone (a full disc for fov >= 360)."""
+    """Outline of a view cone as float [k, 2] x, y points (a full disc for fov >= 360)."""
     if fov >= 360.0:
         a = np.radians(np.linspace(0.0, 360.0, _CONE_POINTS * 2))
         return np.column_stack([x + radius * np.cos(a), y + radius * np.sin(a)])
@@ -126,7 +126,7 @@ def _guard_route(world: World, e: int) -> tuple[np.ndarray, str]:
 
 
 def _wall_edges(walls: np.ndarray) -> np.ndarray:
-    """float [k, 2, 2]: the unit edges between wall and free cells (outside the map is free)."""
+    """Unit edges between wall and free cells (outside the map is free): float [k, 2, 2]."""
     padded = np.pad(walls, 1)
     # horizontal edges at y between rows y-1 and y, vertical ones at x between columns x-1 and x
     hy, hx = np.nonzero(padded[1:, 1:-1] != padded[:-1, 1:-1])
@@ -340,8 +340,11 @@ def _route_arrows(ax: Axes, route: np.ndarray, mode: str, color: str) -> None:
 
 
 def _keep_visible(world: World, points: Sequence[np.ndarray] = ()) -> np.ndarray:
-    """bool [H, W]: cells furniture must not cover: every free cell, every cell an enemy is in
-    at some step, and the cells under ``points`` (float ``[k, 2]`` x, y arrays, e.g. paths)."""
+    """Cells furniture must not cover, as bool [H, W].
+
+    Every free cell, every cell an enemy is in at some step, and the cells under ``points``
+    (float ``[k, 2]`` x, y arrays, e.g. paths).
+    """
     keep = ~world.walls.copy()
     h, w = keep.shape
     for xy in [world.enemies[..., :2].reshape(-1, 2), *points]:

@@ -1,5 +1,6 @@
-"""Trajectories on the map, and :func:`render_level` (the method pictures are in
-:mod:`~stealthsim.render.runs`).
+"""Trajectories on the map, and :func:`render_level`.
+
+The method pictures are in :mod:`~stealthsim.render.runs`.
 
 Two ways to draw paths, chosen by how many methods are on the map:
 
@@ -74,7 +75,7 @@ class _GradientHandler(HandlerBase):
 
 
 def steps_since_entry(series: StepSeries) -> np.ndarray:
-    """int [n]: each sample's step counted from the run's first point (its entry)."""
+    """Each sample's step counted from the run's first point (its entry), as int [n]."""
     return series.t - series.t[0]
 
 
@@ -101,9 +102,12 @@ def _nice_step(span: float) -> int:
 
 
 def _waits(traj: Trajectory, series: StepSeries) -> list[tuple[int, int]]:
-    """Still runs worth a ring: at least :data:`WAIT_MIN_STEPS` steps and, for grid methods, with
-    a STAY in them (a turn on the spot also keeps the player in place, but marking every corner
-    or every one-step pause of an optimal path would bury the real waits)."""
+    """Still runs worth a ring.
+
+    At least :data:`WAIT_MIN_STEPS` steps and, for grid methods, with a STAY in them (a turn on
+    the spot also keeps the player in place, but marking every corner or every one-step pause of
+    an optimal path would bury the real waits).
+    """
     runs = still_runs(series.still, WAIT_MIN_STEPS)
     if traj.actions is None or len(traj.actions) != len(traj.points) - 1:
         return runs
@@ -140,8 +144,11 @@ def _draw_run(
     dot_every: int = 0,
     closest: bool = True,
 ) -> None:
-    """One path: a time gradient (``norm``) or the method's colour with time dots every
-    ``dot_every`` steps; rings where it waited; a marker where it ended; labels if asked."""
+    """Draw one path into ``out``.
+
+    A time gradient (``norm``) or the method's colour with time dots every ``dot_every`` steps;
+    rings where it waited; a marker where it ended; labels if asked.
+    """
     xy, since = series.xy, steps_since_entry(series)
     out.points.append(xy)
     if len(xy) > 1:

@@ -1,5 +1,8 @@
-"""Pictures of runs: every run of one method (:func:`render_method_runs`) and one run of each
-method on one map (:func:`render_comparison`, like the paper's Fig. 9)."""
+"""Pictures of runs.
+
+Every run of one method (:func:`render_method_runs`) and one run of each method on one map
+(:func:`render_comparison`, like the paper's Fig. 9).
+"""
 
 from __future__ import annotations
 
@@ -14,8 +17,24 @@ from stealthsim.world.world import World
 
 
 def pick_run(trajectories: Sequence[Trajectory]) -> tuple[int, str]:
-    """The run to highlight and the rule that chose it: the median-length success, else the
-    median-length failure (the lower middle of an even count)."""
+    """The run to highlight and the rule that chose it.
+
+    The median-length success, else the median-length failure (the lower middle of an even
+    count; ties by position).
+
+    Returns
+    -------
+    index : int
+        Position of the chosen run in ``trajectories``.
+    rule : str
+        How it was chosen, for a caption (``"median-length success"`` or
+        ``"median-length failure (no success)"``).
+
+    Raises
+    ------
+    StealthsimError
+        When ``trajectories`` is empty.
+    """
     if not trajectories:
         raise StealthsimError("no runs to choose from")
     wins = [i for i, tr in enumerate(trajectories) if tr.success]
