@@ -43,8 +43,11 @@ def diff(
     fmt: str = typer.Option("table", "--format", help="table, csv, json or markdown (stdout)."),
     as_json: bool = typer.Option(False, "--json", help="The figure table as JSON on stdout."),
 ) -> None:
-    """Compare two versions of a level: a side-by-side picture with the changed cells marked
-    and each version's optimal path, and the figures of both (what changed, beyond noise)."""
+    """Compare two versions of a level.
+
+    A side-by-side picture with the changed cells marked and each version's optimal path, and
+    the figures of both (what changed, beyond noise).
+    """
     from stealthsim.batch import make_executor
     from stealthsim.diff import diff_levels, write_diff
 

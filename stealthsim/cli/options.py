@@ -102,6 +102,7 @@ class Column:
     justify: str = "right"
 
     def text(self, row: dict[str, Any]) -> str:
+        """The plain text of this column's value in ``row`` (``show``, else :func:`cell`)."""
         value = row.get(self.key)
         return self.show(value) if self.show is not None else cell(value)
 

@@ -540,9 +540,12 @@ def _success_cell(entry: dict[str, Any]) -> str:
 
 
 def _plot(world: Any, methods: dict[str, dict[str, Any]], out_dir: Path) -> dict[str, str]:
-    """The paths of the methods, like the paper's Fig. 9: one picture with one run of each
-    (its median-length success, else its median-length failure) and one panel per method with
-    every run."""
+    """Save the paths of the methods, like the paper's Fig. 9; return the files by method.
+
+    One picture with one run of each (its median-length success, else its median-length
+    failure), ``compare.png`` under ``"all"``, and one per method with every run,
+    ``compare-<method>.png``; none when no method has a run.
+    """
     from stealthsim import render
 
     runs = {

@@ -221,8 +221,11 @@ def stats(
 def _print_stats_table(
     name: str, rows: list[dict[str, Any]], by_method: dict[str, Any], fmt: Format
 ) -> None:
-    """Metrics down, runs across (a dozen metrics do not fit across a terminal); with many runs,
-    one column per method with its means over all its runs."""
+    """Print the stats table: metrics down, runs across.
+
+    A dozen metrics do not fit across a terminal; with many runs, one column per method with its
+    means over all its runs.
+    """
     from stealthsim.metrics import METRIC_KEYS, summary_key
 
     def show(v: Any) -> str:
