@@ -1,6 +1,7 @@
-"""Batch runs: jobs over levels × methods × seeds, where they run, the result cache, the
-``expect`` verdicts and the reports (JSON, JUnit XML) behind ``stealthsim batch`` and
-``stealthsim sweep``.
+"""Batch runs behind ``stealthsim batch`` and ``stealthsim sweep``.
+
+Jobs over levels × methods × seeds, where they run, the result cache, the ``expect`` verdicts and
+the reports (JSON, JUnit XML).
 
 One module per job, in the order a batch flows through them:
 

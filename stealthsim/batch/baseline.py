@@ -135,6 +135,7 @@ class FigureChange:
 
     @property
     def appeared_or_vanished(self) -> bool:
+        """True when the figure exists in one batch only (``old`` or ``new`` is ``None``)."""
         return (self.old is None) != (self.new is None)
 
 
@@ -362,6 +363,7 @@ class Comparison:
 
     @property
     def changed_levels(self) -> list[str]:
+        """The levels with at least one changed figure, sorted."""
         return sorted({c.level for c in self.changes})
 
     def failing(self, rules: Sequence[FailRule]) -> list[tuple[FailRule, FigureChange]]:
@@ -394,8 +396,10 @@ class Comparison:
         }
 
     def rows(self, rules: Sequence[FailRule] = ()) -> tuple[list[str], list[list[str]]]:
-        """The table: headers and one row per changed figure, added or removed level (with a
-        ``fails`` column naming the rules each change fails, when there are rules)."""
+        """The table: headers and one row per changed figure, added or removed level.
+
+        With ``rules``, a ``fails`` column names the rules each change fails.
+        """
         headers = ["level", "figure", "old", "new", "change", "beyond noise"]
         rows: list[list[str]] = []
         for c in self.changes:

@@ -61,11 +61,12 @@ class InProcessExecutor:
     description = "1 worker (this process)"
 
     def imap(self, fn: Callable[[Any], Any], items: Sequence[Any]) -> Iterator[tuple[int, Any]]:
+        """Yield ``(i, fn(items[i]))`` for every item, in item order."""
         for i, item in enumerate(items):
             yield i, fn(item)
 
     def close(self) -> None:
-        pass
+        """Release nothing: the jobs ran in this process."""
 
     def __enter__(self) -> InProcessExecutor:
         return self
@@ -88,6 +89,11 @@ class ProcessExecutor:
         self.description = f"{workers} local processes"
 
     def imap(self, fn: Callable[[Any], Any], items: Sequence[Any]) -> Iterator[tuple[int, Any]]:
+        """Yield ``(i, fn(items[i]))`` for every item, in completion order.
+
+        Each call starts its own pool of at most ``workers`` processes and shuts it down when
+        the iteration ends (or stops early: pending jobs are cancelled).
+        """
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -106,7 +112,7 @@ class ProcessExecutor:
             pool.shutdown(wait=True, cancel_futures=True)
 
     def close(self) -> None:
-        pass
+        """Release nothing: each :meth:`imap` shuts its own pool down."""
 
     def __enter__(self) -> ProcessExecutor:
         return self
@@ -176,6 +182,11 @@ class DaskExecutor:
         self.description = f"Dask {where}, {n} workers"
 
     def imap(self, fn: Callable[[Any], Any], items: Sequence[Any]) -> Iterator[tuple[int, Any]]:
+        """Yield ``(i, fn(items[i]))`` for every item, in completion order.
+
+        Each item is submitted under the key ``stealthsim-`` plus its ``key`` attribute (a
+        job's cache key; ``item-<i>`` when it has none); the futures are released at the end.
+        """
         from dask.distributed import as_completed
 
         futures = [
@@ -191,6 +202,7 @@ class DaskExecutor:
                 f.release()
 
     def close(self) -> None:
+        """Close the client (unless it was passed in) and the local cluster, if any."""
         if self._own_client:
             self.client.close()
         if self._cluster is not None:

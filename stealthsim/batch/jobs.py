@@ -101,8 +101,11 @@ class MethodOptions:
         return {}
 
     def for_job(self, method: str, seed: int | None, model: Any = None) -> Any:
-        """The methods layer's options of one job: one RRT run with ``seed``, or ``runs``
-        replays of one QCON ``model``."""
+        """The methods layer's options of one job.
+
+        One RRT run with ``seed``, ``runs`` replays of one QCON ``model``, or the method's
+        default options for any other method.
+        """
         if method == "rrt":
             return registry.RrtOptions(
                 iterations=self.rrt_iterations,
@@ -221,6 +224,7 @@ class Job:
         )
 
     def describe(self) -> str:
+        """The job for people: ``<level label> <method>``, plus ``seed N`` or ``model N``."""
         what = "model" if self.method == "qcon" else "seed"
         seed = "" if self.seed is None else f" {what} {self.seed}"
         return f"{self.level.label} {self.method}{seed}"

@@ -153,10 +153,12 @@ class BatchReport:
 
     @property
     def failures(self) -> list[Verdict]:
+        """The verdicts that failed."""
         return [v for v in self.verdicts if v.status == "fail"]
 
     @property
     def skipped(self) -> list[Verdict]:
+        """The verdicts that were skipped."""
         return [v for v in self.verdicts if v.status == "skip"]
 
     @property
@@ -166,8 +168,11 @@ class BatchReport:
 
     @property
     def exit_code(self) -> int:
-        """0 when every expectation holds, 1 when any fails or a job hit an internal error, 2 for
-        invalid input."""
+        """The exit status of ``stealthsim batch``.
+
+        0 when every expectation holds, 1 when any fails or a job hit an internal error, 2 for
+        invalid input.
+        """
         if self.problems:
             return 2
         return 1 if self.failures or self.errors else 0
@@ -362,11 +367,17 @@ def write_junit(path: str | os.PathLike[str], report: BatchReport) -> None:
 def write_level_outputs(
     report: BatchReport, out_dir: str | os.PathLike[str], pictures: bool = True
 ) -> list[Path]:
-    """Per level, under ``out_dir/<file without suffix>/``: the trajectories of each method
-    (``<method>.json``), the level's summary (``summary.json``) and, with ``pictures``, a picture
-    of the level with every successful path (``paths.png``).
+    """Write each level's files under ``out_dir/<file without suffix>/``.
+
+    The trajectories of each method (``<method>.json``), the level's summary (``summary.json``)
+    and, with ``pictures``, a picture of the level with every successful path (``paths.png``).
 
     The pictures need the world, so each level is compiled once more here.
+
+    Returns
+    -------
+    list of Path
+        Every file written, in order.
     """
     from stealthsim.trajectory import Trajectory, save_trajectories
 
