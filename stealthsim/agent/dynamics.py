@@ -172,6 +172,7 @@ class StepResult(NamedTuple):
 
     @property
     def outcome_name(self) -> str:
+        """The outcome's name (:data:`OUTCOME_NAMES`)."""
         return OUTCOME_NAMES[self.outcome]
 
 

@@ -191,6 +191,7 @@ def greedy(q):
 
 
 def padded_hidden(hidden: int) -> int:
+    """``hidden`` rounded up to a multiple of :data:`SIMD` (the kernels' padded width)."""
     return -(-hidden // SIMD) * SIMD
 
 
@@ -238,10 +239,12 @@ class QconModel:
 
     @property
     def hidden(self) -> int:
+        """Hidden units per action network."""
         return int(self.w_out.shape[1])
 
     @property
     def n_inputs(self) -> int:
+        """Number of binary inputs (sensor features)."""
         return int(self.w_in.shape[0])
 
     @classmethod
@@ -295,6 +298,11 @@ class QconModel:
 
     # -- files ---------------------------------------------------------------------------------
     def arrays(self) -> dict[str, np.ndarray]:
+        """The arrays of ``model.npz``: the four weight arrays (float32) and ``meta`` (JSON).
+
+        ``meta`` holds the format, its version, the stealthsim version, the configuration and
+        ``info``; the training ``history`` is not stored.
+        """
         meta = {
             "format": MODEL_FORMAT,
             "version": MODEL_VERSION,
@@ -322,6 +330,22 @@ class QconModel:
 
     @classmethod
     def from_arrays(cls, arrays: dict[str, np.ndarray], source: str) -> QconModel:
+        """Rebuild a model from the arrays of :meth:`arrays`, checking each of them.
+
+        Parameters
+        ----------
+        arrays
+            The members of a ``model.npz`` (as :func:`read_npz` gives them).
+        source
+            Where they came from, for the error messages.
+
+        Raises
+        ------
+        StealthsimError
+            When the metadata is missing, unreadable or of another format or version, the
+            configuration is invalid, or a weight array is missing, of the wrong shape or not
+            finite.
+        """
         from stealthsim.agent.config import TrainConfig
 
         bad = f"{source}: not a stealthsim QCON model"

@@ -40,6 +40,7 @@ class SplitMix64:
         self.state = int(seed) & _MASK64
 
     def uniform(self) -> float:
+        """Advance the stream and return its next number, uniform in [0, 1) (53 bits)."""
         self.state = (self.state + 0x9E3779B97F4A7C15) & _MASK64
         z = self.state
         z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & _MASK64

@@ -181,13 +181,18 @@ def simulate(
 
 
 def waits_for_guards(world: World, trajectory: Trajectory, min_wait: int = 3) -> list[dict]:
-    """Where the player let a guard go by: it stood in one cell for at least ``min_wait`` steps
-    while a guard passed it (the guard's position along the line from the player crossed it, or
-    came within the guard's view range), and then moved on.
+    """Where the player let a guard go by.
 
-    Returns one dict per wait: ``t_from``, ``t_to`` (world steps), ``x``, ``y`` (cell centre),
-    ``guard`` (enemy index), ``closest`` (closest guard distance during the wait),
-    ``off_line`` (whether the cell lies off the guard's own track, i.e. in an alcove or aside).
+    The player stood in one cell for at least ``min_wait`` steps while a guard passed it (the
+    guard's position along the line from the player crossed it, or came within the guard's view
+    range), and then moved on.
+
+    Returns
+    -------
+    list of dict
+        One per wait: ``t_from``, ``t_to`` (world steps), ``x``, ``y`` (cell centre), ``guard``
+        (enemy index), ``closest`` (closest guard distance during the wait), ``off_line``
+        (whether the cell lies off the guard's own track, i.e. in an alcove or aside).
     """
     pts = np.asarray(trajectory.points)
     if len(pts) < min_wait + 1:
