@@ -195,6 +195,20 @@ class StealthEnv(gym.Env):
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Start an episode on the level's start at world step ``options["phase"]`` (default 0).
+
+        Returns
+        -------
+        observation : np.ndarray
+            int8 [n_inputs]: the binary sensors.
+        info : dict
+            ``t``, ``x``, ``y``, ``heading`` and ``failures`` (consecutive failures so far).
+
+        Raises
+        ------
+        StealthsimError
+            When the phase is negative.
+        """
         super().reset(seed=seed)
         phase = int((options or {}).get("phase", 0))
         if phase < 0:
@@ -208,6 +222,24 @@ class StealthEnv(gym.Env):
         return self._obs[0].copy(), self._info(None)
 
     def step(self, action: int) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        """Apply ``action`` (0 STAY, 1 FORWARD, 2 RIGHT-TURN, 3 LEFT-TURN) for one step.
+
+        Returns
+        -------
+        observation : np.ndarray
+            int8 [n_inputs]: the binary sensors after the step.
+        reward : float
+            The paper's Fig. 5 reward.
+        terminated, truncated : bool
+            As in the module docstring.
+        info : dict
+            As :meth:`reset` gives it, plus ``outcome`` (the step's outcome name).
+
+        Raises
+        ------
+        StealthsimError
+            When ``action`` is not one of 0..3.
+        """
         if not self.action_space.contains(action):
             raise StealthsimError(f"action must be 0..3, got {action!r}")
         t, x, y, h, fails = self._state
@@ -232,6 +264,13 @@ class StealthEnv(gym.Env):
         return info
 
     def render(self) -> np.ndarray | None:
+        """The level at the agent's world step with its path so far, as an RGB frame.
+
+        Returns
+        -------
+        np.ndarray or None
+            uint8 [height, width, 3] with ``render_mode="rgb_array"``, else ``None``.
+        """
         if self.render_mode != "rgb_array":
             return None
         from stealthsim import render
@@ -300,6 +339,28 @@ class StealthVectorEnv(VectorEnv):
     def reset(
         self, *, seed: int | list[int] | None = None, options: dict[str, Any] | None = None
     ) -> tuple[np.ndarray, dict[str, Any]]:
+        """Reset every copy to the start, each at its entry phase.
+
+        Parameters
+        ----------
+        seed
+            Reseeds ``np_random`` (of a list, its first element).
+        options
+            ``{"phases": [...]}`` sets each copy's entry phase (world step), kept for later
+            resets.
+
+        Returns
+        -------
+        observations : np.ndarray
+            int8 [num_envs, n_inputs].
+        info : dict
+            Empty.
+
+        Raises
+        ------
+        StealthsimError
+            When ``phases`` is not ``num_envs`` steps >= 0.
+        """
         if seed is not None:
             self._np_random, self._np_random_seed = gym.utils.seeding.np_random(
                 seed if isinstance(seed, int) else seed[0]
@@ -317,6 +378,26 @@ class StealthVectorEnv(VectorEnv):
     def step(
         self, actions: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """Step every copy with its action, with next-step autoreset.
+
+        A copy whose episode ended on the previous step is reset instead: its action is ignored,
+        its reward is 0 and it is neither terminated nor truncated.
+
+        Returns
+        -------
+        observations : np.ndarray
+            int8 [num_envs, n_inputs].
+        rewards, terminated, truncated : np.ndarray
+            [num_envs] each.
+        info : dict
+            ``outcome`` (int outcome codes, [num_envs]) and its mask ``_outcome`` (false for the
+            copies that were reset).
+
+        Raises
+        ------
+        StealthsimError
+            When an action is not one of 0..3.
+        """
         actions = np.asarray(actions, dtype=np.int64).reshape(self.num_envs)
         if ((actions < 0) | (actions > 3)).any():
             raise StealthsimError("actions must be 0..3")

@@ -44,12 +44,15 @@ class LevelError(StealthsimError):
 
     @property
     def path(self) -> str:
+        """The first problem's file."""
         return self.problems[0].path
 
     @property
     def line(self) -> int:
+        """The first problem's line."""
         return self.problems[0].line
 
     @property
     def message(self) -> str:
+        """The first problem's message."""
         return self.problems[0].message

@@ -1,5 +1,7 @@
-"""Success rates with their uncertainty: Wilson intervals, a bootstrap over training seeds, and the
-one summary every command reports for a trained agent (over seeds and entry phases).
+"""Success rates with their uncertainty.
+
+Wilson intervals, a bootstrap over training seeds, and the one summary every command reports for a
+trained agent (over seeds and entry phases).
 
 A greedy QCON replay is deterministic, so a trained model's runs differ only by entry phase; what
 varies between trainings is the seed. Its success rate is therefore reported over **seeds and
@@ -169,8 +171,11 @@ def _pct(v: float) -> str:
 
 
 def format_success(summary: dict[str, Any]) -> str:
-    """One line for people, e.g. ``success 72% [61–81%] over 4 seeds x 10 phases; 72% of safe
-    phases (10/10 safe)``, or ``... over 10 phases (single seed)`` with one seed."""
+    """One line for people.
+
+    E.g. ``success 72% [61–81%] over 4 seeds x 10 phases; 72% of safe phases (10/10 safe)``, or
+    ``... over 10 phases (single seed)`` with one seed.
+    """
     lo, hi = summary["interval"]
     runs = summary["runs_per_seed"]
     phases = f"{runs} phase{'s' if runs != 1 else ''}"

@@ -64,6 +64,11 @@ class Trajectory:
         return int(round(float(self.points[-1, 0] - self.points[0, 0])))
 
     def to_dict(self) -> dict[str, Any]:
+        """The trajectory as its JSON object.
+
+        ``level``, ``method``, ``success``, ``steps``, ``reason``, ``points`` (integers where
+        whole), ``actions`` by name when there are actions, then the ``extra`` fields.
+        """
         out: dict[str, Any] = {
             "level": self.level,
             "method": self.method,
@@ -79,6 +84,25 @@ class Trajectory:
 
     @classmethod
     def from_dict(cls, data: Any, source: str = "<trajectory>") -> Trajectory:
+        """Read one trajectory's JSON object (the inverse of :meth:`to_dict`).
+
+        Actions may be given by name or index; a missing ``reason`` is ``goal`` for a success,
+        else ``timeout``; unknown keys go to ``extra``.
+
+        Parameters
+        ----------
+        data
+            The parsed JSON.
+        source
+            Where it came from, for the error messages.
+
+        Raises
+        ------
+        StealthsimError
+            When ``data`` is not a trajectory object: a required key is missing, ``success`` is
+            not a bool, ``points`` is not ``[[t, x, y], ...]``, or the actions are unknown or not
+            one per step between points.
+        """
         if not isinstance(data, dict):
             raise StealthsimError(f"{source}: a trajectory must be a JSON object")
         bad = f"{source}: not a stealthsim trajectory"
@@ -125,6 +149,7 @@ class Trajectory:
         )
 
     def save(self, path: str | os.PathLike[str]) -> None:
+        """Write :meth:`to_dict` as a JSON file (atomically)."""
         write_json(path, self.to_dict())
 
 
@@ -161,4 +186,5 @@ def _is_compare_report(data: Any) -> bool:
 
 
 def save_trajectories(path: str | os.PathLike[str], trajectories: list[Trajectory]) -> None:
+    """Write ``trajectories`` as one JSON list (atomically); :func:`load_trajectories` reads it."""
     write_json(path, [t.to_dict() for t in trajectories])
