@@ -282,12 +282,12 @@ def bench_presets(budget: BenchBudget = FULL, worlds: WorldCache | None = None) 
 
 
 def measure_seeds(epochs: int) -> tuple[float, float]:
-    """Agent-steps per wall second of ``train_seeds`` for two seeds: one after the other in this
-    process, and in two processes at once.
+    """Agent-steps per wall second of ``train_seeds`` for two seeds, serial and parallel.
 
-    The same two trainings both ways (they are deterministic), through the whole multi-seed path
-    of ``stealthsim train --seeds 2``: process start, training, the greedy replays and the files,
-    timed from outside. The ratio is what the second core buys.
+    One after the other in this process, and in two processes at once: the same two trainings
+    both ways (they are deterministic), through the whole multi-seed path of ``stealthsim train
+    --seeds 2``: process start, training, the greedy replays and the files, timed from outside.
+    The ratio is what the second core buys.
     """
     import tempfile
 

@@ -232,10 +232,12 @@ class Level(_Model):
 
     @property
     def width(self) -> int:
+        """Map width in cells (``size[0]``)."""
         return self.size[0]
 
     @property
     def height(self) -> int:
+        """Map height in cells (``size[1]``)."""
         return self.size[1]
 
 

@@ -1,5 +1,6 @@
-"""Planners over a compiled :class:`~stealthsim.world.World`: the exact space-time search and the
-space-time RRT baseline.
+"""Planners over a compiled :class:`~stealthsim.world.World`.
+
+The exact space-time search and the space-time RRT baseline.
 
 :func:`plan_optimal` answers "is the level solvable, and how fast" under the agent's own dynamics,
 :func:`safe_region` says from where the goal is still reachable at each step, and :func:`plan_rrt`

@@ -110,6 +110,7 @@ class RrtResult:
 
     @property
     def n_nodes(self) -> int:
+        """Number of nodes in the tree (the root included)."""
         return int(len(self.nodes))
 
     def to_trajectory(self, level: str) -> Trajectory:
@@ -269,8 +270,10 @@ def _kd_insert(tree, pts, i):
 
 @numba.njit(cache=True)
 def _kd_nearest(tree, pts, qx, qy, qtau, stack):
-    """Index of the point closest to (qx, qy, qtau) among those with tau < qtau and
-    |xy - q_xy| <= qtau - tau (the sample's backward cone); -1 when there is none."""
+    """Index of the point closest to (qx, qy, qtau) in the sample's backward cone.
+
+    The cone holds the points with tau < qtau and |xy - q_xy| <= qtau - tau; -1 when it is empty.
+    """
     lo, hi, child, axis, split, items, fill, size = tree
     best, best_j = math.inf, -1
     sp = 1

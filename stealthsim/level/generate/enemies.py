@@ -119,7 +119,7 @@ def _near_path(
 
 
 def _corners(walls: np.ndarray) -> np.ndarray:
-    """int [H, W]: the open quadrant (index into _QUADRANT) of each free corner cell, else -1."""
+    """Open quadrant (index into _QUADRANT) of each free corner cell, else -1: int [H, W]."""
     pad = np.pad(walls, 1, constant_values=True)
     left, right = pad[1:-1, :-2], pad[1:-1, 2:]
     down, up = pad[:-2, 1:-1], pad[2:, 1:-1]

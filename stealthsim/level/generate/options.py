@@ -106,4 +106,5 @@ class GeneratedLevel:
 
     @property
     def file_name(self) -> str:
+        """The level's file name, ``<name>.yaml``."""
         return f"{self.name}.yaml"
