@@ -61,7 +61,7 @@ _TANH_CLAMP = np.float32(7.90531110763549805)
 
 
 @nb.njit(inline="always", **_JIT)
-def sigmoid(z):  # noqa: ANN001
+def sigmoid(z):
     """Logistic function of a float32, vectorisable (rational tanh, Eigen's coefficients)."""
     x = np.float32(0.5) * z
     x = x if x < _TANH_CLAMP else _TANH_CLAMP
@@ -83,7 +83,7 @@ def sigmoid(z):  # noqa: ANN001
 
 
 @nb.njit(inline="always", **_JIT)
-def _dot(hid, h0, w, o, hp):  # noqa: ANN001
+def _dot(hid, h0, w, o, hp):
     """``sum(hid[h0 + j] * w[o + j] for j < hp)`` in a fixed order, the same bits everywhere.
 
     ``hp`` is a multiple of :data:`SIMD`. Eight running sums take every eighth term, then they
@@ -105,7 +105,7 @@ def _dot(hid, h0, w, o, hp):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):  # noqa: ANN001
+def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):
     """Q of all four actions for the state whose active inputs are ``idx[:n]``.
 
     ``w_in`` is ``[inputs, 4 * Hp]``, ``b_hid`` and ``w_out`` ``[4 * Hp]``; ``hid`` (``[4 * Hp]``)
@@ -126,7 +126,7 @@ def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):  # noqa: ANN001
+def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):
     """Q of action ``a`` only; ``hid`` (``[Hp]``) receives that network's hidden activations."""
     hp = hid.shape[0]
     o = a * hp
@@ -142,7 +142,7 @@ def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def td_delta(q, target, alpha, lr, q_lo, q_span):  # noqa: ANN001
+def td_delta(q, target, alpha, lr, q_lo, q_span):
     """Output error signal of one update: ``lr * (y - q) * q * (1 - q)``.
 
     ``q`` is the network output, standing for the value ``q_lo + q_span * q``; ``target`` is
@@ -159,7 +159,7 @@ def td_delta(q, target, alpha, lr, q_lo, q_span):  # noqa: ANN001
 
 
 @nb.njit(**_JIT)
-def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, delta):  # noqa: ANN001
+def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, delta):
     """Back-propagate ``delta`` through network ``a`` at state ``idx[:n]`` (activations ``hid``).
 
     ``w_out_old`` is the output layer the activations were computed with (a copy, so that several
@@ -181,7 +181,7 @@ def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, del
 
 
 @nb.njit(**_JIT)
-def greedy(q):  # noqa: ANN001
+def greedy(q):
     """Index of the largest of four Q values (eq. 3); ties go to the lowest action index."""
     best = 0
     for a in range(1, 4):
@@ -191,6 +191,7 @@ def greedy(q):  # noqa: ANN001
 
 
 def padded_hidden(hidden: int) -> int:
+    """``hidden`` rounded up to a multiple of :data:`SIMD` (the kernels' padded width)."""
     return -(-hidden // SIMD) * SIMD
 
 
@@ -238,10 +239,12 @@ class QconModel:
 
     @property
     def hidden(self) -> int:
+        """Hidden units per action network."""
         return int(self.w_out.shape[1])
 
     @property
     def n_inputs(self) -> int:
+        """Number of binary inputs (sensor features)."""
         return int(self.w_in.shape[0])
 
     @classmethod
@@ -295,6 +298,11 @@ class QconModel:
 
     # -- files ---------------------------------------------------------------------------------
     def arrays(self) -> dict[str, np.ndarray]:
+        """The arrays of ``model.npz``: the four weight arrays (float32) and ``meta`` (JSON).
+
+        ``meta`` holds the format, its version, the stealthsim version, the configuration and
+        ``info``; the training ``history`` is not stored.
+        """
         meta = {
             "format": MODEL_FORMAT,
             "version": MODEL_VERSION,
@@ -322,6 +330,22 @@ class QconModel:
 
     @classmethod
     def from_arrays(cls, arrays: dict[str, np.ndarray], source: str) -> QconModel:
+        """Rebuild a model from the arrays of :meth:`arrays`, checking each of them.
+
+        Parameters
+        ----------
+        arrays
+            The members of a ``model.npz`` (as :func:`read_npz` gives them).
+        source
+            Where they came from, for the error messages.
+
+        Raises
+        ------
+        StealthsimError
+            When the metadata is missing, unreadable or of another format or version, the
+            configuration is invalid, or a weight array is missing, of the wrong shape or not
+            finite.
+        """
         from stealthsim.agent.config import TrainConfig
 
         bad = f"{source}: not a stealthsim QCON model"

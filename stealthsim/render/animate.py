@@ -238,7 +238,7 @@ class _Blitter:
         block[mask] = (px * (1.0 - self._alpha) + self._tint * self._alpha + 0.5).astype(np.uint8)
 
     def frame(self, t: int) -> np.ndarray:
-        """uint8 [h, w, 4]: the picture at world step ``t`` (a view of the canvas buffer)."""
+        """The picture at world step ``t``: uint8 [h, w, 4], a view of the canvas buffer."""
         world = self.world
         row = int(world.time_index(t))
         self.canvas.restore_region(self.background)
@@ -304,7 +304,7 @@ class _StreamingGifWriter(PillowWriter):
 
     def setup(self, fig: Figure, outfile: Any, dpi: float | None = None) -> None:
         super().setup(fig, outfile, dpi)
-        self._fh = open(outfile, "wb")  # noqa: SIM115 - closed in finish()
+        self._fh = open(outfile, "wb")  # closed in finish()
         self._prev = None
 
     def grab_frame(self, **savefig_kwargs: Any) -> None:
