@@ -6,8 +6,9 @@
 * :mod:`~stealthsim.agent.lockstep` -- the failure-spot rule (the trainer and the Gymnasium
   environments use it) and the batched step with observations;
 * :mod:`~stealthsim.agent.qcon` -- the four networks and their update; :class:`QconModel`;
-* :mod:`~stealthsim.agent.train` -- :class:`TrainConfig`, :func:`train` (one kernel, single-agent
-  or lock-step vectorised);
+* :mod:`~stealthsim.agent.epoch` -- the one training kernel, single-agent or lock-step
+  vectorised;
+* :mod:`~stealthsim.agent.train` -- :class:`TrainConfig`, :func:`train` (the driver around it);
 * :mod:`~stealthsim.agent.replay` -- :func:`simulate`, greedy runs over entry phases;
 * :mod:`~stealthsim.agent.bench` -- :func:`~stealthsim.agent.bench.measure_training`.
 """

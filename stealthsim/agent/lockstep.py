@@ -3,7 +3,7 @@
 :func:`advance` is the protocol around :func:`~stealthsim.agent.dynamics.step`: after a collision
 or a sighting the agent continues from the failure spot (its state before the failing action)
 unless it has failed ``max_failures`` times in a row, then it restarts from the start. The
-trainer (:func:`~stealthsim.agent.train.run_epoch`) and the Gymnasium environments
+trainer (:func:`~stealthsim.agent.epoch.run_epoch`) and the Gymnasium environments
 (:mod:`stealthsim.envs`) both call it, so the rule exists once; :func:`step_agents` applies it to
 a batch of agents and encodes their next observations in the same pass.
 """

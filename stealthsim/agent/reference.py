@@ -97,7 +97,7 @@ def reference_epoch(
 ) -> dict[str, Any]:
     """One single-agent epoch, step by step in numpy; updates ``model`` in place (float64 maths).
 
-    Same algorithm as :func:`~stealthsim.agent.train.run_epoch` with one agent (see
+    Same algorithm as :func:`~stealthsim.agent.epoch.run_epoch` with one agent (see
     :mod:`stealthsim.agent.train`); returns the actions taken and the epoch's statistics.
     """
     cfg = model.config

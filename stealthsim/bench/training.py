@@ -3,7 +3,7 @@
 :func:`measure_training` times agent-steps per second (environment + learning) on one World in
 three ways, in the same run so that the ratios mean something on any machine:
 
-* ``single``: the faithful online mode, :func:`~stealthsim.agent.train.run_epoch` with one agent;
+* ``single``: the faithful online mode, :func:`~stealthsim.agent.epoch.run_epoch` with one agent;
 * ``vector``: the same kernel with ``agents`` agents in lock-step;
 * ``reference``: :func:`~stealthsim.agent.reference.reference_epoch`, a plain per-step
   Python/numpy loop of the same maths: the tests' cross-check of the kernel, never used for
