@@ -40,6 +40,7 @@ class SplitMix64:
         self.state = int(seed) & _MASK64
 
     def uniform(self) -> float:
+        """The next number of the stream, in [0, 1) (``_next_uniform`` of the kernel)."""
         self.state = (self.state + 0x9E3779B97F4A7C15) & _MASK64
         z = self.state
         z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & _MASK64
