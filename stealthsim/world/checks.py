@@ -243,22 +243,41 @@ def design_warnings(level: Level, source: LevelSource) -> list[Problem]:
                     f"entering it at [{entry[0]:.2f}, {entry[1]:.2f}]",
                 )
 
-    poses = _start_poses(level)
-    for a in range(len(poses)):
-        for b in range(a + 1, len(poses)):
-            (name_a, loc_a, cell_a, head_a), (name_b, _, cell_b, head_b) = poses[a], poses[b]
-            if cell_a == cell_b and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
-                add(
-                    loc_a,
-                    f"{name_a} and {name_b} stand in the same cell [{cell_a[0]}, {cell_a[1]}] "
-                    "facing the same way at t = 0 (one enemy copied twice?)",
-                )
+    for (name_a, loc_a, cell), (name_b, _, _) in copied_enemies(level):
+        add(
+            loc_a,
+            f"{name_a} and {name_b} stand in the same cell [{cell[0]}, {cell[1]}] "
+            "facing the same way at t = 0 (one enemy copied twice?)",
+        )
 
     reach = _reachability_warning(level, walls)
     if reach is not None:
         add(*reach)
 
     return out
+
+
+def copied_enemies(level: Level) -> list[tuple[tuple[str, tuple, tuple[int, int]], ...]]:
+    """Pairs of enemies in one cell facing the same way (within 1 degree) at t = 0.
+
+    Parameters
+    ----------
+    level
+        A valid level.
+
+    Returns
+    -------
+    list
+        One ``((name, location, cell), (name, location, cell))`` pair per copied enemy, in file
+        order; ``name`` is e.g. ``"guards[1]"`` and ``location`` its key path in the file.
+    """
+    poses = _start_poses(level)
+    pairs = []
+    for a, (name_a, loc_a, cell_a, head_a) in enumerate(poses):
+        for name_b, loc_b, cell_b, head_b in poses[a + 1 :]:
+            if cell_a == cell_b and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
+                pairs.append(((name_a, loc_a, cell_a), (name_b, loc_b, cell_b)))
+    return pairs
 
 
 def _start_poses(level: Level) -> list[tuple[str, tuple, tuple[int, int], float]]:

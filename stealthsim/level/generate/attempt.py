@@ -44,6 +44,7 @@ def _attempt(
     from stealthsim.agent.replay import entry_phases
     from stealthsim.planners.search import entry_safety, plan_optimal
     from stealthsim.world import compile_level
+    from stealthsim.world.checks import copied_enemies
     from stealthsim.world.enemies import common_period
 
     if options.size is not None:
@@ -78,6 +79,8 @@ def _attempt(
 
     data = _level_data(name, draft, guards, cameras, transpose, rng)
     level = Level.model_validate(data)
+    if copied_enemies(level):  # two enemies in one cell facing one way: `check` warns
+        return None
     cycle = common_period(level)
     if cycle is None or cycle > MAX_PERIOD:  # pragma: no cover - _fit_period makes it divide
         return None
