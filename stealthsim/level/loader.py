@@ -13,6 +13,7 @@ from __future__ import annotations
 import difflib
 import hashlib
 import os
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -153,6 +154,47 @@ class _Loader(_SafeLoader):  # type: ignore[misc, valid-type]
         return self.construct_object(node, deep=False)
 
 
+def read_capped(
+    path: str | os.PathLike[str],
+    kind: str,
+    error: Callable[[str], Exception],
+    *,
+    folder: str | None = None,
+) -> bytes:
+    """The bytes of a file of at most :data:`MAX_FILE_BYTES`, read for a level or a map.
+
+    Parameters
+    ----------
+    path
+        The file to read.
+    kind
+        What the file is meant to be, for the too-large message (``"a level"``, ``"a map"``).
+    error
+        Builds the exception raised from a one-line message.
+    folder
+        The message when ``path`` is a folder (default: the ``cannot read: ...`` of any other
+        failure to read).
+
+    Raises
+    ------
+    Exception
+        ``error(message)`` when the file is too large, missing, a folder or unreadable.
+    """
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_FILE_BYTES:
+            raise error(
+                f"file too large for {kind} ({size:,} bytes; the limit is {MAX_FILE_BYTES:,})"
+            )
+        return Path(path).read_bytes()
+    except FileNotFoundError:
+        raise error("no such file") from None
+    except IsADirectoryError as exc:
+        raise error(folder or f"cannot read: {exc.strerror}") from None
+    except OSError as exc:
+        raise error(f"cannot read: {exc.strerror}") from None
+
+
 def read_source(path: str | os.PathLike[str], text: str | None = None) -> LevelSource:
     """Read and safely parse a level file into a :class:`LevelSource` (no validation yet).
 
@@ -162,21 +204,12 @@ def read_source(path: str | os.PathLike[str], text: str | None = None) -> LevelS
     """
     spath = str(path)
     if text is None:
-        try:
-            size = os.path.getsize(path)
-            if size > MAX_FILE_BYTES:
-                raise LevelError(
-                    spath,
-                    1,
-                    f"file too large for a level ({size:,} bytes; the limit is {MAX_FILE_BYTES:,})",
-                )
-            raw = Path(path).read_bytes()
-        except FileNotFoundError:
-            raise LevelError(spath, 1, "no such file") from None
-        except IsADirectoryError:
-            raise LevelError(spath, 1, "is a folder, not a level file") from None
-        except OSError as exc:
-            raise LevelError(spath, 1, f"cannot read: {exc.strerror}") from None
+        raw = read_capped(
+            path,
+            "a level",
+            lambda message: LevelError(spath, 1, message),
+            folder="is a folder, not a level file",
+        )
         if raw.startswith(b"PK\x03\x04"):  # what `stealthsim compile` writes, or another zip
             raise LevelError(spath, 1, "a compiled world (.npz) or other archive, not a level file")
         from stealthsim.level import tiled  # a Tiled map is read into the same level data

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from stealthsim.errors import LevelError
-from stealthsim.level.loader import MAX_FILE_BYTES, LevelSource, Loc, validate_source
+from stealthsim.level.loader import LevelSource, Loc, read_capped, validate_source
 from stealthsim.level.tiled.common import (
     _INTEGER,
     _KIND_CHECK,
@@ -59,18 +59,7 @@ def read_map(path: str | os.PathLike[str], raw: bytes | None = None) -> TiledSou
     """
     spath = str(path)
     if raw is None:
-        try:
-            size = os.path.getsize(path)
-            if size > MAX_FILE_BYTES:
-                raise _fatal(
-                    spath,
-                    f"file too large for a map ({size:,} bytes; the limit is {MAX_FILE_BYTES:,})",
-                )
-            raw = Path(path).read_bytes()
-        except FileNotFoundError:
-            raise _fatal(spath, "no such file") from None
-        except OSError as exc:
-            raise _fatal(spath, f"cannot read: {exc.strerror}") from None
+        raw = read_capped(path, "a map", lambda message: _fatal(spath, message))
     is_tmx = Path(spath).suffix.lower() == ".tmx"
     header, layers = _read_tmx(spath, raw) if is_tmx else _read_json(spath, raw)
     problems = _Problems(spath)
