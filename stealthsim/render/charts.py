@@ -22,10 +22,10 @@ from stealthsim.metrics import (
 )
 from stealthsim.render.map import (
     _draw_level,
-    _extent,
     _figure,
     _furnish,
     _map_axes,
+    _share_image,
 )
 from stealthsim.render.paths import _legend_parts, _overlay
 from stealthsim.render.style import (
@@ -122,16 +122,7 @@ def _heat_panel(
 ) -> Any:
     """One method's share of runs through each cell and its bad ends; adds legend handles."""
     share = visit_counts(world, runs) / max(len(runs), 1)
-    img = ax.imshow(
-        np.ma.masked_less_equal(share, 0.0),
-        cmap=VISITS_CMAP,
-        vmin=0.0,
-        vmax=1.0,
-        origin="lower",
-        extent=_extent(world),
-        interpolation="nearest",
-        zorder=1,
-    )
+    img = _share_image(ax, world, share, VISITS_CMAP, zorder=1)
     img.set_gid(f"visits-{method}" if method else "visits")
     level = _draw_level(ax, world, t=None, seen="none")
     handles += [h for h in level if not _has_label(handles, h)]

@@ -74,6 +74,20 @@ def _extent(world: World) -> tuple[float, float, float, float]:
     return (0.0, float(world.width), 0.0, float(world.height))
 
 
+def _share_image(ax: Axes, world: World, share: np.ndarray, cmap: Any, **kw: Any) -> Any:
+    """Draw a [H, W] share in [0, 1] per cell in ``cmap`` (cells at 0 stay transparent)."""
+    return ax.imshow(
+        np.ma.masked_less_equal(share, 0.0),
+        cmap=cmap,
+        vmin=0.0,
+        vmax=1.0,
+        origin="lower",
+        extent=_extent(world),
+        interpolation="nearest",
+        **kw,
+    )
+
+
 def _mask_image(
     ax: Axes, world: World, mask: np.ndarray, color: str, alpha: float, zorder: float, **kw: Any
 ) -> Any:
@@ -161,17 +175,7 @@ def _draw_level(
     handles: list[Any] = []
     if seen == "heat" and world.horizon > 0:
         share = world.seen_count / world.horizon
-        img = ax.imshow(
-            np.ma.masked_less_equal(share, 0.0),
-            cmap=SEEN_CMAP,
-            vmin=0.0,
-            vmax=1.0,
-            origin="lower",
-            extent=_extent(world),
-            interpolation="nearest",
-            alpha=0.85,
-            zorder=1,
-        )
+        img = _share_image(ax, world, share, SEEN_CMAP, alpha=0.85, zorder=1)
         cb = ax.get_figure().colorbar(img, ax=ax, shrink=0.7, pad=0.02)
         cb.set_label("share of steps seen", fontsize=8)
         cb.ax.tick_params(labelsize=7)
