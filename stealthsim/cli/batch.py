@@ -135,6 +135,29 @@ def _run_with_progress(total: int, what: str, run: Any) -> Any:
         return run(progress)
 
 
+def _run_jobs(
+    what: str,
+    specs: list[Any],
+    chosen: tuple[str, ...],
+    options: MethodOptions,
+    blob: list[bytes] | None,
+    workers: int | None,
+    scheduler: str | None,
+    run: Any,
+) -> tuple[Any, str]:
+    """Call ``run(executor, progress)`` on a new executor, under a progress bar over the jobs.
+
+    The bar counts the jobs :func:`~stealthsim.batch.plan_jobs` plans for ``specs``; returns
+    what ``run`` returned and the executor's description.
+    """
+    from stealthsim.batch import make_executor, plan_jobs
+
+    with make_executor(workers, scheduler) as executor:
+        n_jobs = len(plan_jobs(specs, chosen, options, blob))
+        result = _run_with_progress(n_jobs, what, lambda progress: run(executor, progress))
+        return result, executor.description
+
+
 def _pct(v: float | None) -> str:
     return "–" if v is None else f"{v * 100:.0f}%"
 
@@ -208,14 +231,7 @@ def batch(
     happens), 1 when any fails, 2 for invalid input (every invalid file is reported as
     FILE:LINE: message and nothing runs).
     """
-    from stealthsim.batch import (
-        BatchReport,
-        load_levels,
-        make_executor,
-        plan_jobs,
-        run_batch,
-        write_junit,
-    )
+    from stealthsim.batch import BatchReport, load_levels, run_batch, write_junit
 
     fmt = resolve_format(fmt, as_json)
     old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt.value)
@@ -238,22 +254,24 @@ def batch(
         )
         raise LevelError(problems)
 
-    with make_executor(workers, scheduler) as executor:
-        n_jobs = len(plan_jobs(specs, chosen, options, blob))
-        report = _run_with_progress(
-            n_jobs,
-            "batch",
-            lambda progress: run_batch(
-                specs,
-                chosen,
-                options,
-                executor,
-                cache=_cache(no_cache, cache_dir),
-                model=blob,
-                progress=progress,
-            ),
-        )
-        description = executor.description
+    report, description = _run_jobs(
+        "batch",
+        specs,
+        chosen,
+        options,
+        blob,
+        workers,
+        scheduler,
+        lambda executor, progress: run_batch(
+            specs,
+            chosen,
+            options,
+            executor,
+            cache=_cache(no_cache, cache_dir),
+            model=blob,
+            progress=progress,
+        ),
+    )
     report.labels = labels
     if old_doc is None or fmt is Format.table:  # with --baseline, csv/json/markdown: the comparison
         _print_batch_table(report, fmt)
@@ -448,7 +466,6 @@ def sweep(
     as_json: bool = json_option(),
 ) -> None:
     """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots."""
-    from stealthsim.batch import make_executor, plan_jobs
     from stealthsim.level.loader import read_source
     from stealthsim.sweep import parse_set, plan_sweep, run_sweep, write_sweep
     from stealthsim.world import check_source
@@ -464,24 +481,26 @@ def sweep(
         + " x ".join(f"{s.path} ({len(s.values)})" for s in specs),
         highlight=False,
     )
-    with make_executor(workers, scheduler) as executor:
-        n_jobs = len(plan_jobs([p.spec for p in points], chosen, options, blob))
-        result = _run_with_progress(
-            n_jobs,
-            "sweep",
-            lambda progress: run_sweep(
-                source,
-                specs,
-                chosen,
-                options,
-                executor,
-                cache=_cache(no_cache, cache_dir),
-                model=blob,
-                progress=progress,
-                points=points,
-            ),
-        )
-        description = executor.description
+    result, description = _run_jobs(
+        "sweep",
+        [p.spec for p in points],
+        chosen,
+        options,
+        blob,
+        workers,
+        scheduler,
+        lambda executor, progress: run_sweep(
+            source,
+            specs,
+            chosen,
+            options,
+            executor,
+            cache=_cache(no_cache, cache_dir),
+            model=blob,
+            progress=progress,
+            points=points,
+        ),
+    )
     if result.report is not None:
         err.print(_jobs_line(result.report.stats, description), highlight=False)
     written = write_sweep(result, out_dir)
