@@ -13,7 +13,7 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any, Protocol, TypeVar
 
 from stealthsim.batch.cache import ResultCache
 from stealthsim.batch.jobs import Job, run_job_guarded
@@ -55,7 +55,23 @@ class Executor(Protocol):
         ...
 
 
-class InProcessExecutor:
+_E = TypeVar("_E", bound="_ClosesOnExit")
+
+
+class _ClosesOnExit:
+    """The ``with`` protocol of the executors: the block's end calls ``close()``."""
+
+    def close(self) -> None:
+        """Release what the executor holds (each executor says what)."""
+
+    def __enter__(self: _E) -> _E:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class InProcessExecutor(_ClosesOnExit):
     """Runs jobs one after the other in this process (``--workers 1``)."""
 
     description = "1 worker (this process)"
@@ -68,14 +84,8 @@ class InProcessExecutor:
     def close(self) -> None:
         """Release nothing: the jobs ran in this process."""
 
-    def __enter__(self) -> InProcessExecutor:
-        return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-
-class ProcessExecutor:
+class ProcessExecutor(_ClosesOnExit):
     """Runs jobs in ``workers`` local processes (``concurrent.futures.ProcessPoolExecutor``).
 
     Workers are forked from a ``forkserver`` that has imported stealthsim once (never from this
@@ -114,14 +124,8 @@ class ProcessExecutor:
     def close(self) -> None:
         """Release nothing: each :meth:`imap` shuts its own pool down."""
 
-    def __enter__(self) -> ProcessExecutor:
-        return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
-
-class DaskExecutor:
+class DaskExecutor(_ClosesOnExit):
     """Runs jobs on a Dask distributed cluster (the optional extra ``stealthsim[dask]``).
 
     Parameters
@@ -207,12 +211,6 @@ class DaskExecutor:
             self.client.close()
         if self._cluster is not None:
             self._cluster.close()
-
-    def __enter__(self) -> DaskExecutor:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 def _item_key(item: Any, i: int) -> str:
