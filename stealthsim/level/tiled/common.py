@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -191,6 +192,28 @@ def _layer_where(raw_layer: dict[str, Any], index: int) -> str:
 def _object_where(obj_id: Any, name: Any, layer_where: str) -> str:
     named = f" {name!r}" if name else ""
     return f"object {obj_id}{named} ({layer_where})"
+
+
+def _parse_layers(
+    problems: _Problems,
+    items: Sequence[Any],
+    parse: Callable[[Any, str, Any], Any],
+    errors: tuple[type[BaseException], ...],
+    attrs: Callable[[Any], dict[str, Any]],
+) -> list[Any]:
+    """Each vetted layer through pytiled-parser's ``parse``; one it refuses is a problem.
+
+    ``errors`` are what ``parse`` raises on a bad layer; ``attrs`` gives a layer's attributes
+    (its name) for the problem's place. Raises all the problems at once, if any.
+    """
+    layers = []
+    for i, item in enumerate(items):
+        try:
+            layers.append(parse(item, "utf-8", None))
+        except errors as exc:
+            problems.add(_layer_where(attrs(item), i), f"not a valid Tiled layer ({_why(exc)})")
+    problems.raise_if_any()
+    return layers
 
 
 def _why(exc: BaseException) -> str:

@@ -18,6 +18,7 @@ from stealthsim.level.tiled.common import (
     _is_map_dict,
     _layer_where,
     _object_where,
+    _parse_layers,
     _Problems,
     _why,
 )
@@ -59,14 +60,8 @@ def _read_json(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     problems = _Problems(path)
     _vet_json_layers(problems, raw_layers, header)
     problems.raise_if_any()
-    layers = []
-    for i, raw_layer in enumerate(raw_layers):
-        try:
-            layers.append(json_layer.parse(raw_layer, "utf-8", None))
-        except (KeyError, TypeError, ValueError, AttributeError, AssertionError) as exc:
-            problems.add(_layer_where(raw_layer, i), f"not a valid Tiled layer ({_why(exc)})")
-    problems.raise_if_any()
-    return header, layers
+    errors = (KeyError, TypeError, ValueError, AttributeError, AssertionError)
+    return header, _parse_layers(problems, raw_layers, json_layer.parse, errors, lambda d: d)
 
 
 def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header) -> None:

@@ -17,6 +17,7 @@ from stealthsim.level.tiled.common import (
     _Header,
     _layer_where,
     _object_where,
+    _parse_layers,
     _Problems,
     _why,
 )
@@ -67,15 +68,10 @@ def _read_tmx(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     elements = [e for e in root if e.tag in ("layer", "objectgroup", "imagelayer", "group")]
     _vet_tmx_layers(problems, elements, header)
     problems.raise_if_any()
-    layers = []
-    for i, element in enumerate(elements):
-        try:
-            layers.append(tmx_layer.parse(element, "utf-8", None))
-        except (KeyError, TypeError, ValueError, AttributeError, RuntimeError) as exc:
-            where = _layer_where(dict(element.attrib), i)
-            problems.add(where, f"not a valid Tiled layer ({_why(exc)})")
-    problems.raise_if_any()
-    return header, layers
+    errors = (KeyError, TypeError, ValueError, AttributeError, RuntimeError)
+    return header, _parse_layers(
+        problems, elements, tmx_layer.parse, errors, lambda e: dict(e.attrib)
+    )
 
 
 def _tmx_number(path: str, attrs: Any, key: str) -> float | None:
