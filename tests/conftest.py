@@ -1,13 +1,15 @@
-"""Shared fixtures: tiny hand-drawn worlds and level files."""
+"""Shared fixtures: the CLI runner, tiny hand-drawn worlds and level files."""
 
 from __future__ import annotations
 
 import textwrap
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pytest
 
+from stealthsim.cli import main
 from stealthsim.world.world import World
 
 
@@ -67,3 +69,39 @@ def write_level(tmp_path: Path):
         return path
 
     return _write
+
+
+class Result(NamedTuple):
+    """One in-process run of the console script: exit code, stdout, stderr."""
+
+    code: int
+    stdout: str
+    stderr: str
+
+
+def exit_code(exc: SystemExit) -> int:
+    """The process exit code of a ``SystemExit``: ``None`` is 0, any non-int (a message) is 1."""
+    if exc.code is None:
+        return 0
+    return exc.code if isinstance(exc.code, int) else 1
+
+
+@pytest.fixture
+def cli(capsys: pytest.CaptureFixture[str]):
+    """Run ``stealthsim ARGS`` in-process: ``cli(*args) -> Result(code, stdout, stderr)``.
+
+    Arguments are turned into strings (paths may be passed as they are). ``stealthsim.cli.main``
+    is what the console script calls, so user errors exit 2 with one line, as in a shell; the
+    output is what ``capsys`` captured since the last read, stdout and stderr apart.
+    """
+
+    def _run(*args: object) -> Result:
+        try:
+            main([str(a) for a in args])
+            code = 0
+        except SystemExit as exc:
+            code = exit_code(exc)
+        captured = capsys.readouterr()
+        return Result(code, captured.out, captured.err)
+
+    return _run

@@ -7,8 +7,6 @@ import json
 
 import pytest
 
-from stealthsim.cli import main
-
 TINY = """
 version: 1
 name: tiny
@@ -24,16 +22,6 @@ cameras:
     fov: 90
     heading: 90
 """
-
-
-def run(argv, capsys):
-    code = 0
-    try:
-        main(argv)
-    except SystemExit as exc:
-        code = exc.code
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 # A camera sweeps over the start every 8 steps: entering at some phases the player is seen at
@@ -56,25 +44,22 @@ cameras:
 FAST = ["--epochs", "20", "--time-samples", "60"]
 
 
-def test_train_then_simulate(tmp_path, write_level, capsys):
+def test_train_then_simulate(tmp_path, write_level, cli):
     level = write_level(TINY, "tiny.yaml")
     out = tmp_path / "train"
-    code, stdout, err = run(
-        [
-            "train",
-            str(level),
-            "--out",
-            str(out),
-            "--epochs",
-            "60",
-            "--time-samples",
-            "150",
-            "--seed",
-            "2",
-            "--seeds",
-            "1",
-        ],
-        capsys,
+    code, stdout, err = cli(
+        "train",
+        str(level),
+        "--out",
+        str(out),
+        "--epochs",
+        "60",
+        "--time-samples",
+        "150",
+        "--seed",
+        "2",
+        "--seeds",
+        "1",
     )
     assert code == 0, err
     for name in (
@@ -113,7 +98,7 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
 
     sim = tmp_path / "sim"
     argv = ["simulate", str(out / "model.npz"), str(level), "--out", str(sim), "--runs", "4"]
-    code, stdout, err = run([*argv, "--json"], capsys)
+    code, stdout, err = cli(*argv, "--json")
     assert code == 0, err
     summary = json.loads((sim / "tiny/summary.json").read_text())
     assert {"level", "method", "runs", "success_rate", "mean_steps_success"} <= set(summary)
@@ -131,35 +116,32 @@ def test_train_then_simulate(tmp_path, write_level, capsys):
     first = json.loads((sim / "tiny/trajectory.json").read_text())
     assert first == runs[0]
     assert first["points"] == traj["points"]  # the same greedy run as after training
-    code, table, _ = run(argv, capsys)  # the same replay as a table, on stdout
+    code, table, _ = cli(*argv)  # the same replay as a table, on stdout
     assert code == 0 and "over 4 phases (single seed)" in table and "steps (successes)" in table
 
     # resuming a finished run with more epochs extends it (one seed without --seeds)
-    code, _, err = run(
-        [
-            "train",
-            str(level),
-            "--out",
-            str(out),
-            "--epochs",
-            "70",
-            "--resume",
-            str(out / "checkpoint.npz"),
-        ],
-        capsys,
+    code, _, err = cli(
+        "train",
+        str(level),
+        "--out",
+        str(out),
+        "--epochs",
+        "70",
+        "--resume",
+        str(out / "checkpoint.npz"),
     )
     assert code == 0, err
     assert len(list(csv.DictReader((out / "training.csv").open()))) == 70
 
 
-def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys):
+def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, cli):
     from stealthsim import load_level
     from stealthsim.agent import entry_phases
     from stealthsim.planners.search import entry_safety
 
     level = write_level(BLINK, "blink.yaml")
     out = tmp_path / "train"
-    code, stdout, err = run(["train", str(level), "--out", str(out), *FAST, "--seeds", "2"], capsys)
+    code, stdout, err = cli("train", str(level), "--out", str(out), *FAST, "--seeds", "2")
     assert code == 0, err
     for s in (0, 1):
         for name in (
@@ -194,8 +176,7 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys)
     assert "blink" in stdout
 
     sim = tmp_path / "sim"
-    code, stdout, err = run(["simulate", str(out), str(level), "--out", str(sim), "--runs", "6"],
-                       capsys)  # fmt: skip
+    code, stdout, err = cli("simulate", str(out), str(level), "--out", str(sim), "--runs", "6")
     assert code == 0, err
     summary = json.loads((sim / "blink/summary.json").read_text())
     s = summary["success"]
@@ -211,21 +192,21 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, capsys)
     assert "over 2 seeds x 6 phases; " in stdout and f"({s['safe_phases']}/6 safe)" in stdout
 
 
-def test_train_takes_a_folder_and_refuses_agents(tmp_path, capsys):
+def test_train_takes_a_folder_and_refuses_agents(tmp_path, cli):
     folder = tmp_path / "levels"
     (folder / "sub").mkdir(parents=True)
     (folder / "sub" / "blink.yaml").write_text(BLINK.lstrip())
     (folder / "tiny.yaml").write_text(TINY.lstrip())
     out = tmp_path / "train"
-    code, _, err = run(
-        ["train", str(folder), "--out", str(out), *FAST, "--seeds", "1", "--runs", "2"], capsys
+    code, _, err = cli(
+        "train", str(folder), "--out", str(out), *FAST, "--seeds", "1", "--runs", "2"
     )
     assert code == 0, err
     summary = json.loads((out / "summary.json").read_text())
     assert summary["levels"] == ["blink", "tiny"]  # sorted paths: sub/blink.yaml, tiny.yaml
     assert (out / "blink/trajectory.json").is_file() and (out / "tiny/trajectory.json").is_file()
     # lock-step agents are a library option only now
-    code, _, err = run(["train", str(folder), "--out", str(out), "--agents", "4"], capsys)
+    code, _, err = cli("train", str(folder), "--out", str(out), "--agents", "4")
     assert code == 2 and "--agents" in err and len(err.strip().splitlines()) == 1
 
 
@@ -249,77 +230,73 @@ def test_train_takes_a_folder_and_refuses_agents(tmp_path, capsys):
         ),
     ],
 )
-def test_bad_input_exits_2_without_traceback(tmp_path, write_level, capsys, argv, message):
+def test_bad_input_exits_2_without_traceback(tmp_path, write_level, cli, argv, message):
     level = write_level(TINY, "tiny.yaml")
     (tmp_path / "file").write_text("not a folder")
     argv = [a.format(level=level, tmp=tmp_path) for a in argv]
-    code, out, err = run(argv, capsys)
+    code, out, err = cli(*argv)
     assert code == 2
     assert message in err
     assert "Traceback" not in err + out
     assert len(err.strip().splitlines()) == 1  # one line, a usage error too
 
 
-def test_train_and_simulate_take_compiled_worlds(tmp_path, write_level, capsys):
+def test_train_and_simulate_take_compiled_worlds(tmp_path, write_level, cli):
     level = write_level(TINY, "tiny.yaml")
     world = tmp_path / "tiny.npz"
-    assert run(["compile", str(level), "-o", str(world)], capsys)[0] == 0
+    assert cli("compile", str(level), "-o", str(world))[0] == 0
     out = tmp_path / "train"
     argv = ["train", str(world), "--out", str(out), "--epochs", "2", "--time-samples", "20",
             "--seeds", "1"]  # fmt: skip
-    code, _, err = run(argv, capsys)
+    code, _, err = cli(*argv)
     assert code == 0, err  # was "tiny.npz:1: not UTF-8 text"
-    code, _, err = run(["simulate", str(out / "model.npz"), str(world), "--out", str(out / "s"),
-                        "--runs", "2"], capsys)  # fmt: skip
+    code, _, err = cli("simulate", str(out / "model.npz"), str(world), "--out", str(out / "s"),
+                        "--runs", "2")  # fmt: skip
     assert code == 0, err
     assert json.loads((out / "s/tiny/summary.json").read_text())["runs"] == 2
     # a resumed run can be extended, never shortened (that wrote a model claiming 1 epoch)
-    code, _, err = run([*argv[:4], "--epochs", "1", "--resume", str(out / "checkpoint.npz")],
-                       capsys)  # fmt: skip
+    code, _, err = cli(*argv[:4], "--epochs", "1", "--resume", str(out / "checkpoint.npz"))
     assert code == 2 and "has done 2 epochs; --epochs 1 cannot shorten it" in err
 
 
-def test_help_states_the_default_number_of_seeds(capsys):
+def test_help_states_the_default_number_of_seeds(cli):
     from stealthsim.agent.presets import DEFAULT_SEEDS
 
     for command in ("train", "compare"):
-        code, out, _ = run([command, "--help"], capsys)
+        code, out, _ = cli(command, "--help")
         assert code == 0 and f"(default {DEFAULT_SEEDS}" in " ".join(out.replace("│", " ").split())
         assert "--agents" not in out
 
 
-def test_a_training_folder_must_be_one_training_over_seeds(tmp_path, write_level, capsys):
+def test_a_training_folder_must_be_one_training_over_seeds(tmp_path, write_level, cli):
     import shutil
 
     level = write_level(TINY, "tiny.yaml")
     base = ["--epochs", "3", "--runs", "2", "--seeds", "2"]
-    assert run(["train", str(level), "--out", str(tmp_path / "a"), *base], capsys)[0] == 0
+    assert cli("train", str(level), "--out", str(tmp_path / "a"), *base)[0] == 0
     paper = ["train", str(level), "--out", str(tmp_path / "p"), "--preset", "paper", "--seed", "5"]
-    assert run([*paper, *base], capsys)[0] == 0
+    assert cli(*paper, *base)[0] == 0
     # a seed listed in the folder's summary but gone: damaged, not silently fewer seeds
     shutil.copytree(tmp_path / "a", tmp_path / "miss")
     (tmp_path / "miss" / "seed-1" / "model.npz").unlink()
-    code, _, err = run(
-        ["simulate", str(tmp_path / "miss"), str(level), "--out", str(tmp_path / "s1")], capsys
+    code, _, err = cli(
+        "simulate", str(tmp_path / "miss"), str(level), "--out", str(tmp_path / "s1")
     )
     assert code == 2 and "seed-1/model.npz, which is missing" in err
     # two presets in one folder are two trainings, not two seeds of one
     (tmp_path / "mixed").mkdir()
     shutil.copytree(tmp_path / "a" / "seed-0", tmp_path / "mixed" / "seed-0")
     shutil.copytree(tmp_path / "p" / "seed-6", tmp_path / "mixed" / "seed-6")
-    code, _, err = run(
-        ["simulate", str(tmp_path / "mixed"), str(level), "--out", str(tmp_path / "s2")], capsys
+    code, _, err = cli(
+        "simulate", str(tmp_path / "mixed"), str(level), "--out", str(tmp_path / "s2")
     )
     assert code == 2 and "differ in more than the seed" in err and "preset" in err
 
 
-def test_resume_refuses_settings_it_would_drop_and_negative_seeds(tmp_path, write_level, capsys):
+def test_resume_refuses_settings_it_would_drop_and_negative_seeds(tmp_path, write_level, cli):
     level = write_level(TINY, "tiny.yaml")
     out = tmp_path / "one"
-    assert (
-        run(["train", str(level), "--out", str(out), "--epochs", "3", "--seeds", "1"], capsys)[0]
-        == 0
-    )
+    assert cli("train", str(level), "--out", str(out), "--epochs", "3", "--seeds", "1")[0] == 0
     resume = [
         "train",
         str(level),
@@ -330,7 +307,7 @@ def test_resume_refuses_settings_it_would_drop_and_negative_seeds(tmp_path, writ
         "--resume",
         str(out / "checkpoint.npz"),
     ]
-    code, _, err = run([*resume, "--hidden", "8"], capsys)
+    code, _, err = cli(*resume, "--hidden", "8")
     assert code == 2 and "hidden 59, not 8" in err
-    code, _, err = run(["train", str(level), "--out", str(tmp_path / "n"), "--seed", "-1"], capsys)
+    code, _, err = cli("train", str(level), "--out", str(tmp_path / "n"), "--seed", "-1")
     assert code == 2 and "--seed" in err and "Traceback" not in err

@@ -15,7 +15,6 @@ from stealthsim.batch.baseline import (
     fail_on_markdown,
     parse_fail_on,
 )
-from stealthsim.cli import main
 from stealthsim.errors import StealthsimError
 
 # A wall at x = 5 with one gap in the top row: the only route from the start to the goal.
@@ -47,16 +46,6 @@ cameras:
 FAST = ["--methods", "optimal", "-j", "1", "--no-cache"]
 
 
-def run_cli(capsys: pytest.CaptureFixture[str], *args: object) -> tuple[int, str, str]:
-    try:
-        main([str(a) for a in args])
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
 @pytest.fixture
 def levels(tmp_path: Path) -> Path:
     root = tmp_path / "levels"
@@ -66,9 +55,9 @@ def levels(tmp_path: Path) -> Path:
     return root
 
 
-def _baseline(capsys, levels: Path, tmp_path: Path) -> Path:
+def _baseline(cli, levels: Path, tmp_path: Path) -> Path:
     old = tmp_path / "old.json"
-    code, _, _ = run_cli(capsys, "batch", levels, *FAST, "-o", old)
+    code, _, _ = cli("batch", levels, *FAST, "-o", old)
     assert code == 0
     return old
 
@@ -84,24 +73,24 @@ def _markdown_table(text: str) -> list[list[str]]:
     return [rows[0], *rows[2:]]
 
 
-def test_unchanged_folder_reports_no_change(levels, tmp_path, capsys):
-    old = _baseline(capsys, levels, tmp_path)
-    code, out, err = run_cli(
-        capsys, "batch", levels, *FAST, "--baseline", old, "--fail-on", "solvable,optimal_steps"
+def test_unchanged_folder_reports_no_change(levels, tmp_path, cli):
+    old = _baseline(cli, levels, tmp_path)
+    code, out, err = cli(
+        "batch", levels, *FAST, "--baseline", old, "--fail-on", "solvable,optimal_steps"
     )
     assert code == 0, err
     assert "2 levels compared: 0 changed (0 beyond noise), 0 added, 0 removed" in out
     assert "no --fail-on change" in err
-    code, out, _ = run_cli(capsys, "batch", levels, *FAST, "--baseline", old, "--format", "json")
+    code, out, _ = cli("batch", levels, *FAST, "--baseline", old, "--format", "json")
     doc = json.loads(out)
     assert (doc["compared"], doc["changes"], doc["added"], doc["removed"]) == (2, [], [], [])
 
 
-def test_closing_the_only_route_fails_on_solvable(levels, tmp_path, capsys):
-    old = _baseline(capsys, levels, tmp_path)
+def test_closing_the_only_route_fails_on_solvable(levels, tmp_path, cli):
+    old = _baseline(cli, levels, tmp_path)
     (levels / "gap.yaml").write_text(CLOSED)
     args = ["batch", levels, *FAST, "--baseline", old]
-    code, out, err = run_cli(capsys, *args, "--fail-on", "solvable", "--format", "markdown")
+    code, out, err = cli(*args, "--fail-on", "solvable", "--format", "markdown")
     assert code == 1
     assert "gap.yaml: --fail-on solvable: solvable true → false" in err
     table = _markdown_table(out)
@@ -112,39 +101,33 @@ def test_closing_the_only_route_fails_on_solvable(levels, tmp_path, capsys):
     assert by_figure["optimal_steps"][2:4] == ["18", "–"]  # no arrival any more
     assert not any(row[0] == "cam.yaml" for row in table[1:])
     # the same change without --fail-on is reported, and passes
-    code, out, _ = run_cli(capsys, *args)
+    code, out, _ = cli(*args)
     assert code == 0
     assert "1 changed (1 beyond noise)" in out
 
 
-def test_a_moved_camera_changes_the_optimal_steps(levels, tmp_path, capsys):
-    old = _baseline(capsys, levels, tmp_path)
+def test_a_moved_camera_changes_the_optimal_steps(levels, tmp_path, cli):
+    old = _baseline(cli, levels, tmp_path)
     (levels / "cam.yaml").write_text(CAMERA.format(at="[0.5, 0.5]", heading=180))
-    code, out, err = run_cli(
-        capsys, "batch", levels, *FAST, "--baseline", old, "--format", "json",
-        "--fail-on", "optimal_steps>50%",
-    )  # fmt: skip
+    code, out, err = cli("batch", levels, *FAST, "--baseline", old, "--format", "json",
+        "--fail-on", "optimal_steps>50%")  # fmt: skip
     assert code == 0, err  # 14 -> 9 is 36 %, under the 50 % threshold
     doc = json.loads(out)
     steps = next(c for c in doc["changes"] if c["figure"] == "optimal_steps")
     assert (steps["level"], steps["old"], steps["new"], steps["delta"]) == ("cam.yaml", 14, 9, -5)
     assert steps["beyond_noise"] is True
     assert doc["changed"] == ["cam.yaml"]
-    code, _, err = run_cli(
-        capsys, "batch", levels, *FAST, "--baseline", old, "--fail-on", "optimal_steps>30%"
-    )
+    code, _, err = cli("batch", levels, *FAST, "--baseline", old, "--fail-on", "optimal_steps>30%")
     assert code == 1
     assert "cam.yaml: --fail-on optimal_steps>30%: optimal_steps 14 → 9 (-5 (-36%))" in err
-    code, _, _ = run_cli(
-        capsys, "batch", levels, *FAST, "--baseline", old, "--fail-on", "optimal_steps>5"
-    )
+    code, _, _ = cli("batch", levels, *FAST, "--baseline", old, "--fail-on", "optimal_steps>5")
     assert code == 0  # 5 steps is not more than 5
 
 
-def test_added_and_removed_levels_are_reported(levels, tmp_path, capsys):
-    old = _baseline(capsys, levels, tmp_path)
+def test_added_and_removed_levels_are_reported(levels, tmp_path, cli):
+    old = _baseline(cli, levels, tmp_path)
     (levels / "cam.yaml").rename(levels / "cam2.yaml")
-    code, out, _ = run_cli(capsys, "batch", levels, *FAST, "--baseline", old, "--format", "csv")
+    code, out, _ = cli("batch", levels, *FAST, "--baseline", old, "--format", "csv")
     assert code == 0
     lines = out.splitlines()
     assert lines[0] == "level,figure,old,new,change,beyond noise"
@@ -206,14 +189,14 @@ def test_a_figure_is_compared_only_when_both_batches_measured_it():
     assert doc.notes and "differ in methods" in doc.notes[0]
 
 
-def test_bad_baseline_and_fail_on_without_baseline_are_user_errors(levels, tmp_path, capsys):
-    code, _, err = run_cli(capsys, "batch", levels, *FAST, "--fail-on", "solvable")
+def test_bad_baseline_and_fail_on_without_baseline_are_user_errors(levels, tmp_path, cli):
+    code, _, err = cli("batch", levels, *FAST, "--fail-on", "solvable")
     assert code == 2 and "--fail-on needs --baseline" in err
     bogus = tmp_path / "bogus.json"
     bogus.write_text('{"rows": []}')
-    code, _, err = run_cli(capsys, "batch", levels, *FAST, "--baseline", bogus)
+    code, _, err = cli("batch", levels, *FAST, "--baseline", bogus)
     assert code == 2 and "not a stealthsim batch JSON" in err
-    code, _, err = run_cli(capsys, "batch", levels, *FAST, "--format", "html")
+    code, _, err = cli("batch", levels, *FAST, "--format", "html")
     assert code == 2 and "'html' is not one of 'table', 'csv', 'json', 'markdown'" in err
     assert len(err.strip().splitlines()) == 1
 

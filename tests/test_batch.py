@@ -20,7 +20,6 @@ from stealthsim.batch import (
     plan_jobs,
     run_batch,
 )
-from stealthsim.cli import main
 from stealthsim.errors import StealthsimError
 
 # A 12 x 5 room: a guard paces the top row and sees one row below it; the middle row is safe, so
@@ -73,20 +72,10 @@ def folder(tmp_path: Path) -> Path:
     return root
 
 
-def run_cli(capsys: pytest.CaptureFixture[str], *args: object) -> tuple[int, str, str]:
-    try:
-        main([str(a) for a in args])
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
-def test_invalid_file_is_reported_and_nothing_runs(folder, tmp_path, capsys, monkeypatch):
+def test_invalid_file_is_reported_and_nothing_runs(folder, tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
     junit = tmp_path / "report.xml"
-    code, _, err = run_cli(capsys, "batch", folder, *FAST, "--junit", junit, "-o", "r.json")
+    code, _, err = cli("batch", folder, *FAST, "--junit", junit, "-o", "r.json")
     assert code == 2
     assert f"{folder / 'broken.yaml'}:7: unknown key 'sped'" in err
     assert "nothing was run" in err
@@ -98,13 +87,11 @@ def test_invalid_file_is_reported_and_nothing_runs(folder, tmp_path, capsys, mon
     assert doc["ok"] is False and doc["counts"]["invalid_files"] == 1 and doc["levels"] == []
 
 
-def test_failing_expectation_exit_1_with_junit_and_json(folder, tmp_path, capsys, monkeypatch):
+def test_failing_expectation_exit_1_with_junit_and_json(folder, tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
     (folder / "broken.yaml").unlink()
     junit, report = tmp_path / "report.xml", tmp_path / "results.json"
-    code, _, err = run_cli(
-        capsys, "batch", folder, *FAST, "-j", "1", "--junit", junit, "-o", report
-    )
+    code, _, err = cli("batch", folder, *FAST, "-j", "1", "--junit", junit, "-o", report)
     assert code == 1
     hard = folder / "sub" / "hard.yaml"
     assert f"{hard}:14: optimal_steps = 9, expected within [20, 40]" in err  # the bound's line
@@ -143,14 +130,12 @@ def test_failing_expectation_exit_1_with_junit_and_json(folder, tmp_path, capsys
     assert (verdict["status"], verdict["measured"]) == ("fail", 9)
 
 
-def test_all_hold_exit_0_and_out_dir(tmp_path, capsys, monkeypatch):
+def test_all_hold_exit_0_and_out_dir(tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "levels").mkdir()
     (tmp_path / "levels" / "easy.yaml").write_text(room("easy", **PASSING))
     (tmp_path / "levels" / "plain.yaml").write_text(room("plain").replace("expect:\n", ""))
-    code, _, err = run_cli(
-        capsys, "batch", "levels", *FAST, "-j", "1", "--out", "out", "--junit", "r.xml"
-    )
+    code, _, err = cli("batch", "levels", *FAST, "-j", "1", "--out", "out", "--junit", "r.xml")
     assert code == 0, err
     assert "all 3 expectations hold" in err
     trajectories = json.loads((tmp_path / "out/easy/optimal.json").read_text())
@@ -199,13 +184,11 @@ def test_methods_and_options_are_checked():
         MethodOptions(runs=0).validate()
 
 
-def test_workers_1_and_2_give_identical_results(folder, tmp_path, capsys, monkeypatch):
+def test_workers_1_and_2_give_identical_results(folder, tmp_path, cli, monkeypatch):
     (folder / "broken.yaml").unlink()
     monkeypatch.chdir(tmp_path)
     for n in ("1", "2"):
-        code, _, err = run_cli(
-            capsys, "batch", folder, *FAST, "-j", n, "--no-cache", "-o", f"w{n}.json"
-        )
+        code, _, err = cli("batch", folder, *FAST, "-j", n, "--no-cache", "-o", f"w{n}.json")
         assert code == 1, err
     assert "2 local processes" in err
     one, two = Path("w1.json").read_bytes(), Path("w2.json").read_bytes()
@@ -260,7 +243,7 @@ def test_corrupt_cache_entry_is_a_miss(tmp_path):
     assert cache.get(key) == {"method": "optimal"}
 
 
-def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
+def test_qcon_with_a_trained_folder(tmp_path, cli, monkeypatch):
     from stealthsim import load_level
     from stealthsim.agent import QconModel, entry_phases, simulate
     from stealthsim.planners.search import entry_safety
@@ -269,7 +252,7 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     level = tmp_path / "easy.yaml"
     level.write_text(room("easy", **PASSING))
-    code, _, err = run_cli(capsys, "train", level, "--out", "agent", "--epochs", "30",
+    code, _, err = cli("train", level, "--out", "agent", "--epochs", "30",
                            "--time-samples", "100", "--hidden", "8", "--seeds", "2",
                            "--runs", "2")  # fmt: skip
     assert code == 0, err
@@ -283,7 +266,7 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     def batch(bound: str) -> tuple[int, dict, str]:
         extra = {"agent_success": bound, "safe_phases": f"{{min: {share}}}"}
         level.write_text(room("easy", **PASSING, **extra))
-        code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model", "agent",
+        code, _, err = cli("batch", level, *FAST, "-j", "1", "--model", "agent",
                                "-o", "r.json", "--out", "out")  # fmt: skip
         return code, json.loads(Path("r.json").read_text()), err
 
@@ -316,17 +299,17 @@ def test_qcon_with_a_trained_folder(tmp_path, capsys, monkeypatch):
     assert verdict["status"] == "fail" and "agent_success = " in err
 
     # one seed's model file: a single seed, labelled so
-    code, _, err = run_cli(capsys, "batch", level, *FAST, "-j", "1", "--model",
+    code, _, err = cli("batch", level, *FAST, "-j", "1", "--model",
                            "agent/seed-1/model.npz", "-o", "one.json")  # fmt: skip
     one = json.loads(Path("one.json").read_text())["levels"][0]["methods"]["qcon"]
     assert one["success"]["single_seed"] and one["success"]["per_seed"] == [sum(per_seed[1]) / 4]
 
     # a file that is not a model, a folder without models: one line, exit 2
     Path("bad.npz").write_text("nope")
-    code, _, err = run_cli(capsys, "batch", level, "--model", "bad.npz")
+    code, _, err = cli("batch", level, "--model", "bad.npz")
     assert code == 2 and len(err.strip().splitlines()) == 1 and "bad.npz" in err
     Path("empty").mkdir()
-    code, _, err = run_cli(capsys, "batch", level, "--model", "empty")
+    code, _, err = cli("batch", level, "--model", "empty")
     assert code == 2 and len(err.strip().splitlines()) == 1 and "no model.npz" in err
 
 
@@ -359,15 +342,15 @@ def test_safe_phases_expectation():
     assert v.status == "skip"
 
 
-def test_bad_invocations_are_one_line(tmp_path, capsys):
-    code, _, err = run_cli(capsys, "batch", tmp_path / "missing")
+def test_bad_invocations_are_one_line(tmp_path, cli):
+    code, _, err = cli("batch", tmp_path / "missing")
     assert code == 2 and "no such file or folder" in err and len(err.strip().splitlines()) == 1
     (tmp_path / "empty").mkdir()
-    code, _, err = run_cli(capsys, "batch", tmp_path / "empty")
+    code, _, err = cli("batch", tmp_path / "empty")
     assert code == 2 and "no level files" in err
     level = tmp_path / "x.yaml"
     level.write_text(textwrap.dedent(room("x", **PASSING)))
-    code, _, err = run_cli(capsys, "batch", level, "--workers", "0")
+    code, _, err = cli("batch", level, "--workers", "0")
     assert code == 2 and "--workers" in err
 
 
@@ -440,13 +423,13 @@ def test_every_expectation_key_is_checked_against_its_figure():
     assert [v.measured for v in verdicts] == [result[e.measured] for e in EXPECTATIONS]
 
 
-def test_the_rrt_budget_help_is_true(capsys):
+def test_the_rrt_budget_help_is_true(cli):
     from stealthsim.batch import BATCH_RRT_ITERATIONS
     from stealthsim.planners.rrt import RrtConfig
 
     assert MethodOptions().rrt_iterations == BATCH_RRT_ITERATIONS
     assert BATCH_RRT_ITERATIONS < RrtConfig().iterations  # a budget of its own, and smaller
-    code, out, _ = run_cli(capsys, "batch", "--help")
+    code, out, _ = cli("batch", "--help")
     assert code == 0
     text = " ".join(out.replace("│", " ").split())  # rich's box, wrapped at any width
     assert f"Default {BATCH_RRT_ITERATIONS:,}: batch's own budget" in text
@@ -454,7 +437,7 @@ def test_the_rrt_budget_help_is_true(capsys):
 
 
 def test_an_internal_error_is_a_junit_error_and_the_other_levels_still_run(
-    tmp_path, capsys, monkeypatch
+    tmp_path, cli, monkeypatch
 ):
     from stealthsim import methods as registry
 
@@ -472,10 +455,8 @@ def test_an_internal_error_is_a_junit_error_and_the_other_levels_still_run(
 
     monkeypatch.setattr(registry, "solve", buggy)
     junit, report = tmp_path / "report.xml", tmp_path / "results.json"
-    code, _, err = run_cli(
-        capsys, "batch", root, "--methods", "optimal", "-j", "1", "--junit", junit,
-        "-o", report,
-    )  # fmt: skip
+    code, _, err = cli("batch", root, "--methods", "optimal", "-j", "1", "--junit", junit,
+        "-o", report)  # fmt: skip
     assert code == 1
     assert "bad.yaml: internal error in optimal: ZeroDivisionError: a bug in one job" in err
     suite = ET.parse(junit).getroot()

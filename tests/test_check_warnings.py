@@ -11,7 +11,6 @@ from pathlib import Path
 import pytest
 
 import stealthsim
-from stealthsim.cli import main
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -29,21 +28,16 @@ goal: {at: [9.5, 7.5], radius: 1.0}
 WALL = "walls:\n  - rect: [4, 0, 1, 6]\n"
 
 
-def run(argv: list, capsys) -> tuple[int, str]:
-    """Run the console script in-process: exit code and stderr."""
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
-    captured = capsys.readouterr()
-    assert captured.out == "" and "Traceback" not in captured.err
-    return code, captured.err
+def check(cli, *args: object) -> tuple[int, str]:
+    """``stealthsim check ARGS``: exit code and stderr, after asserting stdout is empty."""
+    code, out, err = cli("check", *args)
+    assert out == "" and "Traceback" not in err
+    return code, err
 
 
-def warnings_of(path: Path, capsys) -> list[str]:
+def warnings_of(cli, path: Path) -> list[str]:
     """The check's lines that are not ``ok`` lines, after asserting that it passed."""
-    code, err = run(["check", path], capsys)
+    code, err = check(cli, path)
     assert code == 0, err  # a warning never fails the check
     return [line for line in err.splitlines() if not line.startswith("ok ")]
 
@@ -118,18 +112,18 @@ CASES = [
 
 
 @pytest.mark.parametrize(("text", "expected"), [c[1:] for c in CASES], ids=[c[0] for c in CASES])
-def test_each_warning_on_its_line(write_level, capsys, text, expected):
+def test_each_warning_on_its_line(write_level, cli, text, expected):
     path = write_level(text)
-    assert warnings_of(path, capsys) == [f"{path}:{line}" for line in expected]
+    assert warnings_of(cli, path) == [f"{path}:{line}" for line in expected]
 
 
-def test_a_path_that_only_grazes_a_wall_corner_is_no_warning(write_level, capsys):
+def test_a_path_that_only_grazes_a_wall_corner_is_no_warning(write_level, cli):
     # through the wall's top-right corner (5, 6) diagonally: free cells on both sides of it
     path = write_level(BASE + WALL + "guards:\n  - path: [[3.5, 7.5], [6.5, 4.5]]\n    range: 2\n")
-    assert [line for line in warnings_of(path, capsys) if "warning" in line] == []
+    assert [line for line in warnings_of(cli, path) if "warning" in line] == []
     # one step lower and it cuts through the wall's top
     path = write_level(BASE + WALL + "guards:\n  - path: [[3.5, 6.5], [6.5, 3.5]]\n    range: 2\n")
-    assert [line for line in warnings_of(path, capsys) if "warning" in line] == [
+    assert [line for line in warnings_of(cli, path) if "warning" in line] == [
         f"{path}:10: warning: guards[0] walks through a wall between waypoint 0 [3.5, 6.5] and "
         "waypoint 1 [6.5, 3.5], entering it at [4.00, 6.00]"
     ]
@@ -141,39 +135,39 @@ def test_a_warning_never_stops_a_compile(write_level):
     assert world.walls[3, 4] and world.n_enemies == 1
 
 
-def test_warnings_come_in_line_order(write_level, capsys):
+def test_warnings_come_in_line_order(write_level, cli):
     # the camera warning (line 10) and the waypoint warning (line 14), in file order
     path = write_level(
         BASE + WALL + "cameras:\n  - at: [4.5, 2.5]\n    heading: 0\n"
         "guards:\n  - path: [[4.5, 1.5]]\n    heading: 0\n"
     )
-    lines = warnings_of(path, capsys)
+    lines = warnings_of(cli, path)
     assert [line.split(":")[-3] for line in lines] == ["10", "13"]
 
 
-def test_strict_makes_warnings_errors(write_level, capsys):
+def test_strict_makes_warnings_errors(write_level, cli):
     warned = write_level(CASES[3][1], name="warned.yaml")
     clean = write_level(CASES[-1][1], name="clean.yaml")
-    code, err = run(["check", "--strict", warned, clean], capsys)
+    code, err = check(cli, "--strict", warned, clean)
     assert code == 2
     lines = err.splitlines()
     assert f"{warned}:10: warning: cameras[0] at [4.5, 2.5] is inside a wall cell" in lines
     assert not any(line.startswith(f"ok {warned}") for line in lines)  # not ok when strict
     assert any(line.startswith(f"ok {clean}") for line in lines)
-    code, err = run(["check", "--strict", "--quiet", clean], capsys)
+    code, err = check(cli, "--strict", "--quiet", clean)
     assert code == 0 and err == ""
 
 
-def test_strict_counts_the_horizon_warning_too(write_level, capsys):
+def test_strict_counts_the_horizon_warning_too(write_level, cli):
     slow = "guards:\n  - path: [[1.5, 5.5], [8.5, 5.5]]\n    speed: 0.5\n    mode: pingpong\n"
     path = write_level(BASE.replace("24", "20") + slow)
-    code, err = run(["check", "--strict", path], capsys)
+    code, err = check(cli, "--strict", path)
     assert code == 2 and err.splitlines() == [
         f"{path}:4: warning: horizon 20 is shorter than the enemies' common period 28 steps; "
         "compiled to 28 steps so that every step is exact"
     ]
 
 
-def test_shipped_levels_are_warning_free_even_strict(capsys):
-    code, err = run(["check", "--strict", "--quiet", REPO / "levels"], capsys)
+def test_shipped_levels_are_warning_free_even_strict(cli):
+    code, err = check(cli, "--strict", "--quiet", REPO / "levels")
     assert code == 0 and err == "", err

@@ -18,7 +18,6 @@ import numpy as np
 import pytest
 
 import stealthsim
-from stealthsim.cli import main
 from stealthsim.cli.app import app
 from stealthsim.level import level_json_schema
 
@@ -35,17 +34,6 @@ horizon: 20
 start: {at: [0.5, 0.5], heading: east}
 goal: {at: [9.5, 7.5], radius: 1.0}
 """
-
-
-def run(argv: list[str], capsys) -> tuple[int, str, str]:
-    """Run the console script in-process: exit code, stdout, stderr."""
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 def problem_lines(path: Path, stderr: str) -> list[tuple[int, str]]:
@@ -288,9 +276,9 @@ BAD = [
 
 
 @pytest.mark.parametrize(("text", "expected"), [c[1:] for c in BAD], ids=[c[0] for c in BAD])
-def test_check_reports_each_problem_on_its_line(write_level, capsys, text, expected):
+def test_check_reports_each_problem_on_its_line(write_level, cli, text, expected):
     path = write_level(text)
-    code, out, err = run(["check", path], capsys)
+    code, out, err = cli("check", path)
     assert code == 2
     assert out == ""
     got = problem_lines(path, err)
@@ -301,9 +289,9 @@ def test_check_reports_each_problem_on_its_line(write_level, capsys, text, expec
     assert all(1 <= line <= n_lines for line, _ in got)
 
 
-def test_compile_reports_the_same_problems(write_level, capsys, tmp_path):
+def test_compile_reports_the_same_problems(write_level, cli, tmp_path):
     path = write_level(BASE + camera("rnage: 3"))
-    code, _, err = run(["compile", path, "-o", tmp_path / "w.npz"], capsys)
+    code, _, err = cli("compile", path, "-o", tmp_path / "w.npz")
     assert code == 2
     assert problem_lines(path, err) == [
         (10, "unknown key 'rnage' in cameras[0]; did you mean 'range'?")
@@ -311,23 +299,23 @@ def test_compile_reports_the_same_problems(write_level, capsys, tmp_path):
     assert not (tmp_path / "w.npz").exists()
 
 
-def test_too_large_level_fails_fast(write_level, capsys):
+def test_too_large_level_fails_fast(write_level, cli):
     path = write_level(
         BASE.replace("[10, 8]", "[5000, 5000]").replace("horizon: 20", "horizon: 100000")
     )
     for command in (["check", path], ["compile", path, "-o", path.with_suffix(".npz")]):
         began = time.perf_counter()
-        code, _, err = run(command, capsys)
+        code, _, err = cli(*command)
         assert time.perf_counter() - began < 1.0
         assert code == 2
         ((line, message),) = problem_lines(path, err)
         assert line == 4 and "use horizon <= 42" in message  # a smaller horizon that fits
 
 
-def test_python_tag_is_never_executed(write_level, capsys, tmp_path):
+def test_python_tag_is_never_executed(write_level, cli, tmp_path):
     marker = tmp_path / "pwned"
     path = write_level(BASE + f"expect: !!python/object/apply:os.system ['touch {marker}']\n")
-    code, _, err = run(["check", path], capsys)
+    code, _, err = cli("check", path)
     assert code == 2 and len(problem_lines(path, err)) == 1
     assert not marker.exists()
 
@@ -348,34 +336,34 @@ def test_alias_bomb_errors_quickly(tmp_path):
     assert "too large" in message and 7 <= line <= len(lines)
 
 
-def test_missing_file(capsys, tmp_path):
+def test_missing_file(cli, tmp_path):
     path = tmp_path / "nope.yaml"
     for command in (["check", path], ["compile", path]):
-        code, _, err = run(command, capsys)
+        code, _, err = cli(*command)
         assert code == 2
         ((line, message),) = problem_lines(path, err)
         assert line == 1 and "no such file" in message
 
 
-def test_folder_given_to_compile(capsys, tmp_path):
-    code, _, err = run(["compile", tmp_path], capsys)
+def test_folder_given_to_compile(cli, tmp_path):
+    code, _, err = cli("compile", tmp_path)
     assert code == 2
     ((line, message),) = problem_lines(tmp_path, err)
     assert line == 1 and "folder" in message
 
 
-def test_folder_without_levels_given_to_check(capsys, tmp_path):
-    code, _, err = run(["check", tmp_path], capsys)
+def test_folder_without_levels_given_to_check(cli, tmp_path):
+    code, _, err = cli("check", tmp_path)
     assert code == 2
     ((line, message),) = problem_lines(tmp_path, err)
     assert line == 1 and "no level files" in message
 
 
-def test_check_reports_every_bad_file_and_passes_good_ones(write_level, capsys):
+def test_check_reports_every_bad_file_and_passes_good_ones(write_level, cli):
     good = write_level(BASE, name="good.yaml")
     bad1 = write_level(BASE.replace("horizon:", "horizn:"), name="bad1.yaml")
     bad2 = write_level(BASE + "walls:\n  - polygon: [[1, 1], [2, 2]]\n", name="bad2.yaml")
-    code, _, err = run(["check", bad1, good, bad2], capsys)
+    code, _, err = cli("check", bad1, good, bad2)
     assert code == 2
     lines = err.splitlines()
     assert any(line.startswith("ok ") and "good.yaml" in line for line in lines)
@@ -384,8 +372,8 @@ def test_check_reports_every_bad_file_and_passes_good_ones(write_level, capsys):
     assert "Traceback" not in err
 
 
-def test_check_quiet_prints_nothing_for_valid_levels(write_level, capsys):
-    code, out, err = run(["check", "--quiet", write_level(BASE)], capsys)
+def test_check_quiet_prints_nothing_for_valid_levels(write_level, cli):
+    code, out, err = cli("check", "--quiet", write_level(BASE))
     assert (code, out, err) == (0, "", "")
 
 
@@ -394,9 +382,9 @@ SLOW_GUARD = "guards:\n  - path: [[1.5, 5.5], [8.5, 5.5]]\n    speed: 0.5\n    m
 
 
 @pytest.mark.parametrize("quiet", [False, True], ids=["default", "quiet"])
-def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, capsys, quiet):
+def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, cli, quiet):
     path = write_level(BASE + SLOW_GUARD)
-    code, out, err = run(["check", *(["--quiet"] if quiet else []), path], capsys)
+    code, out, err = cli("check", *(["--quiet"] if quiet else []), path)
     assert code == 0 and out == ""  # a warning never fails the check
     warnings = [line for line in err.splitlines() if not line.startswith("ok ")]
     assert warnings == [
@@ -406,14 +394,14 @@ def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, capsys
     assert any(line.startswith("ok ") for line in err.splitlines()) is not quiet
     if not quiet:  # the ok line states the compiled horizon, as compile does
         assert any(line.startswith("ok ") and "T=28," in line for line in err.splitlines())
-    code, _, err = run(["check", write_level(BASE.replace("20", "28") + SLOW_GUARD)], capsys)
+    code, _, err = cli("check", write_level(BASE.replace("20", "28") + SLOW_GUARD))
     assert code == 0 and "warning" not in err and "note" not in err
 
 
-def test_check_still_reports_problems_beside_a_warning(write_level, capsys):
+def test_check_still_reports_problems_beside_a_warning(write_level, cli):
     good = write_level(BASE + SLOW_GUARD, name="warned.yaml")
     bad = write_level(BASE.replace("horizon:", "horizn:"), name="bad.yaml")
-    code, _, err = run(["check", good, bad], capsys)
+    code, _, err = cli("check", good, bad)
     assert code == 2
     lines = err.splitlines()
     assert f"{bad}:4: unknown key 'horizn'; did you mean 'horizon'?" in lines
@@ -421,24 +409,24 @@ def test_check_still_reports_problems_beside_a_warning(write_level, capsys):
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=[str(p.relative_to(REPO)) for p in SHIPPED])
-def test_every_shipped_level_passes_check(path, capsys):
-    code, _, err = run(["check", path], capsys)
+def test_every_shipped_level_passes_check(path, cli):
+    code, _, err = cli("check", path)
     assert code == 0, err
     assert "Traceback" not in err and "ok" in err
 
 
-def test_check_searches_a_folder(capsys):
+def test_check_searches_a_folder(cli):
     from stealthsim.level.files import find_level_files
 
-    code, _, err = run(["check", REPO / "levels"], capsys)
+    code, _, err = cli("check", REPO / "levels")
     assert code == 0, err
     everything = find_level_files([REPO / "levels"])  # the YAML levels and the Tiled samples
     assert len(everything) > len(SHIPPED)
     assert err.count("ok ") == len(everything)
 
 
-def test_shipped_levels_give_no_warning_or_note(capsys):
-    code, _, err = run(["check", REPO / "levels"], capsys)
+def test_shipped_levels_give_no_warning_or_note(cli):
+    code, _, err = cli("check", REPO / "levels")
     assert code == 0, err
     assert all(line.startswith("ok ") for line in err.splitlines()), err
 
@@ -455,10 +443,10 @@ def test_shipped_levels_say_what_they_test():
 # -- compile -------------------------------------------------------------------------------------
 
 
-def test_compile_writes_the_documented_arrays(write_level, capsys, tmp_path):
+def test_compile_writes_the_documented_arrays(write_level, cli, tmp_path):
     path = write_level(BASE + camera())
     target = tmp_path / "out" / "world.npz"
-    code, out, err = run(["compile", path, "-o", target], capsys)
+    code, out, err = cli("compile", path, "-o", target)
     assert code == 0, err
     assert out == "" and f"wrote {target}" in err
     with np.load(target, allow_pickle=False) as data:
@@ -476,16 +464,16 @@ def test_compile_writes_the_documented_arrays(write_level, capsys, tmp_path):
     assert meta["source_sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def test_compile_names_the_output_after_the_level(write_level, capsys, tmp_path, monkeypatch):
+def test_compile_names_the_output_after_the_level(write_level, cli, tmp_path, monkeypatch):
     path = write_level(BASE.replace("name: tiny", "name: my-level"))
     monkeypatch.chdir(tmp_path)
-    code, _, err = run(["compile", path], capsys)
+    code, _, err = cli("compile", path)
     assert code == 0, err
     assert (tmp_path / "my-level.npz").is_file()
 
 
-def test_compile_refuses_an_output_that_is_not_npz(write_level, capsys, tmp_path):
-    code, _, err = run(["compile", write_level(BASE), "-o", tmp_path / "w.txt"], capsys)
+def test_compile_refuses_an_output_that_is_not_npz(write_level, cli, tmp_path):
+    code, _, err = cli("compile", write_level(BASE), "-o", tmp_path / "w.txt")
     assert code == 2
     assert "Traceback" not in err and ".npz" in err and len(err.splitlines()) == 1
     assert not (tmp_path / "w.txt").exists()
@@ -496,8 +484,8 @@ def test_compile_refuses_an_output_that_is_not_npz(write_level, capsys, tmp_path
 TOP_KEYS = set("version name size horizon start goal walls cameras guards expect".split())
 
 
-def test_schema_prints_valid_json_with_every_top_level_key(capsys):
-    code, out, err = run(["schema"], capsys)
+def test_schema_prints_valid_json_with_every_top_level_key(cli):
+    code, out, err = cli("schema")
     assert code == 0, err
     schema = json.loads(out)
     assert TOP_KEYS <= set(schema["properties"])
@@ -513,8 +501,8 @@ def test_schema_uses_the_yaml_key_names():
         assert field not in text
 
 
-def test_schema_to_a_file(capsys, tmp_path):
-    code, out, _ = run(["schema", "-o", tmp_path / "s.json"], capsys)
+def test_schema_to_a_file(cli, tmp_path):
+    code, out, _ = cli("schema", "-o", tmp_path / "s.json")
     assert code == 0 and out == ""
     assert json.loads((tmp_path / "s.json").read_text()) == level_json_schema()
 
@@ -524,14 +512,14 @@ def test_shipped_schema_file_is_current():
     assert json.loads(shipped.read_text()) == level_json_schema()
 
 
-def test_version(capsys):
-    code, out, _ = run(["--version"], capsys)
+def test_version(cli):
+    code, out, _ = cli("--version")
     assert code == 0
     assert out.strip() == f"stealthsim {stealthsim.__version__}"
 
 
-def test_help_lists_every_command(capsys):
-    code, out, _ = run(["--help"], capsys)
+def test_help_lists_every_command(cli):
+    code, out, _ = cli("--help")
     assert code == 0
     names = {c.name or c.callback.__name__.replace("_", "-") for c in app.registered_commands}
     names |= {g.name for g in app.registered_groups}
@@ -551,8 +539,8 @@ def test_console_script_runs():
 
 
 @pytest.mark.parametrize("argv", [[], ["check"], ["check", "--bogus", "x.yaml"]])
-def test_usage_errors_exit_2_without_traceback(capsys, argv):
-    code, _, err = run(argv, capsys)
+def test_usage_errors_exit_2_without_traceback(cli, argv):
+    code, _, err = cli(*argv)
     assert code == 2 and "Traceback" not in err
 
 
@@ -567,35 +555,35 @@ def test_usage_errors_exit_2_without_traceback(capsys, argv):
         (["frobnicate"], "No such command"),
     ],
 )
-def test_usage_errors_are_one_error_line(capsys, argv, message):
+def test_usage_errors_are_one_error_line(cli, argv, message):
     """Not typer's framed box: one ``error:`` line like every other user mistake."""
-    code, out, err = run(argv, capsys)
+    code, out, err = cli(*argv)
     assert code == 2 and out == ""
     (line,) = err.strip().splitlines()
     assert line.startswith("error: ") and message in line
 
 
-def test_a_tab_in_the_indentation_is_named(write_level, capsys):
+def test_a_tab_in_the_indentation_is_named(write_level, cli):
     path = write_level(BASE.replace("start: {", "start:\n\tat: [0.5, 0.5]\nx: {"))
-    code, _, err = run(["check", path], capsys)
+    code, _, err = cli("check", path)
     assert code == 2
     assert problem_lines(path, err) == [
         (6, "YAML syntax error: a tab character; YAML indents with spaces only")
     ]
 
 
-def test_a_compiled_world_is_not_a_level_file(write_level, capsys, tmp_path):
+def test_a_compiled_world_is_not_a_level_file(write_level, cli, tmp_path):
     level = write_level(BASE)
     world = tmp_path / "tiny.npz"
-    assert run(["compile", level, "-o", world], capsys)[0] == 0
-    code, _, err = run(["check", world], capsys)
+    assert cli("compile", level, "-o", world)[0] == 0
+    code, _, err = cli("check", world)
     assert code == 2
     assert problem_lines(world, err) == [
         (1, "a compiled world (.npz) or other archive, not a level file")
     ]
 
 
-def test_outputs_onto_a_folder_or_under_a_file_are_one_line(write_level, capsys, tmp_path):
+def test_outputs_onto_a_folder_or_under_a_file_are_one_line(write_level, cli, tmp_path):
     level = write_level(BASE)
     (tmp_path / "out.npz").mkdir()
     (tmp_path / "file").write_text("")
@@ -603,15 +591,15 @@ def test_outputs_onto_a_folder_or_under_a_file_are_one_line(write_level, capsys,
         (["compile", level, "-o", tmp_path / "out.npz"], "is a directory"),
         (["schema", "-o", tmp_path / "file" / "s.json"], "file is a file, not a folder"),
     ]:
-        code, _, err = run(argv, capsys)
+        code, _, err = cli(*argv)
         assert code == 2 and err.count("\n") == 1 and message in err, err
 
 
-def test_a_path_with_a_space_keeps_the_file_line_format(tmp_path, capsys):
+def test_a_path_with_a_space_keeps_the_file_line_format(tmp_path, cli):
     folder = tmp_path / "my levels"
     folder.mkdir()
     path = folder / "a.yaml"
     path.write_text(BASE.replace("horizon:", "horizn:"))
-    code, _, err = run(["check", path], capsys)
+    code, _, err = cli("check", path)
     assert code == 2
     assert problem_lines(path, err) == [(4, "unknown key 'horizn'; did you mean 'horizon'?")]

@@ -12,7 +12,6 @@ from typing import Any
 import pytest
 import typer.main
 
-from stealthsim.cli import main
 from stealthsim.cli.app import app
 from stealthsim.cli.options import Column, Format, emit, resolve_format
 from stealthsim.errors import StealthsimError
@@ -179,12 +178,9 @@ def two_levels(write_level):
 
 
 @pytest.mark.parametrize("fmt", ["table", "csv", "json", "markdown"])
-def test_solve_prints_every_format_on_stdout(two_levels, fmt, capsys):
-    with pytest.raises(SystemExit) as exit_info:
-        main(["solve", *map(str, two_levels), "--format", fmt])
-        raise SystemExit(0)
-    assert exit_info.value.code == 0
-    out, _ = capsys.readouterr()
+def test_solve_prints_every_format_on_stdout(two_levels, fmt, cli):
+    code, out, _ = cli("solve", *two_levels, "--format", fmt)
+    assert code == 0
     if fmt == "csv":
         rows = list(csv.DictReader(io.StringIO(out)))
         assert [r["level"] for r in rows] == ["one", "two"]
@@ -199,8 +195,7 @@ def test_solve_prints_every_format_on_stdout(two_levels, fmt, capsys):
         assert "optimal steps" in out and "one" in out and "two" in out
 
 
-def test_json_with_another_format_is_one_line_exit_2(two_levels, capsys):
-    with pytest.raises(SystemExit) as exit_info:
-        main(["solve", str(two_levels[0]), "--json", "--format", "csv"])
-    assert exit_info.value.code == 2
-    assert capsys.readouterr().err.strip().count("\n") == 0
+def test_json_with_another_format_is_one_line_exit_2(two_levels, cli):
+    code, _, err = cli("solve", two_levels[0], "--json", "--format", "csv")
+    assert code == 2
+    assert err.strip().count("\n") == 0

@@ -11,8 +11,6 @@ import numpy as np
 import pytest
 from conftest import grid_world
 
-from stealthsim.cli import main
-
 TINY_HALL = """
 version: 1
 name: tiny-hall
@@ -38,16 +36,6 @@ def _own_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("STEALTHSIM_CACHE_DIR", str(tmp_path / "cache"))
 
 
-def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    try:
-        main(argv)
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
 @pytest.fixture
 def hall(write_level) -> Path:  # noqa: ANN001
     return write_level(TINY_HALL, "tiny-hall.yaml")
@@ -68,8 +56,8 @@ def sealed(tmp_path: Path) -> Path:
     return path
 
 
-def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, capsys) -> None:  # noqa: ANN001
-    code, stdout, _ = run(["solve", str(hall), str(sealed), "--json"], capsys)
+def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, cli) -> None:  # noqa: ANN001
+    code, stdout, _ = cli("solve", str(hall), str(sealed), "--json")
     assert code == 0
     lines = [json.loads(line) for line in stdout.splitlines()]
     assert [row["level"] for row in lines] == ["tiny-hall", "sealed"]
@@ -85,18 +73,18 @@ def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, capsys) -> 
     assert unsolved["trajectory"]["reason"] == "no_path"
 
 
-def test_solve_table_is_the_result_on_stdout_at_full_width(hall: Path, capsys) -> None:  # noqa: ANN001
+def test_solve_table_is_the_result_on_stdout_at_full_width(hall: Path, cli) -> None:  # noqa: ANN001
     # results go to stdout (`stealthsim solve levels > f` keeps them), at full width when
     # stdout is not a terminal: no cell cut short, no ANSI codes
-    code, stdout, stderr = run(["solve", str(hall)], capsys)
+    code, stdout, stderr = cli("solve", str(hall))
     assert code == 0 and "tiny-hall" in stdout and "yes" in stdout
     assert "…" not in stdout and "\x1b[" not in stdout
     assert "tiny-hall" not in stderr
 
 
-def test_solve_out_writes_path_and_safe_region(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_solve_out_writes_path_and_safe_region(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     out = tmp_path / "solved"
-    code, stdout, _ = run(["solve", str(hall), "--json", "--out", str(out)], capsys)
+    code, stdout, _ = cli("solve", str(hall), "--json", "--out", str(out))
     assert code == 0
     row = json.loads(stdout)
     trajectory = json.loads((out / "tiny-hall.optimal.json").read_text())
@@ -122,10 +110,10 @@ def test_bad_level_path_is_exit_2_without_traceback(tmp_path: Path) -> None:
     assert proc.stdout == ""
 
 
-def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_compare_with_rrt(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     out = tmp_path / "cmp"
     argv = ["compare", str(hall), "--rrt", "--no-qcon", "--runs", "4", "--seed", "3", "--no-plot"]
-    code, stdout, stderr = run([*argv, "--out", str(out)], capsys)
+    code, stdout, stderr = cli(*argv, "--out", str(out))
     assert code == 0, stderr
     report = json.loads((out / "compare.json").read_text())
     assert report["level"] == "tiny-hall" and report["solvable"] is True
@@ -161,38 +149,38 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: 
         assert saved == [{k: v for k, v in t.items() if k != "metrics"}
                          for t in report["methods"][method]["trajectories"]]  # fmt: skip
     for source in (out / "compare.json", out / "rrt" / "trajectories.json"):
-        code, stats_out, stderr = run(["stats", str(source), "-l", str(hall), "--json"], capsys)
+        code, stats_out, stderr = cli("stats", str(source), "-l", str(hall), "--json")
         assert code == 0, stderr
         doc = json.loads(stats_out)
         assert len(doc["rows"]) == (5 if source.name == "compare.json" else 4)
         by = doc["by_method"]["rrt"]
         assert by["mean_steps_all"] == pytest.approx(rrt["mean_steps_all"])
     # Same seeds, same answer.
-    code, _, _ = run([*argv, "--out", str(tmp_path / "again")], capsys)
+    code, _, _ = cli(*argv, "--out", str(tmp_path / "again"))
     again = json.loads((tmp_path / "again" / "compare.json").read_text())
     for key in ("trajectories", "mean_danger_all", "mean_steps_success", "success_rate"):
         assert again["methods"]["rrt"][key] == rrt[key]
 
 
-def test_compare_rejects_model_and_train_together(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_compare_rejects_model_and_train_together(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     argv = ["compare", str(hall), "--model", "m.npz", "--train", str(hall), "--out", str(tmp_path)]
-    code, _, stderr = run(argv, capsys)
+    code, _, stderr = cli(*argv)
     assert code == 2 and "either --model or --train" in stderr
 
 
-def test_compare_bad_rrt_flag_is_a_user_error(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_compare_bad_rrt_flag_is_a_user_error(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     argv = ["compare", str(hall), "--rrt", "--no-qcon", "--goal-bias", "2", "--out", str(tmp_path)]
-    code, _, stderr = run(argv, capsys)
+    code, _, stderr = cli(*argv)
     assert code == 2 and "goal bias" in stderr
 
 
-def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     pytest.importorskip("stealthsim.agent")
     pytest.importorskip("stealthsim.render")
     out = tmp_path / "cmp"
     argv = ["compare", str(hall), "--rrt", "--runs", "2", "--epochs", "20", "--seeds", "1",
             "--out", str(out)]  # fmt: skip
-    code, stdout, stderr = run(argv, capsys)
+    code, stdout, stderr = cli(*argv)
     assert code == 0, stderr
     report = json.loads((out / "compare.json").read_text())
     qcon = report["methods"]["qcon"]
@@ -220,40 +208,40 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, capsys) -> 
         "--out",
         str(again),
     ]
-    code, _, stderr = run(argv, capsys)
+    code, _, stderr = cli(*argv)
     assert code == 0, stderr
     replayed = json.loads((again / "compare.json").read_text())["methods"]["qcon"]
     assert replayed["trajectories"] == qcon["trajectories"]
     assert replayed["model"] == str(out / "agent" / "model.npz")
 
 
-def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     base = ["compare", str(hall), "--runs", "2", "--epochs", "10", "--seeds", "1", "--no-plot"]
-    code, _, stderr = run([*base, "--out", str(tmp_path / "a")], capsys)
+    code, _, stderr = cli(*base, "--out", str(tmp_path / "a"))
     assert code == 0, stderr and "trained earlier" not in stderr
     first = json.loads((tmp_path / "a" / "compare.json").read_text())["methods"]["qcon"]
     assert "cached" not in first
     models = list((tmp_path / "cache" / "models").glob("*/model.npz"))
     assert len(models) == 1
     # the same levels and options: no training, the same model and the same runs
-    code, _, stderr = run([*base, "--out", str(tmp_path / "b")], capsys)
+    code, _, stderr = cli(*base, "--out", str(tmp_path / "b"))
     assert code == 0 and "trained earlier" in stderr, stderr
     second = json.loads((tmp_path / "b" / "compare.json").read_text())["methods"]["qcon"]
     assert second["cached"] is True and second["trajectories"] == first["trajectories"]
     assert (tmp_path / "b" / "agent" / "model.npz").read_bytes() == models[0].read_bytes()
     # other options, or an edited level, train again
-    code, _, stderr = run([*base, "--seed", "1", "--out", str(tmp_path / "c")], capsys)
+    code, _, stderr = cli(*base, "--seed", "1", "--out", str(tmp_path / "c"))
     assert code == 0 and "trained earlier" not in stderr
     hall.write_text(hall.read_text() + "\n# edited\n")
-    code, _, stderr = run([*base, "--out", str(tmp_path / "d")], capsys)
+    code, _, stderr = cli(*base, "--out", str(tmp_path / "d"))
     assert code == 0 and "trained earlier" not in stderr
     assert len(list((tmp_path / "cache" / "models").glob("*/model.npz"))) == 3
-    code, _, stderr = run([*base, "--no-cache", "--out", str(tmp_path / "e")], capsys)
+    code, _, stderr = cli(*base, "--no-cache", "--out", str(tmp_path / "e"))
     assert code == 0 and "trained earlier" not in stderr
     assert len(list((tmp_path / "cache" / "models").iterdir())) == 3
 
 
-def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa: ANN001
+def test_compare_over_seeds(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
     from stealthsim import load_level
     from stealthsim.agent import entry_phases
     from stealthsim.planners.search import entry_safety
@@ -261,7 +249,7 @@ def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa
     out = tmp_path / "cmp"
     argv = ["compare", str(hall), "--runs", "4", "--epochs", "10", "--seeds", "2", "--seed", "5",
             "--no-plot", "--out", str(out)]  # fmt: skip
-    code, stdout, stderr = run(argv, capsys)
+    code, stdout, stderr = cli(*argv)
     assert code == 0, stderr
     qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
     assert [m["seed"] for m in qcon["models"]] == [5, 6]
@@ -274,21 +262,21 @@ def test_compare_over_seeds(hall: Path, tmp_path: Path, capsys) -> None:  # noqa
     assert (out / "agent/seed-5/model.npz").is_file() and (out / "agent/seed-6/model.npz").is_file()
     assert "2 seeds" in stdout and "over 2 seeds x 4 phases" in stdout
     # the training folder replays every seed again
-    code, _, stderr = run(["compare", str(hall), "--model", str(out / "agent"), "--runs", "4",
-                           "--no-plot", "--out", str(tmp_path / "again")], capsys)  # fmt: skip
+    code, _, stderr = cli("compare", str(hall), "--model", str(out / "agent"), "--runs", "4",
+                           "--no-plot", "--out", str(tmp_path / "again"))  # fmt: skip
     assert code == 0, stderr
     again = json.loads((tmp_path / "again/compare.json").read_text())["methods"]["qcon"]
     assert again["trajectories"] == qcon["trajectories"] and again["success"] == success
     # --seeds belongs to training
-    code, _, stderr = run(["compare", str(hall), "--model", str(out / "agent"), "--seeds", "2",
-                           "--out", str(tmp_path / "x")], capsys)  # fmt: skip
+    code, _, stderr = cli("compare", str(hall), "--model", str(out / "agent"), "--seeds", "2",
+                           "--out", str(tmp_path / "x"))  # fmt: skip
     assert code == 2 and "not with --model" in stderr
 
 
-def test_compare_help_states_the_planner_defaults(capsys) -> None:  # noqa: ANN001
+def test_compare_help_states_the_planner_defaults(cli) -> None:  # noqa: ANN001
     from stealthsim.methods import RrtOptions
 
-    code, out, _ = run(["compare", "--help"], capsys)
+    code, out, _ = cli("compare", "--help")
     assert code == 0
     text = " ".join(out.replace("│", " ").split())
     defaults = RrtOptions()

@@ -20,7 +20,6 @@ from stealthsim.batch import (  # noqa: E402
     load_levels,
     run_batch,
 )
-from stealthsim.cli import main  # noqa: E402
 from stealthsim.errors import StealthsimError  # noqa: E402
 
 LEVEL = """\
@@ -126,18 +125,13 @@ def _tasks_taken_back(dask_scheduler) -> int:
     return sum(1 for n in runs.values() if n > 1)
 
 
-def test_cli_scheduler_local(levels, tmp_path, capsys, monkeypatch):
+def test_cli_scheduler_local(levels, tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
     argv = [
         "batch", str(levels), "--runs", "2", "--rrt-iterations", "400", "--no-cache",
         "--scheduler", "local", "--workers", "1", "-o", "r.json",
     ]  # fmt: skip
-    try:
-        main(argv)
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    err = capsys.readouterr().err
+    code, _, err = cli(*argv)
     assert code == 0, err
     assert "Dask local cluster, 1 workers" in err
     doc = json.loads(Path("r.json").read_text())

@@ -10,7 +10,6 @@ import pytest
 from PIL import Image
 
 import stealthsim
-from stealthsim.cli import main
 from stealthsim.diff import changed_cells
 
 BEFORE = """\
@@ -36,16 +35,6 @@ AFTER = (
 )  # fmt: skip
 
 
-def run_cli(capsys: pytest.CaptureFixture[str], *args: object) -> tuple[int, str, str]:
-    try:
-        main([str(a) for a in args])
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
 @pytest.fixture
 def versions(tmp_path: Path) -> tuple[Path, Path]:
     (tmp_path / "old").mkdir()
@@ -67,12 +56,10 @@ def test_changed_cells(versions):
     assert not any(m.any() for m in changed_cells(old, old).values())
 
 
-def test_diff_writes_its_picture_and_its_table(versions, tmp_path, capsys):
+def test_diff_writes_its_picture_and_its_table(versions, tmp_path, cli):
     out = tmp_path / "diff-out"
-    code, stdout, err = run_cli(
-        capsys, "diff", *versions, "--out", out, "--methods", "optimal", "--no-cache",
-        "--format", "markdown",
-    )  # fmt: skip
+    code, stdout, err = cli("diff", *versions, "--out", out, "--methods", "optimal", "--no-cache",
+        "--format", "markdown")  # fmt: skip
     assert code == 0, err
     assert sorted(p.name for p in out.iterdir()) == ["diff.json", "diff.md", "diff.png"]
     assert stdout == (out / "diff.md").read_text()
@@ -100,19 +87,15 @@ def test_diff_writes_its_picture_and_its_table(versions, tmp_path, capsys):
     assert left.sum() > 100 and right.sum() > 100  # the added walls are marked on both sides
 
 
-def test_diff_json_flag_and_a_broken_version(versions, tmp_path, capsys):
+def test_diff_json_flag_and_a_broken_version(versions, tmp_path, cli):
     old, new = versions
-    code, stdout, _ = run_cli(
-        capsys, "diff", old, old, "--out", tmp_path / "same", "--methods", "optimal",
-        "--no-cache", "--json",
-    )  # fmt: skip
+    code, stdout, _ = cli("diff", old, old, "--out", tmp_path / "same", "--methods", "optimal",
+        "--no-cache", "--json")  # fmt: skip
     assert code == 0
     doc = json.loads(stdout)
     assert doc["comparison"]["changes"] == [] and doc["cells"]["walls_added"] == []
     new.write_text(AFTER.replace("range: 2.5", "range: -1"))
-    code, _, err = run_cli(
-        capsys, "diff", old, new, "--out", tmp_path / "x", "--methods", "optimal"
-    )
+    code, _, err = cli("diff", old, new, "--out", tmp_path / "x", "--methods", "optimal")
     assert code == 2
     assert f"{new}:" in err and "range" in err
     assert not (tmp_path / "x").exists()

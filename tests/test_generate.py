@@ -14,12 +14,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from typer.testing import CliRunner
 
 import stealthsim
 from stealthsim.agent.replay import entry_phases
-from stealthsim.cli import main
-from stealthsim.cli.app import app
 from stealthsim.errors import LevelError, StealthsimError
 from stealthsim.level.generate import (
     MAX_PERIOD,
@@ -37,21 +34,10 @@ from stealthsim.world import GUARD, check_file, check_source
 from stealthsim.world.enemies import common_period
 
 
-def run(argv: list[str], capsys) -> tuple[int, str, str]:
-    """Run the console script in-process (user errors become exit 2): code, stdout, stderr."""
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
-def generate_cli(out: Path, *args: str) -> list[Path]:
+def generate_cli(cli, out: Path, *args: str) -> list[Path]:
     """``stealthsim generate --out OUT ARGS`` through typer's runner; the files written."""
-    result = CliRunner().invoke(app, ["generate", "--out", str(out), *args], catch_exceptions=False)
-    assert result.exit_code == 0, result.output
+    result = cli("generate", "--out", out, *args)
+    assert result.code == 0, result.stdout + result.stderr
     return sorted(out.glob("*.yaml"))
 
 
@@ -129,22 +115,22 @@ def test_200_seeds_give_valid_solvable_distinct_levels(tmp_path):
 # -- determinism ----------------------------------------------------------------------------------
 
 
-def test_the_same_seed_writes_byte_identical_files_and_another_seed_others(tmp_path):
+def test_the_same_seed_writes_byte_identical_files_and_another_seed_others(tmp_path, cli):
     args = ["--count", "6", "--seed", "7", "--size", "20", "16"]
-    first = generate_cli(tmp_path / "a", *args)
-    second = generate_cli(tmp_path / "b", *args)
+    first = generate_cli(cli, tmp_path / "a", *args)
+    second = generate_cli(cli, tmp_path / "b", *args)
     assert [p.name for p in first] == [p.name for p in second]
     assert len(first) == 6
     assert all(a.read_bytes() == b.read_bytes() for a, b in zip(first, second, strict=True))
 
-    other = generate_cli(tmp_path / "c", "--count", "6", "--seed", "8", "--size", "20", "16")
+    other = generate_cli(cli, tmp_path / "c", "--count", "6", "--seed", "8", "--size", "20", "16")
     assert {p.name for p in other}.isdisjoint(p.name for p in first)  # the seed is in the name
     assert {body(p.read_text()) for p in other}.isdisjoint(body(p.read_text()) for p in first)
 
 
-def test_a_level_does_not_depend_on_count_or_on_other_levels(tmp_path):
-    few = generate_cli(tmp_path / "few", "--count", "2", "--seed", "3")
-    many = generate_cli(tmp_path / "many", "--count", "4", "--seed", "3")
+def test_a_level_does_not_depend_on_count_or_on_other_levels(tmp_path, cli):
+    few = generate_cli(cli, tmp_path / "few", "--count", "2", "--seed", "3")
+    many = generate_cli(cli, tmp_path / "many", "--count", "4", "--seed", "3")
     assert len(few) == 2 and len(many) == 4
     for path in few:  # gen-rooms-s3-000, gen-hall-s3-001
         assert path.read_bytes() == (tmp_path / "many" / path.name).read_bytes()
@@ -154,9 +140,9 @@ def test_a_level_does_not_depend_on_count_or_on_other_levels(tmp_path):
     ).text
 
 
-def test_the_header_says_how_to_make_it_again(tmp_path):
+def test_the_header_says_how_to_make_it_again(tmp_path, cli):
     (path,) = generate_cli(
-        tmp_path, "--count", "1", "--seed", "11", "--style", "maze", "--guards", "1:1"
+        cli, tmp_path, "--count", "1", "--seed", "11", "--style", "maze", "--guards", "1:1"
     )
     assert path.name == "gen-maze-s11-000.yaml"
     head = path.read_text().split("version: 1")[0]
@@ -171,9 +157,9 @@ def test_the_header_says_how_to_make_it_again(tmp_path):
 
 
 @pytest.mark.parametrize("style", STYLES)
-def test_each_style_respects_size_and_enemy_counts(tmp_path, style):
+def test_each_style_respects_size_and_enemy_counts(tmp_path, style, cli):
     paths = generate_cli(
-        tmp_path, "--count", "4", "--seed", "5", "--style", style,
+        cli, tmp_path, "--count", "4", "--seed", "5", "--style", style,
         "--size", "22", "15", "--cameras", "1:2", "--guards", "0:2",
     )  # fmt: skip
     assert len(paths) == 4
@@ -185,8 +171,10 @@ def test_each_style_respects_size_and_enemy_counts(tmp_path, style):
         assert path.read_text().count(f"# Style {style}:") == 1
 
 
-def test_exact_counts_and_drawn_sizes(tmp_path):
-    paths = generate_cli(tmp_path, "--count", "6", "--seed", "1", "--cameras", "2", "--guards", "1")
+def test_exact_counts_and_drawn_sizes(tmp_path, cli):
+    paths = generate_cli(
+        cli, tmp_path, "--count", "6", "--seed", "1", "--cameras", "2", "--guards", "1"
+    )
     styles = []
     for path in paths:
         level = check_file(path)
@@ -196,26 +184,24 @@ def test_exact_counts_and_drawn_sizes(tmp_path):
     assert sorted(styles) == sorted(STYLES * 2)  # the default 'mix' takes the styles in turn
 
 
-def test_generated_levels_pass_stealthsim_check_without_warnings(tmp_path, capsys):
-    generate_cli(tmp_path, "--count", "3", "--seed", "9", "--size", "16", "12")
-    code, out, err = run(["check", tmp_path], capsys)
+def test_generated_levels_pass_stealthsim_check_without_warnings(tmp_path, cli):
+    generate_cli(cli, tmp_path, "--count", "3", "--seed", "9", "--size", "16", "12")
+    code, out, err = cli("check", tmp_path)
     assert code == 0, err
     assert err.count("ok ") == 3 and "warning" not in err and "note" not in err
 
 
-def test_an_existing_folder_keeps_the_files_it_does_not_write(tmp_path):
+def test_an_existing_folder_keeps_the_files_it_does_not_write(tmp_path, cli):
     keep = tmp_path / "mine.yaml"
     keep.write_text("# not a generated level\n")
     stale = tmp_path / "gen-rooms-s2-000.yaml"
     stale.write_text("stale\n")
-    result = CliRunner().invoke(
-        app, ["generate", "--out", str(tmp_path), "--count", "1", "--seed", "2"],
-        catch_exceptions=False,
-    )  # fmt: skip
-    assert result.exit_code == 0
+    result = cli("generate", "--out", tmp_path, "--count", "1", "--seed", "2")
+    assert result.code == 0
     assert keep.read_text() == "# not a generated level\n"
     assert stale.read_text().startswith("# yaml-language-server")
-    assert "replaced 1 existing" in result.output and "1 other level files" in result.output
+    output = result.stdout + result.stderr
+    assert "replaced 1 existing" in output and "1 other level files" in output
 
 
 @pytest.mark.parametrize(
@@ -234,28 +220,28 @@ def test_an_existing_folder_keeps_the_files_it_does_not_write(tmp_path):
         (["--seed", "-1"], "Invalid value for '--seed'"),
     ],
 )
-def test_bad_options_are_one_line_and_exit_2(tmp_path, capsys, args, message):
-    code, out, err = run(["generate", "--out", tmp_path / "out", *args], capsys)
+def test_bad_options_are_one_line_and_exit_2(tmp_path, cli, args, message):
+    code, out, err = cli("generate", "--out", tmp_path / "out", *args)
     assert code == 2 and out == ""
     (line,) = err.strip().splitlines()
     assert line.startswith("error: ") and message in line
     assert not (tmp_path / "out").exists()
 
 
-def test_an_out_that_is_a_file_is_one_line(tmp_path, capsys):
+def test_an_out_that_is_a_file_is_one_line(tmp_path, cli):
     (tmp_path / "file").write_text("")
-    code, _, err = run(["generate", "--out", tmp_path / "file", "--count", "1"], capsys)
+    code, _, err = cli("generate", "--out", tmp_path / "file", "--count", "1")
     assert code == 2
     (line,) = err.strip().splitlines()
     assert line.startswith("error: ") and "is a file" in line
 
 
-def test_an_impossible_request_is_a_one_line_error(tmp_path, capsys, monkeypatch):
+def test_an_impossible_request_is_a_one_line_error(tmp_path, cli, monkeypatch):
     import stealthsim.level.generate as gen
 
     monkeypatch.setattr(gen, "MAX_ATTEMPTS", 3)
     argv = ["generate", "--out", tmp_path, "--count", "1", "--style", "hall", "--size", "12", "12"]
-    code, _, err = run([*argv, "--guards", "12", "--cameras", "12", "--min-safe", "1"], capsys)
+    code, _, err = cli(*argv, "--guards", "12", "--cameras", "12", "--min-safe", "1")
     assert code == 2
     (line,) = err.strip().splitlines()
     assert "no 12x12 hall level with a safe share >= 1 in 3 attempts" in line
@@ -300,10 +286,10 @@ def test_safe_phases_is_an_expectation_within_0_and_1():
     ]
 
 
-def test_the_help_states_the_defaults_the_library_uses(capsys):
+def test_the_help_states_the_defaults_the_library_uses(cli):
     from stealthsim.level.generate import DEFAULT_CAMERAS, DEFAULT_GUARDS
 
-    code, out, _ = run(["generate", "--help"], capsys)
+    code, out, _ = cli("generate", "--help")
     assert code == 0
     text = " ".join(out.replace("│", " ").split())
     for option, defaults in (("Cameras", DEFAULT_CAMERAS), ("Guards", DEFAULT_GUARDS)):

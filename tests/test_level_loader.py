@@ -326,17 +326,14 @@ def test_non_utf8_points_at_the_line_of_the_bad_byte(tmp_path):
         (b"\x89PNG\r\n\x1a\n\x00\x00", "not UTF-8"),
     ],
 )
-def test_binary_data_is_one_problem_at_its_own_line(tmp_path, tail, message, capsys):
-    from stealthsim.cli import main
-
+def test_binary_data_is_one_problem_at_its_own_line(tmp_path, tail, message, cli):
     path = tmp_path / "binary.yaml"
     path.write_bytes(b"version: 1\nsize: [10, 8]\n" + tail)
     with pytest.raises(LevelError, match=message) as info:
         read_source(path)
     assert info.value.line == 3 and len(info.value.problems) == 1
-    with pytest.raises(SystemExit):
-        main(["check", str(path)])
-    err = capsys.readouterr().err
+    code, _, err = cli("check", path)
+    assert code != 0  # the check exits (SystemExit) with a failure
     assert err.count("\n") == 1 and err.startswith(f"{path}:3: ")
 
 

@@ -6,7 +6,6 @@ import json
 
 import numpy as np
 import pytest
-from typer.testing import CliRunner
 
 import stealthsim
 from stealthsim import metrics
@@ -249,14 +248,11 @@ def corridor_files(tmp_path, write_level):
     return level, runs
 
 
-def test_stats_json_is_parseable(corridor_files):
-    from stealthsim.cli.app import app
+def test_stats_json_is_parseable(corridor_files, cli):
 
     level, runs = corridor_files
-    result = CliRunner().invoke(
-        app, ["stats", str(runs), "--level", str(level), "--json"], catch_exceptions=False
-    )
-    assert result.exit_code == 0
+    result = cli("stats", runs, "--level", level, "--json")
+    assert result.code == 0
     doc = json.loads(result.stdout)
     assert doc["level"] == "corridor" and len(doc["rows"]) == 2
     assert doc["rows"][0]["near_miss"] == pytest.approx(194 / L)
@@ -267,14 +263,11 @@ def test_stats_json_is_parseable(corridor_files):
     assert "near_miss" not in qcon
 
 
-def test_stats_csv(corridor_files, tmp_path):
-    from stealthsim.cli.app import app
+def test_stats_csv(corridor_files, tmp_path, cli):
 
     level, runs = corridor_files
-    result = CliRunner().invoke(
-        app, ["stats", str(runs), "--level", str(level), "--format", "csv"], catch_exceptions=False
-    )
-    assert result.exit_code == 0
+    result = cli("stats", runs, "--level", level, "--format", "csv")
+    assert result.code == 0
     lines = result.stdout.splitlines()
     assert lines[0].split(",")[:7] == ["file", "index", "level", "method", "success", "reason",
                                        "danger"]  # fmt: skip
@@ -291,22 +284,18 @@ def test_stats_csv(corridor_files, tmp_path):
         ["stats", "{offmap}", "--level", "{level}"],
     ],
 )
-def test_stats_bad_input_exits_2_in_one_line(args, corridor_files, tmp_path, capsys):
-    from stealthsim.cli import main
-
+def test_stats_bad_input_exits_2_in_one_line(args, corridor_files, tmp_path, cli):
     level, runs = corridor_files
     bad = tmp_path / "bad.json"
     bad.write_text("{not json")
     offmap = tmp_path / "offmap.json"
     save_trajectories(offmap, [grid_run(cells=[0, 1, 2, 30], actions=[1, 1, 1])])
     argv = [a.format(level=level, runs=runs, bad=bad, offmap=offmap) for a in args]
-    with pytest.raises(SystemExit) as exc:
-        main(argv)
-    assert exc.value.code == 2
-    captured = capsys.readouterr()
-    assert "Traceback" not in captured.err
-    assert len(captured.err.strip().splitlines()) == 1
-    assert captured.out == ""
+    code, out, err = cli(*argv)
+    assert code == 2
+    assert "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+    assert out == ""
 
 
 def test_metrics_module_needs_no_matplotlib():

@@ -8,7 +8,6 @@ import subprocess
 import numpy as np
 import pytest
 from PIL import Image
-from typer.testing import CliRunner
 
 import stealthsim
 from stealthsim import metrics, render
@@ -368,45 +367,34 @@ def test_animation_rejects_bad_requests(yard, tmp_path):
         render.animate(yard, tmp_path / "film.gif", t0=5, t1=2)
 
 
-def test_render_command_writes_picture_and_animation(yard, tmp_path, write_level):
-    from stealthsim.cli.app import app
+def test_render_command_writes_picture_and_animation(yard, tmp_path, write_level, cli):
 
     level = write_level(LEVEL)
     paths = tmp_path / "walk.json"
     save_trajectories(paths, [grid_path(WALK)])
-    runner = CliRunner()
-    result = runner.invoke(app, ["render", str(level), "-o", str(tmp_path / "out.svg"),
-                                 "--trajectory", str(paths), "--animate",
-                                 str(tmp_path / "out.gif"), "--dpi", "40"],
-                           catch_exceptions=False)  # fmt: skip
-    assert result.exit_code == 0, result.output
+    result = cli("render", level, "-o", tmp_path / "out.svg", "--trajectory", paths,
+                 "--animate", tmp_path / "out.gif", "--dpi", "40")  # fmt: skip
+    assert result.code == 0, result.stdout + result.stderr
     assert (tmp_path / "out.svg").read_bytes().startswith(b"<?xml")
     with Image.open(tmp_path / "out.gif") as im:
         assert im.n_frames == len(WALK)
-    result = runner.invoke(app, ["render", str(level), "-o", str(tmp_path / "heat"), "--heatmap",
-                                 str(paths), "--format", "pdf", "--dpi", "40"],
-                           catch_exceptions=False)  # fmt: skip
-    assert result.exit_code == 0, result.output
+    result = cli("render", level, "-o", tmp_path / "heat", "--heatmap", paths,
+                 "--format", "pdf", "--dpi", "40")  # fmt: skip
+    assert result.code == 0, result.stdout + result.stderr
     assert (tmp_path / "heat.pdf").read_bytes().startswith(b"%PDF")
 
 
 @pytest.mark.parametrize("extra", [["--format", "jpg"], ["--t", "-2"], ["-o", "x.png",
                                                                         "--format", "pdf"],
                                    ["--dpi", "5"], ["--animate", "x.avi"]])  # fmt: skip
-def test_render_command_user_errors_exit_2(write_level, tmp_path, capsys, extra):
-    from stealthsim.cli import main
-
+def test_render_command_user_errors_exit_2(write_level, tmp_path, cli, extra):
     level = write_level(LEVEL)
-    with pytest.raises(SystemExit) as exc:
-        main(["render", str(level), *[e if e != "x.png" else str(tmp_path / e) for e in extra]])
-    assert exc.value.code == 2
-    err = capsys.readouterr().err
+    code, _, err = cli("render", level, *[e if e != "x.png" else tmp_path / e for e in extra])
+    assert code == 2
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
-def test_render_command_names_a_trajectory_that_cannot_be_drawn(write_level, tmp_path, capsys):
-    from stealthsim.cli import main
-
+def test_render_command_names_a_trajectory_that_cannot_be_drawn(write_level, tmp_path, cli):
     level = write_level(LEVEL)
     far = tmp_path / "far.json"
     far.write_text('{"level": "yard", "method": "rrt", "success": false,'
@@ -415,10 +403,9 @@ def test_render_command_names_a_trajectory_that_cannot_be_drawn(write_level, tmp
     binary.write_bytes(b"PK\x03\x04\xd0\xff")
     for path, message in [(far, "trajectory 0: the trajectory spans 1e+308 steps"),
                           (binary, "not a JSON file")]:  # fmt: skip
-        with pytest.raises(SystemExit) as exc:  # both were tracebacks
-            main(["render", str(level), "-o", str(tmp_path / "x.png"), "--trajectory", str(path)])
-        err = capsys.readouterr().err
-        assert exc.value.code == 2 and err.count("\n") == 1
+        # both were tracebacks
+        code, _, err = cli("render", level, "-o", tmp_path / "x.png", "--trajectory", path)
+        assert code == 2 and err.count("\n") == 1
         assert err.startswith(f"error: {path}: ") and message in err
 
 
@@ -520,13 +507,12 @@ def test_an_unsolvable_level_says_why(write_level):
     )
 
 
-def test_films_are_800_pixels_wide_and_say_how_long_they_play(yard, tmp_path, write_level):
+def test_films_are_800_pixels_wide_and_say_how_long_they_play(yard, tmp_path, write_level, cli):
     result = render.animate(yard, tmp_path / "film.gif", [grid_path(WALK)], fps=5)
     assert result.size[0] >= 800
     assert result.duration == pytest.approx(len(WALK) / 5)
-    from stealthsim.cli.app import app
 
-    out = CliRunner().invoke(app, ["render", str(write_level(LEVEL)), "--animate",
-                                   str(tmp_path / "cli.gif"), "--fps", "5"])  # fmt: skip
-    assert out.exit_code == 0, out.output
-    assert f"a {24 / 5:.1f} s film, 24 frames at 5 fps" in " ".join(out.output.split())
+    out = cli("render", write_level(LEVEL), "--animate", tmp_path / "cli.gif", "--fps", "5")
+    output = out.stdout + out.stderr
+    assert out.code == 0, output
+    assert f"a {24 / 5:.1f} s film, 24 frames at 5 fps" in " ".join(output.split())

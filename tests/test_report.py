@@ -13,7 +13,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PIL import Image
-from typer.testing import CliRunner
 
 import stealthsim
 from stealthsim.report import write_report
@@ -183,21 +182,16 @@ def test_a_browser_renders_every_image(static, tmp_path):
         assert colours is None or len(colours) > 50  # pictures, not a blank page
 
 
-def test_report_command_runs_the_planners(tmp_path):
-    from stealthsim.cli.app import app
+def test_report_command_runs_the_planners(tmp_path, cli):
 
     level = tmp_path / "hall.yaml"
     level.write_text(LEVEL.lstrip())
     runs = tmp_path / "qcon.json"
     save_trajectories(runs, [walk()])
     out = tmp_path / "report"
-    result = CliRunner().invoke(
-        app,
-        ["report", str(level), "--out", str(out), "--trajectory", str(runs), "--rrt-runs", "1",
-         "--no-animation"],
-        catch_exceptions=False,
-    )  # fmt: skip
-    assert result.exit_code == 0, result.output
+    result = cli("report", level, "--out", out, "--trajectory", runs, "--rrt-runs", "1",
+                 "--no-animation")  # fmt: skip
+    assert result.code == 0, result.stdout + result.stderr
     stats = json.loads((out / "stats.json").read_text())
     methods = [r["method"] for r in stats["rows"]]
     assert methods.count("optimal") == 1 and methods.count("rrt") == 1 and "qcon" in methods
@@ -209,13 +203,9 @@ def test_report_command_runs_the_planners(tmp_path):
         assert f'"name":"{method}"' in text
 
 
-def test_report_command_user_error_exits_2(tmp_path, capsys):
-    from stealthsim.cli import main
-
-    with pytest.raises(SystemExit) as exc:
-        main(["report", str(tmp_path / "missing.yaml"), "--out", str(tmp_path / "r")])
-    assert exc.value.code == 2
-    err = capsys.readouterr().err
+def test_report_command_user_error_exits_2(tmp_path, cli):
+    code, _, err = cli("report", tmp_path / "missing.yaml", "--out", tmp_path / "r")
+    assert code == 2
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 

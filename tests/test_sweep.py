@@ -9,7 +9,6 @@ from pathlib import Path
 import pytest
 
 from stealthsim.batch import InProcessExecutor, MethodOptions, ResultCache
-from stealthsim.cli import main
 from stealthsim.errors import StealthsimError
 from stealthsim.level.loader import read_source
 from stealthsim.sweep import apply_values, parse_path, parse_set, plan_sweep, run_sweep
@@ -41,15 +40,6 @@ def level(tmp_path: Path) -> Path:
     path = tmp_path / "hall.yaml"
     path.write_text(LEVEL)
     return path
-
-
-def run_cli(capsys: pytest.CaptureFixture[str], *args: object) -> tuple[int, str]:
-    try:
-        main([str(a) for a in args])
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    return code, capsys.readouterr().err
 
 
 def test_set_grammar():
@@ -130,10 +120,10 @@ def test_grid_points_are_validated_combinations(level):
     assert apply_values(source.data, [(parse_set("guards[0].fov=45"), 45)])["guards"][0]["fov"]
 
 
-def test_sweep_writes_csv_json_and_plots(level, tmp_path, capsys, monkeypatch):
+def test_sweep_writes_csv_json_and_plots(level, tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    code, err = run_cli(
-        capsys, "sweep", level, "--set", "guards[0].speed=0.5,1", "--set",
+    code, _, err = cli(
+        "sweep", level, "--set", "guards[0].speed=0.5,1", "--set",
         "cameras[0].range=1:3:3", "--runs", "3", "--rrt-iterations", "300", "-j", "1",
         "--out", "out",
     )  # fmt: skip
@@ -187,12 +177,12 @@ def test_sweep_results_follow_the_parameter(level, tmp_path):
     assert again.report.stats.cached == 1 and not again.report.stats.run
 
 
-def test_cli_bad_set_is_one_line_exit_2(level, capsys):
-    code, err = run_cli(capsys, "sweep", level, "--set", "guards[2].speed=1,2", "--out", "o")
+def test_cli_bad_set_is_one_line_exit_2(level, cli):
+    code, _, err = cli("sweep", level, "--set", "guards[2].speed=1,2", "--out", "o")
     assert code == 2
     assert len(err.strip().splitlines()) == 1
     assert err.strip().endswith(
         "error: --set guards[2].speed=1,2: no guards[2] (guards has 1 item)"
     )
-    code, err = run_cli(capsys, "sweep", level, "--set", "guards[0].speed=1:2:100000", "--out", "o")
+    code, _, err = cli("sweep", level, "--set", "guards[0].speed=1:2:100000", "--out", "o")
     assert code == 2 and len(err.strip().splitlines()) == 1

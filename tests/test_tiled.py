@@ -13,7 +13,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from stealthsim.cli import main
 from stealthsim.errors import LevelError
 from stealthsim.level import read_source, validate_source
 from stealthsim.level.files import find_level_files
@@ -37,17 +36,6 @@ WORLD_ARRAYS = (
     "enemy_range",
     "enemy_fov",
 )
-
-
-def run(argv: list, capsys) -> tuple[int, str, str]:
-    """The console script in-process: exit code, stdout, stderr."""
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 # -- a hand-made map, in JSON and in TMX -----------------------------------------------------------
@@ -522,19 +510,19 @@ ERROR_CASES = {
 
 @pytest.mark.parametrize("fmt", ["json", "tmx"])
 @pytest.mark.parametrize("case", list(ERROR_CASES))
-def test_each_error_names_the_file_and_the_object(tmp_path, fmt, case, capsys):
+def test_each_error_names_the_file_and_the_object(tmp_path, fmt, case, cli):
     m, expected = ERROR_CASES[case]
     path = write_map(tmp_path, m, fmt)
     with pytest.raises(LevelError) as info:
         read_source(path)
     lines = [str(p) for p in info.value.problems]
     assert any(line.startswith(f"{path}: ") and expected in line for line in lines), lines
-    code, out, err = run(["check", path], capsys)
+    code, out, err = cli("check", path)
     assert code == 2 and "Traceback" not in err
     assert any(expected in line for line in err.splitlines()), err
 
 
-def test_all_problems_of_a_map_come_at_once(tmp_path, capsys):
+def test_all_problems_of_a_map_come_at_once(tmp_path, cli):
     m = _with(
         [
             _guard(12, "guard-east", speed=("float", -1)),
@@ -543,7 +531,7 @@ def test_all_problems_of_a_map_come_at_once(tmp_path, capsys):
         ]
     )
     path = write_map(tmp_path, m, "json")
-    code, out, err = run(["check", path], capsys)
+    code, out, err = cli("check", path)
     assert code == 2 and "Traceback" not in err
     lines = err.strip().splitlines()
     assert (
@@ -566,10 +554,10 @@ def test_all_problems_of_a_map_come_at_once(tmp_path, capsys):
         ('{"width": 2}', "not a Tiled map"),
     ],
 )
-def test_a_broken_json_map_is_one_line(tmp_path, capsys, text, message):
+def test_a_broken_json_map_is_one_line(tmp_path, cli, text, message):
     path = tmp_path / "broken.tmj"
     path.write_text(text)
-    code, _, err = run(["check", path], capsys)
+    code, _, err = cli("check", path)
     assert code == 2 and "Traceback" not in err
     assert err.strip().splitlines() == [err.strip()] and message in err
 
@@ -611,11 +599,11 @@ EXTERNAL_ENTITY = """<?xml version="1.0"?>
     ],
     ids=["billion-laughs", "external-entity"],
 )
-def test_hostile_tmx_is_refused_quickly_in_one_line(tmp_path, capsys, text, message):
+def test_hostile_tmx_is_refused_quickly_in_one_line(tmp_path, cli, text, message):
     path = tmp_path / "hostile.tmx"
     path.write_text(text)
     began = time.perf_counter()
-    code, out, err = run(["check", path], capsys)
+    code, out, err = cli("check", path)
     assert time.perf_counter() - began < 2
     assert code == 2 and "Traceback" not in err
     assert err.strip().splitlines() == [err.strip()]
@@ -623,7 +611,7 @@ def test_hostile_tmx_is_refused_quickly_in_one_line(tmp_path, capsys, text, mess
     assert "root:" not in err  # nothing of the file it names was read
 
 
-def test_a_huge_declared_map_is_refused_before_its_tiles_are_decoded(tmp_path, capsys):
+def test_a_huge_declared_map_is_refused_before_its_tiles_are_decoded(tmp_path, cli):
     n = 10_000
     m = jmap(
         [{**jtiles("walls", [[0]]), "width": n, "height": n, "data": "AAAA", "encoding": "base64"}],
@@ -634,7 +622,7 @@ def test_a_huge_declared_map_is_refused_before_its_tiles_are_decoded(tmp_path, c
         path = tmp_path / f"huge.{'tmj' if fmt == 'json' else 'tmx'}"
         path.write_text(json.dumps(m) if fmt == "json" else to_tmx({**m, "layers": []}))
         began = time.perf_counter()
-        code, _, err = run(["check", path], capsys)
+        code, _, err = cli("check", path)
         assert time.perf_counter() - began < 2
         assert code == 2 and "Traceback" not in err
         assert f"{path}: map: level too large to compile" in err
@@ -679,23 +667,23 @@ def test_json_is_a_map_only_with_tiled_keys(tmp_path, capsys):
     assert find_level_files([tmp_path]) == [tiled_json]  # no results.json, no plain JSON
 
 
-def test_a_folder_may_mix_yaml_and_both_tiled_formats(tmp_path, capsys):
+def test_a_folder_may_mix_yaml_and_both_tiled_formats(tmp_path, cli):
     (tmp_path / "a.yaml").write_text((REPO / "levels/paper/fig9.yaml").read_text())
     write_map(tmp_path, full_map(), "json", "b")
     write_map(tmp_path, full_map(), "tmx", "c")
-    code, _, err = run(["check", tmp_path], capsys)
+    code, _, err = cli("check", tmp_path)
     assert code == 0, err
     assert [line.split()[1] for line in err.splitlines() if line.startswith("ok")] == [
         str(tmp_path / f) for f in ("a.yaml", "b.tmj", "c.tmx")
     ]
-    code, out, err = run(["solve", tmp_path], capsys)
+    code, out, err = cli("solve", tmp_path)
     assert code == 0 and out.count("yes") + out.count("no") >= 3
 
 
-def test_the_shipped_sample_maps_pass_check_and_are_solvable(capsys):
+def test_the_shipped_sample_maps_pass_check_and_are_solvable(cli):
     maps = sorted((REPO / "levels/tiled").glob("*.tm[jx]"))
     assert {p.suffix for p in maps} == {".tmj", ".tmx"}
-    code, _, err = run(["check", "--strict", *maps], capsys)
+    code, _, err = cli("check", "--strict", *maps)
     assert code == 0, err
     from stealthsim.planners.search import plan_optimal
 
@@ -705,10 +693,10 @@ def test_the_shipped_sample_maps_pass_check_and_are_solvable(capsys):
 
 # -- out and back ----------------------------------------------------------------------------------
 @pytest.mark.parametrize("level", SHIPPED, ids=lambda p: str(p.relative_to(REPO / "levels")))
-def test_import_of_export_compiles_to_the_same_world(tmp_path, capsys, level):
+def test_import_of_export_compiles_to_the_same_world(tmp_path, cli, level):
     tmj, yaml_path = tmp_path / "out.tmj", tmp_path / "back.yaml"
-    assert run(["export", level, "-o", tmj], capsys)[0] == 0
-    code, _, err = run(["import", tmj, "-o", yaml_path], capsys)
+    assert cli("export", level, "-o", tmj)[0] == 0
+    code, _, err = cli("import", tmj, "-o", yaml_path)
     assert code == 0, err
     original, back = compile_level(*_level_and_source(level)), None
     back = compile_level(*_level_and_source(yaml_path))
@@ -718,7 +706,7 @@ def test_import_of_export_compiles_to_the_same_world(tmp_path, capsys, level):
     check_file(yaml_path)  # what `check` runs
 
 
-def test_polygons_and_float_coordinates_survive_the_round_trip(tmp_path, capsys):
+def test_polygons_and_float_coordinates_survive_the_round_trip(tmp_path, cli):
     src = tmp_path / "floats.yaml"
     src.write_text(
         "version: 1\nname: floats\nsize: [13, 7]\n"
@@ -735,8 +723,8 @@ def test_polygons_and_float_coordinates_survive_the_round_trip(tmp_path, capsys)
         "  - {path: [[2.2, 2.2]], heading: 270.5}\n"
     )
     tmj, back = tmp_path / "floats.tmj", tmp_path / "back.yaml"
-    assert run(["export", src, "-o", tmj, "--tile-size", "24"], capsys)[0] == 0
-    assert run(["import", tmj, "-o", back], capsys)[0] == 0
+    assert cli("export", src, "-o", tmj, "--tile-size", "24")[0] == 0
+    assert cli("import", tmj, "-o", back)[0] == 0
     assert validate_source(read_source(back)) == validate_source(read_source(src))
     kinds = {
         o["name"]: next(k for k in ("point", "polygon", "polyline", "ellipse") if k in o)
@@ -765,23 +753,19 @@ def test_export_writes_only_the_settings_the_level_gives():
     assert {p["name"] for p in m["properties"]} == {"name", "horizon", "expect.solvable"}
 
 
-def test_import_writes_commented_yaml_naming_each_object(tmp_path, capsys):
+def test_import_writes_commented_yaml_naming_each_object(tmp_path, cli):
     out = tmp_path / "yard.yaml"
-    code, _, err = run(["import", REPO / "levels/tiled/yard.tmx", "-o", out], capsys)
+    code, _, err = cli("import", REPO / "levels/tiled/yard.tmx", "-o", out)
     assert code == 0, err
     text = out.read_text()
     assert re.search(r"- \{path: .*\}  # object 3 'yard-guard' \(layer 'enemies'\)", text)
     assert text.startswith("# yaml-language-server")
-    code, _, err = run(["check", out], capsys)
+    code, _, err = cli("check", out)
     assert code == 0, err
 
 
-def test_import_refuses_a_yaml_level_and_export_a_wrong_suffix(tmp_path, capsys):
-    code, _, err = run(
-        ["import", REPO / "levels/paper/fig9.yaml", "-o", tmp_path / "x.yaml"], capsys
-    )
+def test_import_refuses_a_yaml_level_and_export_a_wrong_suffix(tmp_path, cli):
+    code, _, err = cli("import", REPO / "levels/paper/fig9.yaml", "-o", tmp_path / "x.yaml")
     assert code == 2 and "not a Tiled map" in err
-    code, _, err = run(
-        ["export", REPO / "levels/paper/fig9.yaml", "-o", tmp_path / "x.tmx"], capsys
-    )
+    code, _, err = cli("export", REPO / "levels/paper/fig9.yaml", "-o", tmp_path / "x.tmx")
     assert code == 2 and "must end in .tmj or .json" in err

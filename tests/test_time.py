@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 from stealthsim.agent.dynamics import step_world
-from stealthsim.cli import main
 from stealthsim.constants import OUTCOME_NAMES
 from stealthsim.level import read_source, validate_source
 from stealthsim.world import World, compile_level, load_world
@@ -46,16 +45,6 @@ guards:
 def compile_text(text: str, path: str = "level.yaml") -> World:
     source = read_source(path, text)
     return compile_level(validate_source(source), source)
-
-
-def run(argv, capsys) -> tuple[int, str, str]:
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 # -- the horizon shorter than the period ---------------------------------------------------------
@@ -115,7 +104,7 @@ guards:
 """
 
 
-def test_a_period_over_the_memory_limit_keeps_the_horizon(monkeypatch, write_level, capsys):
+def test_a_period_over_the_memory_limit_keeps_the_horizon(monkeypatch, write_level, cli):
     monkeypatch.setenv("STEALTHSIM_MAX_FOV_MB", "1")
     world = compile_text(BIG)
     assert world.horizon == 50 and world.meta["horizon_requested"] == 50
@@ -125,7 +114,7 @@ def test_a_period_over_the_memory_limit_keeps_the_horizon(monkeypatch, write_lev
     assert world.time_index(50) == 0 and world.time_index(123) == 23
 
     path = write_level(BIG)
-    code, out, err = run(["check", path], capsys)
+    code, out, err = cli("check", path)
     assert code == 0 and out == ""
     notes = [line for line in err.splitlines() if ": note: " in line]
     assert notes == [
@@ -140,13 +129,13 @@ def test_a_period_over_the_memory_limit_keeps_the_horizon(monkeypatch, write_lev
     assert compile_text(BIG).horizon == 396
 
 
-def test_a_period_that_is_not_a_whole_number_keeps_the_horizon(write_level, capsys):
+def test_a_period_that_is_not_a_whole_number_keeps_the_horizon(write_level, cli):
     text = SHORT.replace("period: 4}", "period: 2.5}")
     world = compile_text(text)
     assert world.meta["period"] is None
     assert world.horizon == 10 == world.exact_steps == world.period
     path = write_level(text)
-    code, _, err = run(["check", "--quiet", path], capsys)
+    code, _, err = cli("check", "--quiet", path)
     assert code == 0
     ((line,),) = [[ln for ln in err.splitlines()]]
     assert line.startswith(f"{path}:4: note: only steps 0..9 are exact")

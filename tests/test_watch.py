@@ -53,12 +53,10 @@ def test_an_unsolvable_save_says_so_and_the_report_carries_the_verdict(tmp_path)
     assert "Exact search: unsolvable within 40 steps" in page
 
 
-def test_a_tiled_map_is_watched_like_a_level(tmp_path, capsys):
-    from stealthsim.cli import main
-
+def test_a_tiled_map_is_watched_like_a_level(tmp_path, cli):
     level = tmp_path / "room.yaml"
     level.write_text(GOOD)
-    main(["export", str(level), "-o", str(tmp_path / "room.tmj")])
+    assert cli("export", level, "-o", tmp_path / "room.tmj").code == 0
     result = rebuild(tmp_path / "room.tmj")
     assert result.ok and result.optimal_steps == rebuild(level).optimal_steps
     m = json.loads((tmp_path / "room.tmj").read_text())
@@ -112,8 +110,7 @@ def _save_until_seen(
     raise AssertionError(f"no {'good' if want_ok else 'broken'} result within {timeout} s")
 
 
-def test_ctrl_c_exits_0_without_half_written_files(tmp_path, monkeypatch, capsys):
-    from stealthsim.cli import main
+def test_ctrl_c_exits_0_without_half_written_files(tmp_path, monkeypatch, cli):
     from stealthsim.cli import watch as watch_cli
 
     level, picture = tmp_path / "room.yaml", tmp_path / "room.png"
@@ -123,7 +120,7 @@ def test_ctrl_c_exits_0_without_half_written_files(tmp_path, monkeypatch, capsys
         raise KeyboardInterrupt
 
     monkeypatch.setattr(watch_cli, "watch_level", interrupted)
-    main(["watch", str(level), "-o", str(picture)])  # returns: exit code 0
-    err = capsys.readouterr().err
+    code, _, err = cli("watch", level, "-o", picture)
+    assert code == 0
     assert f"ok {level}: solvable" in err and "stopped watching" in err
     assert {p.name for p in tmp_path.iterdir()} == {"room.yaml", "room.png"}
