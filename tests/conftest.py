@@ -12,6 +12,12 @@ import pytest
 from stealthsim.cli import main
 from stealthsim.world.world import World
 
+REPO = Path(__file__).resolve().parents[1]
+"""The repository root: tests name files from here, never from the working directory."""
+LEVELS = REPO / "levels"
+SHIPPED = sorted(p for ext in ("yaml", "yml") for p in LEVELS.glob(f"**/*.{ext}"))
+"""Every shipped YAML level."""
+
 
 def grid_world(
     rows: list[str] | str,

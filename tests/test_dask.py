@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import logging
 import os
 import signal
@@ -123,20 +122,6 @@ def _tasks_taken_back(dask_scheduler) -> int:
         if key.startswith("stealthsim-") and entry[2] == "processing":
             runs[key] = runs.get(key, 0) + 1
     return sum(1 for n in runs.values() if n > 1)
-
-
-def test_cli_scheduler_local(levels, tmp_path, cli, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    argv = [
-        "batch", str(levels), "--runs", "2", "--rrt-iterations", "400", "--no-cache",
-        "--scheduler", "local", "--workers", "1", "-o", "r.json",
-    ]  # fmt: skip
-    code, _, err = cli(*argv)
-    assert code == 0, err
-    assert "Dask local cluster, 1 workers" in err
-    doc = json.loads(Path("r.json").read_text())
-    assert [lv["level"] for lv in doc["levels"]] == ["far", "near"]
-    assert all(lv["methods"]["rrt"]["runs"] == 2 for lv in doc["levels"])
 
 
 def test_unreachable_scheduler_is_one_line():

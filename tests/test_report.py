@@ -16,7 +16,7 @@ from PIL import Image
 
 import stealthsim
 from stealthsim.report import write_report
-from stealthsim.trajectory import Trajectory, save_trajectories
+from stealthsim.trajectory import Trajectory
 
 LEVEL = """
 version: 1
@@ -180,33 +180,6 @@ def test_a_browser_renders_every_image(static, tmp_path):
         assert im.size == (1200, 2000)
         colours = im.convert("RGB").getcolors(maxcolors=1 << 20)
         assert colours is None or len(colours) > 50  # pictures, not a blank page
-
-
-def test_report_command_runs_the_planners(tmp_path, cli):
-
-    level = tmp_path / "hall.yaml"
-    level.write_text(LEVEL.lstrip())
-    runs = tmp_path / "qcon.json"
-    save_trajectories(runs, [walk()])
-    out = tmp_path / "report"
-    result = cli("report", level, "--out", out, "--trajectory", runs, "--rrt-runs", "1",
-                 "--no-animation")  # fmt: skip
-    assert result.code == 0, result.stdout + result.stderr
-    stats = json.loads((out / "stats.json").read_text())
-    methods = [r["method"] for r in stats["rows"]]
-    assert methods.count("optimal") == 1 and methods.count("rrt") == 1 and "qcon" in methods
-    text = (out / "static.html").read_text(encoding="utf-8")
-    assert "Exact search: solvable" in text and "image/gif" not in text
-    text = (out / "index.html").read_text(encoding="utf-8")
-    assert "Exact search: solvable" in text and 'id="ss-data"' in text
-    for method in ("optimal", "rrt", "qcon"):
-        assert f'"name":"{method}"' in text
-
-
-def test_report_command_user_error_exits_2(tmp_path, cli):
-    code, _, err = cli("report", tmp_path / "missing.yaml", "--out", tmp_path / "r")
-    assert code == 2
-    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
 def test_agent_success_over_seeds_with_interval(tmp_path):

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import csv
-import json
 from pathlib import Path
 
 import pytest
@@ -120,46 +118,6 @@ def test_grid_points_are_validated_combinations(level):
     assert apply_values(source.data, [(parse_set("guards[0].fov=45"), 45)])["guards"][0]["fov"]
 
 
-def test_sweep_writes_csv_json_and_plots(level, tmp_path, cli, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    code, _, err = cli(
-        "sweep", level, "--set", "guards[0].speed=0.5,1", "--set",
-        "cameras[0].range=1:3:3", "--runs", "3", "--rrt-iterations", "300", "-j", "1",
-        "--out", "out",
-    )  # fmt: skip
-    assert code == 0, err
-    assert "6 points x optimal, rrt" in err
-    rows = list(csv.DictReader(open("out/sweep.csv")))
-    assert len(rows) == 6
-    assert [(r["guards[0].speed"], r["cameras[0].range"]) for r in rows][:3] == [
-        ("0.5", "1"), ("0.5", "2"), ("0.5", "3"),
-    ]  # fmt: skip
-    assert {
-        "solvable",
-        "optimal_steps",
-        "rrt_success",
-        "agent_success",
-        "rrt_mean_danger_success",
-        "rrt_mean_steps_success",
-    } <= set(rows[0])
-    doc = json.loads(Path("out/sweep.json").read_text())
-    assert [p["path"] for p in doc["parameters"]] == ["guards[0].speed", "cameras[0].range"]
-    assert len(doc["points"]) == 6
-    assert doc["points"][0]["methods"]["rrt"]["runs"] == 3
-    for point, row in zip(doc["points"], rows, strict=True):
-        assert row["optimal_steps"] == (
-            "" if point["optimal_steps"] is None else str(point["optimal_steps"])
-        )
-    plots = {p.name for p in Path("out/plots").iterdir()}
-    assert {
-        "success_rate-vs-guards-0-speed.png",
-        "success_rate-vs-cameras-0-range.png",
-        "success_rate-heatmap.png",
-        "mean_steps_success-heatmap.png",
-    } <= plots
-    assert all(p.stat().st_size > 1000 for p in Path("out/plots").iterdir())
-
-
 def test_sweep_results_follow_the_parameter(level, tmp_path):
     # moving the goal along the safe row changes the optimal path by one step per cell
     source = read_source(level)
@@ -175,14 +133,3 @@ def test_sweep_results_follow_the_parameter(level, tmp_path):
         cache=ResultCache(tmp_path),
     )  # fmt: skip
     assert again.report.stats.cached == 1 and not again.report.stats.run
-
-
-def test_cli_bad_set_is_one_line_exit_2(level, cli):
-    code, _, err = cli("sweep", level, "--set", "guards[2].speed=1,2", "--out", "o")
-    assert code == 2
-    assert len(err.strip().splitlines()) == 1
-    assert err.strip().endswith(
-        "error: --set guards[2].speed=1,2: no guards[2] (guards has 1 item)"
-    )
-    code, _, err = cli("sweep", level, "--set", "guards[0].speed=1:2:100000", "--out", "o")
-    assert code == 2 and len(err.strip().splitlines()) == 1

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
-LEVELS = Path(__file__).resolve().parent.parent / "levels"
+from conftest import LEVELS
 
 
 def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, cli):

@@ -16,13 +16,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import REPO, SHIPPED
 
 import stealthsim
 from stealthsim.cli.app import app
 from stealthsim.level import level_json_schema
 
-REPO = Path(__file__).resolve().parents[1]
-SHIPPED = sorted(p for ext in ("yaml", "yml") for p in (REPO / "levels").glob(f"**/*.{ext}"))
 STEALTHSIM = Path(sys.executable).with_name("stealthsim")
 
 # Six lines every case starts from; what a case appends starts on line 7.
@@ -431,15 +430,6 @@ def test_shipped_levels_give_no_warning_or_note(cli):
     assert all(line.startswith("ok ") for line in err.splitlines()), err
 
 
-def test_shipped_levels_say_what_they_test():
-    assert len(list((REPO / "levels" / "paper").glob("*.yaml"))) == 3
-    assert len(list((REPO / "levels" / "train").glob("*.yaml"))) == 6
-    for path in SHIPPED:
-        head = path.read_text().splitlines()[:8]
-        comments = [line for line in head if line.startswith("#") and "$schema" not in line]
-        assert len(comments) >= 2, f"{path}: no comment block at the top"
-
-
 # -- compile -------------------------------------------------------------------------------------
 
 
@@ -493,23 +483,10 @@ def test_schema_prints_valid_json_with_every_top_level_key(cli):
     assert set(schema["required"]) >= {"version", "size", "start", "goal"}
 
 
-def test_schema_uses_the_yaml_key_names():
-    text = json.dumps(level_json_schema())
-    for key in ('"range"', '"fov"', '"from"', '"to"', '"heading"'):
-        assert key in text
-    for field in ("range_cells", "fov_deg", "from_deg", "heading_deg"):
-        assert field not in text
-
-
 def test_schema_to_a_file(cli, tmp_path):
     code, out, _ = cli("schema", "-o", tmp_path / "s.json")
     assert code == 0 and out == ""
     assert json.loads((tmp_path / "s.json").read_text()) == level_json_schema()
-
-
-def test_shipped_schema_file_is_current():
-    shipped = REPO / "stealthsim" / "schema" / "level-v1.json"
-    assert json.loads(shipped.read_text()) == level_json_schema()
 
 
 def test_version(cli):

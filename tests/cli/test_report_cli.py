@@ -1,0 +1,36 @@
+"""``stealthsim report``: the command and its user errors."""
+
+from __future__ import annotations
+
+import json
+
+from test_report import LEVEL, walk
+
+from stealthsim.trajectory import save_trajectories
+
+
+def test_report_command_runs_the_planners(tmp_path, cli):
+
+    level = tmp_path / "hall.yaml"
+    level.write_text(LEVEL.lstrip())
+    runs = tmp_path / "qcon.json"
+    save_trajectories(runs, [walk()])
+    out = tmp_path / "report"
+    result = cli("report", level, "--out", out, "--trajectory", runs, "--rrt-runs", "1",
+                 "--no-animation")  # fmt: skip
+    assert result.code == 0, result.stdout + result.stderr
+    stats = json.loads((out / "stats.json").read_text())
+    methods = [r["method"] for r in stats["rows"]]
+    assert methods.count("optimal") == 1 and methods.count("rrt") == 1 and "qcon" in methods
+    text = (out / "static.html").read_text(encoding="utf-8")
+    assert "Exact search: solvable" in text and "image/gif" not in text
+    text = (out / "index.html").read_text(encoding="utf-8")
+    assert "Exact search: solvable" in text and 'id="ss-data"' in text
+    for method in ("optimal", "rrt", "qcon"):
+        assert f'"name":"{method}"' in text
+
+
+def test_report_command_user_error_exits_2(tmp_path, cli):
+    code, _, err = cli("report", tmp_path / "missing.yaml", "--out", tmp_path / "r")
+    assert code == 2
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
