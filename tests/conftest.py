@@ -17,6 +17,16 @@ REPO = Path(__file__).resolve().parents[1]
 LEVELS = REPO / "levels"
 SHIPPED = sorted(p for ext in ("yaml", "yml") for p in LEVELS.glob(f"**/*.{ext}"))
 """Every shipped YAML level."""
+FIG6, FIG7, FIG9 = (LEVELS / "paper" / f"{name}.yaml" for name in ("fig6", "fig7", "fig9"))
+TRAIN = sorted((LEVELS / "train").glob("*.yaml"))
+"""The shipped training levels."""
+
+CORRIDOR = """
+#########
+#S.....G#
+#########
+"""
+"""A corridor of seven free cells, from S facing east to G, for :func:`grid_world`."""
 
 
 def grid_world(
@@ -58,6 +68,50 @@ def grid_world(
         enemy_fov=np.zeros(0),
         meta={"name": name, "version": 1},
     )
+
+
+def _arrays(world: World) -> dict[str, np.ndarray]:
+    return {k: v.copy() for k, v in vars(world).items() if isinstance(v, np.ndarray)}
+
+
+def _assert_unchanged(world: World, before: dict[str, np.ndarray]) -> None:
+    for name, array in before.items():
+        nan = array.dtype.kind in "fc"  # NaN marks "none" in float arrays (e.g. enemy_sweep)
+        same = np.array_equal(getattr(world, name), array, equal_nan=nan)
+        assert same, f"a test changed {name} of a shared world"
+
+
+@pytest.fixture(scope="session")
+def fig9() -> World:
+    """The paper's Fig. 9 level, compiled once per session; checked unchanged at the end."""
+    from stealthsim import load_level
+
+    world = load_level(FIG9)
+    before = _arrays(world)
+    yield world
+    _assert_unchanged(world, before)
+
+
+@pytest.fixture(scope="session")
+def train_levels() -> list[World]:
+    """The shipped training levels, compiled once per session; checked unchanged at the end."""
+    from stealthsim import load_level
+
+    worlds = [load_level(p) for p in TRAIN]
+    before = [_arrays(w) for w in worlds]
+    yield worlds
+    for world, arrays in zip(worlds, before, strict=True):
+        _assert_unchanged(world, arrays)
+
+
+@pytest.fixture
+def corridor():
+    """:data:`CORRIDOR` as a world: ``corridor(horizon=50, heading=0, fov=None)``."""
+
+    def _corridor(**kwargs) -> World:
+        return grid_world(CORRIDOR, **kwargs)
+
+    return _corridor
 
 
 @pytest.fixture

@@ -3,22 +3,10 @@ greedy replays through the paper's Fig. 9 hall wait in an alcove while the guard
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import pytest
-
-import stealthsim
 from stealthsim.agent import simulate, train, waits_for_guards
 from stealthsim.agent.presets import DEFAULT_PRESET, preset_config
 from stealthsim.agent.replay import entry_phases
 from stealthsim.planners.search import entry_safety
-
-LEVELS = Path(__file__).resolve().parent.parent / "levels"
-
-
-@pytest.fixture(scope="module")
-def training_levels():
-    return [stealthsim.load_level(p) for p in sorted((LEVELS / "train").glob("*.yaml"))]
 
 
 def test_the_player_preset_is_the_default_and_differs_from_the_paper():
@@ -28,13 +16,13 @@ def test_the_player_preset_is_the_default_and_differs_from_the_paper():
     assert player.reward == "shaped" and paper.reward == "paper"
 
 
-def test_three_seeds_learn_to_hide_in_an_alcove(training_levels):
-    hall = stealthsim.load_level(LEVELS / "paper" / "fig9.yaml")
+def test_three_seeds_learn_to_hide_in_an_alcove(train_levels, fig9):
+    hall = fig9
     assert entry_safety(hall, entry_phases(hall, 10)).all()  # every phase can be survived
     runs = []
     for seed in range(3):
         # a short training (600 epochs, a few seconds): the preset's 3000 do better
-        model = train(training_levels, preset_config("player", seed=seed, epochs=600))
+        model = train(train_levels, preset_config("player", seed=seed, epochs=600))
         runs += simulate(model, hall, runs=10)
     wins = [t for t in runs if t.success]
     assert len(wins) >= 15, [t.reason for t in runs]

@@ -15,7 +15,6 @@ import math
 import numpy as np
 import pytest
 
-import stealthsim
 from stealthsim.agent.presets import preset_config
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.sensors import (
@@ -39,11 +38,6 @@ def reference_bins(dists: list[int], patience: int) -> list[int]:
         quarter = max(2, patience // 4)
         out.append(0 if wait == 0 else 1 if wait < quarter else 2 if wait < patience else 3)
     return out
-
-
-@pytest.fixture(scope="module")
-def fig9():
-    return stealthsim.load_level("levels/paper/fig9.yaml")
 
 
 def walk_bins(world, config, cells):

@@ -2,23 +2,14 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
-from conftest import grid_world
+from conftest import CORRIDOR, LEVELS, grid_world
 
 import stealthsim
 from stealthsim.errors import StealthsimError
 from stealthsim.planners import RrtConfig, ValidityChecker, plan_rrt, rrt_trajectories
 from stealthsim.world.world import World
-
-CORRIDOR = """
-#########
-#S.....G#
-#########
-"""
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def edge_problems(world: World, a: np.ndarray, b: np.ndarray, max_speed: float) -> list[str]:
@@ -94,8 +85,8 @@ def test_the_edge_helper_catches_what_it_should() -> None:
     ]
 
 
-def test_open_corridor_is_solved_and_every_edge_is_valid() -> None:
-    world = grid_world(CORRIDOR, horizon=60)
+def test_open_corridor_is_solved_and_every_edge_is_valid(corridor) -> None:
+    world = corridor(horizon=60)
     result = plan_rrt(world, RrtConfig(iterations=5000), rng=np.random.default_rng(0))
     assert result.success
     assert path_problems(world, result.path) == []
@@ -117,8 +108,8 @@ def test_waits_for_the_guard(seed: int) -> None:
     assert result.path[-1, 0] >= 14 - 1e-9
 
 
-def test_the_speed_limit_is_a_parameter() -> None:
-    world = grid_world(CORRIDOR, horizon=60)
+def test_the_speed_limit_is_a_parameter(corridor) -> None:
+    world = corridor(horizon=60)
     config = RrtConfig(iterations=20_000, max_speed=0.5)
     result = plan_rrt(world, config, rng=np.random.default_rng(1))
     assert result.success
@@ -220,14 +211,14 @@ def test_validity_checker_cases() -> None:
         RrtConfig(max_edge_steps=-1),
     ],
 )
-def test_bad_parameters_are_user_errors(config: RrtConfig) -> None:
+def test_bad_parameters_are_user_errors(config: RrtConfig, corridor) -> None:
     with pytest.raises(StealthsimError):
-        plan_rrt(grid_world(CORRIDOR), config, rng=np.random.default_rng(0))
+        plan_rrt(corridor(), config, rng=np.random.default_rng(0))
 
 
 @pytest.mark.parametrize("name", ["fig6", "fig7", "fig9"])
 def test_paper_maps_succeed_with_the_defaults(name: str) -> None:
-    path = ROOT / "levels" / "paper" / f"{name}.yaml"
+    path = LEVELS / "paper" / f"{name}.yaml"
     if not path.exists():
         pytest.skip("paper levels not shipped yet")
     world = stealthsim.load_level(path)

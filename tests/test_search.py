@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import grid_world
+from conftest import LEVELS, grid_world
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -20,12 +20,6 @@ from stealthsim.planners import plan_optimal, safe_region
 from stealthsim.world.world import World
 
 AGENT_DYNAMICS = importlib.util.find_spec("stealthsim.agent.dynamics") is not None
-
-CORRIDOR = """
-#########
-#S.....G#
-#########
-"""
 
 
 # -- an independent, deliberately naive model of the rules -------------------------------------
@@ -159,8 +153,8 @@ def test_safe_region_matches_brute_force(world: World) -> None:
         assert safe[0, sy, sx]
 
 
-def test_corridor_walks_straight() -> None:
-    result = plan_optimal(grid_world(CORRIDOR))
+def test_corridor_walks_straight(corridor) -> None:
+    result = plan_optimal(corridor())
     assert result.solvable and result.optimal_steps == 6
     assert result.actions == [Action.FORWARD] * 6
     trajectory = result.to_trajectory("tiny")
@@ -169,9 +163,9 @@ def test_corridor_walks_straight() -> None:
     assert trajectory.points[-1].tolist() == [6, 7.5, 1.5]
 
 
-def test_turning_costs_a_step() -> None:
+def test_turning_costs_a_step(corridor) -> None:
     # Facing west, the player must turn twice before walking east.
-    result = plan_optimal(grid_world(CORRIDOR, heading=2))
+    result = plan_optimal(corridor(heading=2))
     assert result.optimal_steps == 8
     assert sorted(result.actions[:2]) in ([Action.RIGHT] * 2, [Action.LEFT] * 2)
 
@@ -194,9 +188,9 @@ def test_sealed_goal_is_unsolvable() -> None:
     assert not safe[:, :, :3].any()  # nothing on the start side is
 
 
-def test_horizon_too_short_is_unsolvable() -> None:
-    assert plan_optimal(grid_world(CORRIDOR, horizon=6)).solvable is False
-    assert plan_optimal(grid_world(CORRIDOR, horizon=7)).optimal_steps == 6
+def test_horizon_too_short_is_unsolvable(corridor) -> None:
+    assert plan_optimal(corridor(horizon=6)).solvable is False
+    assert plan_optimal(corridor(horizon=7)).optimal_steps == 6
 
 
 def test_start_in_goal_takes_no_step() -> None:
@@ -207,11 +201,11 @@ def test_start_in_goal_takes_no_step() -> None:
     assert result.to_trajectory("tiny").points.tolist() == [[0, 1.5, 0.5]]
 
 
-def test_waiting_for_a_guard_uses_stay() -> None:
+def test_waiting_for_a_guard_uses_stay(corridor) -> None:
     # A 1-cell-wide corridor: a guard's view sweeps over cells 3..5 during steps 2..9, and the
     # goal cell is sealed by walls except through the corridor, so the player has to wait.
     horizon = 40
-    world = grid_world(CORRIDOR, horizon=horizon)
+    world = corridor(horizon=horizon)
     world.fov[2:10, 1, 3:6] = True
     result = plan_optimal(world)
     # The player may enter x=3 at t=10 at the earliest, then four more cells to x=7.
@@ -222,8 +216,8 @@ def test_waiting_for_a_guard_uses_stay() -> None:
     assert world.goal[y, x]
 
 
-def test_safe_region_shrinks_before_a_sweep() -> None:
-    world = grid_world(CORRIDOR, horizon=20)
+def test_safe_region_shrinks_before_a_sweep(corridor) -> None:
+    world = corridor(horizon=20)
     world.fov[5:, 1, 4] = True  # the corridor is cut for good at step 5
     safe = safe_region(world)
     # Cell x=4 is seen from step 5 on: the player must stand on x=5 by then. From x=1 that is
@@ -232,20 +226,20 @@ def test_safe_region_shrinks_before_a_sweep() -> None:
     assert not safe[2, 1, 1]
     assert safe[:18, 1, 5:8].all()  # beyond the cut the goal is still in reach
     assert not safe[19, 1, 5] and safe[19, 1, 7]  # ... unless time runs out
-    assert plan_optimal(grid_world(CORRIDOR, horizon=20, heading=1, fov=world.fov)).solvable
-    assert not plan_optimal(grid_world(CORRIDOR, horizon=20, heading=2, fov=world.fov)).solvable
+    assert plan_optimal(corridor(horizon=20, heading=1, fov=world.fov)).solvable
+    assert not plan_optimal(corridor(horizon=20, heading=2, fov=world.fov)).solvable
 
 
-def test_replay_through_the_agent_dynamics() -> None:
+def test_replay_through_the_agent_dynamics(corridor) -> None:
     """The optimal actions are legal under the agent's own step rule and end in the goal."""
-    world = grid_world(CORRIDOR, horizon=40, heading=3)
+    world = corridor(horizon=40, heading=3)
     world.fov[2:10, 1, 3:6] = True
     result = plan_optimal(world)
     assert Action.STAY in result.actions and Action.LEFT in result.actions
     _assert_agent_agrees(world, result)
 
 
-SHIPPED = sorted(Path(__file__).resolve().parent.parent.glob("levels/*/*.yaml"))
+SHIPPED = sorted(LEVELS.glob("*/*.yaml"))
 
 
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: f"{p.parent.name}/{p.stem}")
