@@ -13,8 +13,9 @@ from collections import defaultdict
 from pathlib import Path
 
 import pytest
+from conftest import REPO
 
-PACKAGE = Path(__file__).resolve().parent.parent / "stealthsim"
+PACKAGE = REPO / "stealthsim"
 
 #: third-party library -> the only package (prefix) allowed to import it at all
 ROOMS = {

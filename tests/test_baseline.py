@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import textwrap
-from pathlib import Path
 
 import pytest
+from conftest import REPO
 
 from stealthsim.batch.baseline import (
     FIGURES,
@@ -72,7 +72,7 @@ def test_a_figure_is_compared_only_when_both_batches_measured_it():
 
 
 def test_the_figures_table_is_in_the_docs():
-    doc = (Path(__file__).parents[1] / "docs" / "batch.md").read_text(encoding="utf-8")
+    doc = (REPO / "docs" / "batch.md").read_text(encoding="utf-8")
     start = "<!-- figures: generated from stealthsim.batch.FIGURES -->\n"
     body = doc.split(start, 1)[1].split("<!-- /figures -->", 1)[0]
     assert body == fail_on_markdown()

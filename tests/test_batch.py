@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from conftest import REPO
 
 from stealthsim.batch import (
     InProcessExecutor,
@@ -212,7 +213,7 @@ def test_the_expectations_table_is_the_schema_and_the_docs():
                     Expect.model_validate({e.name: {"min": 1.5}})
             else:
                 Expect.model_validate({e.name: {"min": 1.5}})
-    doc = (Path(__file__).parents[1] / "docs" / "batch.md").read_text(encoding="utf-8")
+    doc = (REPO / "docs" / "batch.md").read_text(encoding="utf-8")
     start = "<!-- expectations: generated from stealthsim.batch.EXPECTATIONS -->\n"
     body = doc.split(start, 1)[1].split("<!-- /expectations -->", 1)[0]
     assert body == expectations_markdown(), (

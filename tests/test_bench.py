@@ -7,11 +7,11 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import grid_world
 
 from stealthsim import bench
 from stealthsim.planners.rrt import ValidityChecker
 from stealthsim.planners.search import plan_optimal
-from tests.conftest import grid_world
 
 CORRIDOR = """
 S.........

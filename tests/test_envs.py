@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
+from conftest import FIG9
+from conftest import LEVELS as LEVEL_DIR
 
 gymnasium = pytest.importorskip("gymnasium")
 
@@ -17,7 +17,7 @@ from stealthsim.agent.sensors import sense  # noqa: E402
 from stealthsim.envs import ENV_ID, StealthEnv, StealthVectorEnv  # noqa: E402
 from stealthsim.errors import StealthsimError  # noqa: E402
 
-LEVELS = sorted(Path(__file__).parent.parent.joinpath("levels").rglob("*.yaml"))
+LEVELS = sorted(LEVEL_DIR.rglob("*.yaml"))
 
 CORRIDOR = """
 version: 1
@@ -44,12 +44,12 @@ def test_check_env_on_every_shipped_level(path):
 
 
 def test_make_with_the_module_prefix():
-    env = gymnasium.make(f"stealthsim.envs:{ENV_ID}", level="levels/paper/fig9.yaml")
+    env = gymnasium.make(f"stealthsim.envs:{ENV_ID}", level=str(FIG9))
     obs, info = env.reset(seed=1)
     assert obs.shape == (88,) and obs.dtype == np.int8
     assert (info["x"], info["y"]) == (1, 5)
     vec = gymnasium.make_vec(
-        ENV_ID, num_envs=3, vectorization_mode="vector_entry_point", level="levels/paper/fig9.yaml"
+        ENV_ID, num_envs=3, vectorization_mode="vector_entry_point", level=str(FIG9)
     )
     assert isinstance(vec.unwrapped, StealthVectorEnv) and vec.num_envs == 3
 
@@ -222,7 +222,7 @@ def test_bad_arguments_are_user_errors(write_level):
 @pytest.mark.slow
 def test_stable_baselines3_dqn_trains_on_a_paper_level():
     sb3 = pytest.importorskip("stable_baselines3")
-    env = StealthEnv("levels/paper/fig9.yaml", max_steps=300)
+    env = StealthEnv(FIG9, max_steps=300)
     model = sb3.DQN(
         "MlpPolicy", env, policy_kwargs={"net_arch": [32]}, learning_starts=200, seed=0, verbose=0
     )

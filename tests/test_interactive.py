@@ -10,13 +10,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import LEVELS, REPO
+from test_report import _browser, _run_browser
 
 import stealthsim
 from stealthsim.interactive import pack_bits, page_data, unpack_bits, viewer_html
 from stealthsim.metrics import sample_points
 from stealthsim.report import write_report
 from stealthsim.trajectory import Trajectory
-from tests.test_report import _browser, _run_browser
 
 # horizon 40 with a 30-step enemy period: step 47 is row 40 - 30 + 7 = 17, not 47 % 40
 LEVEL = """
@@ -216,7 +217,7 @@ def test_a_browser_draws_step_t_as_the_world_says(world, runs, page, tmp_path):
 
 def test_shipped_levels_fit_in_two_megabytes(tmp_path):
     # the viewer of the biggest shipped level with a long run per method stays small
-    root = Path(__file__).resolve().parent.parent / "levels"
+    root = LEVELS
     sizes = {}
     for path in sorted([*root.glob("paper/*.yaml"), *root.glob("train/*.yaml")]):
         w = stealthsim.load_level(path)
@@ -231,5 +232,5 @@ def test_shipped_levels_fit_in_two_megabytes(tmp_path):
 
 def test_interactive_module_is_packaged():
     # interactive.js is package data: a wheel without it would give a page without its viewer
-    text = (Path(__file__).resolve().parent.parent / "pyproject.toml").read_text()
+    text = (REPO / "pyproject.toml").read_text()
     assert re.search(r'stealthsim = \[[^\]]*"interactive\.js"', text)

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import FIG9
 
 from stealthsim.errors import LevelError
 from stealthsim.level import read_source, validate_source
@@ -17,7 +18,6 @@ from stealthsim.level.files import find_level_files
 from stealthsim.level.tiled import TiledSource, is_tiled_file, level_to_map
 from stealthsim.world.compile import compile_level
 
-REPO = Path(__file__).resolve().parents[1]
 WORLD_ARRAYS = (
     "walls",
     "goal",
@@ -424,7 +424,7 @@ def test_json_is_a_map_only_with_tiled_keys(tmp_path, capsys):
 
 
 def test_export_writes_only_the_settings_the_level_gives():
-    level = validate_source(read_source(REPO / "levels/paper/fig9.yaml"))
+    level = validate_source(read_source(FIG9))
     m = level_to_map(level)
     assert [lay["name"] for lay in m["layers"]] == ["walls", "enemies", "markers"]
     (guard,) = m["layers"][1]["objects"]

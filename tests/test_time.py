@@ -11,6 +11,7 @@ import json
 
 import numpy as np
 import pytest
+from conftest import FIG7, LEVELS
 
 from stealthsim.agent.dynamics import step_world
 from stealthsim.constants import OUTCOME_NAMES
@@ -175,9 +176,8 @@ def test_world_files_without_the_new_keys_still_load(tmp_path, period, exact_ste
 
 
 def test_shipped_levels_are_exact_at_every_step():
-    from pathlib import Path
 
-    for path in sorted(Path(__file__).resolve().parents[1].glob("levels/**/*.yaml")):
+    for path in sorted(LEVELS.glob("**/*.yaml")):
         level = validate_source(read_source(path))
         plan = time_plan(level)
         assert plan.exact_steps is None, path
@@ -185,8 +185,7 @@ def test_shipped_levels_are_exact_at_every_step():
 
 
 def test_load_world_of_the_paper_fig7_is_exact():
-    from pathlib import Path
 
-    world = load_world(Path(__file__).resolve().parents[1] / "levels/paper/fig7.yaml")
+    world = load_world(FIG7)
     assert world.meta["period"] == 1456 == world.horizon == world.period
     assert world.exact_steps is None

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from conftest import LEVELS
+from conftest import FIG6, FIG9, LEVELS
 
 
 def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, cli):
@@ -22,7 +22,7 @@ def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, cli):
         "--train",
         str(LEVELS / "train" / "t3-pillar-hall.yaml"),
         "--eval",
-        f"paper={LEVELS / 'paper' / 'fig9.yaml'},{LEVELS / 'paper' / 'fig6.yaml'}",
+        f"paper={FIG9},{FIG6}",
         "--format",
         "markdown",  # on stdout, the table reproduce.md holds
     )
@@ -67,7 +67,7 @@ def test_reproduce_sets_options_and_the_first_seed(tmp_path, cli):
         "--train",
         str(LEVELS / "train" / "t3-pillar-hall.yaml"),
         "--eval",
-        f"paper={LEVELS / 'paper' / 'fig9.yaml'}",
+        f"paper={FIG9}",
     )
     assert code == 0
     assert "patience=16" in (out / "reproduce.md").read_text()
@@ -75,5 +75,7 @@ def test_reproduce_sets_options_and_the_first_seed(tmp_path, cli):
 
     [(_, model)] = load_models(out / "agent")
     assert model.config.seed == 3 and model.config.patience == 16
-    code, _, err = cli("reproduce", "--out", str(tmp_path / "r"), "--set", "nonsense=1")
+    # the levels given: the defaults (levels/train, levels/paper, ...) are relative to the cwd
+    levels = ["--train", LEVELS / "train" / "t3-pillar-hall.yaml", "--eval", f"paper={FIG9}"]
+    code, _, err = cli("reproduce", "--out", tmp_path / "r", *levels, "--set", "nonsense=1")
     assert code != 0 and "nonsense" in err

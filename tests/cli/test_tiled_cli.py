@@ -8,8 +8,8 @@ import time
 
 import numpy as np
 import pytest
+from conftest import FIG9, REPO
 from test_tiled import (
-    REPO,
     WORLD_ARRAYS,
     _level_and_source,
     full_map,
@@ -271,7 +271,7 @@ def test_a_huge_declared_map_is_refused_before_its_tiles_are_decoded(tmp_path, c
 
 
 def test_a_folder_may_mix_yaml_and_both_tiled_formats(tmp_path, cli):
-    (tmp_path / "a.yaml").write_text((REPO / "levels/paper/fig9.yaml").read_text())
+    (tmp_path / "a.yaml").write_text((FIG9).read_text())
     write_map(tmp_path, full_map(), "json", "b")
     write_map(tmp_path, full_map(), "tmx", "c")
     code, _, err = cli("check", tmp_path)
@@ -357,7 +357,7 @@ def test_import_writes_commented_yaml_naming_each_object(tmp_path, cli):
 
 
 def test_import_refuses_a_yaml_level_and_export_a_wrong_suffix(tmp_path, cli):
-    code, _, err = cli("import", REPO / "levels/paper/fig9.yaml", "-o", tmp_path / "x.yaml")
+    code, _, err = cli("import", FIG9, "-o", tmp_path / "x.yaml")
     assert code == 2 and "not a Tiled map" in err
-    code, _, err = cli("export", REPO / "levels/paper/fig9.yaml", "-o", tmp_path / "x.tmx")
+    code, _, err = cli("export", FIG9, "-o", tmp_path / "x.tmx")
     assert code == 2 and "must end in .tmj or .json" in err
