@@ -12,14 +12,14 @@ import pytest
 
 pytest.importorskip("dask.distributed")
 
-from stealthsim.batch import (  # noqa: E402
+from stealthsim.batch import (
     DaskExecutor,
     InProcessExecutor,
     MethodOptions,
     load_levels,
     run_batch,
 )
-from stealthsim.errors import StealthsimError  # noqa: E402
+from stealthsim.errors import StealthsimError
 
 LEVEL = """\
 version: 1

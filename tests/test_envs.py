@@ -195,7 +195,7 @@ def test_env_renders_the_frame_the_agent_sees_beyond_the_horizon(write_level, mo
     drawn: list[np.ndarray] = []
     original = render_map._mask_image
 
-    def record(ax, w, mask, *args, **kwargs):  # noqa: ANN001, ANN202
+    def record(ax, w, mask, *args, **kwargs):
         drawn.append(np.array(mask, dtype=bool))
         return original(ax, w, mask, *args, **kwargs)
 

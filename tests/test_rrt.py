@@ -44,7 +44,7 @@ def edge_problems(world: World, a: np.ndarray, b: np.ndarray, max_speed: float) 
     return problems
 
 
-def tree_problems(world: World, result, max_speed: float = 1.0) -> list[str]:  # noqa: ANN001
+def tree_problems(world: World, result, max_speed: float = 1.0) -> list[str]:
     out = []
     for child in range(1, result.n_nodes):
         parent = result.parents[child]

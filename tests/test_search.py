@@ -288,7 +288,7 @@ def test_an_optimal_steps_bound_is_checked_as_an_interval(write_level, bound, ho
     assert within(result.optimal_steps, world.level.expect.optimal_steps) is holds
 
 
-def _assert_agent_agrees(world: World, result) -> None:  # noqa: ANN001
+def _assert_agent_agrees(world: World, result) -> None:
     """Replay the optimal actions through the agent's own step rule: all OK, then GOAL."""
     dynamics = pytest.importorskip("stealthsim.agent.dynamics")
     t, x, y, h = 0, *(int(v) for v in world.start)

@@ -250,8 +250,9 @@ def test_train_and_simulate_take_compiled_worlds(tmp_path, write_level, cli):
             "--seeds", "1"]  # fmt: skip
     code, _, err = cli(*argv)
     assert code == 0, err  # was "tiny.npz:1: not UTF-8 text"
-    code, _, err = cli("simulate", str(out / "model.npz"), str(world), "--out", str(out / "s"),
-                        "--runs", "2")  # fmt: skip
+    code, _, err = cli(
+        "simulate", str(out / "model.npz"), str(world), "--out", str(out / "s"), "--runs", "2"
+    )
     assert code == 0, err
     assert json.loads((out / "s/tiny/summary.json").read_text())["runs"] == 2
     # a resumed run can be extended, never shortened (that wrote a model claiming 1 epoch)

@@ -99,8 +99,17 @@ def test_closing_the_only_route_fails_on_solvable(levels, tmp_path, cli):
 def test_a_moved_camera_changes_the_optimal_steps(levels, tmp_path, cli):
     old = _baseline(cli, levels, tmp_path)
     (levels / "cam.yaml").write_text(CAMERA.format(at="[0.5, 0.5]", heading=180))
-    code, out, err = cli("batch", levels, *FAST, "--baseline", old, "--format", "json",
-        "--fail-on", "optimal_steps>50%")  # fmt: skip
+    code, out, err = cli(
+        "batch",
+        levels,
+        *FAST,
+        "--baseline",
+        old,
+        "--format",
+        "json",
+        "--fail-on",
+        "optimal_steps>50%",
+    )
     assert code == 0, err  # 14 -> 9 is 36 %, under the 50 % threshold
     doc = json.loads(out)
     steps = next(c for c in doc["changes"] if c["figure"] == "optimal_steps")

@@ -119,9 +119,22 @@ def test_qcon_with_a_trained_folder(tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
     level = tmp_path / "easy.yaml"
     level.write_text(room("easy", **PASSING))
-    code, _, err = cli("train", level, "--out", "agent", "--epochs", "30",
-                           "--time-samples", "100", "--hidden", "8", "--seeds", "2",
-                           "--runs", "2")  # fmt: skip
+    code, _, err = cli(
+        "train",
+        level,
+        "--out",
+        "agent",
+        "--epochs",
+        "30",
+        "--time-samples",
+        "100",
+        "--hidden",
+        "8",
+        "--seeds",
+        "2",
+        "--runs",
+        "2",
+    )
     assert code == 0, err
     # what the batch must find, computed here without it: each seed's greedy replays
     world = load_level(level)
@@ -133,8 +146,9 @@ def test_qcon_with_a_trained_folder(tmp_path, cli, monkeypatch):
     def batch(bound: str) -> tuple[int, dict, str]:
         extra = {"agent_success": bound, "safe_phases": f"{{min: {share}}}"}
         level.write_text(room("easy", **PASSING, **extra))
-        code, _, err = cli("batch", level, *FAST, "-j", "1", "--model", "agent",
-                               "-o", "r.json", "--out", "out")  # fmt: skip
+        code, _, err = cli(
+            "batch", level, *FAST, "-j", "1", "--model", "agent", "-o", "r.json", "--out", "out"
+        )
         return code, json.loads(Path("r.json").read_text()), err
 
     # a band around the independent value holds, one beside it fails: the verdict is checked
@@ -166,8 +180,9 @@ def test_qcon_with_a_trained_folder(tmp_path, cli, monkeypatch):
     assert verdict["status"] == "fail" and "agent_success = " in err
 
     # one seed's model file: a single seed, labelled so
-    code, _, err = cli("batch", level, *FAST, "-j", "1", "--model",
-                           "agent/seed-1/model.npz", "-o", "one.json")  # fmt: skip
+    code, _, err = cli(
+        "batch", level, *FAST, "-j", "1", "--model", "agent/seed-1/model.npz", "-o", "one.json"
+    )
     one = json.loads(Path("one.json").read_text())["levels"][0]["methods"]["qcon"]
     assert one["success"]["single_seed"] and one["success"]["per_seed"] == [sum(per_seed[1]) / 4]
 
@@ -234,8 +249,9 @@ def test_an_internal_error_is_a_junit_error_and_the_other_levels_still_run(
 
     monkeypatch.setattr(registry, "solve", buggy)
     junit, report = tmp_path / "report.xml", tmp_path / "results.json"
-    code, _, err = cli("batch", root, "--methods", "optimal", "-j", "1", "--junit", junit,
-        "-o", report)  # fmt: skip
+    code, _, err = cli(
+        "batch", root, "--methods", "optimal", "-j", "1", "--junit", junit, "-o", report
+    )
     assert code == 1
     assert "bad.yaml: internal error in optimal: ZeroDivisionError: a bug in one job" in err
     suite = ET.parse(junit).getroot()

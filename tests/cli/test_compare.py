@@ -37,7 +37,7 @@ def _own_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 @pytest.fixture
-def hall(write_level) -> Path:  # noqa: ANN001
+def hall(write_level) -> Path:
     return write_level(TINY_HALL, "tiny-hall.yaml")
 
 
@@ -56,7 +56,7 @@ def sealed(tmp_path: Path) -> Path:
     return path
 
 
-def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, cli) -> None:  # noqa: ANN001
+def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, cli) -> None:
     code, stdout, _ = cli("solve", str(hall), str(sealed), "--json")
     assert code == 0
     lines = [json.loads(line) for line in stdout.splitlines()]
@@ -73,7 +73,7 @@ def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, cli) -> Non
     assert unsolved["trajectory"]["reason"] == "no_path"
 
 
-def test_solve_table_is_the_result_on_stdout_at_full_width(hall: Path, cli) -> None:  # noqa: ANN001
+def test_solve_table_is_the_result_on_stdout_at_full_width(hall: Path, cli) -> None:
     # results go to stdout (`stealthsim solve levels > f` keeps them), at full width when
     # stdout is not a terminal: no cell cut short, no ANSI codes
     code, stdout, stderr = cli("solve", str(hall))
@@ -82,7 +82,7 @@ def test_solve_table_is_the_result_on_stdout_at_full_width(hall: Path, cli) -> N
     assert "tiny-hall" not in stderr
 
 
-def test_solve_out_writes_path_and_safe_region(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_solve_out_writes_path_and_safe_region(hall: Path, tmp_path: Path, cli) -> None:
     out = tmp_path / "solved"
     code, stdout, _ = cli("solve", str(hall), "--json", "--out", str(out))
     assert code == 0
@@ -110,7 +110,7 @@ def test_bad_level_path_is_exit_2_without_traceback(tmp_path: Path) -> None:
     assert proc.stdout == ""
 
 
-def test_compare_with_rrt(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_compare_with_rrt(hall: Path, tmp_path: Path, cli) -> None:
     out = tmp_path / "cmp"
     argv = ["compare", str(hall), "--rrt", "--no-qcon", "--runs", "4", "--seed", "3", "--no-plot"]
     code, stdout, stderr = cli(*argv, "--out", str(out))
@@ -162,19 +162,19 @@ def test_compare_with_rrt(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN
         assert again["methods"]["rrt"][key] == rrt[key]
 
 
-def test_compare_rejects_model_and_train_together(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_compare_rejects_model_and_train_together(hall: Path, tmp_path: Path, cli) -> None:
     argv = ["compare", str(hall), "--model", "m.npz", "--train", str(hall), "--out", str(tmp_path)]
     code, _, stderr = cli(*argv)
     assert code == 2 and "either --model or --train" in stderr
 
 
-def test_compare_bad_rrt_flag_is_a_user_error(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_compare_bad_rrt_flag_is_a_user_error(hall: Path, tmp_path: Path, cli) -> None:
     argv = ["compare", str(hall), "--rrt", "--no-qcon", "--goal-bias", "2", "--out", str(tmp_path)]
     code, _, stderr = cli(*argv)
     assert code == 2 and "goal bias" in stderr
 
 
-def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, cli) -> None:
     pytest.importorskip("stealthsim.agent")
     pytest.importorskip("stealthsim.render")
     out = tmp_path / "cmp"
@@ -215,7 +215,7 @@ def test_compare_trains_and_replays_qcon(hall: Path, tmp_path: Path, cli) -> Non
     assert replayed["model"] == str(out / "agent" / "model.npz")
 
 
-def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, cli) -> None:
     base = ["compare", str(hall), "--runs", "2", "--epochs", "10", "--seeds", "1", "--no-plot"]
     code, _, stderr = cli(*base, "--out", str(tmp_path / "a"))
     assert code == 0, stderr and "trained earlier" not in stderr
@@ -241,7 +241,7 @@ def test_compare_train_caches_the_model(hall: Path, tmp_path: Path, cli) -> None
     assert len(list((tmp_path / "cache" / "models").iterdir())) == 3
 
 
-def test_compare_over_seeds(hall: Path, tmp_path: Path, cli) -> None:  # noqa: ANN001
+def test_compare_over_seeds(hall: Path, tmp_path: Path, cli) -> None:
     from stealthsim import load_level
     from stealthsim.agent import entry_phases
     from stealthsim.planners.search import entry_safety
@@ -262,18 +262,35 @@ def test_compare_over_seeds(hall: Path, tmp_path: Path, cli) -> None:  # noqa: A
     assert (out / "agent/seed-5/model.npz").is_file() and (out / "agent/seed-6/model.npz").is_file()
     assert "2 seeds" in stdout and "over 2 seeds x 4 phases" in stdout
     # the training folder replays every seed again
-    code, _, stderr = cli("compare", str(hall), "--model", str(out / "agent"), "--runs", "4",
-                           "--no-plot", "--out", str(tmp_path / "again"))  # fmt: skip
+    code, _, stderr = cli(
+        "compare",
+        str(hall),
+        "--model",
+        str(out / "agent"),
+        "--runs",
+        "4",
+        "--no-plot",
+        "--out",
+        str(tmp_path / "again"),
+    )
     assert code == 0, stderr
     again = json.loads((tmp_path / "again/compare.json").read_text())["methods"]["qcon"]
     assert again["trajectories"] == qcon["trajectories"] and again["success"] == success
     # --seeds belongs to training
-    code, _, stderr = cli("compare", str(hall), "--model", str(out / "agent"), "--seeds", "2",
-                           "--out", str(tmp_path / "x"))  # fmt: skip
+    code, _, stderr = cli(
+        "compare",
+        str(hall),
+        "--model",
+        str(out / "agent"),
+        "--seeds",
+        "2",
+        "--out",
+        str(tmp_path / "x"),
+    )
     assert code == 2 and "not with --model" in stderr
 
 
-def test_compare_help_states_the_planner_defaults(cli) -> None:  # noqa: ANN001
+def test_compare_help_states_the_planner_defaults(cli) -> None:
     from stealthsim.methods import RrtOptions
 
     code, out, _ = cli("compare", "--help")

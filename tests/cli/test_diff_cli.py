@@ -16,8 +16,17 @@ versions = test_diff.versions  # the fixture, shared with the library tests
 
 def test_diff_writes_its_picture_and_its_table(versions, tmp_path, cli):
     out = tmp_path / "diff-out"
-    code, stdout, err = cli("diff", *versions, "--out", out, "--methods", "optimal", "--no-cache",
-        "--format", "markdown")  # fmt: skip
+    code, stdout, err = cli(
+        "diff",
+        *versions,
+        "--out",
+        out,
+        "--methods",
+        "optimal",
+        "--no-cache",
+        "--format",
+        "markdown",
+    )
     assert code == 0, err
     assert sorted(p.name for p in out.iterdir()) == ["diff.json", "diff.md", "diff.png"]
     assert stdout == (out / "diff.md").read_text()
@@ -47,8 +56,9 @@ def test_diff_writes_its_picture_and_its_table(versions, tmp_path, cli):
 
 def test_diff_json_flag_and_a_broken_version(versions, tmp_path, cli):
     old, new = versions
-    code, stdout, _ = cli("diff", old, old, "--out", tmp_path / "same", "--methods", "optimal",
-        "--no-cache", "--json")  # fmt: skip
+    code, stdout, _ = cli(
+        "diff", old, old, "--out", tmp_path / "same", "--methods", "optimal", "--no-cache", "--json"
+    )
     assert code == 0
     doc = json.loads(stdout)
     assert doc["comparison"]["changes"] == [] and doc["cells"]["walls_added"] == []

@@ -22,14 +22,34 @@ def test_render_command_writes_picture_and_animation(yard, tmp_path, write_level
     level = write_level(LEVEL)
     paths = tmp_path / "walk.json"
     save_trajectories(paths, [grid_path(WALK)])
-    result = cli("render", level, "-o", tmp_path / "out.svg", "--trajectory", paths,
-                 "--animate", tmp_path / "out.gif", "--dpi", "40")  # fmt: skip
+    result = cli(
+        "render",
+        level,
+        "-o",
+        tmp_path / "out.svg",
+        "--trajectory",
+        paths,
+        "--animate",
+        tmp_path / "out.gif",
+        "--dpi",
+        "40",
+    )
     assert result.code == 0, result.stdout + result.stderr
     assert (tmp_path / "out.svg").read_bytes().startswith(b"<?xml")
     with Image.open(tmp_path / "out.gif") as im:
         assert im.n_frames == len(WALK)
-    result = cli("render", level, "-o", tmp_path / "heat", "--heatmap", paths,
-                 "--format", "pdf", "--dpi", "40")  # fmt: skip
+    result = cli(
+        "render",
+        level,
+        "-o",
+        tmp_path / "heat",
+        "--heatmap",
+        paths,
+        "--format",
+        "pdf",
+        "--dpi",
+        "40",
+    )
     assert result.code == 0, result.stdout + result.stderr
     assert (tmp_path / "heat.pdf").read_bytes().startswith(b"%PDF")
 

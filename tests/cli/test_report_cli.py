@@ -16,8 +16,9 @@ def test_report_command_runs_the_planners(tmp_path, cli):
     runs = tmp_path / "qcon.json"
     save_trajectories(runs, [walk()])
     out = tmp_path / "report"
-    result = cli("report", level, "--out", out, "--trajectory", runs, "--rrt-runs", "1",
-                 "--no-animation")  # fmt: skip
+    result = cli(
+        "report", level, "--out", out, "--trajectory", runs, "--rrt-runs", "1", "--no-animation"
+    )
     assert result.code == 0, result.stdout + result.stderr
     stats = json.loads((out / "stats.json").read_text())
     methods = [r["method"] for r in stats["rows"]]

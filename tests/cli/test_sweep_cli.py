@@ -14,10 +14,21 @@ level = test_sweep.level  # the fixture, shared with the library tests
 def test_sweep_writes_csv_json_and_plots(level, tmp_path, cli, monkeypatch):
     monkeypatch.chdir(tmp_path)
     code, _, err = cli(
-        "sweep", level, "--set", "guards[0].speed=0.5,1", "--set",
-        "cameras[0].range=1:3:3", "--runs", "3", "--rrt-iterations", "300", "-j", "1",
-        "--out", "out",
-    )  # fmt: skip
+        "sweep",
+        level,
+        "--set",
+        "guards[0].speed=0.5,1",
+        "--set",
+        "cameras[0].range=1:3:3",
+        "--runs",
+        "3",
+        "--rrt-iterations",
+        "300",
+        "-j",
+        "1",
+        "--out",
+        "out",
+    )
     assert code == 0, err
     assert "6 points x optimal, rrt" in err
     rows = list(csv.DictReader(open("out/sweep.csv")))
