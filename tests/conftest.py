@@ -1,14 +1,32 @@
-"""Shared fixtures: tiny hand-drawn worlds and level files."""
+"""Shared fixtures: the CLI runner, tiny hand-drawn worlds and level files."""
 
 from __future__ import annotations
 
 import textwrap
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pytest
 
+from stealthsim.cli import main
 from stealthsim.world.world import World
+
+REPO = Path(__file__).resolve().parents[1]
+"""The repository root: tests name files from here, never from the working directory."""
+LEVELS = REPO / "levels"
+SHIPPED = sorted(p for ext in ("yaml", "yml") for p in LEVELS.glob(f"**/*.{ext}"))
+"""Every shipped YAML level."""
+FIG6, FIG7, FIG9 = (LEVELS / "paper" / f"{name}.yaml" for name in ("fig6", "fig7", "fig9"))
+TRAIN = sorted((LEVELS / "train").glob("*.yaml"))
+"""The shipped training levels."""
+
+CORRIDOR = """
+#########
+#S.....G#
+#########
+"""
+"""A corridor of seven free cells, from S facing east to G, for :func:`grid_world`."""
 
 
 def grid_world(
@@ -52,6 +70,50 @@ def grid_world(
     )
 
 
+def _arrays(world: World) -> dict[str, np.ndarray]:
+    return {k: v.copy() for k, v in vars(world).items() if isinstance(v, np.ndarray)}
+
+
+def _assert_unchanged(world: World, before: dict[str, np.ndarray]) -> None:
+    for name, array in before.items():
+        nan = array.dtype.kind in "fc"  # NaN marks "none" in float arrays (e.g. enemy_sweep)
+        same = np.array_equal(getattr(world, name), array, equal_nan=nan)
+        assert same, f"a test changed {name} of a shared world"
+
+
+@pytest.fixture(scope="session")
+def fig9() -> World:
+    """The paper's Fig. 9 level, compiled once per session; checked unchanged at the end."""
+    from stealthsim import load_level
+
+    world = load_level(FIG9)
+    before = _arrays(world)
+    yield world
+    _assert_unchanged(world, before)
+
+
+@pytest.fixture(scope="session")
+def train_levels() -> list[World]:
+    """The shipped training levels, compiled once per session; checked unchanged at the end."""
+    from stealthsim import load_level
+
+    worlds = [load_level(p) for p in TRAIN]
+    before = [_arrays(w) for w in worlds]
+    yield worlds
+    for world, arrays in zip(worlds, before, strict=True):
+        _assert_unchanged(world, arrays)
+
+
+@pytest.fixture
+def corridor():
+    """:data:`CORRIDOR` as a world: ``corridor(horizon=50, heading=0, fov=None)``."""
+
+    def _corridor(**kwargs) -> World:
+        return grid_world(CORRIDOR, **kwargs)
+
+    return _corridor
+
+
 @pytest.fixture
 def make_grid_world():
     return grid_world
@@ -67,3 +129,39 @@ def write_level(tmp_path: Path):
         return path
 
     return _write
+
+
+class Result(NamedTuple):
+    """One in-process run of the console script: exit code, stdout, stderr."""
+
+    code: int
+    stdout: str
+    stderr: str
+
+
+def exit_code(exc: SystemExit) -> int:
+    """The process exit code of a ``SystemExit``: ``None`` is 0, any non-int (a message) is 1."""
+    if exc.code is None:
+        return 0
+    return exc.code if isinstance(exc.code, int) else 1
+
+
+@pytest.fixture
+def cli(capsys: pytest.CaptureFixture[str]):
+    """Run ``stealthsim ARGS`` in-process: ``cli(*args) -> Result(code, stdout, stderr)``.
+
+    Arguments are turned into strings (paths may be passed as they are). ``stealthsim.cli.main``
+    is what the console script calls, so user errors exit 2 with one line, as in a shell; the
+    output is what ``capsys`` captured since the last read, stdout and stderr apart.
+    """
+
+    def _run(*args: object) -> Result:
+        try:
+            main([str(a) for a in args])
+            code = 0
+        except SystemExit as exc:
+            code = exit_code(exc)
+        captured = capsys.readouterr()
+        return Result(code, captured.out, captured.err)
+
+    return _run

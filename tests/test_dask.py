@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import logging
 import os
 import signal
@@ -13,15 +12,14 @@ import pytest
 
 pytest.importorskip("dask.distributed")
 
-from stealthsim.batch import (  # noqa: E402
+from stealthsim.batch import (
     DaskExecutor,
     InProcessExecutor,
     MethodOptions,
     load_levels,
     run_batch,
 )
-from stealthsim.cli import main  # noqa: E402
-from stealthsim.errors import StealthsimError  # noqa: E402
+from stealthsim.errors import StealthsimError
 
 LEVEL = """\
 version: 1
@@ -124,25 +122,6 @@ def _tasks_taken_back(dask_scheduler) -> int:
         if key.startswith("stealthsim-") and entry[2] == "processing":
             runs[key] = runs.get(key, 0) + 1
     return sum(1 for n in runs.values() if n > 1)
-
-
-def test_cli_scheduler_local(levels, tmp_path, capsys, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    argv = [
-        "batch", str(levels), "--runs", "2", "--rrt-iterations", "400", "--no-cache",
-        "--scheduler", "local", "--workers", "1", "-o", "r.json",
-    ]  # fmt: skip
-    try:
-        main(argv)
-        code = 0
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    err = capsys.readouterr().err
-    assert code == 0, err
-    assert "Dask local cluster, 1 workers" in err
-    doc = json.loads(Path("r.json").read_text())
-    assert [lv["level"] for lv in doc["levels"]] == ["far", "near"]
-    assert all(lv["methods"]["rrt"]["runs"] == 2 for lv in doc["levels"])
 
 
 def test_unreachable_scheduler_is_one_line():

@@ -11,9 +11,9 @@ import json
 
 import numpy as np
 import pytest
+from conftest import FIG7, LEVELS
 
 from stealthsim.agent.dynamics import step_world
-from stealthsim.cli import main
 from stealthsim.constants import OUTCOME_NAMES
 from stealthsim.level import read_source, validate_source
 from stealthsim.world import World, compile_level, load_world
@@ -46,16 +46,6 @@ guards:
 def compile_text(text: str, path: str = "level.yaml") -> World:
     source = read_source(path, text)
     return compile_level(validate_source(source), source)
-
-
-def run(argv, capsys) -> tuple[int, str, str]:
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
 
 
 # -- the horizon shorter than the period ---------------------------------------------------------
@@ -95,62 +85,6 @@ def test_the_agents_dynamics_past_the_horizon_match_a_longer_compile():
                 assert got == want, (t, x, y, action, OUTCOME_NAMES[got.outcome])
                 caught += got.outcome_name == "caught"
     assert caught > 0  # the comparison saw the enemies at work
-
-
-# -- periods that cannot be compiled exactly -----------------------------------------------------
-
-# a 100 x 100 map whose guard walks 99 cells and back at 0.5 per step: P = 396 steps, 3.8 MiB
-BIG = """\
-version: 1
-name: big
-size: [100, 100]
-horizon: 50
-start: {at: [0.5, 0.5]}
-goal: {at: [99.5, 99.5]}
-guards:
-  - path: [[0.5, 50.5], [99.5, 50.5]]
-    speed: 0.5
-    mode: pingpong
-    range: 3
-"""
-
-
-def test_a_period_over_the_memory_limit_keeps_the_horizon(monkeypatch, write_level, capsys):
-    monkeypatch.setenv("STEALTHSIM_MAX_FOV_MB", "1")
-    world = compile_text(BIG)
-    assert world.horizon == 50 and world.meta["horizon_requested"] == 50
-    assert world.meta["period"] == 396
-    assert world.meta["exact_steps"] == 50 == world.exact_steps
-    assert world.period == 50  # beyond the horizon it wraps at T, an approximation
-    assert world.time_index(50) == 0 and world.time_index(123) == 23
-
-    path = write_level(BIG)
-    code, out, err = run(["check", path], capsys)
-    assert code == 0 and out == ""
-    notes = [line for line in err.splitlines() if ": note: " in line]
-    assert notes == [
-        f"{path}:4: note: only steps 0..49 are exact; later steps wrap at the horizon 50 and "
-        "approximate the enemies' motion: the enemies' common period of 396 steps would need "
-        "3.8 MiB (396 steps x 100 x 100 cells), over the limit of 1.0 MiB "
-        "(raise STEALTHSIM_MAX_FOV_MB)"
-    ]
-    assert "warning" not in err
-
-    monkeypatch.delenv("STEALTHSIM_MAX_FOV_MB")  # within the default limit: exact again
-    assert compile_text(BIG).horizon == 396
-
-
-def test_a_period_that_is_not_a_whole_number_keeps_the_horizon(write_level, capsys):
-    text = SHORT.replace("period: 4}", "period: 2.5}")
-    world = compile_text(text)
-    assert world.meta["period"] is None
-    assert world.horizon == 10 == world.exact_steps == world.period
-    path = write_level(text)
-    code, _, err = run(["check", "--quiet", path], capsys)
-    assert code == 0
-    ((line,),) = [[ln for ln in err.splitlines()]]
-    assert line.startswith(f"{path}:4: note: only steps 0..9 are exact")
-    assert line.endswith("the enemies' common period is not a whole number of steps")
 
 
 def test_long_compiles_are_computed_in_blocks_of_steps_with_the_same_result(monkeypatch):
@@ -242,9 +176,8 @@ def test_world_files_without_the_new_keys_still_load(tmp_path, period, exact_ste
 
 
 def test_shipped_levels_are_exact_at_every_step():
-    from pathlib import Path
 
-    for path in sorted(Path(__file__).resolve().parents[1].glob("levels/**/*.yaml")):
+    for path in sorted(LEVELS.glob("**/*.yaml")):
         level = validate_source(read_source(path))
         plan = time_plan(level)
         assert plan.exact_steps is None, path
@@ -252,8 +185,7 @@ def test_shipped_levels_are_exact_at_every_step():
 
 
 def test_load_world_of_the_paper_fig7_is_exact():
-    from pathlib import Path
 
-    world = load_world(Path(__file__).resolve().parents[1] / "levels/paper/fig7.yaml")
+    world = load_world(FIG7)
     assert world.meta["period"] == 1456 == world.horizon == world.period
     assert world.exact_steps is None

@@ -1,0 +1,81 @@
+"""``stealthsim reproduce``: K seeds trained, judged per level on sets they never trained on."""
+
+from __future__ import annotations
+
+import json
+
+from conftest import FIG6, FIG9, LEVELS
+
+
+def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, cli):
+    out = tmp_path / "repro"
+    code, stdout, _ = cli(
+        "reproduce",
+        "--out",
+        str(out),
+        "--seeds",
+        "2",
+        "--epochs",
+        "3",
+        "--runs",
+        "4",
+        "--train",
+        str(LEVELS / "train" / "t3-pillar-hall.yaml"),
+        "--eval",
+        f"paper={FIG9},{FIG6}",
+        "--format",
+        "markdown",  # on stdout, the table reproduce.md holds
+    )
+    assert code == 0
+    result = json.loads((out / "reproduce.json").read_text())
+    levels = result["sets"]["paper"]["levels"]
+    assert [lv["level"] for lv in levels] == ["fig9", "fig6"]
+    for lv in levels:
+        s = lv["success"]
+        assert s["seeds"] == 2 and s["runs_per_seed"] == 4 and len(s["per_seed"]) == 2
+        assert sum(lv["reasons"].values()) == 8  # 2 seeds x 4 phases
+        assert lv["successes"] == lv["reasons"].get("goal", 0)
+    table = (out / "reproduce.md").read_text()
+    assert "| paper | fig9 |" in table and "mean of 2 levels" in table and table in stdout
+    assert (out / "agent" / "seed-0" / "model.npz").is_file()
+
+
+def test_reproduce_refuses_to_judge_on_its_training_levels(tmp_path, cli):
+    level = str(LEVELS / "train" / "t3-pillar-hall.yaml")
+    code, _, err = cli(
+        "reproduce", "--out", str(tmp_path / "r"), "--train", level, "--eval", f"x={level}"
+    )
+    assert code == 2 and "holds training levels: t3-pillar-hall" in err
+
+
+def test_reproduce_sets_options_and_the_first_seed(tmp_path, cli):
+    out = tmp_path / "repro"
+    code, stdout, _ = cli(
+        "reproduce",
+        "--out",
+        str(out),
+        "--seeds",
+        "1",
+        "--seed",
+        "3",
+        "--epochs",
+        "2",
+        "--runs",
+        "2",
+        "--set",
+        "patience=16",
+        "--train",
+        str(LEVELS / "train" / "t3-pillar-hall.yaml"),
+        "--eval",
+        f"paper={FIG9}",
+    )
+    assert code == 0
+    assert "patience=16" in (out / "reproduce.md").read_text()
+    from stealthsim.agent.seeds import load_models
+
+    [(_, model)] = load_models(out / "agent")
+    assert model.config.seed == 3 and model.config.patience == 16
+    # the levels given: the defaults (levels/train, levels/paper, ...) are relative to the cwd
+    levels = ["--train", LEVELS / "train" / "t3-pillar-hall.yaml", "--eval", f"paper={FIG9}"]
+    code, _, err = cli("reproduce", "--out", tmp_path / "r", *levels, "--set", "nonsense=1")
+    assert code != 0 and "nonsense" in err
