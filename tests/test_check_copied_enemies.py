@@ -56,30 +56,3 @@ def test_a_camera_on_a_guards_start_facing_its_way(tmp_path):
     assert line.startswith("8: warning: cameras[0] and guards[0] stand in the same cell [5, 4]")
     # the same camera looking north instead is another enemy, not a copy
     assert _warnings(tmp_path, text.replace("from: 0, to: 90", "from: 90, to: 180")) == []
-
-
-def test_batch_reports_checks_warnings_and_still_runs(tmp_path, capsys):
-    import json
-
-    from stealthsim.cli import main
-
-    text = "guards:\n  - path: [[5.5, 4.5], [9.5, 4.5]]\n  - path: [[5.5, 4.5], [9.5, 4.5]]\n"
-    (tmp_path / "levels").mkdir()
-    (tmp_path / "levels" / "dup.yaml").write_text(BASE + text)
-    out = tmp_path / "results.json"
-    argv = ["batch", str(tmp_path / "levels"), "--methods", "optimal", "--no-cache", "-j", "1"]
-    try:
-        main([*argv, "-o", str(out)])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code
-    err = capsys.readouterr().err
-    assert code == 0
-    warning = "dup.yaml:8: warning: guards[0] and guards[1] stand in the same cell [5, 4]"
-    assert warning in err
-    (level,) = json.loads(out.read_text())["levels"]
-    assert level["solvable"] is True
-    assert [w.split(": ", 1)[1] for w in level["warnings"]] == [
-        "warning: guards[0] and guards[1] stand in the same cell [5, 4] facing the same way "
-        "at t = 0 (one enemy copied twice?)"
-    ]

@@ -161,7 +161,7 @@ class PackedWorlds:
 
 # -- random numbers inside the kernel ----------------------------------------------------------
 @nb.njit(cache=True)
-def _next_uniform(state, i):  # noqa: ANN001
+def _next_uniform(state, i):
     """splitmix64 stream ``i`` of ``state`` (uint64 [N]) -> float in [0, 1)."""
     s = state[i] + np.uint64(0x9E3779B97F4A7C15)
     state[i] = s
@@ -173,7 +173,7 @@ def _next_uniform(state, i):  # noqa: ANN001
 
 
 @nb.njit(cache=True)
-def boltzmann(q, temperature, u):  # noqa: ANN001
+def boltzmann(q, temperature, u):
     """Action drawn by eq. (2) with uniform ``u``; greedy (eq. 3) when ``temperature <= 0``."""
     best = 0
     for a in range(1, 4):
@@ -248,7 +248,7 @@ def run_epoch(
     gap,
     replay,
     trace,
-):  # noqa: ANN001
+):
     """Run one epoch of ``N = len(level)`` agents in lock-step; returns float64 stats [N, 6].
 
     Agent ``i`` plays level ``level[i]`` from its start at world step ``phase[i]`` for at most
@@ -517,7 +517,7 @@ def replay_lesson(
     q_lo,
     q_span,
     gap,
-):  # noqa: ANN001
+):
     """Lin's lesson replay: the episode's transitions again, last first, as ordinary updates.
 
     Going backwards carries the goal's reward down the whole path in one pass instead of one

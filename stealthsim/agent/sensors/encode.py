@@ -41,7 +41,7 @@ from stealthsim.world.world import World
 
 
 @nb.njit(cache=True, error_model="numpy")
-def line_of_sight(walls, x0, y0, x1, y1):  # noqa: ANN001
+def line_of_sight(walls, x0, y0, x1, y1):
     """Whether the segment from (x0, y0) to (x1, y1) (world units) crosses no wall cell.
 
     A grid traversal (Amanatides & Woo) over every cell the segment enters; the end cell itself is
@@ -121,7 +121,7 @@ def encode_state(
     heading,
     mem,
     out,
-):  # noqa: ANN001
+):
     """Write the active inputs of state ``(t, x, y, heading)`` under sensor ``spec`` into ``out``.
 
     The paper's inputs first (:func:`encode_active` on ``sense_walls`` and ``fov[t]``), then the
@@ -193,7 +193,7 @@ def encode_state(
 
 
 @nb.njit(cache=True, error_model="numpy")
-def _encode_patience(d, t, row, patience, base, out, m):  # noqa: ANN001
+def _encode_patience(d, t, row, patience, base, out, m):
     """The patience bin: steps since the walking distance ``d`` last fell below its best.
 
     The best is that of this entry. ``row`` (the memory's last row) keeps the best distance and
@@ -218,7 +218,7 @@ def _encode_patience(d, t, row, patience, base, out, m):  # noqa: ANN001
 
 
 @nb.njit(cache=True, error_model="numpy")
-def _where(px, py, agent_deg, ex, ey, d):  # noqa: ANN001
+def _where(px, py, agent_deg, ex, ey, d):
     """Bit of ``(ex, ey)`` seen from ``(px, py)``: its sector x distance band.
 
     Sectors are 8 of 45 degrees, counter-clockwise, sector 0 centred straight ahead; the band is
@@ -233,7 +233,7 @@ def _where(px, py, agent_deg, ex, ey, d):  # noqa: ANN001
 
 
 @nb.njit(cache=True, error_model="numpy")
-def _relative(deg, agent_deg):  # noqa: ANN001
+def _relative(deg, agent_deg):
     """A heading relative to the player's: 0 same, 1 left, 2 opposite, 3 right (90-degree bins)."""
     return int(math.floor((((deg - agent_deg) + 45.0) % 360.0) / 90.0)) % 4
 
@@ -259,7 +259,7 @@ def _encode_enemies(
     mem,
     memory,
     soon_pos,
-):  # noqa: ANN001
+):
     """The enemy slots (nearest visible enemies first) and the memory slot, one-hot groups."""
     width = ENEMY_BITS + (N_SECTORS * N_BANDS if soon_pos != 0 else 0)
     px, py = x + 0.5, y + 0.5

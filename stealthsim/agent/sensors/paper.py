@@ -89,7 +89,7 @@ def window_offsets(view: int = 5, world_aligned: bool = False) -> np.ndarray:
 
 
 @nb.njit(cache=True, error_model="numpy")
-def _window_group(grid, outside, x, y, heading, offsets, base, out, m):  # noqa: ANN001
+def _window_group(grid, outside, x, y, heading, offsets, base, out, m):
     """Write one window group: ``base + k`` for every window cell ``k`` where ``grid`` is set.
 
     ``base + n`` ("none") when there is none. Cells beyond the map count as ``outside``.
@@ -114,7 +114,7 @@ def _window_group(grid, outside, x, y, heading, offsets, base, out, m):  # noqa:
 
 
 @nb.njit(cache=True, error_model="numpy")
-def encode_active(walls, goal, seen, x, y, heading, goal_cx, goal_cy, offsets, out):  # noqa: ANN001
+def encode_active(walls, goal, seen, x, y, heading, goal_cx, goal_cy, offsets, out):
     """Write the indices of the active inputs of state ``(x, y, heading)`` into ``out``.
 
     Parameters
