@@ -87,11 +87,11 @@ def test_the_agents_dynamics_past_the_horizon_match_a_longer_compile():
     assert caught > 0  # the comparison saw the enemies at work
 
 
-def test_long_compiles_are_computed_in_blocks_of_steps_with_the_same_result(monkeypatch):
-    import stealthsim.world.compile as compile_module
+def test_long_compiles_are_computed_in_blocks_of_positions_with_the_same_result(monkeypatch):
+    import stealthsim.world.visibility as visibility
 
     whole = compile_text(SHORT.replace("horizon: 10", "horizon: 100"))
-    monkeypatch.setattr(compile_module, "FOV_CHUNK_CANDIDATES", 100)  # a few steps per block
+    monkeypatch.setattr(visibility, "VIEW_CANDIDATES", 100)  # one or two positions per block
     blocks = compile_text(SHORT.replace("horizon: 10", "horizon: 100"))
     np.testing.assert_array_equal(blocks.fov, whole.fov)
 

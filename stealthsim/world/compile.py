@@ -78,7 +78,7 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
     times = np.arange(plan.steps)
     enemies = enemy_poses(level, times)
     ranges, fovs = enemy_params(level)
-    fov = _field_of_view_in_chunks(walls, enemies, ranges, fovs)
+    fov = field_of_view(walls, enemies, ranges, fovs)
     kinds = np.array([CAMERA] * len(level.cameras) + [GUARD] * len(level.guards), dtype=np.int8)
     meta = {
         "name": level.name,
@@ -136,27 +136,6 @@ def _drawing(level: Level) -> dict[str, Any]:
         "enemy_route_mode": tuple(modes),
         "goal_radius": float(level.goal.radius),
     }
-
-
-#: Candidate cells (enemy x step x cell in view range) looked at in one visibility call: bounds the
-#: visibility code's temporary arrays (tens of bytes each) however many steps a level compiles to.
-FOV_CHUNK_CANDIDATES = 1 << 20
-
-
-def _field_of_view_in_chunks(
-    walls: np.ndarray, enemies: np.ndarray, ranges: np.ndarray, fovs: np.ndarray
-) -> np.ndarray:
-    """:func:`field_of_view` over all steps, a block of steps at a time (the same result)."""
-    n_t = enemies.shape[0]
-    box = np.minimum((2 * np.ceil(ranges) + 1) ** 2, walls.size)  # cells in range, per enemy
-    chunk = max(1, int(FOV_CHUNK_CANDIDATES // max(float(box.sum()), 1.0)))
-    if n_t <= chunk:
-        return field_of_view(walls, enemies, ranges, fovs)
-    fov = np.empty((n_t, *walls.shape), dtype=bool)
-    for start in range(0, n_t, chunk):
-        stop = start + chunk
-        fov[start:stop] = field_of_view(walls, enemies[start:stop], ranges, fovs)
-    return fov
 
 
 def load_world(path: str | os.PathLike[str]) -> World:

@@ -23,6 +23,10 @@ import math
 import numpy as np
 
 _EPS = 1e-9
+#: Distinct enemy positions x stencil cells looked at in one block of :func:`enemy_view`: bounds
+#: its temporary arrays (tens of bytes each) however many steps and positions a level has.
+VIEW_CANDIDATES = 1 << 20
+
 #: Rays tested per chunk in :func:`line_of_sight` (bounds the temporary arrays).
 _CHUNK_RAYS = 1 << 16
 
@@ -119,7 +123,6 @@ def enemy_view(
     t, y, x
         int arrays of equal length: cell (x, y) is seen at step ``t`` (0-based row of ``poses``).
     """
-    h, w = walls.shape
     n_t = len(poses)
     if n_t == 0:
         empty = np.zeros(0, np.int64)
@@ -130,8 +133,42 @@ def enemy_view(
     # one exact representative position per distinct (rounded) position
     first = np.zeros(len(uniq), np.int64)
     first[inverse[::-1]] = np.arange(n_t)[::-1]
-    origin = poses[first, :2]
     dx, dy = stencil(range_cells)
+    # each distinct position's line of sight is computed once, a block of positions at a time
+    # (bounding the [positions, stencil] arrays); its steps are then read through ``inverse``
+    block = max(1, VIEW_CANDIDATES // len(dx))
+    order = np.argsort(inverse, kind="stable")  # steps grouped by position
+    bounds = np.searchsorted(inverse[order], np.arange(0, len(uniq) + block, block))
+    rows_t, rows_y, rows_x = [], [], []
+    for b, lo in enumerate(range(0, len(uniq), block)):
+        steps = order[bounds[b] : bounds[b + 1]]
+        t, y, x = _view_block(
+            walls, poses, first[lo : lo + block], inverse[steps] - lo, steps, dx, dy,
+            range_cells, fov_deg,
+        )  # fmt: skip
+        rows_t.append(t)
+        rows_y.append(y)
+        rows_x.append(x)
+    return np.concatenate(rows_t), np.concatenate(rows_y), np.concatenate(rows_x)
+
+
+def _view_block(
+    walls: np.ndarray,
+    poses: np.ndarray,
+    first: np.ndarray,
+    inverse: np.ndarray,
+    steps: np.ndarray,
+    dx: np.ndarray,
+    dy: np.ndarray,
+    range_cells: float,
+    fov_deg: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`enemy_view` for the distinct positions ``poses[first]`` and the ``steps`` at them.
+
+    ``inverse[k]`` is the index (into ``first``) of the position of step ``steps[k]``.
+    """
+    h, w = walls.shape
+    origin = poses[first, :2]
     cell_x = np.floor(origin[:, 0]).astype(np.int64)[:, None] + dx[None, :]  # [U, S]
     cell_y = np.floor(origin[:, 1]).astype(np.int64)[:, None] + dy[None, :]
     vx = cell_x + 0.5 - origin[:, 0, None]
@@ -151,14 +188,14 @@ def enemy_view(
     with np.errstate(divide="ignore", invalid="ignore"):
         ux = np.where(norm > 0, vx / norm, 0.0)
         uy = np.where(norm > 0, vy / norm, 0.0)
-    hd = np.radians(poses[:, 2])
+    hd = np.radians(poses[steps, 2])
     cos_t, sin_t = np.cos(hd), np.sin(hd)
     # own cell: always seen (when it is not a wall)
     own = (dx == 0) & (dy == 0)
     rows_t, rows_s = [], []
     chunk = max(1, (1 << 22) // max(len(dx), 1))
-    for lo in range(0, n_t, chunk):
-        hi = min(lo + chunk, n_t)
+    for lo in range(0, len(steps), chunk):
+        hi = min(lo + chunk, len(steps))
         inv = inverse[lo:hi]
         dot = ux[inv] * cos_t[lo:hi, None] + uy[inv] * sin_t[lo:hi, None]
         seen = visible[inv] & ((dot >= cos_half - _EPS) | (norm[inv] <= _EPS))
@@ -168,11 +205,10 @@ def enemy_view(
             & ~walls[np.clip(cell_y[inv], 0, h - 1), np.clip(cell_x[inv], 0, w - 1)]
         )
         tt, ss = np.nonzero(seen)
-        rows_t.append(tt + lo)
+        rows_t.append(steps[lo:hi][tt])
         rows_s.append(inv[tt] * len(dx) + ss)
-    t_idx = np.concatenate(rows_t)
     flat = np.concatenate(rows_s)
-    return t_idx, cell_y.ravel()[flat], cell_x.ravel()[flat]
+    return np.concatenate(rows_t), cell_y.ravel()[flat], cell_x.ravel()[flat]
 
 
 def field_of_view(
