@@ -200,8 +200,8 @@ def write_diff(diff: LevelDiff, out_dir: str | os.PathLike[str]) -> list[Path]:
         diff.cells,
         old_paths=diff.old_paths,
         new_paths=diff.new_paths,
-        old_title=f"before: {diff.old_file}",
-        new_title=f"after: {diff.new_file}",
+        old_title=f"before: {Path(diff.old_file).name}",
+        new_title=f"after: {Path(diff.new_file).name}",
     )
     return [
         save_figure(fig, root / "diff.png"),
