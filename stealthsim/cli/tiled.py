@@ -22,10 +22,12 @@ def import_cmd(
     from stealthsim.io import write_text
     from stealthsim.level.loader import read_source
     from stealthsim.level.tiled import TiledSource, level_yaml
+    from stealthsim.world import check_source
 
     source = read_source(map_path)
     if not isinstance(source, TiledSource):
         raise StealthsimError(f"{map_path}: not a Tiled map (.tmj, .tmx, or Tiled .json)")
+    check_source(source)  # the whole-level checks too: a map that imports is a valid level
     target = output or Path(f"{source.data['name']}.yaml")
     if target.suffix not in (".yaml", ".yml"):
         raise StealthsimError(f"{target}: the level file must end in .yaml or .yml")

@@ -67,6 +67,14 @@ class LevelSource:
             loc = loc[:-1]
         return self.lines.get((), 1)
 
+    def problem(self, loc: Loc, message: str) -> Problem:
+        """A problem about the item at ``loc``, placed on its line (``FILE:LINE: message``).
+
+        The whole-level checks locate what they find through this, so that a source can say
+        where its items came from (a Tiled map names the object instead of a line).
+        """
+        return Problem(self.path, self.line_of(loc), message)
+
 
 class _Converter:
     """Turn a composed node tree into plain Python data, recording lines and problems."""

@@ -37,6 +37,7 @@ from stealthsim.render.layout import LabelRequest
 from stealthsim.render.map import _draw_level, _figure, _finish, _map_axes
 from stealthsim.render.style import COLORS, END_WORDS, TIME_CMAP, _end_marker, method_style
 from stealthsim.trajectory import Trajectory
+from stealthsim.world.distances import goal_distances
 from stealthsim.world.world import World
 
 #: Shortest wait (still steps, with a STAY in them) drawn as a ring.
@@ -81,8 +82,6 @@ def steps_since_entry(series: StepSeries) -> np.ndarray:
 
 def no_path_reason(world: World) -> str:
     """Why the exact search finds no path, in words, from the World alone."""
-    from stealthsim.agent.sensors import goal_distances  # a BFS over free cells
-
     sx, sy, _ = (int(v) for v in world.start)
     if goal_distances(world.walls, world.goal)[sy, sx] < 0:
         return "no path: walls seal the goal off from the start"

@@ -9,7 +9,6 @@ to (its horizon, or the enemies' common period when that is longer and fits the 
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,24 +17,14 @@ from shapely.validation import explain_validity
 
 from stealthsim.errors import Problem
 from stealthsim.level import Level, LevelSource
+from stealthsim.level.limits import DEFAULT_MAX_FOV_BYTES as DEFAULT_MAX_FOV_BYTES  # re-exported
+from stealthsim.level.limits import format_bytes as _size
+from stealthsim.level.limits import max_fov_bytes, size_problem
 from stealthsim.level.schema import Guard
+from stealthsim.world.distances import goal_distances
 from stealthsim.world.enemies import common_period, enemy_poses
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
-
-#: Default ceiling on the compiled seen-cell grid (bytes): T * H * W booleans.
-DEFAULT_MAX_FOV_BYTES = 1 << 30
-
-
-def max_fov_bytes() -> int:
-    """The memory limit for ``fov``; ``STEALTHSIM_MAX_FOV_MB`` overrides the 1 GiB default."""
-    env = os.environ.get("STEALTHSIM_MAX_FOV_MB")
-    if env:
-        try:
-            return int(float(env) * (1 << 20))
-        except ValueError:
-            pass
-    return DEFAULT_MAX_FOV_BYTES
 
 
 def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.ndarray | None]:
@@ -43,7 +32,7 @@ def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.nd
     problems: list[Problem] = []
 
     def add(loc: tuple, message: str) -> None:
-        problems.append(Problem(source.path, source.line_of(loc), message))
+        problems.append(source.problem(loc, message))
 
     too_large = size_problem(level, source)
     if too_large is not None:
@@ -100,24 +89,6 @@ def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.nd
     if fov0[cell(level.start.at)]:
         add(("start", "at"), f"start {list(level.start.at)} is seen by an enemy at t = 0")
     return problems, walls
-
-
-def size_problem(level: Level, source: LevelSource) -> Problem | None:
-    """The problem when ``fov`` (T x H x W booleans) would exceed :func:`max_fov_bytes`."""
-    w, h = level.size
-    need = level.horizon * w * h
-    limit = max_fov_bytes()
-    if need <= limit:
-        return None
-    fit = max(limit // (w * h), 0)
-    hint = f"use horizon <= {fit}" if fit >= 1 else "the map itself is too large"
-    return Problem(
-        source.path,
-        source.line_of(("horizon",)),
-        f"level too large to compile: the seen-cell grid needs "
-        f"{_size(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
-        f"{_size(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
-    )
 
 
 @dataclass(frozen=True)
@@ -348,8 +319,6 @@ def _reachability_warning(level: Level, walls: np.ndarray) -> tuple[tuple, str] 
 
     Worded for the smaller side: a start walled in, or a goal area walled off.
     """
-    from stealthsim.agent.sensors import goal_distances  # world/ imports no agent at module level
-
     goal = goal_area(level, walls)
     sx, sy = (int(np.floor(v)) for v in level.start.at)
     to_goal = goal_distances(walls, goal)
@@ -381,10 +350,3 @@ def enemy_params(level: Level) -> tuple[np.ndarray, np.ndarray]:
         np.array([e.range_cells for e in enemies], dtype=float),
         np.array([e.fov_deg for e in enemies], dtype=float),
     )
-
-
-def _size(n: int) -> str:
-    for unit, scale in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
-        if n >= scale:
-            return f"{n / scale:.1f} {unit}"
-    return f"{n} bytes"

@@ -155,7 +155,7 @@ def test_each_error_names_the_file_and_the_object(tmp_path, fmt, case, cli):
     m, expected = ERROR_CASES[case]
     path = write_map(tmp_path, m, fmt)
     with pytest.raises(LevelError) as info:
-        read_source(path)
+        check_file(path)  # reading, the schema and the whole-level checks
     lines = [str(p) for p in info.value.problems]
     assert any(line.startswith(f"{path}: ") and expected in line for line in lines), lines
     code, out, err = cli("check", path)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -102,6 +103,18 @@ class TiledSource(LevelSource):
 
     objects: dict[Loc, str] = field(default_factory=dict)
     tiled_format: str = "json"
+    #: Where each named thing comes in the file (the map 1, then layers and objects): the "line"
+    #: of a :class:`TiledProblem`, so that problems sort in file order.
+    order: dict[str, int] = field(default_factory=dict)
+
+    def problem(self, loc: Loc, message: str) -> TiledProblem:
+        """A problem about the item at ``loc``, naming the object it came from (or the map)."""
+        top = tuple(loc)
+        while top and top not in self.objects:
+            top = top[:-1]
+        where = self.objects.get(top, "map")
+        line = self.order.setdefault(where, len(self.order) + 1)
+        return TiledProblem(self.path, line, _object_message(message, top), 0, where)
 
 
 def is_tiled_file(path: str | os.PathLike[str], raw: bytes | None = None) -> bool:
@@ -264,3 +277,32 @@ def _tidy(v: float) -> float:
         return v
     r = round(float(v), DECIMALS) + 0.0  # no -0.0
     return int(r) if r.is_integer() and abs(r) < 2**53 else r
+
+
+def _object_message(message: str, loc: Loc) -> str:
+    """A level problem's message about the item at ``loc``, worded for the object it came from."""
+    return _strip_item(message.replace("no 'name' key", "no 'name' map property"), loc)
+
+
+def _strip_item(message: str, loc: Loc) -> str:
+    """``guards[0].speed: must be > 0`` -> ``speed must be > 0`` (the object is named already)."""
+    if not loc:
+        prefix = ""
+    elif len(loc) == 1:
+        prefix = str(loc[0])
+    else:
+        prefix = f"{loc[0]}[{loc[1]}]"
+    if prefix and message.startswith(prefix + ": "):
+        return message[len(prefix) + 2 :]
+    if prefix and message.startswith(prefix + "."):
+        message = message[len(prefix) + 1 :]
+    elif prefix:
+        return message
+    match = re.match(r"([\w.\[\]]+): (.*)$", message)
+    if not match:
+        return message
+    key, rest = match.groups()
+    key = _TILED_NAME.get(key, key)
+    key = re.sub(r"^path\[(\d+)\](\[\d\])?$", r"point \1", key)
+    key = "position" if key.startswith("at") else key
+    return f"{key} {rest}" if rest.startswith("must") else f"{key}: {rest}"

@@ -14,7 +14,6 @@ import difflib
 import hashlib
 import math
 import os
-import re
 from pathlib import Path
 from typing import Any
 
@@ -25,13 +24,13 @@ from stealthsim.level.tiled.common import (
     _KIND_CHECK,
     _KIND_TEXT,
     _NUMBER,
-    _TILED_NAME,
     CLASSES,
     MAP_PROPERTIES,
     PROPERTIES,
     TiledSource,
     _fatal,
     _Header,
+    _object_message,
     _object_where,
     _Problems,
     _tidy,
@@ -54,8 +53,10 @@ def read_map(path: str | os.PathLike[str], raw: bytes | None = None) -> TiledSou
     Raises
     ------
     LevelError
-        Every problem of the map at once (see the module docstring), including the whole-level
-        checks (a start inside a wall, an enemy outside the map), each naming its object.
+        Every problem of the map and of the level schema at once (see the module docstring),
+        each naming its object. The whole-level checks (a start inside a wall, an enemy outside
+        the map) are not run here but where a YAML level's are (``check_source``,
+        ``compile_level``); :meth:`TiledSource.problem` names the object in theirs too.
     """
     spath = str(path)
     if raw is None:
@@ -71,6 +72,7 @@ def read_map(path: str | os.PathLike[str], raw: bytes | None = None) -> TiledSou
         hashlib.sha256(raw).hexdigest(),
         objects=objects,
         tiled_format="tmx" if is_tmx else "json",
+        order=problems.order,
     )
     _validate(source, problems)
     problems.raise_if_any()
@@ -355,52 +357,28 @@ def _expect_block(props: dict[str, Any]) -> dict[str, Any]:
 
 
 def _validate(source: TiledSource, problems: _Problems) -> None:
-    """Schema and whole-level checks, each problem moved onto the object it came from.
+    """The schema's problems, each moved onto the object it came from.
 
-    The checks locate problems by line; here every top-level item gets a line of its own, so a
+    The schema locates problems by line; here every top-level item gets a line of its own, so a
     problem's line says which object it is about. After problems in the conversion (objects left
-    out, a missing start) only the schema is checked, and not again for what was reported.
+    out, a missing start) the schema's are reported only for what was not reported already. The
+    whole-level checks (a start inside a wall, an enemy outside the map) run later, where a YAML
+    level's run (``check_source``, ``compile_level``): they place their problems through
+    :meth:`TiledSource.problem`, which names the object too.
     """
-    from stealthsim.world.checks import check_level
-
     converted = not problems.items
     reported = {p.where for p in problems.items}
     keys = list(source.objects)
     lines: dict[Loc, int] = {loc: i + 1 for i, loc in enumerate(keys)}
     probe = LevelSource(source.path, source.data, lines, source.sha256)
     try:
-        level = validate_source(probe)
-        found = check_level(level, probe)[0] if converted else []
+        validate_source(probe)
     except LevelError as exc:
-        found = exc.problems
-    for p in found:
-        loc = keys[p.line - 1] if 1 <= p.line <= len(keys) else ()
-        where = source.objects[loc]
-        if not converted and (where in reported or p.message.startswith("missing required key")):
-            continue
-        message = p.message.replace("no 'name' key", "no 'name' map property")
-        problems.add(where, _strip_item(message, loc))
-
-
-def _strip_item(message: str, loc: Loc) -> str:
-    """``guards[0].speed: must be > 0`` -> ``speed must be > 0`` (the object is named already)."""
-    if not loc:
-        prefix = ""
-    elif len(loc) == 1:
-        prefix = str(loc[0])
-    else:
-        prefix = f"{loc[0]}[{loc[1]}]"
-    if prefix and message.startswith(prefix + ": "):
-        return message[len(prefix) + 2 :]
-    if prefix and message.startswith(prefix + "."):
-        message = message[len(prefix) + 1 :]
-    elif prefix:
-        return message
-    match = re.match(r"([\w.\[\]]+): (.*)$", message)
-    if not match:
-        return message
-    key, rest = match.groups()
-    key = _TILED_NAME.get(key, key)
-    key = re.sub(r"^path\[(\d+)\](\[\d\])?$", r"point \1", key)
-    key = "position" if key.startswith("at") else key
-    return f"{key} {rest}" if rest.startswith("must") else f"{key}: {rest}"
+        for p in exc.problems:
+            loc = keys[p.line - 1] if 1 <= p.line <= len(keys) else ()
+            where = source.objects[loc]
+            if not converted and (
+                where in reported or p.message.startswith("missing required key")
+            ):
+                continue
+            problems.add(where, _object_message(p.message, loc))

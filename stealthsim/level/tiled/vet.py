@@ -15,6 +15,7 @@ import zlib
 from typing import Any
 
 from stealthsim.errors import LevelError
+from stealthsim.level.limits import size_problem
 from stealthsim.level.loader import LevelSource
 from stealthsim.level.schema import Level
 from stealthsim.level.tiled.common import TiledProblem, _Header, _Problems
@@ -78,8 +79,6 @@ def _header(
     props: dict[str, Any],
 ) -> _Header:
     """Check the map-wide settings, and the declared size against the memory limit."""
-    from stealthsim.world.checks import size_problem
-
     problems = _Problems(path)
     if orientation != "orthogonal":
         problems.add("map", f"orientation {orientation!r} is not supported (only orthogonal maps)")

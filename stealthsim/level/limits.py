@@ -1,0 +1,53 @@
+"""The memory limit a level must fit before anything is allocated for it.
+
+A compiled level holds its seen cells as ``T x H x W`` booleans; :func:`size_problem` refuses a
+level (a YAML file's or a Tiled map's declared size) whose grid would pass :func:`max_fov_bytes`,
+from the numbers in the file alone, before a tile is decoded or a cell rasterised.
+"""
+
+from __future__ import annotations
+
+import os
+
+from stealthsim.errors import Problem
+from stealthsim.level.loader import LevelSource
+from stealthsim.level.schema import Level
+
+#: Default ceiling on the compiled seen-cell grid (bytes): T * H * W booleans.
+DEFAULT_MAX_FOV_BYTES = 1 << 30
+
+
+def max_fov_bytes() -> int:
+    """The memory limit for ``fov``; ``STEALTHSIM_MAX_FOV_MB`` overrides the 1 GiB default."""
+    env = os.environ.get("STEALTHSIM_MAX_FOV_MB")
+    if env:
+        try:
+            return int(float(env) * (1 << 20))
+        except ValueError:
+            pass
+    return DEFAULT_MAX_FOV_BYTES
+
+
+def size_problem(level: Level, source: LevelSource) -> Problem | None:
+    """The problem when ``fov`` (T x H x W booleans) would exceed :func:`max_fov_bytes`."""
+    w, h = level.size
+    need = level.horizon * w * h
+    limit = max_fov_bytes()
+    if need <= limit:
+        return None
+    fit = max(limit // (w * h), 0)
+    hint = f"use horizon <= {fit}" if fit >= 1 else "the map itself is too large"
+    return source.problem(
+        ("horizon",),
+        f"level too large to compile: the seen-cell grid needs "
+        f"{format_bytes(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
+        f"{format_bytes(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
+    )
+
+
+def format_bytes(n: int) -> str:
+    """A byte count for people: ``1.5 GiB``, ``12.0 KiB``, ``512 bytes``."""
+    for unit, scale in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
+        if n >= scale:
+            return f"{n / scale:.1f} {unit}"
+    return f"{n} bytes"
