@@ -17,7 +17,7 @@ import pytest
 import stealthsim
 from stealthsim.agent.replay import entry_phases
 from stealthsim.errors import LevelError, StealthsimError
-from stealthsim.level.generate import (
+from stealthsim.generate import (
     MAX_PERIOD,
     MIN_HORIZON,
     SAFE_RUNS,

@@ -136,7 +136,7 @@ def generate(
     """Write random levels (rooms, halls, mazes) that pass check and are solvable: training sets."""
     import time
 
-    from stealthsim.level.generate import GenerateOptions, parse_range, write_levels
+    from stealthsim.generate import GenerateOptions, parse_range, write_levels
 
     options = GenerateOptions(
         seed=seed,

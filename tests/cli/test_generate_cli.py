@@ -8,7 +8,7 @@ import pytest
 import yaml
 from test_generate import body
 
-from stealthsim.level.generate import (
+from stealthsim.generate import (
     STYLES,
     GenerateOptions,
     generate_level,
@@ -148,7 +148,7 @@ def test_an_out_that_is_a_file_is_one_line(tmp_path, cli):
 
 
 def test_an_impossible_request_is_a_one_line_error(tmp_path, cli, monkeypatch):
-    import stealthsim.level.generate as gen
+    import stealthsim.generate as gen
 
     monkeypatch.setattr(gen, "MAX_ATTEMPTS", 3)
     argv = ["generate", "--out", tmp_path, "--count", "1", "--style", "hall", "--size", "12", "12"]
@@ -159,7 +159,7 @@ def test_an_impossible_request_is_a_one_line_error(tmp_path, cli, monkeypatch):
 
 
 def test_the_help_states_the_defaults_the_library_uses(cli):
-    from stealthsim.level.generate import DEFAULT_CAMERAS, DEFAULT_GUARDS
+    from stealthsim.generate import DEFAULT_CAMERAS, DEFAULT_GUARDS
 
     code, out, _ = cli("generate", "--help")
     assert code == 0

@@ -3,7 +3,7 @@
 :func:`_attempt` builds a draft in the chosen style, places the enemies, fits the common period and
 checks the compiled world (start unseen, solvable from phase 0, enough safe entry phases);
 :func:`_finish` writes the commented YAML and reads it back through the real loader and checks.
-:func:`~stealthsim.level.generate.generate_level` calls them until a draft passes.
+:func:`~stealthsim.generate.generate_level` calls them until a draft passes.
 """
 
 from __future__ import annotations
@@ -13,14 +13,14 @@ import math
 import numpy as np
 
 import stealthsim
-from stealthsim.level.generate.draft import _Candidate, _plural
-from stealthsim.level.generate.enemies import (
+from stealthsim.generate.draft import _Candidate, _plural
+from stealthsim.generate.enemies import (
     _fit_period,
     _near_path,
     _pick_guards,
     _place_cameras,
 )
-from stealthsim.level.generate.options import (
+from stealthsim.generate.options import (
     DEFAULT_CAMERAS,
     DEFAULT_GUARDS,
     DEFAULT_HEIGHT,
@@ -32,8 +32,8 @@ from stealthsim.level.generate.options import (
     GeneratedLevel,
     GenerateOptions,
 )
-from stealthsim.level.generate.styles import _BUILDERS
-from stealthsim.level.generate.yaml_out import _level_data, _yaml
+from stealthsim.generate.styles import _BUILDERS
+from stealthsim.generate.yaml_out import _level_data, _yaml
 from stealthsim.level.schema import Level
 
 

@@ -1,8 +1,8 @@
 """The generator's working parts: a draft level in the canonical frame and the paths on it.
 
-A style builder (:mod:`~stealthsim.level.generate.styles`) returns a :class:`_Draft` (walls,
+A style builder (:mod:`~stealthsim.generate.styles`) returns a :class:`_Draft` (walls,
 start, goal, candidate guard :class:`_Route` s, where cameras may go); the enemies
-(:mod:`~stealthsim.level.generate.enemies`) turn it into :class:`_Guard` s and :class:`_Camera` s;
+(:mod:`~stealthsim.generate.enemies`) turn it into :class:`_Guard` s and :class:`_Camera` s;
 a draft that passes every test becomes a :class:`_Candidate`. The path helpers at the end simplify,
 measure and trim the axis-aligned cell paths the routes are made of.
 """

@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from stealthsim.level.generate.draft import _Camera, _Draft, _Guard, _Route
-from stealthsim.level.generate.options import MAX_PERIOD
+from stealthsim.generate.draft import _Camera, _Draft, _Guard, _Route
+from stealthsim.generate.options import MAX_PERIOD
 
 _GUARD_SPEEDS = (0.5, 0.5, 1.0)
 _CAMERA_FOVS = (45, 60, 75, 90)

@@ -12,8 +12,8 @@ import math
 import numpy as np
 
 from stealthsim.constants import HEADING_NAMES
-from stealthsim.level.generate.draft import _Camera, _Draft, _Guard
-from stealthsim.level.generate.options import MIN_HORIZON
+from stealthsim.generate.draft import _Camera, _Draft, _Guard
+from stealthsim.generate.options import MIN_HORIZON
 
 
 def _level_data(

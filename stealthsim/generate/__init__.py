@@ -36,8 +36,8 @@ from pathlib import Path
 import numpy as np
 
 from stealthsim.errors import StealthsimError
-from stealthsim.level.generate.attempt import _attempt, _finish
-from stealthsim.level.generate.options import (
+from stealthsim.generate.attempt import _attempt, _finish
+from stealthsim.generate.options import (
     DEFAULT_CAMERAS,
     DEFAULT_GUARDS,
     DEFAULT_HEIGHT,

@@ -2,7 +2,7 @@
 
 :func:`_rooms` (a grid of rooms joined by doors), :func:`_hall` (a serpentine of corridors with
 alcoves) and :func:`_maze` (a braided depth-first maze) each return a
-:class:`~stealthsim.level.generate.draft._Draft` with the walls, start, goal and candidate guard
+:class:`~stealthsim.generate.draft._Draft` with the walls, start, goal and candidate guard
 routes, or None when the size does not fit; the helpers above them cut a side into parts and build
 pingpong, line and rectangular-loop routes with their trimmed variants.
 """
@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from stealthsim.level.generate.draft import (
+from stealthsim.generate.draft import (
     _Draft,
     _path_length,
     _plural,

@@ -3,7 +3,7 @@
 :class:`GenerateOptions` checks a request (everything ``stealthsim generate`` takes but ``--out``
 and ``--count``) and renders it back as the command that reproduces it; :class:`GeneratedLevel` is
 one finished level, its YAML text and what was measured on it. The limits and defaults here are
-re-exported by :mod:`stealthsim.level.generate`, which documents the whole pipeline.
+re-exported by :mod:`stealthsim.generate`, which documents the whole pipeline.
 """
 
 from __future__ import annotations
