@@ -281,7 +281,6 @@ def train_seeds(
         the phases where the exact search says the start is safe).
     """
     from stealthsim.agent.replay import entry_phases
-    from stealthsim.batch import InProcessExecutor
     from stealthsim.intervals import success_summary
     from stealthsim.io import make_dirs, write_json
     from stealthsim.planners.search import entry_safety
@@ -304,7 +303,7 @@ def train_seeds(
     drain: threading.Thread | None = None
     channel: Any = None
     if progress is not None:
-        if isinstance(executor, InProcessExecutor):
+        if getattr(executor, "in_process", False):  # its jobs can call the callback
             channel = _Direct(progress)
         else:
             manager = _manager()

@@ -75,6 +75,8 @@ class InProcessExecutor(_ClosesOnExit):
     """Runs jobs one after the other in this process (``--workers 1``)."""
 
     description = "1 worker (this process)"
+    #: The jobs run here, so they may call back into this process (``agent.seeds``' progress).
+    in_process = True
 
     def imap(self, fn: Callable[[Any], Any], items: Sequence[Any]) -> Iterator[tuple[int, Any]]:
         """Yield ``(i, fn(items[i]))`` for every item, in item order."""
