@@ -128,7 +128,7 @@
     for (var e = 0; e < nE; e++) {
       var k = (row * nE + e) * 3;
       var x = poses[k] / S.pose, y = poses[k + 1] / S.pose, h = poses[k + 2] / S.heading;
-      var color = E.kind[e] === 0 ? C.camera : C.guard, rr = E.range[e] * cs, f = E.fov[e];
+      var K = D.kinds[E.kind[e]], color = K.color, rr = E.range[e] * cs, f = E.fov[e];
       var cx = px(x), cy = py(y);
       ctx.beginPath();
       if (f >= 360) {
@@ -143,8 +143,9 @@
       ctx.globalAlpha = 1;
       var m = Math.max(3, cs * 0.32);
       ctx.fillStyle = color; ctx.strokeStyle = "white"; ctx.lineWidth = 1.2; ctx.beginPath();
-      if (E.kind[e] === 0) ctx.rect(cx - m, cy - m, 2 * m, 2 * m);
-      else ctx.arc(cx, cy, m, 0, 2 * Math.PI);
+      if (K.marker === "s") ctx.rect(cx - m, cy - m, 2 * m, 2 * m);  // a square
+      else if (K.marker === "o") ctx.arc(cx, cy, m, 0, 2 * Math.PI);  // a dot
+      else throw new Error("enemy kind " + E.kind[e] + ": no shape for marker " + K.marker);
       ctx.fill(); ctx.stroke();
     }
   }

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from stealthsim.metrics import sample_points
+from stealthsim.render.kinds import KIND_DRAWINGS, kind_drawing
 from stealthsim.render.style import COLORS, method_style
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
@@ -126,7 +127,7 @@ def page_data(world: World, runs: Mapping[str, Sequence[Trajectory]]) -> dict[st
         "start": [int(v) for v in world.start],
         "goal_xy": [float(v) for v in world.goal_xy],
         "enemies": {
-            "kind": [int(k) for k in world.enemy_kind],
+            "kind": [kind_drawing(k).code for k in world.enemy_kind],
             "range": [float(r) for r in world.enemy_range],
             "fov": [float(f) for f in world.enemy_fov],
             "poses": _enemy_poses(world),
@@ -134,9 +135,10 @@ def page_data(world: World, runs: Mapping[str, Sequence[Trajectory]]) -> dict[st
         "scale": {"run": RUN_SCALE, "pose": POSE_SCALE, "heading": HEADING_SCALE},
         "methods": methods,
         "colors": {
-            k: COLORS[k]
-            for k in ("floor", "wall", "seen", "goal", "start", "camera", "guard", "caught", "grid")
+            k: COLORS[k] for k in ("floor", "wall", "seen", "goal", "start", "caught", "grid")
         },
+        # each enemy kind's look, by code (the same table the pictures draw from)
+        "kinds": {str(d.code): {"color": d.color, "marker": d.marker} for d in KIND_DRAWINGS},
     }
 
 

@@ -28,7 +28,8 @@ import stealthsim
 from stealthsim.io import write_bytes, write_json, write_text
 from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, summarize, summarize_runs, summary_key
 from stealthsim.trajectory import Trajectory, save_trajectories
-from stealthsim.world.world import CAMERA, World
+from stealthsim.world.enemies import KINDS
+from stealthsim.world.world import World
 
 #: Frames at most in the report's animation (the page embeds it; longer runs are cut).
 REPORT_FRAMES = 400
@@ -247,12 +248,11 @@ def write_report(
 def _head(world: World, title: str, notes: Sequence[str], css: str) -> list[str]:
     """The start of either page: document head, title, the level's facts and the notes."""
     esc = html.escape
-    n_cam = int((world.enemy_kind == CAMERA).sum())
-    n_guard = world.n_enemies - n_cam
+    counts = [(k.name, int((world.enemy_kind == k.code).sum())) for k in KINDS]
+    enemies = ", ".join(f"{n} {name}{'s' if n != 1 else ''}" for name, n in counts)
     facts = (
         f"{world.width} × {world.height} cells, horizon {world.horizon} steps, "
-        f"{n_cam} camera{'s' if n_cam != 1 else ''}, {n_guard} guard"
-        f"{'s' if n_guard != 1 else ''}; {100.0 * world.fov.mean():.1f}% of cell-steps seen"
+        f"{enemies}; {100.0 * world.fov.mean():.1f}% of cell-steps seen"
     )
     parts = [
         "<!DOCTYPE html>",

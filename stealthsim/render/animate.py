@@ -35,11 +35,11 @@ from stealthsim.metrics import (
     step_series,
 )
 from stealthsim.render.files import ANIMATION_FORMATS
+from stealthsim.render.kinds import KIND_DRAWINGS, _wedge_polygon, kind_drawing
 from stealthsim.render.map import (
     _draw_level,
     _finish,
     _map_axes,
-    _wedge_polygon,
 )
 from stealthsim.render.style import (
     COLORS,
@@ -47,7 +47,7 @@ from stealthsim.render.style import (
     method_style,
 )
 from stealthsim.trajectory import Trajectory
-from stealthsim.world.world import CAMERA, GUARD, World
+from stealthsim.world.world import World
 
 #: Default width of a film's frames, at least (pixels).
 MIN_FRAME_WIDTH = 800
@@ -103,36 +103,30 @@ class _Blitter:
         handles = _draw_level(ax, world, t=None, seen="none", cones=False, markers=False)
         handles.insert(0, patches.Patch(color=to_rgba(COLORS["seen"], 0.55), label="seen now"))
         kinds = world.enemy_kind
-        face = [to_rgba(COLORS["camera"] if k == CAMERA else COLORS["guard"], 0.12) for k in kinds]
-        edge = [COLORS["camera"] if k == CAMERA else COLORS["guard"] for k in kinds]
+        drawings = [kind_drawing(k) for k in kinds]
+        face = [to_rgba(d.color, 0.12) for d in drawings]
+        edge = [d.color for d in drawings]
         self.cones = PolyCollection(
             [], facecolors=face, edgecolors=edge, linewidths=0.8, zorder=4, animated=True
         )
         ax.add_collection(self.cones)
-        self.cams = Line2D(
-            [],
-            [],
-            marker="s",
-            ms=6,
-            color=COLORS["camera"],
-            mec="white",
-            ls="",
-            zorder=10,
-            animated=True,
-        )
-        self.guards = Line2D(
-            [],
-            [],
-            marker="o",
-            ms=6,
-            color=COLORS["guard"],
-            mec="white",
-            ls="",
-            zorder=10,
-            animated=True,
-        )
-        ax.add_line(self.cams)
-        ax.add_line(self.guards)
+        #: one marker artist per kind, in code order, each showing that kind's positions
+        self.markers = {
+            d.code: Line2D(
+                [],
+                [],
+                marker=d.marker,
+                ms=6,
+                color=d.color,
+                mec="white",
+                ls="",
+                zorder=10,
+                animated=True,
+            )
+            for d in KIND_DRAWINGS
+        }
+        for line in self.markers.values():
+            ax.add_line(line)
         self.series = [step_series(tr, world, risk=False) for tr in self.trajectories]
         self.trails: list[Line2D] = []
         self.heads: list[Line2D] = []
@@ -199,12 +193,11 @@ class _Blitter:
         )
         points = [s.xy for s in self.series] if trajectories else []
         _finish(fig, ax, world, handles, world.name, True, points=points, title_loc="left")
-        self.animated = [self.cones, self.cams, self.guards, *self.trails, *self.heads, self.clock]
+        self.animated = [self.cones, *self.markers.values(), *self.trails, *self.heads, self.clock]
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(fig.bbox)
         self._map_pixels()
-        self._is_cam = kinds == CAMERA
-        self._is_guard = kinds == GUARD
+        self._of_kind = {code: kinds == code for code in self.markers}
 
     def _map_pixels(self) -> None:
         """Which cell each pixel of the map area shows (the axes transform is affine)."""
@@ -256,8 +249,8 @@ class _Blitter:
                 for e, (x, y, h) in enumerate(poses)
             ]
         )
-        self.cams.set_data(poses[self._is_cam, 0], poses[self._is_cam, 1])
-        self.guards.set_data(poses[self._is_guard, 0], poses[self._is_guard, 1])
+        for code, line in self.markers.items():
+            line.set_data(poses[self._of_kind[code], 0], poses[self._of_kind[code], 1])
         for tr, s, trail_line, head in zip(
             self.trajectories, self.series, self.trails, self.heads, strict=True
         ):

@@ -22,7 +22,7 @@ from stealthsim.level.limits import format_bytes as _size
 from stealthsim.level.limits import max_fov_bytes, size_problem
 from stealthsim.level.schema import Guard
 from stealthsim.world.distances import goal_distances
-from stealthsim.world.enemies import common_period, enemy_poses
+from stealthsim.world.enemies import common_period, enemy_poses, level_enemies
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
 
@@ -72,13 +72,10 @@ def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.nd
             add(("goal", "at"), f"goal {list(level.goal.at)} is inside a wall")
         if not goal_area(level, walls).any():
             add(("goal",), "the goal area has no free cell (move the goal or enlarge its radius)")
-    for i, cam in enumerate(level.cameras):
-        if not inside(cam.at):
-            add(("cameras", i, "at"), f"cameras[{i}] at {list(cam.at)} is {where}")
-    for i, guard in enumerate(level.guards):
-        for j, p in enumerate(guard.path):
+    for kind, i, item in level_enemies(level):
+        for loc, p, what in kind.places(item):
             if not inside(p):
-                add(("guards", i, "path", j), f"guards[{i}] waypoint {list(p)} is {where}")
+                add((kind.key, i, *loc), f"{kind.key}[{i}] {what} {list(p)} is {where}")
     if problems:
         return problems, walls
 
@@ -258,19 +255,10 @@ def _start_poses(level: Level) -> list[tuple[str, tuple, tuple[int, int], float]
     waypoint facing the next different one (a stationary guard: its ``heading``).
     """
     out = []
-    for i, cam in enumerate(level.cameras):
-        heading = cam.heading_deg if cam.sweep is None else cam.sweep.from_deg
-        cell = (int(np.floor(cam.at[0])), int(np.floor(cam.at[1])))
-        out.append((f"cameras[{i}]", ("cameras", i, "at"), cell, float(heading)))
-    for i, guard in enumerate(level.guards):
-        x0, y0 = guard.path[0]
-        ahead = next((p for p in guard.path[1:] if tuple(p) != tuple(guard.path[0])), None)
-        if ahead is None:
-            heading = float(guard.heading_deg or 0.0)
-        else:
-            heading = float(np.degrees(np.arctan2(ahead[1] - y0, ahead[0] - x0)))
+    for kind, i, item in level_enemies(level):
+        loc, (x0, y0), heading = kind.start(item)
         cell = (int(np.floor(x0)), int(np.floor(y0)))
-        out.append((f"guards[{i}]", ("guards", i, "path", 0), cell, heading))
+        out.append((f"{kind.key}[{i}]", (kind.key, i, *loc), cell, heading))
     return out
 
 
@@ -345,7 +333,7 @@ def _cells(n: int) -> str:
 
 def enemy_params(level: Level) -> tuple[np.ndarray, np.ndarray]:
     """Range and fov of every enemy, cameras first then guards."""
-    enemies = list(level.cameras) + list(level.guards)
+    enemies = [item for _, _, item in level_enemies(level)]
     return (
         np.array([e.range_cells for e in enemies], dtype=float),
         np.array([e.fov_deg for e in enemies], dtype=float),

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 import stealthsim
-from stealthsim.constants import CAMERA, GUARD, HEADING_BY_NAME
+from stealthsim.constants import HEADING_BY_NAME
 from stealthsim.errors import LevelError, Problem
 from stealthsim.level import Level, LevelSource, read_source, validate_source
 from stealthsim.world.checks import (
@@ -18,7 +18,7 @@ from stealthsim.world.checks import (
     size_problem,
     time_plan,
 )
-from stealthsim.world.enemies import enemy_poses
+from stealthsim.world.enemies import enemy_poses, level_enemies
 from stealthsim.world.geometry import goal_area, rasterize_walls, wall_shape
 from stealthsim.world.visibility import field_of_view
 from stealthsim.world.world import World
@@ -79,7 +79,7 @@ def compile_level(level: Level, source: LevelSource | None = None) -> World:
     enemies = enemy_poses(level, times)
     ranges, fovs = enemy_params(level)
     fov = field_of_view(walls, enemies, ranges, fovs)
-    kinds = np.array([CAMERA] * len(level.cameras) + [GUARD] * len(level.guards), dtype=np.int8)
+    kinds = np.array([kind.code for kind, _, _ in level_enemies(level)], dtype=np.int8)
     meta = {
         "name": level.name,
         "format_version": level.version,
@@ -120,15 +120,15 @@ def _drawing(level: Level) -> dict[str, Any]:
         outlines += [
             np.asarray(ring.coords, dtype=float) for ring in [shape.exterior, *shape.interiors]
         ]
-    sweep = np.full((len(level.cameras) + len(level.guards), 2), np.nan)
-    for i, camera in enumerate(level.cameras):
-        if camera.sweep is not None:
-            sweep[i] = (camera.sweep.from_deg, camera.sweep.to_deg)
-    no_route = np.zeros((0, 2))
-    routes = [no_route] * len(level.cameras) + [
-        np.asarray(g.path, dtype=float) for g in level.guards
-    ]
-    modes = [""] * len(level.cameras) + [str(g.mode) for g in level.guards]
+    enemies = level_enemies(level)
+    sweep = np.full((len(enemies), 2), np.nan)
+    for e, (kind, _, item) in enumerate(enemies):
+        swept = kind.sweep(item)
+        if swept is not None:
+            sweep[e] = swept
+    drawn = [kind.route(item) for kind, _, item in enemies]
+    routes = [route for route, _ in drawn]
+    modes = [mode for _, mode in drawn]
     return {
         "wall_outlines": tuple(outlines),
         "enemy_sweep": sweep,

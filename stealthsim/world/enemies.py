@@ -9,15 +9,25 @@ Conventions (documented in docs/level-format.md):
   path (``loop`` closes the path back to the first waypoint; ``pingpong`` walks it back and forth).
   Its heading at step t is the direction it walks during [t, t + 1): on reaching a waypoint it
   already faces the next segment, and at a pingpong turn it already faces back.
+
+Each kind of enemy is one :class:`EnemyKindSpec` in :data:`KINDS`: its code, the level's list of
+it, and its poses, period, places, start pose and drawn sweep or route as functions of one item.
+Everything that goes over a level's enemies (:func:`enemy_poses`, :func:`common_period`, the
+compiler, the whole-level checks) goes through :func:`level_enemies`, never naming a kind; the
+pictures draw each kind by its code (:mod:`stealthsim.render.kinds`).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 from fractions import Fraction
+from typing import Any
 
 import numpy as np
 
+from stealthsim.constants import CAMERA, ENEMY_KIND_NAMES, GUARD
 from stealthsim.level.schema import Camera, Guard, Level
 
 
@@ -102,8 +112,7 @@ def enemy_poses(level: Level, times: np.ndarray) -> np.ndarray:
     np.ndarray
         float [len(times), n, 3]: x, y, heading (degrees) of each of the ``n`` enemies.
     """
-    poses = [camera_poses(c, times) for c in level.cameras]
-    poses += [guard_poses(g, times) for g in level.guards]
+    poses = [kind.poses(item, times) for kind, _, item in level_enemies(level)]
     if not poses:
         return np.zeros((len(times), 0, 3))
     return np.stack(poses, axis=1)
@@ -122,29 +131,126 @@ def common_period(level: Level) -> int | None:
 
     None when some enemy's cycle is not a whole number of steps. Static enemies have period 1.
     """
-    periods: list[int | None] = []
-    for c in level.cameras:
-        periods.append(1 if c.sweep is None else _period_of(c.sweep.period))
-    for g in level.guards:
-        pts = _clean_path(g)
-        if len(pts) == 1:
-            periods.append(1)
-            continue
-        closed = np.vstack([pts, pts[:1]]) if g.mode == "loop" else pts
-        length = float(np.hypot(*np.diff(closed, axis=0).T).sum())
-        cycle = length if g.mode == "loop" else 2.0 * length
-        # exact when speed and length are simple fractions (0.5, 1.25, ...)
-        frac = Fraction(cycle).limit_denominator(10_000) / Fraction(g.speed).limit_denominator(
-            10_000
-        )
-        periods.append(
-            frac.numerator
-            if frac.denominator == 1 and abs(cycle / g.speed - float(frac)) < 1e-6
-            else _period_of(cycle / g.speed)
-        )
+    periods = [kind.period(item) for kind, _, item in level_enemies(level)]
     lcm = 1
     for p in periods:
         if p is None:
             return None
         lcm = math.lcm(lcm, p)
     return lcm
+
+
+def _camera_period(c: Camera) -> int | None:
+    """A static camera repeats every step; a sweeping one after its sweep's period."""
+    return 1 if c.sweep is None else _period_of(c.sweep.period)
+
+
+def _guard_period(g: Guard) -> int | None:
+    """Steps a guard takes to walk its path once around (a loop) or there and back (pingpong)."""
+    pts = _clean_path(g)
+    if len(pts) == 1:
+        return 1
+    closed = np.vstack([pts, pts[:1]]) if g.mode == "loop" else pts
+    length = float(np.hypot(*np.diff(closed, axis=0).T).sum())
+    cycle = length if g.mode == "loop" else 2.0 * length
+    # exact when speed and length are simple fractions (0.5, 1.25, ...)
+    frac = Fraction(cycle).limit_denominator(10_000) / Fraction(g.speed).limit_denominator(10_000)
+    return (
+        frac.numerator
+        if frac.denominator == 1 and abs(cycle / g.speed - float(frac)) < 1e-6
+        else _period_of(cycle / g.speed)
+    )
+
+
+# -- the kinds ------------------------------------------------------------------------------------
+Point = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class EnemyKindSpec:
+    """What the World knows about one kind of enemy: every function takes one schema item.
+
+    The items are the level's list ``key`` (``level.cameras``): pydantic models of
+    :mod:`stealthsim.level.schema` with a ``range_cells`` and a ``fov_deg`` (the view cone,
+    common to every kind, :func:`~stealthsim.world.visibility.field_of_view`).
+    """
+
+    code: int
+    """Its :class:`~stealthsim.constants.EnemyKind` code (``World.enemy_kind``)."""
+    key: str
+    """The level's list of this kind (``"cameras"``): the Level field and the file key."""
+    poses: Callable[[Any, np.ndarray], np.ndarray]
+    """``(item, times) -> float [len(times), 3]``: x, y, heading (degrees) at each step."""
+    period: Callable[[Any], int | None]
+    """Steps after which the item repeats its pose, or None when that is not a whole number."""
+    places: Callable[[Any], list[tuple[tuple[Any, ...], Point, str]]]
+    """Where it stands or walks, as (location within the item, point, word for the point)."""
+    start: Callable[[Any], tuple[tuple[Any, ...], Point, float]]
+    """Its place and heading (degrees) at t = 0, for finding an enemy copied twice."""
+    sweep: Callable[[Any], tuple[float, float] | None]
+    """The (from, to) headings it sweeps between, drawn as an arc; None when it does not."""
+    route: Callable[[Any], tuple[np.ndarray, str]]
+    """The waypoints it walks (float [k, 2], k = 0 when it stays) and their mode, drawn."""
+
+    @property
+    def name(self) -> str:
+        """``"camera"``: the code's text form."""
+        return ENEMY_KIND_NAMES[self.code]
+
+
+def _camera_start(c: Camera) -> tuple[tuple[Any, ...], Point, float]:
+    """A camera faces its static heading or its sweep's ``from``."""
+    heading = c.heading_deg if c.sweep is None else c.sweep.from_deg
+    return ("at",), c.at, float(heading)
+
+
+def _guard_start(g: Guard) -> tuple[tuple[Any, ...], Point, float]:
+    """A guard stands on its first waypoint facing the next different one (else its heading)."""
+    x0, y0 = g.path[0]
+    ahead = next((p for p in g.path[1:] if tuple(p) != tuple(g.path[0])), None)
+    if ahead is None:
+        heading = float(g.heading_deg or 0.0)
+    else:
+        heading = float(np.degrees(np.arctan2(ahead[1] - y0, ahead[0] - x0)))
+    return ("path", 0), g.path[0], heading
+
+
+KINDS: tuple[EnemyKindSpec, ...] = (
+    EnemyKindSpec(
+        code=CAMERA,
+        key="cameras",
+        poses=camera_poses,
+        period=_camera_period,
+        places=lambda c: [(("at",), c.at, "at")],
+        start=_camera_start,
+        sweep=lambda c: None if c.sweep is None else (c.sweep.from_deg, c.sweep.to_deg),
+        route=lambda c: (np.zeros((0, 2)), ""),
+    ),
+    EnemyKindSpec(
+        code=GUARD,
+        key="guards",
+        poses=guard_poses,
+        period=_guard_period,
+        places=lambda g: [(("path", j), p, "waypoint") for j, p in enumerate(g.path)],
+        start=_guard_start,
+        sweep=lambda g: None,
+        route=lambda g: (np.asarray(g.path, dtype=float), str(g.mode)),
+    ),
+)
+"""Every kind of enemy, in the World's order: a level's cameras come first, then its guards."""
+
+_BY_CODE = {kind.code: kind for kind in KINDS}
+
+
+def enemy_kind(code: int) -> EnemyKindSpec:
+    """The kind with ``code`` (``World.enemy_kind[e]``); an unknown code is a ValueError."""
+    try:
+        return _BY_CODE[int(code)]
+    except KeyError:
+        known = ", ".join(f"{k.code} ({k.name})" for k in KINDS)
+        raise ValueError(f"unknown enemy kind {int(code)}: the kinds are {known}") from None
+
+
+def level_enemies(level: Level) -> list[tuple[EnemyKindSpec, int, Any]]:
+    """Every enemy of ``level`` as ``(kind, index in the level's list, item)``, in World order."""
+    return [(kind, i, item) for kind in KINDS for i, item in enumerate(getattr(level, kind.key))]

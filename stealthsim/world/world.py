@@ -17,6 +17,7 @@ import numpy as np
 
 from stealthsim.constants import CAMERA as CAMERA  # re-exported: the kinds live in constants
 from stealthsim.constants import GUARD as GUARD
+from stealthsim.constants import EnemyKind
 from stealthsim.errors import StealthsimError
 from stealthsim.io import pack_polylines, read_npz, unpack_polylines, write_atomic
 
@@ -241,6 +242,9 @@ class World:
                     f"{bad} ({key} has shape {arrays[key].shape}, expected {shape} "
                     f"for a {w} x {h} map with horizon {t})"
                 )
+        unknown = sorted(set(arrays["enemy_kind"].tolist()) - {int(k) for k in EnemyKind})
+        if unknown:
+            raise StealthsimError(f"{bad} (unknown enemy kind {unknown[0]})")
         for key in ("walls", "goal", "fov"):
             arrays[key] = arrays[key].astype(bool, copy=False)
         x, y, heading = (int(v) for v in arrays["start"])
