@@ -98,3 +98,124 @@ def test_a_world_file_with_an_unknown_kind_is_a_user_error(world, tmp_path, cli)
 def test_a_world_file_round_trips_its_kinds(world, tmp_path):
     world.save(tmp_path / "w.npz")
     assert np.array_equal(World.load(tmp_path / "w.npz").enemy_kind, world.enemy_kind)
+
+
+# -- a third kind: its entries alone, in the four places docs/architecture.md names --------------
+TURRET = 2
+TURRET_COLOR = "#1f78b4"
+
+
+def _draw_turret(ax, world, e, pose, enemies_at, cones, markers) -> None:
+    ax.plot([pose[0]], [pose[1]], marker="D", color=TURRET_COLOR, ls="", zorder=10)
+
+
+@pytest.fixture
+def turret_level(monkeypatch):
+    """A turret (turns on the spot at a constant rate) added the way a newcomer would add it.
+
+    Its model and a Level with a list of it stand for ``level/schema.py``, its name for
+    ``constants.py``, and one entry in each table for ``world/enemies.py`` and
+    ``render/kinds.py``; nothing else is touched.
+    """
+    from importlib import import_module
+
+    from pydantic import Field
+
+    from stealthsim.level import schema
+    from stealthsim.render import kinds
+    from stealthsim.world import enemies
+
+    # the modules that read the drawings' table (``render.animate`` is also a function's name)
+    readers = [import_module(f"stealthsim.{m}") for m in ("render.map", "render.animate")]
+    readers += [kinds, import_module("stealthsim.interactive")]
+
+    class Turret(schema._Model):
+        at: schema.Point
+        range_cells: schema.PositiveNumber = Field(4.0, alias="range")
+        fov_deg: schema.FovDeg = Field(60.0, alias="fov")
+        turn: schema.PositiveNumber = Field(30.0, description="Degrees per step.")
+
+    class TurretLevel(schema.Level):
+        turrets: list[Turret] = Field(default_factory=list)
+
+    def poses(turret: Turret, times: np.ndarray) -> np.ndarray:
+        out = np.empty((len(times), 3))
+        out[:, 0], out[:, 1] = turret.at
+        out[:, 2] = np.mod(turret.turn * times, 360.0)
+        return out
+
+    spec = enemies.EnemyKindSpec(
+        code=TURRET,
+        key="turrets",
+        poses=poses,
+        period=lambda u: enemies._period_of(360.0 / u.turn),
+        places=lambda u: [(("at",), u.at, "at")],
+        start=lambda u: (("at",), u.at, 0.0),
+        sweep=lambda u: None,
+        route=lambda u: (np.zeros((0, 2)), ""),
+    )
+    drawing = kinds.KindDrawing(
+        code=TURRET,
+        color=TURRET_COLOR,
+        marker="D",
+        draw=_draw_turret,
+        legend=lambda: kinds.Line2D([], [], marker="D", color=TURRET_COLOR, label="turret"),
+    )
+    monkeypatch.setattr(enemies, "ENEMY_KIND_NAMES", (*enemies.ENEMY_KIND_NAMES, "turret"))
+    monkeypatch.setattr(enemies, "KINDS", (*enemies.KINDS, spec))
+    monkeypatch.setitem(enemies._BY_CODE, TURRET, spec)
+    for module in readers:
+        monkeypatch.setattr(module, "KIND_DRAWINGS", (*kinds.KIND_DRAWINGS, drawing))
+    monkeypatch.setitem(kinds._BY_CODE, TURRET, drawing)
+
+    def make(**turret: object) -> Level:
+        return TurretLevel.model_validate(
+            {
+                "version": 1,
+                "name": "turret",
+                "size": [12, 8],
+                "horizon": 24,
+                "start": {"at": [0.5, 0.5]},
+                "goal": {"at": [11.5, 7.5]},
+                "cameras": [{"at": [6.5, 7.5], "heading": 270}],
+                "guards": [{"path": [[2.5, 4.5], [9.5, 4.5]], "mode": "pingpong"}],
+                "turrets": [{"at": [6.5, 2.5], "turn": 30, **turret}],
+            }
+        )
+
+    return make
+
+
+def test_a_third_kind_compiles_and_is_checked_from_its_entries_alone(turret_level):
+    from stealthsim.level import LevelSource
+    from stealthsim.world import compile_level
+    from stealthsim.world.checks import check_level
+
+    level = turret_level()
+    world = compile_level(level, LevelSource("turret.yaml", None))  # the whole-level checks run
+    assert world.enemy_kind.tolist() == [CAMERA, GUARD, TURRET]
+    # the common period: the camera 1, the guard there and back 14, the turret 360 / 30 = 12
+    assert world.period == 84 and world.horizon == 84
+    assert world.enemies[:, 2, 2].tolist() == [30.0 * t % 360.0 for t in range(84)]
+    # what it adds to what the others see: east of it at t = 0, west of it at t = 6
+    base = compile_level(level.model_copy(update={"turrets": []}))
+    added = world.fov[:24] & ~base.fov[:24]
+    assert added[0, 2, 8] and added[6, 2, 4] and not added[0, 2, 4] and not added[6, 2, 8]
+    assert (world.enemy_range[2], world.enemy_fov[2]) == (4.0, 60.0)
+    far = turret_level(at=[20.5, 2.5])
+    assert [p.message for p in check_level(far, LevelSource("turret.yaml", None))[0]] == [
+        "turrets[0] at [20.5, 2.5] is outside the 12 x 8 map"
+    ]
+
+
+def test_a_third_kind_is_drawn_by_its_own_entry(turret_level, tmp_path):
+    from stealthsim.world import compile_level
+
+    world = compile_level(turret_level())
+    for t in (None, 5):
+        fig = render_level(world, t)
+        labels = [text.get_text() for legend in fig.legends for text in legend.get_texts()]
+        assert labels[-3:] == ["camera (cone / sweep)", "guard (route, direction)", "turret"]
+    animate(world, tmp_path / "film.gif", t1=3)
+    assert (tmp_path / "film.gif").stat().st_size > 0
+    assert page_data(world, {})["kinds"][str(TURRET)] == {"color": TURRET_COLOR, "marker": "D"}
