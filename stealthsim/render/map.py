@@ -1,9 +1,10 @@
 """The map: figure and axes in cell units, and the level drawn from the World alone.
 
 Walls (cells and shape outlines), the goal, the start, what the enemies see (a heat layer over the
-horizon or the cells of one step), cameras with their cones or sweep arcs, guards with their routes
-and direction arrows, and the scale bar. Everything comes from the :class:`~stealthsim.world.World`
-(never the level file), so a world loaded from ``.npz`` draws like one compiled from YAML.
+horizon or the cells of one step), each enemy as its kind draws it (:mod:`~stealthsim.render.kinds`:
+cameras with their cones or sweep arcs, guards with their routes and direction arrows), and the
+scale bar. Everything comes from the :class:`~stealthsim.world.World` (never the level file), so a
+world loaded from ``.npz`` draws like one compiled from YAML.
 """
 
 from __future__ import annotations
