@@ -28,6 +28,7 @@ from stealthsim.batch.baseline import (
 )
 from stealthsim.errors import StealthsimError
 from stealthsim.io import make_dirs, write_json, write_text
+from stealthsim.methods import REGISTRY
 
 __all__ = ["CELL_CHANGES", "SEEN_CHANGE", "LevelDiff", "changed_cells", "diff_levels", "write_diff"]
 
@@ -165,11 +166,12 @@ def diff_levels(
     if skipped:
         comparison.not_compared[new_summary["file"]] = skipped
     worlds = [compile_level(Level.model_validate(s.data)) for s in (old_spec, new_spec)]
+    drawn = {m.name for m in REGISTRY.values() if m.diff_paths}  # the exact search's path
     paths = [
         [
             Trajectory.from_dict(t)
             for r in results
-            if r["method"] == "optimal"
+            if r["method"] in drawn
             for t in r["trajectories"]
             if t["success"]
         ]

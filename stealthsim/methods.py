@@ -1,19 +1,48 @@
-"""The methods layer: one registry from a method's name to how it runs on a :class:`World`.
+"""The methods layer: one registry from a method's name to everything about it.
 
-Every command that runs "a method" (``compare``, ``batch``, ``sweep``, ``report``) goes through
-:func:`solve` or :func:`run`; none of them dispatches on the name itself. A method is one
-:class:`Method` entry in :data:`REGISTRY`: its name, its options (one frozen dataclass, each field
-with its one default), and a function ``(world, options, rng) -> MethodResult``. Adding a method
-is adding one entry here.
+Every command that runs "a method" (``compare``, ``batch``, ``sweep``, ``report``, ``diff``)
+goes through :func:`solve` or :func:`run` and reads what else it needs from the method's
+:class:`Method` entry in :data:`REGISTRY`; none of them compares method names. The methods:
 
 * ``optimal``: the exact space-time search (:func:`~stealthsim.planners.search.plan_optimal`);
   no options, no randomness; one trajectory (unsuccessful, ``reason: "no_path"``, when the level
-  is unsolvable).
+  is unsolvable). ``optimal`` is its one name in the JSON, the files and the tables; "the exact
+  search" is prose for what it is.
 * ``rrt``: the space-time RRT (:func:`~stealthsim.planners.rrt.plan_rrt`), ``runs`` runs with
   seeds ``seed .. seed + runs - 1``, one generator each (so a run is the same whether it is run
   alone or among others).
 * ``qcon``: greedy replays of trained QCON models (:func:`~stealthsim.agent.replay.simulate`),
   ``runs`` entry phases per model, each trajectory tagged with its model's training ``seed``.
+
+A new method is its own module (the planner or player model) plus one entry here::
+
+    Method(
+        "mine",                     # its one name: JSON, files, --methods, tables
+        MineOptions,                # a frozen dataclass, every field with its default, .validate()
+        _solve_mine,                # (world, options, rng) -> MethodResult
+        "what it is, in a few words",
+        label="Mine",               # how tables name it (default: the name)
+        jobs="seeds",               # batch: "level" (one job), "seeds" (0 .. runs-1), "models"
+        batch_options=lambda opts, seed, model: MineOptions(seed=seed or 0),
+        figures=(Figure("mine_success", ("success_rate",), "Mine success", "share"),),
+    )
+
+Everything but the first three fields has a default, so an entry says only what differs:
+
+* what ``stealthsim batch`` runs (:attr:`Method.jobs`, :attr:`Method.batch_options`,
+  :attr:`Method.cache_options`, :attr:`Method.needs_model`, :attr:`Method.auto`) and keeps of a
+  job besides its trajectories and metrics (:attr:`Method.job_facts`);
+* how its runs become its summary row (:func:`stealthsim.metrics.summarize_runs` over the
+  successful runs for every method, then :attr:`Method.summary`; with :attr:`Method.seeded`, the
+  success over training seeds and entry phases, :func:`success_over_seeds`);
+* the level figures it measures (:attr:`Method.figures`: top-level keys of a batch level summary,
+  the sweep CSV and the tables' columns, and what ``expect`` keys check: each key of
+  :data:`~stealthsim.level.expectations.EXPECTATIONS` names its method, :attr:`Method.expects`);
+* what two batches are compared by (:attr:`Method.compared`, :attr:`Method.compared_metrics`,
+  read by :data:`stealthsim.batch.baseline.FIGURES`);
+* the pictures it appears in (:attr:`Method.diff_paths`: ``stealthsim diff`` draws its
+  successful paths; every method gets its own paths picture in reports; its colour is
+  :func:`stealthsim.render.method_style`'s).
 
 The defaults of :class:`RrtOptions` are the planner's own (:class:`~stealthsim.planners.rrt.
 RrtConfig`), read from it rather than restated; ``stealthsim batch`` runs a smaller budget of its
@@ -22,7 +51,7 @@ own (:data:`stealthsim.batch.BATCH_RRT_ITERATIONS`) and says so in its help.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -35,16 +64,29 @@ from stealthsim.world.world import World
 
 __all__ = [
     "DEFAULT_RUNS",
+    "JOBS",
     "NAMES",
     "REGISTRY",
+    "Figure",
+    "LevelFigure",
     "Method",
     "MethodResult",
     "OptimalOptions",
     "QconOptions",
     "RrtOptions",
+    "auto_methods",
+    "compared_figures",
+    "entry_safe",
     "get_method",
+    "in_order",
+    "level_figures",
+    "names",
+    "needs_model",
+    "order_of",
     "run",
     "solve",
+    "success_over_seeds",
+    "table_figures",
 ]
 
 #: Runs per method when a command does not say: RRT seeds, QCON entry phases per model.
@@ -137,17 +179,162 @@ class MethodResult:
 
 
 @dataclass(frozen=True)
-class Method:
-    """One registry entry: a name, its options' type and how it runs."""
+class Figure:
+    """One figure of a level that a method measures: a top-level key of a batch level summary.
+
+    The level summary (:func:`stealthsim.batch.summarize_level`), the sweep's rows and CSV and
+    the tables carry it under :attr:`key` (``None`` when the method did not run); ``expect`` keys
+    check it by that key (:attr:`~stealthsim.level.expectations.Expectation.measured`).
+    """
+
+    key: str
+    """Its name in the level summary, the sweep CSV and the JSON (``rrt_success``)."""
+    path: tuple[str, ...]
+    """Where the method's summary row holds it (``("success_rate",)``)."""
+    header: str = ""
+    """The table column's header; empty: not a table column (only in the JSON)."""
+    kind: str = "number"
+    """``flag`` (true / false), ``count``, ``share`` (0..1), ``interval`` or ``number``."""
+
+
+@dataclass(frozen=True)
+class LevelFigure:
+    """One figure two batches are compared by (``stealthsim batch --baseline``, ``diff``)."""
 
     name: str
+    """The figure's name (tables, JSON, ``--fail-on``)."""
+    method: str
+    """The method that measures it (compared only when it ran in both batches)."""
+    path: tuple[str, ...]
+    """Where a level summary holds it (keys from the level's top)."""
+    noise: str
+    """``exact``, ``wilson`` (a share of seeded runs) or ``interval`` (a 95 % interval)."""
+    doc: str
+    """One line for the docs."""
+    kind: str = "number"
+    """``flag`` (true / false: no threshold), ``count``, ``share`` (0..1) or ``number``."""
+    interval: tuple[str, ...] = ()
+    """``interval`` noise: where the level summary holds the figure's 95 % interval (else the
+    Wilson interval of the method's successes over its runs)."""
+
+
+def _no_facts(world: World, result: MethodResult) -> dict[str, Any]:
+    return {}
+
+
+def _row_as_is(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
+    return row
+
+
+def _default_job_options(method: Method) -> Callable[[Any, int | None, Any], Any]:
+    return lambda batch, seed, model: method.options()
+
+
+#: How a batch can split a method into jobs (:attr:`Method.jobs`).
+JOBS = ("level", "seeds", "models")
+
+
+@dataclass(frozen=True)
+class Method:
+    """One registry entry: a method's name, options and run, and everything commands read of it.
+
+    Only the first three fields are required; see the module docstring for an example entry.
+    """
+
+    name: str
+    """The method's one name: JSON, trajectory files, ``--methods``, folder names."""
     options: type
+    """Its options: a frozen dataclass, each field with its one default, and ``validate()``."""
     solve: Callable[[World, Any, Rng], MethodResult] = field(repr=False)
+    """``(world, options, rng) -> MethodResult``."""
     doc: str = ""
+    """What it is, in a few words."""
+    label: str = ""
+    """How tables and messages name it (default: the name)."""
+
+    # -- what `stealthsim batch` runs for it
+    jobs: str = "level"
+    """``level``: one job per level; ``seeds``: one per seed ``0 .. runs-1``; ``models``: one
+    per trained model given with ``--model`` (a training folder's seeds)."""
+    batch_options: Callable[[Any, int | None, Any], Any] | None = field(default=None, repr=False)
+    """``(batch options, seed, model) -> options`` of one job (default: ``options()``); the batch
+    options are a :class:`stealthsim.batch.MethodOptions`."""
+    cache_options: Callable[[Any], dict[str, Any]] | None = field(default=None, repr=False)
+    """``(batch options) -> dict``: the batch options its jobs depend on (their cache keys)."""
+    needs_model: bool = False
+    """It replays trained models: ``--methods`` refuses it without ``--model``."""
+    auto: bool = False
+    """``--methods auto`` (the default) runs it (when its model is given, if it needs one)."""
+    job_facts: Callable[[World, MethodResult], dict[str, Any]] = field(
+        default=_no_facts, repr=False
+    )
+    """``(world, result) -> dict``: what a batch job keeps besides trajectories and metrics."""
+
+    # -- how its runs become its summary row
+    summary: Callable[[list[dict[str, Any]], dict[str, Any]], dict[str, Any]] = field(
+        default=_row_as_is, repr=False
+    )
+    """``(job results, row) -> row``: a batch level's row of this method, from the common row
+    (:func:`stealthsim.metrics.summarize_runs` over the successful runs, and ``reasons``) and
+    its jobs' results (in seed order, with their :attr:`job_facts`)."""
+    seeded: bool = False
+    """Its runs come from several trained models (``seed`` in each trajectory): its success is
+    reported over seeds and entry phases with a 95 % interval (:func:`success_over_seeds`)."""
+    figures: tuple[Figure, ...] = ()
+    """The level figures it measures (level summary keys, sweep CSV, table columns)."""
+
+    # -- what two batches are compared by
+    compared: tuple[LevelFigure, ...] = ()
+    """Its figures of :data:`stealthsim.batch.baseline.FIGURES` (``method`` may be left empty)."""
+    compared_metrics: tuple[tuple[str, str], ...] = ()
+    """``(metric, what it is)``: risk metrics compared exactly as ``<name>_<metric>``, the mean
+    over the successful runs (for a deterministic method)."""
+
+    # -- the pictures it appears in
+    diff_paths: bool = False
+    """``stealthsim diff`` draws its successful paths on both versions."""
+
+    def __post_init__(self) -> None:
+        if self.jobs not in JOBS:
+            known = ", ".join(JOBS)
+            raise ValueError(f"{self.name}: jobs must be one of {known}, not {self.jobs!r}")
+
+    @property
+    def title(self) -> str:
+        """How tables and messages name it: :attr:`label`, else the name."""
+        return self.label or self.name
+
+    @property
+    def expects(self) -> tuple[str, ...]:
+        """The ``expect`` keys it feeds (each key of ``EXPECTATIONS`` names its method)."""
+        from stealthsim.level.expectations import EXPECTATIONS
+
+        return tuple(e.name for e in EXPECTATIONS if e.method == self.name)
+
+    def job_options(self, batch: Any, seed: int | None, model: Any = None) -> Any:
+        """The options of one batch job (:attr:`batch_options`, default: ``options()``)."""
+        make = self.batch_options or _default_job_options(self)
+        return make(batch, seed, model)
+
+    def key_options(self, batch: Any) -> dict[str, Any]:
+        """The batch options its jobs depend on (:attr:`cache_options`, default: none)."""
+        return {} if self.cache_options is None else self.cache_options(batch)
+
+    def level_figures(self, row: dict[str, Any] | None) -> dict[str, Any]:
+        """:attr:`figures` read from its summary ``row`` (``None`` each when it did not run)."""
+        return {f.key: _at(row, f.path) for f in self.figures}
 
     def run(self, world: World, options: Any = None, rng: Rng = None) -> list[Trajectory]:
         """The trajectories of :meth:`solve`."""
         return solve(self.name, world, options, rng).trajectories
+
+
+def _at(row: Any, path: tuple[str, ...]) -> Any:
+    for key in path:
+        if not isinstance(row, dict):
+            return None
+        row = row.get(key)
+    return row
 
 
 def _solve_optimal(world: World, options: OptimalOptions, rng: Rng) -> MethodResult:
@@ -201,17 +388,272 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     )
 
 
+def entry_safe(world: World, runs: int) -> list[bool]:
+    """Whether the exact search reaches the goal unseen from each of ``runs`` entry phases.
+
+    The phases are the greedy replays' (:func:`~stealthsim.agent.replay.entry_phases`).
+    """
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.planners.search import entry_safety
+
+    return [bool(s) for s in entry_safety(world, entry_phases(world, runs))]
+
+
+def success_over_seeds(world: World, trajectories: Sequence[Trajectory]) -> dict[str, Any] | None:
+    """The success of a seeded method's runs over seeds and entry phases, with its interval.
+
+    :func:`stealthsim.metrics.success_over_seeds` of ``trajectories`` (grouped by their
+    ``seed``; ``None`` unless every seed has as many runs); when every seed entered at the same
+    ``phase`` values, the figures over safe phases use
+    :func:`~stealthsim.planners.search.entry_safety` at those phases.
+    """
+    from stealthsim.metrics import success_over_seeds as over_seeds
+
+    by_seed: dict[Any, list[Trajectory]] = {}
+    for tr in trajectories:
+        by_seed.setdefault(tr.extra.get("seed"), []).append(tr)
+    groups = list(by_seed.values())
+    safe = None
+    phases = [[tr.extra.get("phase") for tr in g] for g in groups]
+    same = all(p == phases[0] for p in phases)
+    if groups and same and all(isinstance(p, int) for p in phases[0]):
+        from stealthsim.planners.search import entry_safety
+
+        safe = [bool(x) for x in entry_safety(world, phases[0])]
+    return over_seeds(trajectories, safe)
+
+
+# -- the entries ---------------------------------------------------------------------------------
+def _optimal_facts(world: World, result: MethodResult) -> dict[str, Any]:
+    from stealthsim.level.expectations import SAFE_PHASE_RUNS
+
+    return {**result.facts, "entry_safe": entry_safe(world, SAFE_PHASE_RUNS)}
+
+
+def _optimal_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
+    first = results[0]
+    out = {
+        "solvable": first["solvable"],
+        "optimal_steps": first["optimal_steps"],
+        "explored_steps": first["explored_steps"],
+        **row,
+    }
+    if first.get("entry_safe") is not None:
+        safe = [bool(x) for x in first["entry_safe"]]
+        out["entry_safe"] = safe
+        out["safe_phase_share"] = round(sum(safe) / len(safe), 9) if safe else None
+    return out
+
+
+def _rrt_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
+    return {**row, "seeds": [r["seed"] for r in results]}
+
+
+def _qcon_facts(world: World, result: MethodResult) -> dict[str, Any]:
+    return {"model_seed": result.facts["model_seeds"][0], "entry_safe": result.facts["entry_safe"]}
+
+
+def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
+    from stealthsim.metrics import success_over_seeds as over_seeds
+
+    out = {**row, "model_seeds": [r.get("model_seed") for r in results]}
+    trajectories = [t for r in results for t in r["trajectories"]]
+    out["success"] = over_seeds(trajectories, results[0].get("entry_safe"))
+    # the mean over seeds and phases (every model has the same entry phases)
+    out["success_rate"] = out["success"]["success_rate"]
+    return out
+
+
+#: The risk metrics two batches compare of the optimal path.
+_OPTIMAL_COMPARED = (
+    ("danger", "danger (1/l^2)"),
+    ("danger3", "danger (1/l^3)"),
+    ("danger_seen", "danger weighted by exposure"),
+    ("line_of_sight", "line of sight"),
+    ("near_miss", "near miss"),
+)
+
 #: Every method, in report order.
 REGISTRY: dict[str, Method] = {
     m.name: m
     for m in (
-        Method("optimal", OptimalOptions, _solve_optimal, "the exact space-time search"),
-        Method("rrt", RrtOptions, _solve_rrt, "the space-time RRT baseline"),
-        Method("qcon", QconOptions, _solve_qcon, "greedy replays of a trained QCON agent"),
+        Method(
+            "optimal",
+            OptimalOptions,
+            _solve_optimal,
+            "the exact space-time search",
+            auto=True,
+            job_facts=_optimal_facts,
+            summary=_optimal_row,
+            figures=(
+                Figure("solvable", ("solvable",), "solvable", "flag"),
+                Figure("optimal_steps", ("optimal_steps",), "optimal steps", "count"),
+                Figure("safe_phase_share", ("safe_phase_share",), kind="share"),
+            ),
+            compared=(
+                LevelFigure(
+                    "solvable",
+                    "",
+                    ("solvable",),
+                    "exact",
+                    "the exact search reaches the goal unseen",
+                    kind="flag",
+                ),
+                LevelFigure(
+                    "optimal_steps",
+                    "",
+                    ("optimal_steps",),
+                    "exact",
+                    "the exact search's earliest arrival, steps",
+                    kind="count",
+                ),
+                LevelFigure(
+                    "safe_phases",
+                    "",
+                    ("safe_phase_share",),
+                    "exact",
+                    "share of entry phases from which the goal is reachable unseen",
+                    kind="share",
+                ),
+            ),
+            compared_metrics=_OPTIMAL_COMPARED,
+            diff_paths=True,
+        ),
+        Method(
+            "rrt",
+            RrtOptions,
+            _solve_rrt,
+            "the space-time RRT baseline",
+            label="RRT",
+            jobs="seeds",
+            auto=True,
+            batch_options=lambda batch, seed, model: RrtOptions(
+                iterations=batch.rrt_iterations,
+                goal_bias=batch.rrt_goal_bias,
+                runs=1,
+                seed=int(seed or 0),
+            ),
+            cache_options=lambda batch: {
+                "iterations": batch.rrt_iterations,
+                "goal_bias": batch.rrt_goal_bias,
+            },
+            summary=_rrt_row,
+            figures=(Figure("rrt_success", ("success_rate",), "RRT success", "share"),),
+            compared=(
+                LevelFigure(
+                    "rrt_success",
+                    "",
+                    ("rrt_success",),
+                    "wilson",
+                    "share of RRT runs reaching the goal",
+                    kind="share",
+                ),
+            ),
+        ),
+        Method(
+            "qcon",
+            QconOptions,
+            _solve_qcon,
+            "greedy replays of a trained QCON agent",
+            label="QCON",
+            jobs="models",
+            auto=True,
+            needs_model=True,
+            batch_options=lambda batch, seed, model: QconOptions(models=(model,), runs=batch.runs),
+            cache_options=lambda batch: {"runs": batch.runs},  # and the job's own model
+            job_facts=_qcon_facts,
+            summary=_qcon_row,
+            seeded=True,
+            figures=(
+                Figure("agent_success", ("success_rate",), "QCON success", "share"),
+                Figure("agent_interval", ("success", "interval"), kind="interval"),
+            ),
+            compared=(
+                LevelFigure(
+                    "agent_success",
+                    "",
+                    ("agent_success",),
+                    "interval",
+                    "share of QCON greedy replays reaching the goal",
+                    kind="share",
+                    interval=("agent_interval",),
+                ),
+            ),
+        ),
     )
 }
-#: The method names, in report order.
+#: The method names, in report order (as the registry stood at import; :func:`names` is live).
 NAMES: tuple[str, ...] = tuple(REGISTRY)
+
+
+def names() -> tuple[str, ...]:
+    """Every registered method's name, in report order."""
+    return tuple(REGISTRY)
+
+
+def in_order(chosen: Iterable[str]) -> tuple[str, ...]:
+    """``chosen`` in report order (names the registry does not hold are left out)."""
+    wanted = set(chosen)
+    return tuple(n for n in REGISTRY if n in wanted)
+
+
+def order_of(name: str) -> int:
+    """Where method ``name`` comes in report order (unknown names last)."""
+    order = names()
+    return order.index(name) if name in order else len(order)
+
+
+def auto_methods(has_model: bool) -> tuple[str, ...]:
+    """What ``--methods auto`` runs: every :attr:`Method.auto` method whose needs are met."""
+    return tuple(m.name for m in REGISTRY.values() if m.auto and (has_model or not m.needs_model))
+
+
+def needs_model(chosen: Iterable[str]) -> bool:
+    """Whether any of ``chosen`` replays trained models (unknown names do not)."""
+    return any(REGISTRY[n].needs_model for n in chosen if n in REGISTRY)
+
+
+def level_figures(rows: dict[str, dict[str, Any]]) -> dict[str, Any]:
+    """Every method's :attr:`~Method.figures` from its summary row (``rows[name]``), in order."""
+    out: dict[str, Any] = {}
+    for method in REGISTRY.values():
+        out.update(method.level_figures(rows.get(method.name)))
+    return out
+
+
+def table_figures(chosen: Iterable[str] | None = None) -> list[tuple[Method, Figure]]:
+    """The figures that are table columns (a header), of ``chosen`` methods or of all."""
+    wanted = None if chosen is None else set(chosen)
+    return [
+        (m, f)
+        for m in REGISTRY.values()
+        if wanted is None or m.name in wanted
+        for f in m.figures
+        if f.header
+    ]
+
+
+def compared_figures() -> tuple[LevelFigure, ...]:
+    """What two batches are compared by, in report order.
+
+    Each method's :attr:`~Method.compared` figures, then each method's
+    :attr:`~Method.compared_metrics` (``<name>_<metric>``).
+    """
+    from dataclasses import replace
+
+    out = [replace(f, method=f.method or m.name) for m in REGISTRY.values() for f in m.compared]
+    for m in REGISTRY.values():
+        for metric, doc in m.compared_metrics:
+            out.append(
+                LevelFigure(
+                    f"{m.name}_{metric}",
+                    m.name,
+                    ("methods", m.name, f"mean_{metric}_success"),
+                    "exact",
+                    f"{doc} of the {m.name} path",
+                )
+            )
+    return tuple(out)
 
 
 def get_method(name: str) -> Method:
@@ -224,7 +666,7 @@ def get_method(name: str) -> Method:
     """
     method = REGISTRY.get(name)
     if method is None:
-        raise StealthsimError(f"unknown method {name!r} (choose from {', '.join(NAMES)})")
+        raise StealthsimError(f"unknown method {name!r} (choose from {', '.join(names())})")
     return method
 
 

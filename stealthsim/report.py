@@ -26,7 +26,8 @@ from typing import Any
 
 import stealthsim
 from stealthsim.io import write_bytes, write_json, write_text
-from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, summarize, summarize_runs, summary_key
+from stealthsim.methods import REGISTRY
+from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, run_metrics, summarize_runs, summary_key
 from stealthsim.trajectory import Trajectory, save_trajectories
 from stealthsim.world.world import CAMERA, World
 
@@ -73,28 +74,17 @@ def _pick_for_animation(trajectories: Sequence[Trajectory]) -> list[Trajectory]:
 
 
 def agent_success(world: World, trajectories: Sequence[Trajectory]) -> dict[str, Any] | None:
-    """:func:`~stealthsim.intervals.success_summary` of QCON runs over seeds and entry phases.
+    """The success of QCON runs over seeds and entry phases, with its 95 % interval.
 
     Runs are grouped by their ``seed`` (runs without one form one seed). Every seed must have the
     same number of runs (else ``None``: no interval can be given). When every seed entered at the
     same ``phase`` values, the figures over safe phases use
-    :func:`~stealthsim.planners.search.entry_safety` at those phases.
+    :func:`~stealthsim.planners.search.entry_safety` at those phases
+    (:func:`stealthsim.methods.success_over_seeds`).
     """
-    from stealthsim.intervals import success_summary
+    from stealthsim.methods import success_over_seeds
 
-    by_seed: dict[Any, list[Trajectory]] = {}
-    for tr in trajectories:
-        by_seed.setdefault(tr.extra.get("seed"), []).append(tr)
-    groups = list(by_seed.values())
-    if not groups or len({len(g) for g in groups}) != 1:
-        return None
-    phases = [[tr.extra.get("phase") for tr in g] for g in groups]
-    safe = None
-    if all(isinstance(p, int) for p in phases[0]) and all(p == phases[0] for p in phases):
-        from stealthsim.planners.search import entry_safety
-
-        safe = [bool(x) for x in entry_safety(world, phases[0])]
-    return success_summary([[bool(tr.success) for tr in g] for g in groups], safe)
+    return success_over_seeds(world, trajectories)
 
 
 def write_report(
@@ -150,15 +140,7 @@ def write_report(
     rows = []
     for method, runs in methods.items():
         for i, tr in enumerate(runs):
-            rows.append(
-                {
-                    "method": method,
-                    "run": i,
-                    "success": bool(tr.success),
-                    "reason": tr.reason,
-                    **summarize(tr, world),
-                }
-            )
+            rows.append({"method": method, "run": i, **run_metrics(tr, world)})
     means = {  # over every run of the method: the table's mean row says so
         m: summarize_runs(
             [r["success"] for r in rows if r["method"] == m],
@@ -167,10 +149,11 @@ def write_report(
         )
         for m in methods
     }
-    if "qcon" in methods:
-        summary = agent_success(world, methods["qcon"])
+    for m in methods:  # a seeded method (QCON): its success over seeds and entry phases
+        entry = REGISTRY.get(m)
+        summary = agent_success(world, methods[m]) if entry and entry.seeded else None
         if summary is not None:
-            means["qcon"]["success"] = summary
+            means[m]["success"] = summary
 
     pictures: list[tuple[str, str, bytes]] = []  # (section id, caption, png)
     total = 1 + len(methods) + (1 if trajectories else 0)

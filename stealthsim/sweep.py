@@ -23,9 +23,7 @@ and saves them (:func:`~stealthsim.render.save_figure`: atomic, reproducible byt
 from __future__ import annotations
 
 import copy
-import csv
 import hashlib
-import io
 import itertools
 import json
 import math
@@ -39,8 +37,8 @@ from typing import Any
 import yaml
 
 import stealthsim
+from stealthsim import methods as registry
 from stealthsim.batch import (
-    METHODS,
     BatchReport,
     Executor,
     Job,
@@ -53,6 +51,7 @@ from stealthsim.batch import (
 from stealthsim.errors import LevelError, StealthsimError
 from stealthsim.io import write_json, write_text
 from stealthsim.level.loader import LevelSource
+from stealthsim.tables import csv_text
 
 __all__ = [
     "MAX_POINTS",
@@ -362,7 +361,7 @@ class SweepResult:
         opts = {
             k: v
             for k, v in self.options.__dict__.items()
-            if k != "model_sha256" or "qcon" in self.methods
+            if k != "model_sha256" or registry.needs_model(self.methods)
         }
         return {
             "stealthsim_version": stealthsim.__version__,
@@ -379,7 +378,7 @@ class SweepResult:
     def columns(self) -> list[str]:
         """The ``sweep.csv`` header."""
         cols = ["point", *(s.path for s in self.sets)]
-        cols += ["solvable", "optimal_steps", "rrt_success", "agent_success"]
+        cols += _figure_keys()
         for method in self.methods:
             cols += [f"{method}_{m}" for m in SWEEP_METRICS if m != "success_rate"]
         return cols
@@ -408,7 +407,7 @@ def run_sweep(
     shows progress); otherwise the grid is planned here.
     """
     points = list(points) if points is not None else plan_sweep(source, sets)
-    methods = tuple(m for m in METHODS if m in methods)
+    methods = registry.in_order(methods)
     report = run_batch(
         [p.spec for p in points],
         methods,
@@ -435,10 +434,7 @@ def run_sweep(
             {
                 "point": point.index,
                 "params": point.params,
-                "solvable": summary["solvable"],
-                "optimal_steps": summary["optimal_steps"],
-                "rrt_success": summary["rrt_success"],
-                "agent_success": summary["agent_success"],
+                **{k: summary[k] for k in _figure_keys()},
                 "methods": per_method,
             }
         )
@@ -446,25 +442,23 @@ def run_sweep(
 
 
 def sweep_csv(result: SweepResult) -> str:
-    """``sweep.csv``: one row per point (parameters, verdict columns, per-method means)."""
-    buf = io.StringIO()
-    writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(result.columns())
+    """``sweep.csv``: one row per point (parameters, verdict columns, per-method means).
+
+    Written by :func:`stealthsim.tables.csv_text` (floats with every digit, ``true`` / ``false``).
+    """
+    rows = []
     for row in result.rows:
         cells: list[Any] = [row["point"], *(row["params"][s.path] for s in result.sets)]
-        cells += [row["solvable"], row["optimal_steps"], row["rrt_success"], row["agent_success"]]
+        cells += [row[k] for k in _figure_keys()]
         for method in result.methods:
             cells += [result.value(row, method, m) for m in SWEEP_METRICS if m != "success_rate"]
-        writer.writerow(["" if c is None else _csv_value(c) for c in cells])
-    return buf.getvalue()
+        rows.append(cells)
+    return csv_text(result.columns(), rows)
 
 
-def _csv_value(v: Any) -> Any:
-    if isinstance(v, bool):
-        return str(v).lower()
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    return v
+def _figure_keys() -> list[str]:
+    """The level figures a sweep shows per point: every method's table columns."""
+    return [f.key for _, f in registry.table_figures()]
 
 
 def write_sweep(

@@ -1,8 +1,9 @@
 """Level regressions: compare a batch's figures with an earlier batch's, level by level.
 
-:data:`FIGURES` is the one list of what is compared: each entry names the figure (the name
-``--fail-on`` uses), the method that measures it, where a level summary holds it and its noise
-rule. :func:`compare_batches` takes two batch documents (what ``BatchReport.to_dict()`` writes,
+:data:`FIGURES` is the one list of what is compared, read from the methods' registry entries
+(:attr:`stealthsim.methods.Method.compared`): each entry names the figure (the name ``--fail-on``
+uses), the method that measures it, where a level summary holds it and its noise rule.
+:func:`compare_batches` takes two batch documents (what ``BatchReport.to_dict()`` writes,
 ``stealthsim batch --json``) and returns a :class:`Comparison`: per level, every figure that
 changed, by how much and whether beyond noise; the levels added and removed. The rules:
 
@@ -30,8 +31,10 @@ from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from stealthsim import tables
 from stealthsim.errors import StealthsimError
 from stealthsim.intervals import wilson_interval
+from stealthsim.methods import LevelFigure, compared_figures
 
 __all__ = [
     "FIGURES",
@@ -51,52 +54,8 @@ __all__ = [
 _EPS = 1e-9
 
 
-@dataclass(frozen=True)
-class LevelFigure:
-    """One figure of a level summary that two batches are compared by."""
-
-    name: str
-    """The figure's name (tables, JSON, ``--fail-on``)."""
-    method: str
-    """The method that measures it (compared only when it ran in both batches)."""
-    path: tuple[str, ...]
-    """Where a level summary holds it (keys from the level's top)."""
-    noise: str
-    """``exact``, ``wilson`` (RRT's share of seeded runs) or ``interval`` (the agent's 95 %)."""
-    doc: str
-    """One line for the docs."""
-    kind: str = "number"
-    """``flag`` (true / false: no threshold), ``count``, ``share`` (0..1) or ``number``."""
-
-
-def _risk(metric: str, doc: str) -> LevelFigure:
-    return LevelFigure(
-        f"optimal_{metric}",
-        "optimal",
-        ("methods", "optimal", f"mean_{metric}_success"),
-        "exact",
-        f"{doc} of the optimal path",
-    )
-
-
-#: Every compared figure, in report order.
-FIGURES: tuple[LevelFigure, ...] = (
-    LevelFigure("solvable", "optimal", ("solvable",), "exact",
-                "the exact search reaches the goal unseen", kind="flag"),
-    LevelFigure("optimal_steps", "optimal", ("optimal_steps",), "exact",
-                "the exact search's earliest arrival, steps", kind="count"),
-    LevelFigure("safe_phases", "optimal", ("safe_phase_share",), "exact",
-                "share of entry phases from which the goal is reachable unseen", kind="share"),
-    LevelFigure("rrt_success", "rrt", ("rrt_success",), "wilson",
-                "share of RRT runs reaching the goal", kind="share"),
-    LevelFigure("agent_success", "qcon", ("agent_success",), "interval",
-                "share of QCON greedy replays reaching the goal", kind="share"),
-    _risk("danger", "danger (1/l^2)"),
-    _risk("danger3", "danger (1/l^3)"),
-    _risk("danger_seen", "danger weighted by exposure"),
-    _risk("line_of_sight", "line of sight"),
-    _risk("near_miss", "near miss"),
-)  # fmt: skip
+#: Every compared figure, in report order (each method's registry entry declares its own).
+FIGURES: tuple[LevelFigure, ...] = compared_figures()
 _BY_NAME = {f.name: f for f in FIGURES}
 _NOISE_RULE = {
     "exact": "any change (deterministic)",
@@ -175,9 +134,9 @@ def _noise(fig: LevelFigure, old: dict[str, Any], new: dict[str, Any]) -> tuple[
     if fig.noise == "exact":
         return True, "exact"
     if fig.noise == "wilson":
-        a, b = _rrt_interval(old), _rrt_interval(new)
+        a, b = _wilson(old, fig.method), _wilson(new, fig.method)
     else:
-        a, b = _agent_interval(old), _agent_interval(new)
+        a, b = _interval(old, fig), _interval(new, fig)
     if a is None or b is None:  # one side has no runs to judge by: a change is a change
         return True, "no interval"
     separate = not _overlap(a, b)
@@ -186,23 +145,21 @@ def _noise(fig: LevelFigure, old: dict[str, Any], new: dict[str, Any]) -> tuple[
     )
 
 
-def _rrt_interval(level: dict[str, Any]) -> tuple[float, float] | None:
-    rrt = _get(level, ("methods", "rrt")) or {}
-    runs, wins = rrt.get("runs"), rrt.get("successes")
+def _wilson(level: dict[str, Any], method: str) -> tuple[float, float] | None:
+    """The Wilson interval of ``method``'s successes over its runs in a level summary."""
+    row = _get(level, ("methods", method)) or {}
+    runs, wins = row.get("runs"), row.get("successes")
     if not isinstance(runs, int) or not isinstance(wins, int) or runs < 1:
         return None
     return wilson_interval(wins, runs)
 
 
-def _agent_interval(level: dict[str, Any]) -> tuple[float, float] | None:
-    interval = level.get("agent_interval")
+def _interval(level: dict[str, Any], fig: LevelFigure) -> tuple[float, float] | None:
+    """The figure's own 95 % interval (``fig.interval``), else its method's Wilson interval."""
+    interval = _get(level, fig.interval) if fig.interval else None
     if isinstance(interval, (list, tuple)) and len(interval) == 2:
         return float(interval[0]), float(interval[1])
-    qcon = _get(level, ("methods", "qcon")) or {}
-    runs, wins = qcon.get("runs"), qcon.get("successes")
-    if isinstance(runs, int) and isinstance(wins, int) and runs >= 1:
-        return wilson_interval(wins, runs)
-    return None
+    return _wilson(level, fig.method)
 
 
 def compare_levels(
@@ -437,22 +394,13 @@ class Comparison:
         if rows:
             lines += ["", markdown_table(headers, rows).rstrip("\n")]
         for note in self.notes:
-            lines += ["", f"_Note: {_md_escape(note)}_"]
+            lines += ["", f"_Note: {tables.markdown_escape(note)}_"]
         return "\n".join(lines) + "\n"
 
 
 def markdown_table(headers: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
-    """A GitHub-flavoured markdown table (``|`` in cells escaped, empty cells kept)."""
-    lines = [_md_row(headers), _md_row(["---"] * len(headers))]
-    return "\n".join(lines + [_md_row(r) for r in rows]) + "\n"
-
-
-def _md_escape(text: str) -> str:
-    return text.replace("\\", "\\\\").replace("|", "\\|").replace("\n", " ")
-
-
-def _md_row(cells: Sequence[str]) -> str:
-    return "| " + " | ".join(_md_escape(c) if c else " " for c in cells) + " |"
+    """A GitHub-flavoured markdown table (:func:`stealthsim.tables.markdown_table`)."""
+    return tables.markdown_table(headers, rows)
 
 
 def _show(v: Any, figure: str) -> str:

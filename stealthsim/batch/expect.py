@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from stealthsim import methods as registry
 from stealthsim.level.expectations import EXPECTATIONS, SAFE_PHASE_RUNS, Expectation
 
 __all__ = [
@@ -91,7 +92,7 @@ def evaluate_expect(
         line = lines.get(e.name, 0)
         expected = str(want).lower() if e.comparison == "equals" else _bound_text(want)
         if e.method not in result["methods"]:
-            hint = ": pass --model" if e.method == "qcon" else ""
+            hint = ": pass --model" if registry.needs_model([e.method]) else ""
             message = f"{e.name}: not measured ({e.method} was not run{hint})"
             verdicts.append(
                 Verdict(level, file, e.name, expected, None, "skip", message, source, line)

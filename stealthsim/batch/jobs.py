@@ -1,15 +1,16 @@
 """Batch jobs: what a batch runs, and how one job runs on a worker.
 
-A :class:`Job` is one method on one level with one seed: the exact search once per level, one RRT
-run per seed (seeds ``0 .. runs-1``), the QCON greedy replays once per level and trained model (a
+A :class:`Job` is one method on one level with one seed, split as the method's registry entry
+says (:attr:`stealthsim.methods.Method.jobs`): ``optimal`` once per level, one ``rrt`` run per
+seed (seeds ``0 .. runs-1``), the ``qcon`` greedy replays once per level and trained model (a
 training folder holds one model per training seed; a model's runs differ by entry phase). A job
 carries the level as canonical plain data, never a compiled world: the world is compiled inside
 the job, on whichever process or machine runs it (and kept for the next job of the same level
 there), so a job is a few kilobytes to ship and the expensive part scales out. Jobs are
 independent and idempotent: :func:`run_job` is a pure function of the job, so a job lost with its
 worker is simply run again. The method itself runs through the methods layer
-(:func:`stealthsim.methods.solve`); this module only decides how a batch splits it into jobs and
-what of its result a batch keeps.
+(:func:`stealthsim.methods.solve`); this module only splits a batch into jobs and runs one, as
+each method's entry says, and compares no method names.
 """
 
 from __future__ import annotations
@@ -28,7 +29,6 @@ import numpy as np
 import stealthsim
 from stealthsim import methods as registry
 from stealthsim.batch.cache import code_fingerprint
-from stealthsim.batch.expect import SAFE_PHASE_RUNS
 from stealthsim.errors import StealthsimError
 from stealthsim.level.loader import LevelSource
 from stealthsim.level.schema import Level
@@ -93,54 +93,46 @@ class MethodOptions:
             raise StealthsimError(f"RRT goal bias must be within [0, 1], got {self.rrt_goal_bias}")
 
     def for_method(self, method: str) -> dict[str, Any]:
-        """The options ``method`` depends on (what its cache key hashes)."""
-        if method == "rrt":
-            return {"iterations": self.rrt_iterations, "goal_bias": self.rrt_goal_bias}
-        if method == "qcon":
-            return {"runs": self.runs}  # and the job's own model (see Job.key)
-        return {}
+        """The options ``method`` depends on: what its cache key hashes.
+
+        Its entry's :attr:`~stealthsim.methods.Method.cache_options`.
+        """
+        return registry.get_method(method).key_options(self)
 
     def for_job(self, method: str, seed: int | None, model: Any = None) -> Any:
         """The methods layer's options of one job.
 
-        One RRT run with ``seed``, ``runs`` replays of one QCON ``model``, or the method's
-        default options for any other method.
+        Its entry's :attr:`~stealthsim.methods.Method.batch_options`: one RRT run with
+        ``seed``, ``runs`` replays of one QCON ``model``, or the method's default options for a
+        method without batch options.
         """
-        if method == "rrt":
-            return registry.RrtOptions(
-                iterations=self.rrt_iterations,
-                goal_bias=self.rrt_goal_bias,
-                runs=1,
-                seed=int(seed or 0),
-            )
-        if method == "qcon":
-            return registry.QconOptions(models=(model,), runs=self.runs)
-        return registry.get_method(method).options()
+        return registry.get_method(method).job_options(self, seed, model)
 
 
 def parse_methods(text: str | Sequence[str], has_model: bool = False) -> tuple[str, ...]:
     """``"optimal,rrt"`` -> ``("optimal", "rrt")`` in report order; ``"auto"`` picks the defaults.
 
-    ``auto`` (the default) is ``optimal`` and ``rrt``, plus ``qcon`` when a model is given. QCON
-    without a model is refused rather than trained on the spot: training belongs in its own step
-    (``stealthsim train``), so a CI run stays fast and every batch over the same levels sees the
-    same agent.
+    ``auto`` (the default) is every method whose entry says
+    :attr:`~stealthsim.methods.Method.auto` (``optimal`` and ``rrt``, plus ``qcon`` when a model
+    is given). A method that replays trained models is refused without one rather than trained
+    on the spot: training belongs in its own step (``stealthsim train``), so a CI run stays fast
+    and every batch over the same levels sees the same agent.
     """
     items = [text] if isinstance(text, str) else list(text)
     names = [n.strip().lower() for item in items for n in item.split(",") if n.strip()]
     if not names or names == ["auto"]:
-        return ("optimal", "rrt", "qcon") if has_model else ("optimal", "rrt")
+        return registry.auto_methods(has_model)
     for name in names:
         try:
-            registry.get_method(name)
+            method = registry.get_method(name)
         except StealthsimError as exc:
             raise StealthsimError(f"--methods: {exc}") from None
-    if "qcon" in names and not has_model:
-        raise StealthsimError(
-            "--methods qcon needs --model MODEL.npz or a training folder "
-            "(train one first: stealthsim train levels/train/*.yaml --out runs/agent)"
-        )
-    return tuple(m for m in METHODS if m in names)
+        if method.needs_model and not has_model:
+            raise StealthsimError(
+                f"--methods {name} needs --model MODEL.npz or a training folder "
+                "(train one first: stealthsim train levels/train/*.yaml --out runs/agent)"
+            )
+    return registry.in_order(names)
 
 
 @dataclass(frozen=True)
@@ -233,7 +225,7 @@ class Job:
 
     def describe(self) -> str:
         """The job for people: ``<level label> <method>``, plus ``seed N`` or ``model N``."""
-        what = "model" if self.method == "qcon" else "seed"
+        what = "model" if registry.get_method(self.method).jobs == "models" else "seed"
         seed = "" if self.seed is None else f" {what} {self.seed}"
         return f"{self.level.label} {self.method}{seed}"
 
@@ -259,26 +251,28 @@ def plan_jobs(
 ) -> list[Job]:
     """Every job of a batch, level by level in ``methods`` order (the order results are reported).
 
-    The RRT is one job per seed ``0 .. runs-1``, QCON one job per level and model running
-    ``runs`` greedy replays (with the model's bytes, so a worker needs no shared file system),
-    any other method (the exact search) one job per level. ``model`` is one model file's bytes
-    or a list of them (the seeds of a training folder, in seed order).
+    As each method's :attr:`~stealthsim.methods.Method.jobs` says: ``seeds`` (the RRT) is one job
+    per seed ``0 .. runs-1``, ``models`` (QCON) one job per level and model running ``runs``
+    greedy replays (with the model's bytes, so a worker needs no shared file system), ``level``
+    (the exact search) one job per level. ``model`` is one model file's bytes or a list of them
+    (the seeds of a training folder, in seed order). An unknown name is refused, with the known
+    ones.
     """
     blobs = model_blobs(model)
+    entries = [registry.get_method(m) for m in methods]
     jobs: list[Job] = []
     for spec in levels:
-        for method in methods:
-            if method == "rrt":
-                jobs.extend(Job(spec, "rrt", seed, options) for seed in range(options.runs))
-            elif method == "qcon":
+        for method in entries:
+            if method.jobs == "seeds":
+                jobs.extend(Job(spec, method.name, seed, options) for seed in range(options.runs))
+            elif method.jobs == "models":
                 if not blobs:
-                    raise StealthsimError("--methods qcon needs --model MODEL.npz")
+                    raise StealthsimError(f"--methods {method.name} needs --model MODEL.npz")
                 jobs.extend(
-                    Job(spec, "qcon", i, options, model=blob) for i, blob in enumerate(blobs)
+                    Job(spec, method.name, i, options, model=blob) for i, blob in enumerate(blobs)
                 )
-            else:  # one job per level (an unknown name is refused, with the known ones)
-                registry.get_method(method)
-                jobs.append(Job(spec, method, None, options))
+            else:
+                jobs.append(Job(spec, method.name, None, options))
     return jobs
 
 
@@ -295,11 +289,13 @@ def run_job(job: Job) -> dict[str, Any]:
     Returns
     -------
     dict
-        ``method``, ``seed``, ``trajectories`` (trajectory JSON), ``metrics`` (one summary per
-        trajectory); for the exact search ``solvable``, ``optimal_steps``, ``explored_steps`` and
-        ``entry_safe`` (whether the start is safe at each of :data:`SAFE_PHASE_RUNS` entry
-        phases); for QCON ``model_seed`` (the model's training seed) and ``entry_safe`` at the
-        replays' entry phases.
+        ``method``, ``seed``, the method's :attr:`~stealthsim.methods.Method.job_facts`,
+        ``trajectories`` (trajectory JSON), ``metrics`` (each run's numbers,
+        :func:`stealthsim.metrics.run_metrics`). The facts: for ``optimal`` ``solvable``,
+        ``optimal_steps``, ``explored_steps`` and ``entry_safe`` (whether the start is safe at
+        each of :data:`~stealthsim.level.expectations.SAFE_PHASE_RUNS` entry phases); for
+        ``qcon`` ``model_seed`` (the model's training seed) and ``entry_safe`` at the replays'
+        entry phases.
     """
     if job.version != stealthsim.__version__:
         raise StealthsimError(
@@ -307,18 +303,16 @@ def run_job(job: Job) -> dict[str, Any]:
             f"{job.version}: install the same stealthsim on every worker"
         )
     world = _world(job.level)
-    model = _model(job) if job.method == "qcon" else None
+    method = registry.get_method(job.method)
+    model = _model(job) if method.needs_model else None
     result = registry.solve(job.method, world, job.options.for_job(job.method, job.seed, model))
     trajectories = result.trajectories
     out: dict[str, Any] = {"method": job.method, "seed": job.seed}
-    if job.method == "optimal":  # and whether the start is safe at each entry phase
-        out.update(result.facts, entry_safe=_entry_safe(world, SAFE_PHASE_RUNS))
-    elif job.method == "qcon":
-        out.update(model_seed=result.facts["model_seeds"][0], entry_safe=result.facts["entry_safe"])
-    from stealthsim.metrics import summarize
+    out.update(method.job_facts(world, result))
+    from stealthsim.metrics import run_metrics
 
     out["trajectories"] = [_jsonable(t.to_dict()) for t in trajectories]
-    out["metrics"] = [_numbers(summarize(t, world)) for t in trajectories]
+    out["metrics"] = [_numbers(run_metrics(t, world)) for t in trajectories]
     out["code"] = code_fingerprint()  # checked (and removed) by run_jobs
     return out
 
@@ -350,14 +344,6 @@ def run_job_guarded(job: Job) -> dict[str, Any]:
         }
 
 
-def _entry_safe(world: Any, runs: int) -> list[bool]:
-    """Whether the start is safe at each of ``runs`` entry phases (the replays' phases)."""
-    from stealthsim.agent.replay import entry_phases
-    from stealthsim.planners.search import entry_safety
-
-    return [bool(s) for s in entry_safety(world, entry_phases(world, runs))]
-
-
 def _world(spec: LevelSpec) -> Any:
     key = spec.key
     world = _worlds.get(key)
@@ -381,7 +367,7 @@ def _model(job: Job) -> Any:
         from stealthsim.agent import QconModel
 
         if job.model is None:
-            raise StealthsimError("a QCON job needs the model's bytes")
+            raise StealthsimError(f"a {job.method} job needs the model's bytes")
         # The model travels as bytes (workers may not share a file system); load it from a
         # private temporary file so QconModel.load stays the one way models are read.
         with tempfile.TemporaryDirectory(prefix="stealthsim-model-") as tmp:

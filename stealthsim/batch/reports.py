@@ -2,12 +2,14 @@
 
 :func:`run_batch` plans a batch's jobs, runs them (:func:`~stealthsim.batch.run_jobs`), sums each
 level up (:func:`summarize_level`, with :func:`stealthsim.metrics.summarize_runs`: a method's means
-are over its successful runs, and their names say so) and checks each level's ``expect`` block
+are over its successful runs, and their names say so; then the method's registry entry adds its
+own, :attr:`stealthsim.methods.Method.summary`) and checks each level's ``expect`` block
 (:func:`~stealthsim.batch.evaluate_expect`). :class:`BatchReport` is the result: the ``--json``
 document, :func:`junit_xml` and :func:`write_level_outputs` are views of it. A level summary's
-top-level figures (``solvable``, ``optimal_steps``, ``safe_phase_share``, ``rrt_success``,
-``agent_success`` with ``agent_interval``) are what the expectations check and what two batch
-documents are compared by.
+top-level figures (each method's :attr:`~stealthsim.methods.Method.figures`: ``solvable``,
+``optimal_steps``, ``safe_phase_share``, ``rrt_success``, ``agent_success`` with
+``agent_interval``) are what the expectations check and what two batch documents are compared
+by.
 """
 
 from __future__ import annotations
@@ -20,11 +22,11 @@ from pathlib import Path
 from typing import Any
 
 import stealthsim
+from stealthsim import methods as registry
 from stealthsim.batch.cache import ResultCache
 from stealthsim.batch.executors import Executor, JobStats, run_jobs
 from stealthsim.batch.expect import Verdict, evaluate_expect
 from stealthsim.batch.jobs import (
-    METHODS,
     Job,
     LevelSpec,
     MethodOptions,
@@ -55,9 +57,11 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
     ``results`` are the job results of this level (any methods, any order); RRT runs are put in
     seed order. A method's means are over its successful runs (a failed RRT run has no path to
     measure), named so: ``mean_steps_success``, ``mean_danger_success``, ...; ``None`` when there
-    were none. The level's own figures are ``solvable``, ``optimal_steps``, ``safe_phase_share``,
-    ``rrt_success``, ``agent_success`` (QCON's success over seeds and entry phases) and
-    ``agent_interval`` (its 95 % interval). A method whose job hit an internal error is left
+    were none; its registry entry adds the rest (:attr:`~stealthsim.methods.Method.summary`).
+    The level's own figures are every method's :attr:`~stealthsim.methods.Method.figures`:
+    ``solvable``, ``optimal_steps``, ``safe_phase_share``, ``rrt_success``, ``agent_success``
+    (QCON's success over seeds and entry phases) and ``agent_interval`` (its 95 % interval),
+    ``None`` when their method did not run. A method whose job hit an internal error is left
     out of ``methods`` (its expectations are skipped) and the level gets ``errors``: each failed
     job's ``method``, ``seed``, exception ``type``, ``message`` and ``traceback``. A level that
     ``stealthsim check`` warns about has ``warnings``: its ``FILE:LINE: warning: ...`` lines.
@@ -69,49 +73,20 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         if r["method"] not in broken:
             by_method.setdefault(r["method"], []).append(r)
     methods: dict[str, Any] = {}
-    for method in METHODS:
-        rs = by_method.get(method)
+    for method in registry.REGISTRY.values():  # report order
+        rs = by_method.get(method.name)
         if not rs:
             continue
         rs = sorted(rs, key=lambda r: -1 if r["seed"] is None else r["seed"])
         trajectories = [t for r in rs for t in r["trajectories"]]
         metrics = [m for r in rs for m in r["metrics"]]
-        summary = _aggregate(trajectories, metrics)
-        if method == "optimal":
-            summary = {
-                "solvable": rs[0]["solvable"],
-                "optimal_steps": rs[0]["optimal_steps"],
-                "explored_steps": rs[0]["explored_steps"],
-                **summary,
-            }
-            if rs[0].get("entry_safe") is not None:
-                safe = [bool(x) for x in rs[0]["entry_safe"]]
-                summary["entry_safe"] = safe
-                summary["safe_phase_share"] = round(sum(safe) / len(safe), 9) if safe else None
-        elif method == "rrt":
-            summary["seeds"] = [r["seed"] for r in rs]
-        elif method == "qcon":
-            from stealthsim.intervals import success_summary
-
-            outcomes = [[bool(t["success"]) for t in r["trajectories"]] for r in rs]
-            summary["model_seeds"] = [r.get("model_seed") for r in rs]
-            summary["success"] = success_summary(outcomes, rs[0].get("entry_safe"))
-            # the mean over seeds and phases (every model has the same entry phases)
-            summary["success_rate"] = summary["success"]["success_rate"]
-        methods[method] = summary
-    opt = methods.get("optimal", {})
-    qcon = methods.get("qcon", {})
+        methods[method.name] = method.summary(rs, _aggregate(trajectories, metrics))
     summary = {
         "level": spec.name,
         "file": spec.label,
         "source": spec.file,
         "key": spec.key,
-        "solvable": opt.get("solvable"),
-        "optimal_steps": opt.get("optimal_steps"),
-        "safe_phase_share": opt.get("safe_phase_share"),
-        "rrt_success": methods.get("rrt", {}).get("success_rate"),
-        "agent_success": qcon.get("success_rate"),
-        "agent_interval": qcon["success"]["interval"] if "success" in qcon else None,
+        **registry.level_figures(methods),
         "methods": methods,
     }
     if spec.warnings:
@@ -119,7 +94,7 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
     if errors:
         summary["errors"] = [
             {"method": r["method"], "seed": r["seed"], **r["error"]}
-            for r in sorted(errors, key=lambda r: (METHODS.index(r["method"]), r["seed"] or 0))
+            for r in sorted(errors, key=lambda r: (registry.order_of(r["method"]), r["seed"] or 0))
         ]
     return summary
 
@@ -183,7 +158,7 @@ class BatchReport:
     def to_dict(self) -> dict[str, Any]:
         """The ``--json`` document (deterministic: no times, no cache statistics)."""
         opts = asdict(self.options)
-        if "qcon" not in self.methods:
+        if not registry.needs_model(self.methods):
             opts.pop("model_sha256")
         return {
             "stealthsim_version": stealthsim.__version__,
@@ -263,7 +238,7 @@ def run_batch(
     levels
         Validated levels (see :func:`load_levels`).
     methods
-        Method names from :data:`METHODS` (see :func:`parse_methods`).
+        Method names of :data:`stealthsim.methods.REGISTRY` (see :func:`parse_methods`).
     options
         Runs, RRT iterations, model hash.
     executor
@@ -271,8 +246,8 @@ def run_batch(
     cache
         Job result cache, ``None`` for ``--no-cache``.
     model
-        The QCON model file's bytes, or every seed's model of a training folder (needed when
-        ``qcon`` is among ``methods``).
+        The QCON model file's bytes, or every seed's model of a training folder (needed when a
+        method that replays models, ``qcon``, is among ``methods``).
     progress
         Called once per finished job (see :func:`run_jobs`).
     """
@@ -392,7 +367,7 @@ def write_level_outputs(
         parts = [p for p in Path(spec.label).with_suffix("").parts if p not in ("/", ".", "..")]
         folder = root.joinpath(*parts)
         by_method: dict[str, list[Trajectory]] = {}
-        for r in sorted(results, key=lambda r: (METHODS.index(r["method"]), r["seed"] or 0)):
+        for r in sorted(results, key=lambda r: (registry.order_of(r["method"]), r["seed"] or 0)):
             by_method.setdefault(r["method"], []).extend(
                 Trajectory.from_dict(t) for t in r["trajectories"]
             )

@@ -28,9 +28,11 @@ The package, by job:
 * :mod:`~stealthsim.metrics.series` -- sampling at whole steps, the walking distances and each
   measure's per-step term (:class:`StepSeries`, :func:`step_series`);
 * :mod:`~stealthsim.metrics.stats` -- the metric names and meanings (:data:`METRIC_KEYS`,
-  :data:`METRIC_HELP`) and one trajectory's summary (:func:`compute_stats`, :func:`summarize`);
+  :data:`METRIC_HELP`) and one trajectory's summary (:func:`compute_stats`, :func:`summarize`)
+  and its row (:func:`run_metrics`);
 * :mod:`~stealthsim.metrics.counting` -- counts over many runs, what the heatmaps draw;
-* :mod:`~stealthsim.metrics.summary` -- means over runs (:func:`summarize_runs`).
+* :mod:`~stealthsim.metrics.summary` -- means over runs (:func:`summarize_runs`) and the success
+  over training seeds (:func:`success_over_seeds`).
 
 Everything is importable from ``stealthsim.metrics`` itself.
 """
@@ -56,11 +58,12 @@ from stealthsim.metrics.stats import (
     TrajectoryStats,
     compute_stats,
     heading_changes,
+    run_metrics,
     stats_from_series,
     still_runs,
     summarize,
 )
-from stealthsim.metrics.summary import AVERAGES, summarize_runs, summary_key
+from stealthsim.metrics.summary import AVERAGES, success_over_seeds, summarize_runs, summary_key
 
 __all__ = [
     "HIDE_MIN_STEPS",
@@ -79,9 +82,11 @@ __all__ = [
     "still_runs",
     "stats_from_series",
     "summarize",
+    "run_metrics",
     "end_counts",
     "visit_counts",
     "AVERAGES",
+    "success_over_seeds",
     "summarize_runs",
     "summary_key",
 ]

@@ -193,5 +193,20 @@ def summarize(
     return compute_stats(trajectory, world, near_miss_window).to_dict()
 
 
+def run_metrics(
+    trajectory: Trajectory, world: World, near_miss_window: int = NEAR_MISS_WINDOW
+) -> dict[str, Any]:
+    """One run's row: ``success``, ``reason`` and its metrics (:func:`summarize`).
+
+    The one per-run path: every table, CSV and JSON of runs (batch jobs, reports, ``stats``,
+    ``compare``) starts from this row and adds only where the run came from.
+    """
+    return {
+        "success": bool(trajectory.success),
+        "reason": trajectory.reason,
+        **summarize(trajectory, world, near_miss_window),
+    }
+
+
 # the dataclass and the key list must agree (a cheap guard against editing one without the other)
 assert tuple(f.name for f in fields(TrajectoryStats)) == METRIC_KEYS

@@ -3,7 +3,8 @@
 :func:`summarize_runs` gives the success rate and the mean of each metric over every run, the
 successful runs or the runs entering at a safe phase (:data:`AVERAGES`), under a key that says
 which (:func:`summary_key`, e.g. ``mean_steps_success``); every number is rounded to 9 decimals so
-the JSON carries no summation-order noise.
+the JSON carries no summation-order noise. :func:`success_over_seeds` is the one success summary of
+runs from several trained models: over seeds and entry phases, with its 95 % interval.
 """
 
 from __future__ import annotations
@@ -104,6 +105,42 @@ def summarize_runs(
         mean = math.fsum(sums[:, j]) / counts[j] if counts[j] else None
         out[summary_key(key, over)] = None if mean is None else _round9(mean)
     return out
+
+
+def success_over_seeds(
+    runs: Sequence[Any], safe: Sequence[bool] | None = None
+) -> dict[str, Any] | None:
+    """:func:`~stealthsim.intervals.success_summary` of runs grouped by their training seed.
+
+    Parameters
+    ----------
+    runs
+        Trajectories (or their JSON objects), each tagged with the ``seed`` of the model that ran
+        it; runs without one form one seed. Seeds come in the order they first appear.
+    safe
+        Per entry phase (a seed's run ``i`` entered at phase ``i``), whether the exact search
+        reaches the goal unseen from there, or ``None``.
+
+    Returns
+    -------
+    dict or None
+        The success over seeds and entry phases with its interval, and over the safe phases;
+        ``None`` without runs or when the seeds have different numbers of runs (no interval can
+        be given).
+    """
+    from stealthsim.intervals import success_summary
+
+    by_seed: dict[Any, list[bool]] = {}
+    for run in runs:
+        if isinstance(run, Mapping):
+            seed, success = run.get("seed"), run["success"]
+        else:
+            seed, success = run.extra.get("seed"), run.success
+        by_seed.setdefault(seed, []).append(bool(success))
+    outcomes = list(by_seed.values())
+    if not outcomes or len({len(o) for o in outcomes}) != 1:
+        return None
+    return success_summary(outcomes, None if safe is None else list(safe))
 
 
 def _round9(v: float) -> float:
