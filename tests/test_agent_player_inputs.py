@@ -52,6 +52,7 @@ from stealthsim.agent.sensors import (
     spec_names,
     window_offsets,
 )
+from stealthsim.agent.sensors.encode import LevelSensors
 from stealthsim.constants import Action
 from stealthsim.planners.search import entry_safety, plan_optimal
 from stealthsim.world.timing import frame_index
@@ -74,11 +75,12 @@ STAY = int(Action.STAY)
 
 # -- helpers --------------------------------------------------------------------------------------
 def call_encode_state(**args):
-    """Call ``encode_state`` with its arguments by name (the kernel takes them positionally)."""
-    params = list(inspect.signature(encode_state.py_func).parameters)
-    missing = set(params) - set(args)
-    assert not missing, f"encode_state takes arguments this test does not know: {missing}"
-    return encode_state(*[args[p] for p in params])
+    """Call ``encode_state`` with its arguments by name: the level's fields and the state's."""
+    params = list(inspect.signature(encode_state.py_func).parameters)[1:]  # after `sensors`
+    missing = (set(LevelSensors._fields) | set(params)) - set(args)
+    assert not missing, f"encode_state reads arguments this test does not know: {missing}"
+    sensors = LevelSensors(*[args[f] for f in LevelSensors._fields])
+    return encode_state(sensors, *[args[p] for p in params])
 
 
 def encode(world: World, spec: np.ndarray, t: int, x: int, y: int, heading: int, dist=None):

@@ -48,7 +48,7 @@ def walk_bins(world, config, cells):
     idx = np.zeros(config.inputs, np.int32)
     bins = []
     for t, (x, y) in enumerate(cells):
-        n = encode_state(*sensors, t, x, y, 0, mem, idx)
+        n = encode_state(sensors, t, x, y, 0, mem, idx)
         hits = [int(i) - first for i in idx[:n] if first <= i < first + 4]
         assert len(hits) == 1, hits
         bins.append(hits[0])
@@ -60,7 +60,7 @@ def test_patience_bins_follow_the_reference(fig9, patience):
     cfg = preset_config("player", patience=patience)
     assert cfg.inputs == preset_config("player").inputs + 4
     sx, sy = int(fig9.start[0]), int(fig9.start[1])
-    dist = level_sensors(fig9, cfg)[7]
+    dist = level_sensors(fig9, cfg).dist
     # wait 20 steps, one step closer, back off, wait, come back, then closer again
     closer = min(
         ((sx + dx, sy + dy) for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1))),
@@ -80,7 +80,7 @@ def test_a_memory_row_marked_never_seen_starts_again(fig9):
     assert bins[-1] == 3
     mem[-1, 3] = NEVER_SEEN  # what the trainer does on a restart
     idx = np.zeros(cfg.inputs, np.int32)
-    n = encode_state(*level_sensors(fig9, cfg), 20, sx, sy, 0, mem, idx)
+    n = encode_state(level_sensors(fig9, cfg), 20, sx, sy, 0, mem, idx)
     assert spec_names(cfg.view, cfg.spec())[idx[n - 1]] == "patience_0"
 
 
@@ -97,7 +97,7 @@ def test_the_soon_position_is_where_the_enemy_will_be(fig9):
             x, y = int(ex) + dx, int(ey)
             if not (0 <= x < fig9.walls.shape[1]) or fig9.walls[y, x]:
                 continue
-            n = encode_state(*sensors, t, x, y, 0, new_memory(fig9.n_enemies), idx)
+            n = encode_state(sensors, t, x, y, 0, new_memory(fig9.n_enemies), idx)
             got = [names[i] for i in idx[:n] if names[i].startswith("enemy0_")]
             assert np.all(np.diff(idx[:n]) > 0)
             if "enemy0_none" in got:

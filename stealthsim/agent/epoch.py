@@ -29,6 +29,7 @@ Python driver around them (the epochs, the temperature schedule, checkpoints, ``
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numba as nb
@@ -45,6 +46,7 @@ from stealthsim.agent.sensors import (
     sensed_world,
     soon_seen,
 )
+from stealthsim.agent.sensors.encode import LevelSensors
 from stealthsim.constants import CAUGHT, GOAL, OK, EpochStat
 from stealthsim.errors import StealthsimError
 from stealthsim.world.world import World
@@ -136,9 +138,9 @@ class PackedWorlds:
             names=[w.name for w in worlds],
         )
 
-    def kernel_args(self) -> tuple[np.ndarray, ...]:
-        """The level arrays in the order :func:`run_epoch` takes them."""
-        return (
+    def kernel_args(self) -> PackedLevels:
+        """The level arrays as the kernels read them (:data:`PackedLevels`)."""
+        return PackedLevels(
             self.walls,
             self.goal,
             self.fov,
@@ -206,58 +208,100 @@ N_STATS = len(EpochStat)
 NO_TRACE = np.zeros((0, 0, 6), dtype=np.int64)
 
 
-@nb.njit(cache=True, error_model="numpy")
-def run_epoch(
-    walls,
-    goal,
-    fov,
-    sense_walls,
-    sense_fov,
-    soon,
-    horizon,
-    period,
-    start,
-    goal_xy,
-    goal_cell,
-    dist,
-    phi,
-    enemies,
-    n_enemies,
-    enemy_fov,
-    enemy_range,  # packed levels
-    offsets,
-    spec,  # sensors
-    w_in,
-    b_hid,
-    w_out,
-    b_out,
-    mask,  # networks (updated in place)
-    level,
-    phase,
-    max_steps,
-    rng_state,  # per agent
-    temperature,
-    alpha,
-    gamma,
-    lr,
-    q_lo,
-    q_span,
-    max_failures,
-    shaped,
-    step_cost,
-    gap,
-    replay,
-    trace,
-):
-    """Run one epoch of ``N = len(level)`` agents in lock-step; returns float64 stats [N, 6].
+#: The packed levels as the kernels read them (:meth:`PackedWorlds.kernel_args`).
+PackedLevels = namedtuple(
+    "PackedLevels",
+    [
+        "walls",
+        "goal",
+        "fov",
+        "sense_walls",
+        "sense_fov",
+        "soon",
+        "horizon",
+        "period",
+        "start",
+        "goal_xy",
+        "goal_cell",
+        "dist",
+        "phi",
+        "enemies",
+        "n_enemies",
+        "enemy_fov",
+        "enemy_range",
+    ],
+)
 
-    Agent ``i`` plays level ``level[i]`` from its start at world step ``phase[i]`` for at most
-    ``max_steps[i]`` steps, drawing exploration from splitmix64 stream ``rng_state[i]``.
+#: Everything one epoch reads and updates: :func:`run_epoch`'s one argument.
+EpochState = namedtuple(
+    "EpochState",
+    [
+        "levels",  # PackedLevels
+        "offsets",  # the sensor window
+        "spec",  # the sensor groups
+        "w_in",  # the networks (updated in place)
+        "b_hid",
+        "w_out",
+        "b_out",
+        "mask",
+        "level",  # per agent: its level, entry phase, step budget and random stream
+        "phase",
+        "max_steps",
+        "rng_state",
+        "temperature",  # the learning rule
+        "alpha",
+        "gamma",
+        "lr",
+        "q_lo",
+        "q_span",
+        "max_failures",
+        "shaped",
+        "step_cost",
+        "gap",
+        "replay",
+        "trace",  # int64 [N, S, 6] or NO_TRACE
+    ],
+)
+
+
+@nb.njit(cache=True, error_model="numpy")
+def run_epoch(state):
+    """Run one epoch of ``N = len(state.level)`` agents in lock-step; float64 stats [N, 6].
+
+    ``state`` is an :data:`EpochState`: the packed levels, the sensors, the networks (updated in
+    place), the agents and the learning rule. Agent ``i`` plays level ``level[i]`` from its
+    start at world step ``phase[i]`` for at most ``max_steps[i]`` steps, drawing exploration
+    from splitmix64 stream ``rng_state[i]``.
     ``trace`` (int64 ``[N, S, 6]``, or with ``N = 0`` for none) receives, per step, the action,
     the outcome and the state the agent continues from: t, x, y, heading. With ``replay > 0``
     an episode that reaches the goal is replayed backwards ``replay`` times at its end (Lin's
     lesson replay, :func:`replay_lesson`), which keeps every state of the episode in memory.
     """
+    (
+        walls,
+        goal,
+        fov,
+        sense_walls,
+        sense_fov,
+        soon,
+        horizon,
+        period,
+        start,
+        goal_xy,
+        goal_cell,
+        dist,
+        phi,
+        enemies,
+        n_enemies,
+        enemy_fov,
+        enemy_range,
+    ) = state.levels
+    offsets, spec = state.offsets, state.spec
+    w_in, b_hid, w_out, b_out, mask = state.w_in, state.b_hid, state.w_out, state.b_out, state.mask
+    level, phase, max_steps, rng_state = state.level, state.phase, state.max_steps, state.rng_state
+    temperature, alpha, gamma, lr = state.temperature, state.alpha, state.gamma, state.lr
+    q_lo, q_span, max_failures, shaped = state.q_lo, state.q_span, state.max_failures, state.shaped
+    step_cost, gap, replay, trace = state.step_cost, state.gap, state.replay, state.trace
     n_agents = level.shape[0]
     n_in = w_in.shape[0]
     width = b_hid.shape[0]
@@ -297,22 +341,24 @@ def run_epoch(
         lv = level[i]
         xs[i], ys[i], hs[i], ts[i] = start[lv, 0], start[lv, 1], start[lv, 2], phase[i]
         nidx[i, 0] = encode_state(
-            walls[lv],
-            sense_walls[lv],
-            goal[lv],
-            sense_fov[lv],
-            soon[lv],
-            horizon[lv],
-            period[lv],
-            dist[lv],
-            enemies[lv],
-            n_enemies[lv],
-            enemy_fov[lv],
-            enemy_range[lv],
-            goal_cell[lv, 0],
-            goal_cell[lv, 1],
-            offsets,
-            spec,
+            LevelSensors(
+                walls[lv],
+                sense_walls[lv],
+                goal[lv],
+                sense_fov[lv],
+                soon[lv],
+                horizon[lv],
+                period[lv],
+                dist[lv],
+                enemies[lv],
+                n_enemies[lv],
+                enemy_fov[lv],
+                enemy_range[lv],
+                goal_cell[lv, 0],
+                goal_cell[lv, 1],
+                offsets,
+                spec,
+            ),
             ts[i],
             xs[i],
             ys[i],
@@ -396,22 +442,24 @@ def run_epoch(
                 # the next state: bootstrap (non-terminal steps) and the next choice
                 n2 = 1 - c
                 nidx[i, n2] = encode_state(
-                    walls[lv],
-                    sense_walls[lv],
-                    goal[lv],
-                    sense_fov[lv],
-                    soon[lv],
-                    horizon[lv],
-                    period[lv],
-                    dist[lv],
-                    enemies[lv],
-                    n_enemies[lv],
-                    enemy_fov[lv],
-                    enemy_range[lv],
-                    goal_cell[lv, 0],
-                    goal_cell[lv, 1],
-                    offsets,
-                    spec,
+                    LevelSensors(
+                        walls[lv],
+                        sense_walls[lv],
+                        goal[lv],
+                        sense_fov[lv],
+                        soon[lv],
+                        horizon[lv],
+                        period[lv],
+                        dist[lv],
+                        enemies[lv],
+                        n_enemies[lv],
+                        enemy_fov[lv],
+                        enemy_range[lv],
+                        goal_cell[lv, 0],
+                        goal_cell[lv, 1],
+                        offsets,
+                        spec,
+                    ),
                     ts[i],
                     xs[i],
                     ys[i],

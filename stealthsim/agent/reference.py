@@ -27,7 +27,7 @@ from stealthsim.agent.dynamics import (
 )
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.sensors import HEADING_SENSOR_BIT, goal_cell, window_offsets
-from stealthsim.agent.train import NO_TRACE, PackedWorlds, run_epoch
+from stealthsim.agent.train import NO_TRACE, EpochState, PackedWorlds, run_epoch
 from stealthsim.world.world import World
 
 _MASK64 = (1 << 64) - 1
@@ -202,30 +202,32 @@ def kernel_epoch(
     q_lo, q_span = cfg.q_range()
     n = len(phases)
     stats = run_epoch(
-        *packed.kernel_args(),
-        window_offsets(cfg.view, cfg.world_aligned),
-        cfg.spec(),
-        w_in,
-        b_hid,
-        w_out,
-        b_out,
-        mask,
-        np.zeros(n, np.int64),
-        np.asarray(phases, np.int64),
-        np.full(n, max_steps, np.int64),
-        np.asarray(seeds, np.uint64),
-        temperature / q_span,
-        cfg.alpha,
-        cfg.gamma,
-        cfg.lr * lr_scale,
-        q_lo,
-        q_span,
-        cfg.max_failures,
-        cfg.reward == "shaped",
-        cfg.step_cost,
-        cfg.gap,
-        cfg.replay,
-        NO_TRACE if trace is None else trace,
+        EpochState(
+            packed.kernel_args(),
+            window_offsets(cfg.view, cfg.world_aligned),
+            cfg.spec(),
+            w_in,
+            b_hid,
+            w_out,
+            b_out,
+            mask,
+            np.zeros(n, np.int64),
+            np.asarray(phases, np.int64),
+            np.full(n, max_steps, np.int64),
+            np.asarray(seeds, np.uint64),
+            temperature / q_span,
+            cfg.alpha,
+            cfg.gamma,
+            cfg.lr * lr_scale,
+            q_lo,
+            q_span,
+            cfg.max_failures,
+            cfg.reward == "shaped",
+            cfg.step_cost,
+            cfg.gap,
+            cfg.replay,
+            NO_TRACE if trace is None else trace,
+        )
     )
     if weights is None:
         model.unpack(w_in, b_hid, w_out, b_out)

@@ -14,6 +14,8 @@ when the compiler found one, else the compiled horizon). Run 0 enters at step 0.
 
 from __future__ import annotations
 
+from collections import namedtuple
+
 import numba as nb
 import numpy as np
 
@@ -25,41 +27,42 @@ from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
 
+#: What one greedy replay reads: :func:`replay_greedy`'s one argument.
+ReplayState = namedtuple(
+    "ReplayState",
+    [
+        "sensors",  # what encode_state reads of the level (sensors.level_sensors)
+        "fov",  # the real seen cells [T, H, W] (the dynamics')
+        "start",  # int64 (x, y, heading)
+        "w_in",  # the network (QconModel.packed)
+        "b_hid",
+        "w_out",
+        "b_out",
+        "phases",  # int64 [R]: the entry phases
+        "max_steps",
+    ],
+)
+
 
 @nb.njit(cache=True, error_model="numpy")
-def replay_greedy(
-    walls,
-    sense_walls,
-    goal,
-    sense_fov,
-    soon,
-    horizon,
-    period,
-    dist,
-    enemies,
-    n_enemies,
-    enemy_fov,
-    enemy_range,
-    goal_cx,
-    goal_cy,
-    offsets,
-    spec,  # what encode_state reads (sensors.level_sensors), in its order
-    fov,
-    start,
-    w_in,
-    b_hid,
-    w_out,
-    b_out,
-    phases,
-    max_steps,
-):
-    """Greedy runs from ``start`` entering at each of ``phases``.
+def replay_greedy(state):
+    """Greedy runs from ``state.start`` at each of ``state.phases`` (a :data:`ReplayState`).
 
     Returns ``(cells int64 [R, max_steps + 1, 3], actions int64 [R, max_steps], length int64 [R],
     outcome int64 [R])``: visited (x, y, heading), actions taken, steps taken and the final outcome
     (:data:`~stealthsim.constants.GOAL`, ``COLLISION``, ``CAUGHT`` or
     :data:`~stealthsim.constants.NO_OUTCOME` for a timeout).
     """
+    sensors, fov, start = state.sensors, state.fov, state.start
+    w_in, b_hid, w_out, b_out = state.w_in, state.b_hid, state.w_out, state.b_out
+    phases, max_steps = state.phases, state.max_steps
+    walls, goal, horizon, period, enemies = (
+        sensors.walls,
+        sensors.goal,
+        sensors.horizon,
+        sensors.period,
+        sensors.enemies,
+    )
     runs = phases.shape[0]
     cells = np.zeros((runs, max_steps + 1, 3), np.int64)
     actions = np.zeros((runs, max_steps), np.int64)
@@ -75,30 +78,7 @@ def replay_greedy(
         x, y, h, t = start[0], start[1], start[2], phases[r]
         cells[r, 0, 0], cells[r, 0, 1], cells[r, 0, 2] = x, y, h
         for k in range(max_steps):
-            n = encode_state(
-                walls,
-                sense_walls,
-                goal,
-                sense_fov,
-                soon,
-                horizon,
-                period,
-                dist,
-                enemies,
-                n_enemies,
-                enemy_fov,
-                enemy_range,
-                goal_cx,
-                goal_cy,
-                offsets,
-                spec,
-                t,
-                x,
-                y,
-                h,
-                mem,
-                idx,
-            )
+            n = encode_state(sensors, t, x, y, h, mem, idx)
             forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q)
             a = greedy(q)
             x, y, h, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
@@ -146,15 +126,17 @@ def simulate(
     w_in, b_hid, w_out, b_out, _ = model.packed()
     phases = entry_phases(world, runs)
     cells, actions, length, outcome = replay_greedy(
-        *level_sensors(world, cfg),
-        world.fov,
-        np.asarray(world.start, dtype=np.int64)[:3],
-        w_in,
-        b_hid,
-        w_out,
-        b_out,
-        phases,
-        steps,
+        ReplayState(
+            level_sensors(world, cfg),
+            world.fov,
+            np.asarray(world.start, dtype=np.int64)[:3],
+            w_in,
+            b_hid,
+            w_out,
+            b_out,
+            phases,
+            steps,
+        )
     )
     out = []
     for r in range(runs):

@@ -11,6 +11,7 @@ level and :func:`state_inputs` is its Python form for one state.
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from typing import Any
 
 import numba as nb
@@ -97,35 +98,38 @@ def line_of_sight(walls, x0, y0, x1, y1):
     return True
 
 
+#: What :func:`encode_state` reads of one level: one struct (a named tuple of arrays and numbers)
+#: that :func:`level_sensors` builds once per level and the kernels pass on as it is.
+LevelSensors = namedtuple(
+    "LevelSensors",
+    [
+        "walls",
+        "sense_walls",
+        "goal",
+        "fov",
+        "soon",
+        "horizon",
+        "period",
+        "dist",
+        "enemies",
+        "n_enemies",
+        "enemy_fov",
+        "enemy_range",
+        "goal_cx",
+        "goal_cy",
+        "offsets",
+        "spec",
+    ],
+)
+
+
 @nb.njit(cache=True, error_model="numpy")
-def encode_state(
-    walls,
-    sense_walls,
-    goal,
-    fov,
-    soon,
-    horizon,
-    period,
-    dist,
-    enemies,
-    n_enemies,
-    enemy_fov,
-    enemy_range,
-    goal_cx,
-    goal_cy,
-    offsets,
-    spec,
-    t,
-    x,
-    y,
-    heading,
-    mem,
-    out,
-):
+def encode_state(sensors, t, x, y, heading, mem, out):
     """Write the active inputs of state ``(t, x, y, heading)`` under sensor ``spec`` into ``out``.
 
-    The paper's inputs first (:func:`encode_active` on ``sense_walls`` and ``fov[t]``), then the
-    groups ``spec`` switches on (the table in :mod:`~stealthsim.agent.sensors.spec`). ``walls``
+    ``sensors`` is the level's :data:`LevelSensors`. The paper's inputs first
+    (:func:`encode_active` on ``sense_walls`` and ``fov[t]``), then the groups ``spec`` switches
+    on (the table in :mod:`~stealthsim.agent.sensors.spec`). ``walls``
     are the level's walls (for the lines of sight and the route), ``sense_walls`` what the wall
     sensors show (the walls, or with :func:`sensed_world` static cones as well), ``fov`` the
     sensed ``[T, H, W]`` grid, ``soon`` its :func:`soon_seen` for ``spec[0]`` steps (any array
@@ -136,6 +140,24 @@ def encode_state(
     ``spec[6] > 0`` its last row keeps the patience state, so one agent's calls must come in
     time order. Returns how many indices were written.
     """
+    (
+        walls,
+        sense_walls,
+        goal,
+        fov,
+        soon,
+        horizon,
+        period,
+        dist,
+        enemies,
+        n_enemies,
+        enemy_fov,
+        enemy_range,
+        goal_cx,
+        goal_cy,
+        offsets,
+        spec,
+    ) = sensors
     ti = frame_index(t, horizon, period)
     m = encode_active(sense_walls, goal, fov[ti], x, y, heading, goal_cx, goal_cy, offsets, out)
     n = offsets.shape[1]
@@ -349,20 +371,20 @@ def _encode_enemies(
     return m + 1
 
 
-def level_sensors(world: World, config: Any) -> tuple[Any, ...]:
-    """What :func:`encode_state` reads of one level under ``config``, in its argument order.
+def level_sensors(world: World, config: Any) -> LevelSensors:
+    """What :func:`encode_state` reads of one level under ``config``: its :data:`LevelSensors`.
 
     ``(walls, sense_walls, goal, fov, soon, horizon, period, dist, enemies, n_enemies,
     enemy_fov, enemy_range, goal_cx, goal_cy, offsets, spec)``: the sensed walls and seen cells
     (:func:`sensed_world`), the anticipation grid (:func:`soon_seen`), the walking distance
     (:func:`level_distances`) and the window, built once per level; the replay and
-    :func:`state_inputs` pass it on as ``*level_sensors(world, config)``.
+    :func:`state_inputs` pass it on as it is.
     """
     spec = config.spec()
     sense_walls, sense_fov = sensed_world(world.walls, world.fov, config.static_as_walls)
     soon = soon_seen(sense_fov, world.period, int(spec[0])) if spec[0] else sense_fov
     gx, gy = goal_cell(world)
-    return (
+    return LevelSensors(
         world.walls,
         sense_walls,
         world.goal,
@@ -392,5 +414,5 @@ def state_inputs(world: World, config: Any, t: int, x: int, y: int, heading: int
     idx = np.zeros(config.inputs, dtype=np.int32)
     sensors = level_sensors(world, config)
     mem = new_memory(world.n_enemies)
-    n = encode_state(*sensors, int(t), int(x), int(y), int(heading), mem, idx)
+    n = encode_state(sensors, int(t), int(x), int(y), int(heading), mem, idx)
     return idx[:n].copy()
