@@ -4,7 +4,7 @@ Every command that runs "a method" (``compare``, ``batch``, ``sweep``, ``report`
 goes through :func:`solve` or :func:`run` and reads what else it needs from the method's
 :class:`Method` entry in :data:`REGISTRY`; none of them compares method names. The methods:
 
-* ``optimal``: the exact space-time search (:func:`~stealthsim.planners.search.plan_optimal`);
+* ``optimal``: the exact search (:func:`~stealthsim.planners.search.plan_optimal`);
   no options, no randomness; one trajectory (unsuccessful, ``reason: "no_path"``, when the level
   is unsolvable). ``optimal`` is its one name in the JSON, the files and the tables; "the exact
   search" is prose for what it is.
@@ -481,7 +481,7 @@ REGISTRY: dict[str, Method] = {
             "optimal",
             OptimalOptions,
             _solve_optimal,
-            "the exact space-time search",
+            "the exact search",
             auto=True,
             job_facts=_optimal_facts,
             summary=_optimal_row,

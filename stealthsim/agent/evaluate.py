@@ -2,7 +2,7 @@
 
 :func:`evaluate_models` replays every model of a training (one per seed) greedily at ``runs``
 entry phases on every level, and summarises each level and each set over seeds and phases
-(:func:`stealthsim.intervals.success_summary`), over all phases and over the phases where the
+(:func:`stealthsim.metrics.success_over_seeds`), over all phases and over the phases where the
 exact search says the start is safe. A set's mean is the mean of its levels' rates. It also
 counts the failure reasons and the successes that wait for a guard (:func:`waits_for_guards`).
 ``stealthsim reproduce`` is this plus training and a Markdown table.
@@ -18,7 +18,7 @@ import numpy as np
 from stealthsim.agent.qcon import QconModel
 from stealthsim.agent.replay import entry_phases, simulate, waits_for_guards
 from stealthsim.constants import Reason
-from stealthsim.intervals import success_summary
+from stealthsim.metrics import success_over_seeds
 from stealthsim.planners.search import entry_safety
 from stealthsim.world.world import World
 
@@ -26,10 +26,12 @@ from stealthsim.world.world import World
 def evaluate_level(models: Sequence[QconModel], world: World, runs: int = 10) -> dict[str, Any]:
     """One level: each seed's greedy runs, the success summary, reasons and hiding waits."""
     safe = entry_safety(world, entry_phases(world, runs))
-    outcomes, reasons, waits, wins = [], {}, 0, 0
-    for model in models:
+    runs_of_all, reasons, waits, wins = [], {}, 0, 0
+    for i, model in enumerate(models):
         trajectories = simulate(model, world, runs=runs)
-        outcomes.append([t.success for t in trajectories])
+        for t in trajectories:
+            t.extra["seed"] = i  # the model's runs form one seed (its position: seeds may repeat)
+        runs_of_all.extend(trajectories)
         for t in trajectories:
             reasons[t.reason] = reasons.get(t.reason, 0) + 1
             if t.success:
@@ -37,7 +39,7 @@ def evaluate_level(models: Sequence[QconModel], world: World, runs: int = 10) ->
                 waits += bool(waits_for_guards(world, t))
     return {
         "level": world.name,
-        "success": success_summary(outcomes, list(safe)),
+        "success": success_over_seeds(runs_of_all, [bool(s) for s in safe]),
         "reasons": dict(sorted(reasons.items())),
         "successes": wins,
         "successes_waiting_for_guards": waits,
