@@ -18,6 +18,7 @@ import numpy as np
 
 from stealthsim.errors import StealthsimError
 from stealthsim.trajectory import Trajectory
+from stealthsim.world.distances import walking_distances
 from stealthsim.world.visibility import enemy_view, line_of_sight
 from stealthsim.world.world import World
 
@@ -142,9 +143,10 @@ def sample_points(points: np.ndarray, world: World) -> tuple[np.ndarray, np.ndar
 def grid_distances(walls: np.ndarray, sources: np.ndarray) -> np.ndarray:
     """Walking distance in cells from each source cell to every cell (4-connected, free cells).
 
-    A breadth-first wavefront over all sources at once: each step is a handful of whole-array
-    operations on a ``[k, H, W]`` stack, no Python loop over cells. A source may itself be a wall
-    (a camera mounted on one); the walk then starts into its free neighbours.
+    The one breadth-first wavefront (:func:`stealthsim.world.distances.walking_distances`) over
+    all sources at once: each step is a handful of whole-array operations on a ``[k, H, W]``
+    stack, no Python loop over cells. A source may itself be a wall (a camera mounted on one);
+    the walk then starts into its free neighbours.
 
     Parameters
     ----------
@@ -161,30 +163,11 @@ def grid_distances(walls: np.ndarray, sources: np.ndarray) -> np.ndarray:
     sources = np.asarray(sources, dtype=np.int64).reshape(-1, 2)
     k = len(sources)
     h, w = walls.shape
-    dist = np.full((k, h, w), -1, dtype=np.int32)
     if k == 0:
-        return dist
-    free = ~walls
+        return np.full((0, h, w), -1, dtype=np.int32)
     front = np.zeros((k, h, w), dtype=bool)
     front[np.arange(k), sources[:, 1], sources[:, 0]] = True
-    dist[front] = 0
-    open_ = np.broadcast_to(free, (k, h, w)).copy()
-    open_ &= ~front
-    nxt = np.empty_like(front)
-    d = 0
-    while True:
-        d += 1
-        nxt[:] = False
-        nxt[:, 1:, :] |= front[:, :-1, :]
-        nxt[:, :-1, :] |= front[:, 1:, :]
-        nxt[:, :, 1:] |= front[:, :, :-1]
-        nxt[:, :, :-1] |= front[:, :, 1:]
-        nxt &= open_
-        if not nxt.any():
-            return dist
-        np.copyto(dist, d, where=nxt)
-        open_ &= ~nxt
-        front, nxt = nxt, front
+    return walking_distances(walls, front)
 
 
 #: Distance fields per world and source cell. Walls never change after compilation, so a field can

@@ -1,15 +1,17 @@
 """The per-level tables the sensors read, computed once per level with whole-array operations.
 
-The walking distance to the goal (:func:`goal_distances`; around static cones for route sense and
-the shaping potential, :func:`route_distances` and :func:`level_distances`), the anticipation grid
-of the cells seen within the next steps (:func:`soon_seen`) and what the sensors show when static
-cones count as walls (:func:`sensed_world`). No numba here: these are built before the kernels run.
+The walking distance to the goal (:func:`~stealthsim.world.distances.goal_distances`, re-exported
+here; around static cones for route sense and the shaping potential, :func:`route_distances` and
+:func:`level_distances`), the anticipation grid of the cells seen within the next steps
+(:func:`soon_seen`) and what the sensors show when static cones count as walls
+(:func:`sensed_world`). No numba here: these are built before the kernels run.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from stealthsim.world.distances import goal_distances as goal_distances  # re-exported
 from stealthsim.world.timing import frame_indices
 from stealthsim.world.world import World
 
@@ -30,33 +32,6 @@ def soon_seen(fov: np.ndarray, period: int, steps: int) -> np.ndarray:
         u = t + k
         out |= fov[frame_indices(u, horizon, period)]
     return out
-
-
-def goal_distances(walls: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Walking distance (4-connected, free cells) from every cell to the goal area: int32 [H, W].
-
-    0 on goal cells, -1 where the goal cannot be reached (and on walls). A breadth-first
-    wavefront of whole-array operations, computed once per level.
-    """
-    h, w = walls.shape
-    dist = np.full((h, w), -1, dtype=np.int32)
-    front = goal & ~walls
-    dist[front] = 0
-    open_ = ~walls & ~front
-    nxt = np.empty_like(front)
-    d = 0
-    while front.any():
-        d += 1
-        nxt[:] = False
-        nxt[1:, :] |= front[:-1, :]
-        nxt[:-1, :] |= front[1:, :]
-        nxt[:, 1:] |= front[:, :-1]
-        nxt[:, :-1] |= front[:, 1:]
-        nxt &= open_
-        dist[nxt] = d
-        open_ &= ~nxt
-        front, nxt = nxt, front
-    return dist
 
 
 def route_distances(walls: np.ndarray, goal: np.ndarray, fov: np.ndarray) -> np.ndarray:
