@@ -114,9 +114,8 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     from stealthsim import render
     from stealthsim.agent import simulate, train
     from stealthsim.agent.train import CSV_COLUMNS
-    from stealthsim.intervals import success_summary
     from stealthsim.io import make_dirs, write_json, write_text
-    from stealthsim.metrics import summarize_runs
+    from stealthsim.metrics import success_over_seeds, summarize_runs
 
     config = job.config
     out = Path(job.out)
@@ -194,7 +193,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
                 "reasons": dict(sorted(reasons.items())),
                 "phases": [int(t.extra["phase"]) for t in trs],
                 "outcomes": outcomes,
-                "success": success_summary([outcomes], safe),
+                "success": success_over_seeds(trs, safe),
                 "phase0_reason": first.reason,
                 "phase0_steps": first.steps,
                 "trajectory": f"{sub}/trajectory.json",
