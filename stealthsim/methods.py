@@ -40,9 +40,10 @@ Everything but the first three fields has a default, so an entry says only what 
   :data:`~stealthsim.level.expectations.EXPECTATIONS` names its method, :attr:`Method.expects`);
 * what two batches are compared by (:attr:`Method.compared`, :attr:`Method.compared_metrics`,
   read by :data:`stealthsim.batch.baseline.FIGURES`);
-* the pictures it appears in (:attr:`Method.diff_paths`: ``stealthsim diff`` draws its
-  successful paths; every method gets its own paths picture in reports; its colour is
-  :func:`stealthsim.render.method_style`'s).
+* what a report adds to its row of means (:attr:`Method.report_row`) and draws on its paths
+  picture (:attr:`Method.draw_paths`); whether ``stealthsim diff`` draws its successful paths
+  (:attr:`Method.diff_paths`). Every method gets its own paths picture in reports; its colour is
+  :func:`stealthsim.render.method_style`'s.
 
 The defaults of :class:`RrtOptions` are the planner's own (:class:`~stealthsim.planners.rrt.
 RrtConfig`), read from it rather than restated; ``stealthsim batch`` runs a smaller budget of its
@@ -290,7 +291,16 @@ class Method:
     """``(metric, what it is)``: risk metrics compared exactly as ``<name>_<metric>``, the mean
     over the successful runs (for a deterministic method)."""
 
-    # -- the pictures it appears in
+    # -- reports and pictures
+    report_row: Callable[[World, list[Trajectory]], dict[str, Any]] | None = field(
+        default=None, repr=False
+    )
+    """``(world, its runs) -> dict``: what ``stealthsim report`` adds to its row of means
+    (``stats.json``), e.g. QCON's ``success`` over seeds and entry phases."""
+    draw_paths: Callable[[Any, World, dict[str, Any]], None] | None = field(
+        default=None, repr=False
+    )
+    """``(figure, world, its row of means)``: drawn over its paths picture in reports."""
     diff_paths: bool = False
     """``stealthsim diff`` draws its successful paths on both versions."""
 
@@ -453,6 +463,11 @@ def _qcon_facts(world: World, result: MethodResult) -> dict[str, Any]:
     return {"model_seed": result.facts["model_seeds"][0], "entry_safe": result.facts["entry_safe"]}
 
 
+def _qcon_report_row(world: World, runs: list[Trajectory]) -> dict[str, Any]:
+    success = success_over_seeds(world, runs)
+    return {} if success is None else {"success": success}
+
+
 def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
     from stealthsim.metrics import success_over_seeds as over_seeds
 
@@ -564,6 +579,7 @@ REGISTRY: dict[str, Method] = {
             job_facts=_qcon_facts,
             summary=_qcon_row,
             seeded=True,
+            report_row=_qcon_report_row,
             figures=(
                 Figure("agent_success", ("success_rate",), "QCON success", "share"),
                 Figure("agent_interval", ("success", "interval"), kind="interval"),

@@ -149,11 +149,10 @@ def write_report(
         )
         for m in methods
     }
-    for m in methods:  # a seeded method (QCON): its success over seeds and entry phases
+    for m in methods:  # what the method's entry adds (QCON: its success over seeds and phases)
         entry = REGISTRY.get(m)
-        summary = agent_success(world, methods[m]) if entry and entry.seeded else None
-        if summary is not None:
-            means[m]["success"] = summary
+        if entry is not None and entry.report_row is not None:
+            means[m].update(entry.report_row(world, methods[m]))
 
     pictures: list[tuple[str, str, bytes]] = []  # (section id, caption, png)
     total = 1 + len(methods) + (1 if trajectories else 0)
@@ -175,6 +174,9 @@ def write_report(
             dpi=dpi,
             title=f"{world.name}: {method} ({len(runs)} run{'s' if len(runs) != 1 else ''})",
         )
+        entry = REGISTRY.get(method)
+        if entry is not None and entry.draw_paths is not None:
+            entry.draw_paths(fig, world, means[method])
         pictures.append(
             (
                 f"paths-{method}",

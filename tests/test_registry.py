@@ -158,6 +158,30 @@ def test_a_registered_method_is_a_sweep_column(toy, hall, tmp_path):
     assert json.loads(json.dumps(result.to_dict()))["methods"] == ["toy"]
 
 
+def test_a_registered_method_adds_to_the_report_and_draws_on_its_picture(
+    monkeypatch, hall, tmp_path
+):
+    import stealthsim
+    from stealthsim.report import write_report
+
+    drawn = []
+    entry = Method(
+        "toy",
+        ToyOptions,
+        _solve_toy,
+        report_row=lambda world, runs: {"walked": sum(r.steps for r in runs)},
+        draw_paths=lambda fig, world, row: drawn.append((world.name, row["walked"])),
+    )
+    monkeypatch.setitem(methods.REGISTRY, "toy", entry)
+    world = stealthsim.load_level(hall)
+    runs = [t for seed in (0, 1) for t in methods.run("toy", world, ToyOptions(seed=seed))]
+    write_report(world, tmp_path / "report", runs, animation=False, dpi=30)
+    stats = json.loads((tmp_path / "report" / "stats.json").read_text())
+    assert stats["means"]["toy"]["walked"] == 10  # 9 steps to the goal, 1 standing still
+    assert stats["means"]["toy"]["runs"] == 2
+    assert drawn == [("hall", 10)]  # over the toy's own paths picture, once
+
+
 def test_a_method_that_needs_a_model_is_refused_without_one(monkeypatch):
     needy = Method("toy", ToyOptions, _solve_toy, needs_model=True, jobs="models")
     monkeypatch.setitem(methods.REGISTRY, "toy", needy)
