@@ -33,8 +33,8 @@ Everything but the first three fields has a default, so an entry says only what 
   :attr:`Method.cache_options`, :attr:`Method.needs_model`, :attr:`Method.auto`) and keeps of a
   job besides its trajectories and metrics (:attr:`Method.job_facts`);
 * how its runs become its summary row (:func:`stealthsim.metrics.summarize_runs` over the
-  successful runs for every method, then :attr:`Method.summary`; with :attr:`Method.seeded`, the
-  success over training seeds and entry phases, :func:`success_over_seeds`);
+  successful runs for every method, then :attr:`Method.summary`; a :attr:`Method.seeded` method
+  reports its success over training seeds and entry phases, :func:`success_over_seeds`);
 * the level figures it measures (:attr:`Method.figures`: top-level keys of a batch level summary,
   the sweep CSV and the tables' columns, and what ``expect`` keys check: each key of
   :data:`~stealthsim.level.expectations.EXPECTATIONS` names its method, :attr:`Method.expects`);
