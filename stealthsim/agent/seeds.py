@@ -16,8 +16,6 @@ The library never prints: progress goes to a callback.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import re
 import threading
@@ -116,6 +114,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     from stealthsim.agent.train import CSV_COLUMNS
     from stealthsim.io import make_dirs, write_json, write_text
     from stealthsim.metrics import success_over_seeds, summarize_runs
+    from stealthsim.tables import csv_text
 
     config = job.config
     out = Path(job.out)
@@ -153,11 +152,8 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     seconds = time.perf_counter() - t0
     config = model.config
     model.save(out / "model.npz")
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n", extrasaction="ignore")
-    writer.writeheader()
-    writer.writerows(model.history)
-    write_text(out / "training.csv", buf.getvalue())
+    rows = ([row.get(c) for c in CSV_COLUMNS] for row in model.history)
+    write_text(out / "training.csv", csv_text(CSV_COLUMNS, rows))
     render.save_figure(render.render_learning_curve(model.history), out / "learning_curve.png")
 
     greedy = []
