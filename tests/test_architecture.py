@@ -32,6 +32,7 @@ LAYERS: tuple[str, ...] = (
     "seeding",
     "io",
     "intervals",
+    "tables",
     # the pipeline: level file -> World -> trajectories -> metrics -> pictures
     "level",
     "world",
