@@ -150,8 +150,9 @@ def viewer_html(world: World, runs: Mapping[str, Sequence[Trajectory]]) -> str:
     Put it inside ``<body>`` together with :data:`VIEWER_CSS`; one viewer per page.
     """
     data = json.dumps(page_data(world, runs), separators=(",", ":"), sort_keys=True)
-    # JSON inside <script> must not close the element: escape "</"
-    data = data.replace("</", "<\\/")
+    # JSON inside <script> must neither close the element ("</script>") nor open a comment
+    # ("<!--" would swallow the rest of the page): escape every <, > and & (still the same JSON)
+    data = data.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
     controls = (
         '<div class=ss-controls><button id=ss-play type=button aria-label="play">&#9654;</button>'
         '<input id=ss-slider type=range min=0 value=0 step=1 aria-label="time step">'

@@ -1,6 +1,10 @@
 """Atomic file output: every file stealthsim writes goes to a temporary sibling, then is renamed.
 
 A crash or Ctrl-C mid-write therefore leaves either the old file or the new one, never half of one.
+A target that is no regular file (a FIFO, ``/dev/null``, ``/dev/stdout``) is written directly:
+renaming over it would replace the device or pipe with a file. Names read from input files become
+file names only through :func:`safe_stem`, and :func:`refuse_inputs_as_outputs` keeps a command
+from writing over the files it reads.
 """
 
 from __future__ import annotations
@@ -8,9 +12,11 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
+import stat
 import tempfile
 import zipfile
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import IO, Any
 
@@ -27,6 +33,9 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
     target = Path(path)
     if target.is_dir():
         raise StealthsimError(f"cannot write {target}: it is a folder (give a file name)")
+    if is_special_file(target):  # a pipe or a device: write into it, never rename over it
+        yield target
+        return
     make_dirs(target.parent)
     try:
         fd, tmp = tempfile.mkstemp(
@@ -51,6 +60,21 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
             tmp_path.unlink()
 
 
+def is_special_file(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is an existing non-regular file (a FIFO, a device, a socket).
+
+    Such targets are written in place. So is any name under ``/dev`` or ``/proc`` (``/dev/stdout``
+    redirected to a file is a regular file, but its link must not be replaced).
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return False
+    if stat.S_ISDIR(mode):
+        return False
+    return not stat.S_ISREG(mode) or os.path.abspath(path).startswith(("/dev/", "/proc/"))
+
+
 def make_dirs(folder: str | os.PathLike[str]) -> Path:
     """Create ``folder`` and its parents; a file in the way is a one-line StealthsimError."""
     folder = Path(folder)
@@ -66,6 +90,82 @@ def make_dirs(folder: str | os.PathLike[str]) -> Path:
     return folder
 
 
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")
+
+
+def safe_stem(name: str, default: str = "unnamed") -> str:
+    """``name`` as a file name that stays in its folder: ``x/../../y`` becomes ``x-..-..-y``.
+
+    Names from input files (a trajectory's method, a level's name) become file names only through
+    this: every run of characters other than ASCII letters, digits, ``_``, ``.`` and ``-`` becomes
+    one ``-``, and leading dots and dashes go (no hidden file, no ``..``, no option-like name). A
+    slug comes back unchanged; a name with nothing left is ``default``.
+    """
+    stem = _UNSAFE.sub("-", str(name)).lstrip(".-")[:100]
+    return stem or default
+
+
+def unique_stems(names: Iterable[str]) -> dict[str, str]:
+    """A distinct :func:`safe_stem` per name: the second ``a/b`` (or ``a-b``) becomes ``a-b-2``."""
+    stems: dict[str, str] = {}
+    used: set[str] = set()
+    for name in names:
+        if name in stems:
+            continue
+        base = stem = safe_stem(name)
+        n = 1
+        while stem.lower() in used:  # case-insensitive file systems: "A" and "a" are one file
+            n += 1
+            stem = f"{base}-{n}"
+        used.add(stem.lower())
+        stems[name] = stem
+    return stems
+
+
+def refuse_inputs_as_outputs(
+    outputs: Iterable[tuple[str, str | os.PathLike[str] | None]],
+    inputs: Iterable[str | os.PathLike[str]],
+) -> None:
+    """Raise a one-line :class:`StealthsimError` when an output would write over an input.
+
+    Parameters
+    ----------
+    outputs
+        ``(option, path)`` pairs (``("-o", "lv/a.yaml")``); ``None`` paths are skipped.
+    inputs
+        The files the command reads (level files, models, trajectories).
+
+    The same file reached by another name (``./a.yaml``, a symlink, a hard link) counts too. Two
+    outputs onto one file are refused as well: the second would replace the first. A FIFO or a
+    device (``/dev/null``, ``/dev/stdout``) is no file to lose, and never refused.
+    """
+    seen: list[tuple[str, Path]] = []
+    input_paths = [Path(p) for p in inputs]
+    for option, path in outputs:
+        if path is None:
+            continue
+        target = Path(path)
+        if is_special_file(target):
+            continue
+        for source in input_paths:
+            if _same_file(target, source):
+                raise StealthsimError(
+                    f"{option} {target}: that is an input file ({source}); "
+                    "write the output to another file"
+                )
+        for other, earlier in seen:
+            if _same_file(target, earlier):
+                raise StealthsimError(f"{option} {target}: {other} writes that file already")
+        seen.append((option, target))
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:  # one of them does not exist (yet): compare the names
+        return os.path.realpath(a) == os.path.realpath(b)
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -74,12 +174,14 @@ def _umask() -> int:
 
 def write_atomic(path: str | os.PathLike[str], write: Callable[[IO[bytes]], Any]) -> Path:
     """Call ``write(fileobj)`` on a temporary file, fsync it and rename it to ``path``."""
+    special = is_special_file(path)
     with atomic_path(path) as tmp:
         try:
             with open(tmp, "wb") as fh:
                 write(fh)
                 fh.flush()
-                os.fsync(fh.fileno())
+                if not special:  # a pipe or a device cannot be fsynced (EINVAL)
+                    os.fsync(fh.fileno())
         except OSError as exc:  # a full disk, a quota: the old file stays as it was
             raise StealthsimError(f"cannot write {path}: {exc.strerror or exc}") from exc
     return Path(path)

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 import stealthsim
-from stealthsim.io import write_bytes, write_json, write_text
+from stealthsim.io import unique_stems, write_bytes, write_json, write_text
 from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, summarize, summarize_runs, summary_key
 from stealthsim.trajectory import Trajectory, save_trajectories
 from stealthsim.world.world import CAMERA, World
@@ -185,6 +185,7 @@ def write_report(
     )
     done += 1
     step("pictures", done, total)
+    stems = unique_stems(methods)  # a method name from a file never chooses the path
     for method, runs in methods.items():
         fig = render.render_level(
             world,
@@ -194,7 +195,7 @@ def write_report(
         )
         pictures.append(
             (
-                f"paths-{method}",
+                f"paths-{stems[method]}",
                 f"{method}: paths coloured by time; circles where the player stood still.",
                 _png(fig, dpi),
             )

@@ -59,7 +59,8 @@ def level_dirs(names: Sequence[str]) -> list[str]:
     seen: dict[str, int] = {}
     out = []
     for n in names:
-        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n) or "level"
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n)
+        name = name.lstrip(".") or "level"  # a level named ".." must not climb out of --out
         seen[name] = seen.get(name, 0) + 1
         out.append(name if seen[name] == 1 else f"{name}-{seen[name]}")
     return out

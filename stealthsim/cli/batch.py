@@ -232,11 +232,15 @@ def batch(
     FILE:LINE: message and nothing runs).
     """
     from stealthsim.batch import BatchReport, load_levels, run_batch, write_junit
+    from stealthsim.io import refuse_inputs_as_outputs
 
     fmt = resolve_format(fmt, as_json)
     old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt.value)
     chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
     specs, problems, labels = load_levels(folders)
+    refuse_inputs_as_outputs(  # before anything is written, even the report of invalid files
+        [("--junit", junit), ("-o", output)], [*labels, *filter(None, (model, baseline))]
+    )
     for spec in specs:  # check's design warnings: worth a look, never a failure
         for line in spec.warnings:
             err.print(line, style="yellow", highlight=False, soft_wrap=True)

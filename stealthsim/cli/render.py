@@ -114,6 +114,7 @@ def render(
 ) -> None:
     """Draw a level (walls, seen cells, cameras, guard routes, start, goal) with paths on top."""
     from stealthsim import render as r
+    from stealthsim.io import refuse_inputs_as_outputs
 
     # checked here rather than by click, so a bad value is a one-line user error (exit 2)
     if fmt is not None:
@@ -124,6 +125,9 @@ def render(
         raise StealthsimError(f"--t must be a step >= 0, got {t}")
     if not 20 <= dpi <= 1200:
         raise StealthsimError(f"--dpi must be within 20..1200, got {dpi}")
+    refuse_inputs_as_outputs(
+        [("-o", output), ("--animate", animate)], [level, *(trajectory or []), *(heatmap or [])]
+    )
     world = _load_world(level)
     paths = _load_trajectories(trajectory, world)
     runs = _load_trajectories(heatmap, world)

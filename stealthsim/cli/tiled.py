@@ -48,7 +48,7 @@ def export_cmd(
     ),
 ) -> None:
     """Convert a level to a Tiled JSON map: walls as shapes, enemies, start and goal as objects."""
-    from stealthsim.io import write_text
+    from stealthsim.io import refuse_inputs_as_outputs, write_text
     from stealthsim.level.loader import read_source, validate_source
     from stealthsim.level.tiled import map_json
 
@@ -57,6 +57,7 @@ def export_cmd(
     target = output or Path(f"{lvl.name}.tmj")
     if target.suffix not in (".tmj", ".json"):
         raise StealthsimError(f"{target}: a Tiled JSON map must end in .tmj or .json")
+    refuse_inputs_as_outputs([("-o", target)], [level])
     write_text(target, map_json(lvl, tile_px))
     err.print(
         f"wrote {target}: {lvl.width}x{lvl.height} tiles of {tile_px} px, {len(lvl.walls)} walls, "

@@ -183,6 +183,9 @@ def watch(
     """On every save: re-check LEVEL, print its problems, re-solve and redraw. Ctrl-C stops."""
     if not level.is_file():
         raise StealthsimError(f"{level}: no such file")
+    from stealthsim.io import refuse_inputs_as_outputs
+
+    refuse_inputs_as_outputs([("-o", output)], [level, *([agent] if agent else [])])
     models: list[tuple[Path, Any]] = []
     if agent is not None:
         from stealthsim.agent.seeds import load_models

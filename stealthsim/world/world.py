@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -210,6 +211,10 @@ class World:
             raise StealthsimError(f"{bad} (unreadable metadata)") from exc
         if not isinstance(meta, dict):
             raise StealthsimError(f"{bad} (unreadable metadata)")
+        name = meta.get("name", "level")
+        # it names output files: a slug, as a level file's name must be
+        if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]{1,100}", name):
+            raise StealthsimError(f"{bad} (level name {str(name)[:60]!r} is not a slug)")
         fov = arrays["fov"]
         if fov.ndim != 3 or min(fov.shape) < 1:
             raise StealthsimError(f"{bad} (fov has shape {fov.shape}, expected [T, H, W])")

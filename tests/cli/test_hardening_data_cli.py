@@ -1,0 +1,65 @@
+"""Hostile input at the command line (issue 20): one line, exit 2, no file lost or escaped."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from test_report import LEVEL
+
+
+def _one_line(result, code: int = 2) -> str:
+    assert result.code == code, result.stdout + result.stderr
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    return lines[0]
+
+
+@pytest.fixture
+def levels(tmp_path):
+    folder = tmp_path / "lv"
+    folder.mkdir()
+    for name in ("a", "b"):
+        (folder / f"{name}.yaml").write_text(LEVEL.lstrip().replace("name: hall", f"name: {name}"))
+    return folder
+
+
+@pytest.mark.parametrize("option", ["-o", "--junit"])
+def test_batch_refuses_to_write_over_a_level(cli, levels, option):
+    target = levels / "b.yaml"
+    before = target.read_bytes()
+    line = _one_line(cli("batch", levels, "--methods", "optimal", option, target))
+    assert "input file" in line and option in line
+    assert target.read_bytes() == before
+
+
+def test_batch_refuses_one_file_for_two_outputs(cli, levels, tmp_path):
+    out = tmp_path / "r.json"
+    line = _one_line(cli("batch", levels, "--methods", "optimal", "-o", out, "--junit", out))
+    assert "writes that file already" in line
+    assert not out.exists()
+
+
+def test_export_refuses_to_write_over_its_map(cli, tmp_path, levels):
+    tmj = tmp_path / "a.tmj"
+    assert cli("export", levels / "a.yaml", "-o", tmj).code == 0
+    before = tmj.read_bytes()
+    line = _one_line(cli("export", tmj, "-o", tmj))
+    assert "input file" in line
+    assert tmj.read_bytes() == before
+
+
+def test_tiled_import_refuses_a_map_name_that_is_a_path(cli, tmp_path, levels, monkeypatch):
+    tmj = tmp_path / "a.tmj"
+    assert cli("export", levels / "a.yaml", "-o", tmj).code == 0
+    doc = json.loads(tmj.read_text())
+    for prop in doc["properties"]:
+        if prop["name"] == "name":
+            prop["value"] = "../../escaped"
+    tmj.write_text(json.dumps(doc))
+    work = tmp_path / "deep" / "work"
+    work.mkdir(parents=True)
+    monkeypatch.chdir(work)
+    assert "must be a slug" in _one_line(cli("import", tmj))
+    assert not [p for p in tmp_path.rglob("*escaped*")]

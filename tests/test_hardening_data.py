@@ -1,0 +1,178 @@
+"""Hostile input and odd outputs (issue 20): names never choose paths, pipes and devices stay
+what they are, outputs never overwrite inputs, embedded JSON cannot break its page."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import stat
+import threading
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+from test_report import LEVEL, walk
+
+import stealthsim
+from stealthsim.errors import StealthsimError
+from stealthsim.io import (
+    refuse_inputs_as_outputs,
+    safe_stem,
+    unique_stems,
+    write_json,
+    write_text,
+)
+from stealthsim.report import write_report
+from stealthsim.world.world import World
+
+
+@pytest.fixture(scope="module")
+def hall(tmp_path_factory):
+    path = tmp_path_factory.mktemp("level") / "hall.yaml"
+    path.write_text(LEVEL.lstrip())
+    return stealthsim.load_level(path)
+
+
+# -- names from input files never choose paths ---------------------------------------------------
+@pytest.mark.parametrize(
+    ("name", "stem"),
+    [
+        ("qcon", "qcon"),
+        ("gen-rooms-s7.003", "gen-rooms-s7.003"),
+        ("x/../../../NAME", "x-..-..-..-NAME"),
+        ("../up", "up"),
+        ("..", "unnamed"),
+        ("/etc/passwd", "etc-passwd"),
+        ("C:\\win", "C-win"),
+        ("", "unnamed"),
+        ("-rf", "rf"),
+        ("a\x00b", "a-b"),
+    ],
+)
+def test_safe_stem_keeps_a_file_in_its_folder(name, stem):
+    assert safe_stem(name) == stem
+    assert "/" not in stem and not stem.startswith(".")
+
+
+def test_unique_stems_never_give_two_names_one_file():
+    stems = unique_stems(["a/b", "a-b", "A-B", "a/b"])
+    assert list(stems) == ["a/b", "a-b", "A-B"]
+    assert len({s.lower() for s in stems.values()}) == 3
+
+
+def test_report_method_names_cannot_write_outside_out(hall, tmp_path):
+    out = tmp_path / "deep" / "er" / "out"
+    runs = [walk("x/../../../NAME"), walk("../../escaped"), walk("qcon")]
+    write_report(hall, out, runs, animation=False, dpi=20)
+    outside = [p for p in tmp_path.rglob("*") if p.is_file() and out not in p.parents]
+    assert outside == []
+    names = sorted(p.name for p in out.glob("paths-*.png"))
+    assert names == ["paths-escaped.png", "paths-qcon.png", "paths-x-..-..-..-NAME.png"]
+    # the page still shows the method as it was named
+    assert "x/../../../NAME" in (out / "index.html").read_text(encoding="utf-8")
+
+
+def test_a_level_named_dotdot_gets_its_own_folder():
+    from stealthsim.agent.seeds import level_dirs
+
+    assert level_dirs(["..", ".", "a", "a"]) == ["level", "level-2", "a", "a-2"]
+
+
+def test_a_world_file_whose_name_is_a_path_is_refused(hall, tmp_path):
+    import numpy as np
+
+    path = tmp_path / "w.npz"
+    hall.save(path)
+    with np.load(path) as data:
+        arrays = {k: data[k] for k in data.files}
+    meta = json.loads(str(arrays["meta"]))
+    meta["name"] = "../../evil"
+    arrays["meta"] = np.array(json.dumps(meta))
+    np.savez(path, **arrays)
+    with pytest.raises(StealthsimError, match="is not a slug") as info:
+        World.load(path)
+    assert "\n" not in str(info.value)
+
+
+# -- the embedded JSON cannot end its element or open a comment ---------------------------------
+class _Scripts(HTMLParser):
+    def __init__(self) -> None:
+        super().__init__()
+        self.scripts: list[tuple[dict, str]] = []
+        self._open: dict | None = None
+        self.tail: list[str] = []  # tags seen after the data element
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "script":
+            self._open = dict(attrs)
+            self.scripts.append((self._open, ""))
+        elif self.scripts:
+            self.tail.append(tag)
+
+    def handle_endtag(self, tag):
+        if tag == "script":
+            self._open = None
+
+    def handle_data(self, data):
+        if self._open is not None:
+            attrs, text = self.scripts[-1]
+            self.scripts[-1] = (attrs, text + data)
+
+
+@pytest.mark.parametrize("method", ["<!--<script>", "</script><b>x</b>", "a&b>c<d"])
+def test_report_page_survives_a_method_named_like_markup(hall, tmp_path, method):
+    write_report(hall, tmp_path, [walk(method)], animation=False, dpi=20)
+    page = (tmp_path / "index.html").read_text(encoding="utf-8")
+    parser = _Scripts()
+    parser.feed(page)
+    data = [text for attrs, text in parser.scripts if attrs.get("id") == "ss-data"]
+    assert len(data) == 1
+    assert not re.search(r"[<>&]", data[0])
+    decoded = json.loads(data[0])
+    assert [m["name"] for m in decoded["methods"]] == [method]
+    # the viewer's own script still follows the data, as a script
+    assert len(parser.scripts) == 2 and parser.scripts[1][1].strip()
+
+
+# -- pipes and devices are written into, never replaced ------------------------------------------
+def test_output_onto_a_fifo_is_written_into_it(tmp_path):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    write_json(fifo, {"a": 1})
+    reader.join(timeout=10)
+    assert not reader.is_alive()
+    assert json.loads(got[0]) == {"a": 1}
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    assert [p.name for p in tmp_path.iterdir()] == ["pipe"]  # no temporary file left
+
+
+def test_output_onto_dev_null_keeps_it_a_device(hall):
+    write_text("/dev/null", "nothing\n")
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+    from stealthsim import render
+
+    render.save_figure(render.render_level(hall, dpi=20), "/dev/null", format="png")
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+
+
+# -- outputs never overwrite inputs --------------------------------------------------------------
+def test_an_output_that_is_an_input_is_refused(tmp_path):
+    level = tmp_path / "lv" / "a.yaml"
+    level.parent.mkdir()
+    level.write_text("x")
+    other = tmp_path / "lv" / "b.yaml"
+    os.link(level, tmp_path / "hard.yaml")
+    os.symlink(level, tmp_path / "soft.yaml")
+    for same in (level, tmp_path / "lv" / ".." / "lv" / "a.yaml", "hard.yaml", "soft.yaml"):
+        target = same if isinstance(same, Path) else tmp_path / same
+        with pytest.raises(StealthsimError, match="that is an input file") as info:
+            refuse_inputs_as_outputs([("-o", target)], [level])
+        assert "\n" not in str(info.value)
+    refuse_inputs_as_outputs([("-o", other), ("--junit", None)], [level])  # a new file: fine
+    with pytest.raises(StealthsimError, match="-o writes that file already"):
+        refuse_inputs_as_outputs([("-o", other), ("--junit", other)], [level])
+    refuse_inputs_as_outputs([("-o", "/dev/null"), ("--junit", "/dev/null")], ["/dev/null"])
