@@ -19,6 +19,7 @@ from stealthsim.cli.options import (
     output_option,
     resolve_format,
 )
+from stealthsim.cli.text import markup, plain
 from stealthsim.errors import StealthsimError
 
 
@@ -36,9 +37,9 @@ def _load_trajectories(paths: list[Path] | None, world: Any) -> list[Any]:
                 raise StealthsimError(f"{p}: trajectory {i}: {exc}") from exc
         others = sorted({r.level for r in runs if r.level != world.name})
         if others:
-            err.print(
-                f"[yellow]warning[/]: {p} has paths of level {', '.join(others)}, "
-                f"measured here on {world.name}"
+            err.print(  # names and paths from the user's files: plain text, never markup
+                f"[yellow]warning[/]: {markup(p)} has paths of level "
+                f"{', '.join(markup(o) for o in others)}, measured here on {markup(world.name)}"
             )
         found.extend(runs)
     return found
@@ -244,11 +245,12 @@ def _print_stats_table(
         "" if per_run else " (means over all runs, per method)"
     )
     if per_run:
-        heads = [(f"{r['method']} #{r['index']}\n{r['reason']}", r, "") for r in rows]
+        heads = [(f"{plain(r['method'])} #{r['index']}\n{plain(r['reason'])}", r, "") for r in rows]
     else:
         heads = [
             (
-                f"{m}\n{_count(v['runs'], 'run')}, {100 * (v['success_rate'] or 0):.0f}% goal",
+                f"{plain(m)}\n{_count(v['runs'], 'run')}, "
+                f"{100 * (v['success_rate'] or 0):.0f}% goal",
                 v,
                 "all",
             )
@@ -317,7 +319,7 @@ def report(
         )
     finally:
         bar.close()
-    err.print(f"wrote {page} ({page.stat().st_size / 1e6:.1f} MB, {len(paths)} paths)")
+    err.print(f"wrote {markup(page)} ({page.stat().st_size / 1e6:.1f} MB, {len(paths)} paths)")
 
 
 def _plan(world: Any, rrt_runs: int) -> tuple[list[Any], list[str]]:

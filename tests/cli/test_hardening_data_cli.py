@@ -63,3 +63,45 @@ def test_tiled_import_refuses_a_map_name_that_is_a_path(cli, tmp_path, levels, m
     monkeypatch.chdir(work)
     assert "must be a slug" in _one_line(cli("import", tmj))
     assert not [p for p in tmp_path.rglob("*escaped*")]
+
+
+# -- names from files are printed as plain, visible text -----------------------------------------
+@pytest.fixture
+def hostile_runs(tmp_path):
+    from test_report import walk
+
+    from stealthsim.trajectory import Trajectory, save_trajectories
+
+    a = walk("[/]x\x1b[31mRED\x07")
+    b = walk("[bold]b")
+    other = Trajectory("[/]lv\x1b[2J", "qcon", a.success, a.points, a.actions, a.reason)
+    path = tmp_path / "runs.json"
+    save_trajectories(path, [a, b, other])
+    return path
+
+
+def _shows_plain(text: str) -> None:
+    assert "\x1b" not in text and "\x07" not in text and "Traceback" not in text
+    assert "\\x1b" in text
+
+
+@pytest.mark.parametrize("many", [False, True])
+def test_stats_prints_markup_and_escapes_in_names_as_text(cli, levels, hostile_runs, many):
+    files = [hostile_runs] * (3 if many else 1)  # > 6 runs: one column per method
+    result = cli("stats", *files, "-l", levels / "a.yaml")
+    assert result.code == 0, result.stderr
+    _shows_plain(result.stdout)
+    assert "[/]x\\x1b[31mRED\\x07" in result.stdout and "[bold]b" in result.stdout
+    _shows_plain(result.stderr)  # the warning names the other level
+    assert "[/]lv\\x1b[2J" in result.stderr
+
+
+def test_report_prints_markup_and_escapes_in_names_as_text(cli, levels, hostile_runs, tmp_path):
+    out = tmp_path / "r[/]"
+    result = cli(
+        "report", levels / "a.yaml", "--trajectory", hostile_runs, "--out", out,
+        "--no-planners", "--no-animation",
+    )  # fmt: skip
+    assert result.code == 0, result.stderr
+    _shows_plain(result.stderr)
+    assert "r[/]/index.html" in result.stderr  # the folder's name as given
