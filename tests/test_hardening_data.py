@@ -176,3 +176,48 @@ def test_an_output_that_is_an_input_is_refused(tmp_path):
     with pytest.raises(StealthsimError, match="-o writes that file already"):
         refuse_inputs_as_outputs([("-o", other), ("--junit", other)], [level])
     refuse_inputs_as_outputs([("-o", "/dev/null"), ("--junit", "/dev/null")], ["/dev/null"])
+
+
+# -- bounds: a huge view range costs what the map's diagonal costs -------------------------------
+CAMERA_LEVEL = """
+version: 1
+name: far
+size: [10, 10]
+horizon: 12
+start: {{at: [0.5, 0.5], heading: north}}
+goal: {{at: [8.5, 8.5], radius: 1}}
+walls: [{{rect: [4, 2, 1, 5]}}]
+cameras: [{{at: [2.5, 7.5], range: {range}, fov: 100, sweep: {{from: 0, to: 270, period: 6}}}}]
+guards: [{{path: [[6.5, 1.5], [9.5, 9.5]], speed: 1, mode: loop, range: {range}, fov: 60}}]
+"""
+
+
+def test_a_range_beyond_the_map_sees_what_the_diagonal_sees(write_level):
+    import math
+    import tracemalloc
+
+    diagonal = stealthsim.load_level(write_level(CAMERA_LEVEL.format(range=math.hypot(10, 10))))
+    for huge in ("1000.0", "1000000000000.0", "1.0e+300"):
+        tracemalloc.start()
+        world = stealthsim.load_level(write_level(CAMERA_LEVEL.format(range=huge)))
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert (world.fov == diagonal.fov).all()
+        assert world.fov.tobytes() == diagonal.fov.tobytes()
+        assert peak < 50e6, f"range {huge}: {peak / 1e6:.0f} MB"
+
+
+@pytest.mark.parametrize("huge", [float("inf"), float("nan"), 1e12])
+def test_enemy_view_takes_any_range(huge):
+    import numpy as np
+
+    from stealthsim.world.visibility import enemy_view
+
+    walls = np.zeros((6, 8), dtype=bool)
+    poses = np.array([[3.5, 2.5, 0.0], [3.5, 2.5, 180.0]])
+    t, y, x = enemy_view(walls, poses, huge, 360.0)
+    if np.isnan(huge):  # no range: the own cell only
+        seen = sorted(zip(t.tolist(), y.tolist(), x.tolist(), strict=True))
+        assert seen == [(0, 2, 3), (1, 2, 3)]
+    else:
+        assert len(t) == 2 * walls.size

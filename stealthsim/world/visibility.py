@@ -133,6 +133,7 @@ def enemy_view(
     # one exact representative position per distinct (rounded) position
     first = np.zeros(len(uniq), np.int64)
     first[inverse[::-1]] = np.arange(n_t)[::-1]
+    range_cells = _clip_range(range_cells, poses, walls.shape)
     dx, dy = stencil(range_cells)
     # each distinct position's line of sight is computed once, a block of positions at a time
     # (bounding the [positions, stencil] arrays); its steps are then read through ``inverse``
@@ -150,6 +151,21 @@ def enemy_view(
         rows_y.append(y)
         rows_x.append(x)
     return np.concatenate(rows_t), np.concatenate(rows_y), np.concatenate(rows_x)
+
+
+def _clip_range(range_cells: float, poses: np.ndarray, shape: tuple[int, ...]) -> float:
+    """``range_cells``, at most the farthest any cell centre of the map is from these poses.
+
+    No cell lies farther, so a larger range sees exactly the same cells: the stencil (and memory)
+    stays the size of the map for a range of 1e12 or infinity. NaN sees only the own cell.
+    """
+    if math.isnan(range_cells):
+        return 0.0
+    h, w = shape
+    x, y = poses[:, 0], poses[:, 1]
+    reach_x = float(np.maximum(np.abs(x), np.abs(x - w)).max())
+    reach_y = float(np.maximum(np.abs(y), np.abs(y - h)).max())
+    return min(range_cells, math.hypot(reach_x, reach_y) + 1.0)
 
 
 def _view_block(
