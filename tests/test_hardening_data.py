@@ -15,7 +15,7 @@ import pytest
 from test_report import LEVEL, walk
 
 import stealthsim
-from stealthsim.errors import StealthsimError
+from stealthsim.errors import LevelError, StealthsimError
 from stealthsim.io import (
     refuse_inputs_as_outputs,
     safe_stem,
@@ -221,3 +221,61 @@ def test_enemy_view_takes_any_range(huge):
         assert seen == [(0, 2, 3), (1, 2, 3)]
     else:
         assert len(t) == 2 * walls.size
+
+
+# -- numbers: YAML 1.2 floats are numbers, numbers nobody can hold are one located line ----------
+@pytest.mark.parametrize(
+    ("text", "value"),
+    [("1e1", 10.0), ("1E1", 10.0), ("1.5e1", 15.0), (".5e1", 5.0), ("+2e0", 2.0), ("25e-1", 2.5)],
+)
+def test_exponent_floats_read_as_the_number_meant(write_level, text, value):
+    from stealthsim.level.loader import read_source, validate_source
+
+    level_text = LEVEL.lstrip().replace("range: 3,", f"range: {text},")
+    level = validate_source(read_source(write_level(level_text)))
+    assert level.cameras[0].range_cells == value
+    assert isinstance(level.cameras[0].range_cells, float)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("horizon: 30", "horizon: " + "9" * 5000, "more than 4,300 digits"),
+        ("range: 3,", "range: 1e400,", "finite number"),
+        ("range: 3,", "range: " + "7" * 4400 + ",", "more than 4,300 digits"),
+    ],
+)
+def test_numbers_no_level_can_hold_are_one_line_at_their_line(write_level, old, new, message):
+    text = LEVEL.lstrip()
+    line = next(i for i, row in enumerate(text.splitlines(), 1) if old in row)
+    path = write_level(text.replace(old, new))
+    with pytest.raises(LevelError) as info:
+        stealthsim.load_level(path)
+    assert [(p.line, message in p.message) for p in info.value.problems] == [(line, True)]
+
+
+@pytest.mark.parametrize("fmt", ["json", "tmx"])
+@pytest.mark.parametrize("number", ["9" * 5000, "1e400"])
+def test_tiled_map_numbers_no_level_can_hold_are_one_line(tmp_path, fmt, number):
+    from test_tiled import full_map, write_map
+
+    path = write_map(tmp_path, full_map(), fmt)
+    text = path.read_text(encoding="utf-8")
+    old = '"width": 8' if fmt == "json" else 'width="8"'
+    assert old in text
+    path.write_text(text.replace(old, old.replace("8", number), 1), encoding="utf-8")
+    with pytest.raises(LevelError) as info:
+        stealthsim.load_level(path)
+    assert len(info.value.problems) == 1
+    assert "number" in info.value.problems[0].message
+
+
+@pytest.mark.parametrize(("speed", "steps"), [("1.0e-6", 6_000_000), ("1.0e-300", 30)])
+def test_a_crawling_guard_compiles(write_level, speed, steps):
+    from stealthsim.level.loader import read_source, validate_source
+    from stealthsim.world.checks import time_plan
+
+    path = write_level(LEVEL.lstrip().replace("speed: 1,", f"speed: {speed},"))
+    plan = time_plan(validate_source(read_source(path)))
+    assert plan.steps == steps  # 6 units there and back at 1e-6 a step; 1e-300: no period
+    assert len(plan.reason) < 200

@@ -13,6 +13,7 @@ from __future__ import annotations
 import difflib
 import hashlib
 import os
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,6 +31,8 @@ MAX_FILE_BYTES = 5_000_000
 MAX_NODES = 200_000
 #: Deepest nesting of YAML collections.
 MAX_DEPTH = 40
+#: Longest integer read (Python refuses to convert longer ones from text: 4,300 digits).
+MAX_DIGITS = 4_300
 
 _SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _CORE_TAGS = {
@@ -145,13 +148,30 @@ class _Converter:
             return out
         if isinstance(node, yaml.SequenceNode):
             return [self.convert(item, loc + (i,), depth + 1) for i, item in enumerate(node.value)]
-        return self.loader.construct_scalar_value(node)
+        if node.tag == "tag:yaml.org,2002:int" and len(node.value) > MAX_DIGITS:
+            self.problem(node, f"a number of more than {MAX_DIGITS:,} digits")
+            return None
+        try:
+            return self.loader.construct_scalar_value(node)
+        except ValueError as exc:  # e.g. an integer Python will not convert (over 4,300 digits)
+            self.problem(node, f"not a number YAML can read ({str(exc)[:80]})")
+            return None
 
 
 class _Loader(_SafeLoader):  # type: ignore[misc, valid-type]
     def construct_scalar_value(self, node: yaml.ScalarNode) -> Any:
         # Only core-schema scalars reach here; SafeConstructor builds them without side effects.
         return self.construct_object(node, deep=False)
+
+
+# YAML 1.2 reads 1e12, 1E3 and 1.0e12 as numbers; PyYAML's YAML 1.1 rules need a dot and a
+# signed exponent ("1.0e+12"), and made them strings, which the schema then refused. Checked after
+# YAML 1.1's own int and float rules, so every number they read keeps its type and value.
+_Loader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
 
 
 def read_capped(

@@ -109,9 +109,14 @@ def enemy_poses(level: Level, times: np.ndarray) -> np.ndarray:
     return np.stack(poses, axis=1)
 
 
+#: Longest period taken as a whole number of steps: above 2**53 every float is "whole", which says
+#: nothing (a guard of speed 1e-300); such a period is no period, and steps wrap at the horizon.
+MAX_PERIOD = 2**53
+
+
 def _period_of(steps: float) -> int | None:
     """``steps`` as a whole number of steps, when it is one (up to float noise)."""
-    if steps <= 0 or not math.isfinite(steps):
+    if steps <= 0 or not math.isfinite(steps) or steps > MAX_PERIOD:
         return None
     r = round(steps)
     return int(r) if abs(steps - r) < 1e-6 * max(1.0, steps) else None
@@ -133,13 +138,15 @@ def common_period(level: Level) -> int | None:
         closed = np.vstack([pts, pts[:1]]) if g.mode == "loop" else pts
         length = float(np.hypot(*np.diff(closed, axis=0).T).sum())
         cycle = length if g.mode == "loop" else 2.0 * length
-        # exact when speed and length are simple fractions (0.5, 1.25, ...)
-        frac = Fraction(cycle).limit_denominator(10_000) / Fraction(g.speed).limit_denominator(
-            10_000
-        )
+        # exact when speed and length are simple fractions (0.5, 1.25, ...); a speed below
+        # 1/20,000 has no such fraction (it would be 0)
+        speed = Fraction(g.speed).limit_denominator(10_000)
+        frac = Fraction(cycle).limit_denominator(10_000) / speed if speed else None
         periods.append(
             frac.numerator
-            if frac.denominator == 1 and abs(cycle / g.speed - float(frac)) < 1e-6
+            if frac is not None
+            and frac.denominator == 1
+            and abs(cycle / g.speed - float(frac)) < 1e-6
             else _period_of(cycle / g.speed)
         )
     lcm = 1
@@ -147,4 +154,6 @@ def common_period(level: Level) -> int | None:
         if p is None:
             return None
         lcm = math.lcm(lcm, p)
+        if lcm > MAX_PERIOD:
+            return None
     return lcm

@@ -9,8 +9,10 @@ layer parser sees it; problems name the layer or object, and all of a map's come
 from __future__ import annotations
 
 import json
+import math
 from typing import Any
 
+from stealthsim.level.loader import MAX_DIGITS
 from stealthsim.level.tiled.common import (
     _TEMPLATE,
     _fatal,
@@ -31,11 +33,15 @@ def _read_json(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     from pytiled_parser.parsers.json import properties as json_properties
 
     try:
-        data = json.loads(raw)
+        data = json.loads(
+            raw, parse_int=_json_int, parse_float=_json_float, parse_constant=_json_constant
+        )
     except UnicodeDecodeError:
         raise _fatal(path, "not UTF-8 text") from None
     except json.JSONDecodeError as exc:
         raise _fatal(path, f"invalid JSON (line {exc.lineno}): {exc.msg}") from None
+    except _NumberError as exc:
+        raise _fatal(path, f"invalid JSON: {exc}") from None
     except RecursionError:
         raise _fatal(path, "invalid JSON: nested too deeply") from None
     if not _is_map_dict(data):
@@ -62,6 +68,27 @@ def _read_json(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     problems.raise_if_any()
     errors = (KeyError, TypeError, ValueError, AttributeError, AssertionError)
     return header, _parse_layers(problems, raw_layers, json_layer.parse, errors, lambda d: d)
+
+
+class _NumberError(ValueError):
+    """A number in a map that no level can hold (too many digits, infinite, not a number)."""
+
+
+def _json_int(text: str) -> int:
+    if len(text) > MAX_DIGITS:  # Python converts at most 4,300 digits from text
+        raise _NumberError(f"a number of more than {MAX_DIGITS:,} digits ({text[:12]}...)")
+    return int(text)
+
+
+def _json_float(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise _NumberError(f"number {text[:20]} is too large")
+    return value
+
+
+def _json_constant(text: str) -> float:
+    raise _NumberError(f"{text} is not a number a map can hold")
 
 
 def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header) -> None:

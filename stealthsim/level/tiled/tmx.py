@@ -9,6 +9,7 @@ object are vetted (no templates, no XML ``<tile>`` data, bounded decompression) 
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from stealthsim.level.tiled.common import (
@@ -82,6 +83,8 @@ def _tmx_number(path: str, attrs: Any, key: str) -> float | None:
         number = float(value)
     except ValueError:
         raise _fatal(path, f"invalid map: {key}={value!r} is not a number") from None
+    if not math.isfinite(number):  # "inf", or thousands of digits
+        raise _fatal(path, f"invalid map: {key}={value[:20]!r} is not a finite number") from None
     return int(number) if number.is_integer() else number
 
 
