@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import re
 import stat
 import tempfile
 import zipfile
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Collection, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import IO, Any
 
@@ -211,17 +212,42 @@ def read_json(path: str | os.PathLike[str]) -> Any:
         raise StealthsimError(f"{path}: no such file") from exc
     except json.JSONDecodeError as exc:
         raise StealthsimError(f"{path}:{exc.lineno}: invalid JSON: {exc.msg}") from exc
+    except RecursionError as exc:  # thousands of nested brackets
+        raise StealthsimError(f"{path}: invalid JSON: nested too deeply") from exc
     except UnicodeDecodeError as exc:
         raise StealthsimError(f"{path}: not a JSON file (not UTF-8 text)") from exc
     except OSError as exc:
         raise StealthsimError(f"{path}: cannot read: {exc.strerror}") from exc
 
 
-def read_npz(path: str | os.PathLike[str], what: str) -> dict[str, Any]:
-    """Every array of an ``.npz`` archive; ``what`` names the expected file in error messages.
+#: Largest member :func:`read_npz` reads (bytes, as the archive's directory and the array's header
+#: say): a world's seen-cell grid is at most 1 GiB (its size limit); more is no stealthsim file.
+MAX_NPZ_MEMBER_BYTES = 4 << 30
 
-    A missing file, a folder, a file that is no ``.npz`` (text, a single ``.npy``) and a damaged
-    archive each raise a one-line :class:`StealthsimError` (``PATH: not WHAT (...)``).
+
+def read_npz(
+    path: str | os.PathLike[str],
+    what: str,
+    members: Collection[str] | None = None,
+    max_bytes: int | None = None,
+) -> dict[str, Any]:
+    """The arrays of an ``.npz`` archive; ``what`` names the expected file in error messages.
+
+    Parameters
+    ----------
+    path
+        The archive.
+    what
+        What it should be (``"a stealthsim world file"``), for the messages.
+    members
+        The arrays to read (default: every one); any other member is never read, however large.
+    max_bytes
+        Largest array read (default :data:`MAX_NPZ_MEMBER_BYTES`). Its size is taken from the
+        zip directory and from the array's header before anything is read.
+
+    A missing file, a folder, a file that is no ``.npz`` (text, a single ``.npy``), a damaged
+    archive and a member over ``max_bytes`` each raise a one-line :class:`StealthsimError`
+    (``PATH: not WHAT (...)``).
     """
     import zlib
 
@@ -241,11 +267,40 @@ def read_npz(path: str | os.PathLike[str], what: str) -> dict[str, Any]:
         raise StealthsimError(f"{bad} (a single array, not an .npz archive)")
     if head != b"PK\x03\x04":  # numpy would try to unpickle it, and say so
         raise StealthsimError(f"{bad} (not an .npz archive)")
+    cap = MAX_NPZ_MEMBER_BYTES if max_bytes is None else max_bytes
     try:
         with np.load(path, allow_pickle=False) as data:
-            return {k: data[k] for k in data.files}
+            names = set(data.zip.namelist())
+            out = {}
+            for key in data.files:
+                if members is not None and key not in members:
+                    continue
+                name = f"{key}.npy" if f"{key}.npy" in names else key
+                size = max(data.zip.getinfo(name).file_size, _npy_bytes(data.zip, name))
+                if size > cap:
+                    raise StealthsimError(
+                        f"{bad} (member {key!r} holds {size:,} bytes; at most {cap:,} are read)"
+                    )
+                out[key] = data[key]
+            return out
     except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
         raise StealthsimError(f"{bad} (damaged: {exc})") from exc
+
+
+def _npy_bytes(zf: zipfile.ZipFile, name: str) -> int:
+    """The bytes the array in member ``name`` says it holds (0 when no header says so)."""
+    import numpy as np
+
+    fmt = np.lib.format
+    with zf.open(name) as fh:
+        if fh.read(6) != b"\x93NUMPY":
+            return 0  # numpy reads it as bytes, as large as the directory says
+        version = tuple(fh.read(2))
+        read_header = {(1, 0): fmt.read_array_header_1_0, (2, 0): fmt.read_array_header_2_0}
+        if version not in read_header:
+            return 0
+        shape, _, dtype = read_header[version](fh)
+    return math.prod(shape) * dtype.itemsize
 
 
 def pack_polylines(lines: Sequence[Any]) -> tuple[Any, Any]:

@@ -279,3 +279,157 @@ def test_a_crawling_guard_compiles(write_level, speed, steps):
     plan = time_plan(validate_source(read_source(path)))
     assert plan.steps == steps  # 6 units there and back at 1e-6 a step; 1e-300: no period
     assert len(plan.reason) < 200
+
+
+# -- model and world files: only the members needed, each under a cap; deep JSON is one line -----
+HUGE = 3 << 30  # 3 GiB
+
+
+def _npy_claiming(nbytes: int) -> bytes:
+    """A .npy member whose header claims ``nbytes`` of float64 but that holds 8 bytes of data."""
+    import io
+
+    import numpy as np
+
+    buf = io.BytesIO()
+    np.lib.format.write_array_header_1_0(
+        buf, {"descr": "<f8", "fortran_order": False, "shape": (nbytes // 8,)}
+    )
+    return buf.getvalue() + b"\x00" * 8
+
+
+def _add_member(path: Path, name: str, data: bytes) -> None:
+    import zipfile
+
+    with zipfile.ZipFile(path, "a") as zf:
+        zf.writestr(name, data)
+
+
+def _model(tmp_path: Path) -> Path:
+    import numpy as np
+
+    from stealthsim.agent.config import TrainConfig
+    from stealthsim.agent.qcon import QconModel
+
+    model = QconModel.initial(TrainConfig(hidden=3), np.random.default_rng(1))
+    path = tmp_path / "model.npz"
+    model.save(path)
+    return path
+
+
+def test_a_model_with_a_huge_extra_member_loads_without_reading_it(tmp_path):
+    import tracemalloc
+
+    from stealthsim.agent.qcon import QconModel
+
+    path = _model(tmp_path)
+    _add_member(
+        path,
+        "junk.npy",
+        _npy_claiming(HUGE),
+    )  # 3 GiB, says its header
+    tracemalloc.start()
+    model = QconModel.load(path)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert model.config.hidden == 3 and peak < 20e6
+
+
+def test_a_model_member_over_the_cap_is_one_line(tmp_path, monkeypatch):
+    import stealthsim.agent.qcon as qcon
+
+    path = _model(tmp_path)
+    qcon.QconModel.load(path)
+    monkeypatch.setattr(
+        qcon, "MAX_MODEL_MEMBER_BYTES", 100
+    )  # w_in: 88 x 4 x 3 float32 and its header
+    with pytest.raises(
+        StealthsimError, match=r"member 'w_in' holds 4,352 bytes; at most 100 are read"
+    ) as info:
+        qcon.QconModel.load(path)
+    assert "\n" not in str(info.value)
+
+
+def test_a_needed_member_whose_header_lies_is_refused_before_reading(tmp_path):
+    import zipfile
+
+    import numpy as np
+
+    from stealthsim.agent.qcon import QconModel
+
+    good = _model(tmp_path)
+    with np.load(good) as data:
+        arrays = {k: data[k] for k in data.files}
+    path = tmp_path / "liar.npz"
+    with zipfile.ZipFile(path, "w") as zf:
+        for key, value in arrays.items():
+            if key == "w_in":
+                zf.writestr(
+                    "w_in.npy",
+                    _npy_claiming(HUGE),
+                )
+            else:
+                np.lib.format.write_array(zf.open(f"{key}.npy", "w"), value)
+    with pytest.raises(StealthsimError, match=r"member 'w_in' holds 3,221,225,472 bytes"):
+        QconModel.load(path)
+
+
+def test_a_world_with_a_huge_extra_member_loads(hall, tmp_path):
+    path = tmp_path / "w.npz"
+    hall.save(path)
+    _add_member(
+        path,
+        "junk.npy",
+        _npy_claiming(HUGE),
+    )
+    assert World.load(path).fov.tobytes() == hall.fov.tobytes()
+
+
+def test_world_save_writes_only_members_load_reads(fig9, tmp_path):
+    import zipfile
+
+    from stealthsim.world.world import WORLD_MEMBERS
+
+    path = tmp_path / "fig9.npz"
+    fig9.save(path)
+    with zipfile.ZipFile(path) as zf:
+        written = {n.removesuffix(".npy") for n in zf.namelist()}
+    assert written <= WORLD_MEMBERS
+    assert {"wall_outline_xy", "route_xy", "enemy_sweep"} <= written  # drawing members too
+
+
+DEEP = "[" * 100_000 + "]" * 100_000
+
+
+def test_deeply_nested_model_metadata_is_one_line(tmp_path):
+    import numpy as np
+
+    from stealthsim.agent.qcon import QconModel
+    from stealthsim.agent.train import TrainState
+
+    path = _model(tmp_path)
+    with np.load(path) as data:
+        arrays = {k: data[k] for k in data.files}
+    for key, load in (("meta", QconModel.load), ("train_state", TrainState.load)):
+        bad = dict(arrays, **{key: np.array(DEEP)})
+        np.savez(tmp_path / f"{key}.npz", **bad)
+        with pytest.raises(StealthsimError) as info:
+            load(tmp_path / f"{key}.npz")
+        assert "\n" not in str(info.value)
+
+
+def test_deeply_nested_world_metadata_and_json_are_one_line(hall, tmp_path):
+    import numpy as np
+
+    from stealthsim.io import read_json
+
+    path = tmp_path / "w.npz"
+    hall.save(path)
+    with np.load(path) as data:
+        arrays = dict({k: data[k] for k in data.files}, meta=np.array(DEEP))
+    np.savez(path, **arrays)
+    with pytest.raises(StealthsimError, match="unreadable metadata"):
+        World.load(path)
+    (tmp_path / "deep.json").write_text(DEEP)
+    with pytest.raises(StealthsimError, match="nested too deeply"):
+        read_json(tmp_path / "deep.json")

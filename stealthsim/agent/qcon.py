@@ -353,7 +353,7 @@ class QconModel:
             raise StealthsimError(f"{bad} (no metadata)")
         try:
             meta = json.loads(str(arrays["meta"]))
-        except (ValueError, TypeError) as exc:
+        except (ValueError, TypeError, RecursionError) as exc:  # Recursion: nested thousands deep
             raise StealthsimError(f"{bad} (unreadable metadata)") from exc
         if not isinstance(meta, dict) or meta.get("format") != MODEL_FORMAT:
             raise StealthsimError(bad)
@@ -413,6 +413,19 @@ def write_npz(path: str | os.PathLike[str], arrays: dict[str, np.ndarray]) -> No
     write_atomic(path, _write)
 
 
+#: The members of a model (and, with ``train_state``, of a checkpoint): no other is ever read.
+MODEL_MEMBERS = frozenset({"w_in", "b_hidden", "w_out", "b_out", "meta", "train_state"})
+#: Largest model member read (bytes): the largest network (4,096 hidden units) needs ~10 MB, a
+#: checkpoint's history a few MB more; a larger member is no model.
+MAX_MODEL_MEMBER_BYTES = 256 << 20
+
+
 def read_npz(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
-    """Read every array of a model or checkpoint ``.npz``; bad files raise StealthsimError."""
-    return io_read_npz(path, "a stealthsim QCON model")
+    """The arrays of a model or checkpoint ``.npz``; bad files raise StealthsimError.
+
+    Only :data:`MODEL_MEMBERS` are read, each of at most :data:`MAX_MODEL_MEMBER_BYTES`: an
+    archive with an extra 3 GiB member costs what the model costs.
+    """
+    return io_read_npz(
+        path, "a stealthsim QCON model", MODEL_MEMBERS, max_bytes=MAX_MODEL_MEMBER_BYTES
+    )

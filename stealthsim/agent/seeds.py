@@ -466,7 +466,7 @@ def _listed_models(folder: Path) -> list[Path]:
     try:
         summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
         names = summary["models"]
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, RecursionError):
         return []
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         return []

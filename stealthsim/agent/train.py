@@ -89,7 +89,7 @@ class TrainState:
         try:
             state = json.loads(str(arrays["train_state"]))
             return cls(model, int(state["epoch"]), dict(state["rng"]), list(state["history"]))
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, RecursionError) as exc:
             raise StealthsimError(f"{path}: damaged training checkpoint ({exc})") from exc
 
 

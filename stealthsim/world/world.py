@@ -200,14 +200,15 @@ class World:
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> World:
         """Read a world written by :meth:`save`; any other or damaged file is a StealthsimError."""
-        arrays = read_npz(path, "a stealthsim world file")
+        # only the members save() writes are read: an extra one costs nothing, however large
+        arrays = read_npz(path, "a stealthsim world file", WORLD_MEMBERS)
         bad = f"{path}: not a stealthsim world file"
         missing = {"walls", "goal", "fov", "start", "enemies", "meta"} - set(arrays)
         if missing:
             raise StealthsimError(f"{bad} (missing {sorted(missing)})")
         try:
             meta = json.loads(str(arrays.pop("meta")))
-        except ValueError as exc:
+        except (ValueError, RecursionError) as exc:  # RecursionError: nested thousands deep
             raise StealthsimError(f"{bad} (unreadable metadata)") from exc
         if not isinstance(meta, dict):
             raise StealthsimError(f"{bad} (unreadable metadata)")
@@ -267,6 +268,16 @@ class World:
             arrays["route_xy"], arrays["route_len"] = pack_polylines(self.enemy_route)
             arrays["route_mode"] = np.array(self.enemy_route_mode, dtype=str)
         return arrays
+
+
+#: Every member :meth:`World.save` may write; :meth:`World.load` reads these and no other.
+WORLD_MEMBERS = frozenset(
+    {
+        *("walls", "goal", "fov", "start", "goal_xy", "enemies", "meta"),
+        *("enemy_kind", "enemy_range", "enemy_fov", "goal_radius", "enemy_sweep"),
+        *("wall_outline_xy", "wall_outline_len", "route_xy", "route_len", "route_mode"),
+    }
+)
 
 
 def _drawing_fields(arrays: dict[str, np.ndarray], n: int, bad: str) -> dict[str, Any]:
