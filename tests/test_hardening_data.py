@@ -433,3 +433,25 @@ def test_deeply_nested_world_metadata_and_json_are_one_line(hall, tmp_path):
     (tmp_path / "deep.json").write_text(DEEP)
     with pytest.raises(StealthsimError, match="nested too deeply"):
         read_json(tmp_path / "deep.json")
+
+
+def test_a_picture_on_a_full_disk_is_one_line_naming_the_file(hall, tmp_path, monkeypatch):
+    import errno
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from stealthsim import render
+
+    target = tmp_path / "level.png"
+    target.write_bytes(b"the old picture")
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    fig = render.render_level(hall, dpi=20)
+    monkeypatch.setattr(FigureCanvasAgg, "print_png", full)
+    with pytest.raises(StealthsimError) as info:
+        render.save_figure(fig, target)
+    assert str(info.value) == f"cannot write {target}: No space left on device"
+    assert target.read_bytes() == b"the old picture"
+    assert [p.name for p in tmp_path.iterdir()] == ["level.png"]  # no temporary file left

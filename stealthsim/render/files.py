@@ -89,5 +89,8 @@ def save_figure(
     target = Path(path)
     fmt = _format(format, target)
     with atomic_path(target, suffix=f".{fmt}") as tmp:
-        _write(fig, tmp, fmt, dpi)
+        try:
+            _write(fig, tmp, fmt, dpi)
+        except OSError as exc:  # a full disk, a quota: the old picture stays as it was
+            raise StealthsimError(f"cannot write {target}: {exc.strerror or exc}") from exc
     return target
