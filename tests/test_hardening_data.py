@@ -455,3 +455,86 @@ def test_a_picture_on_a_full_disk_is_one_line_naming_the_file(hall, tmp_path, mo
     assert str(info.value) == f"cannot write {target}: No space left on device"
     assert target.read_bytes() == b"the old picture"
     assert [p.name for p in tmp_path.iterdir()] == ["level.png"]  # no temporary file left
+
+
+# -- many enemies: fast checks, and the enemies' poses count against the size limit --------------
+def _cameras_level(n: int, size: int, seed: int, horizon: int = 20) -> str:
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    cams = []
+    for i in range(n):
+        x, y = rng.integers(0, size, 2) + 0.5
+        y = max(y, 3.5)  # the start corner stays unseen
+        heading = int(rng.integers(0, 4)) * 90
+        rng_cells = [2, 3.5][i % 2]
+        if i % 3:
+            cams.append(f"  - {{at: [{x}, {y}], range: {rng_cells}, fov: 70, heading: {heading}}}")
+        else:
+            sweep = f"{{from: {heading}, to: {heading + 90}, period: 8}}"
+            cams.append(f"  - {{at: [{x}, {y}], range: {rng_cells}, fov: 70, sweep: {sweep}}}")
+    return (
+        f"version: 1\nname: many\nsize: [{size}, {size}]\nhorizon: {horizon}\n"
+        "start: {at: [0.5, 0.5], heading: north}\n"
+        f"goal: {{at: [{size - 0.5}, 0.5], radius: 0.5}}\n"
+        "walls: [{rect: [3, 4, 1, 3]}]\n"
+        "guards: [{path: [[1.5, 5.5], [6.5, 5.5]], speed: 0.5, range: 2, fov: 90}]\n"
+        "cameras:\n" + "\n".join(cams) + "\n"
+    )
+
+
+def test_field_of_view_of_many_enemies_is_the_union_of_each_enemys_view(write_level):
+    import numpy as np
+
+    from stealthsim.world.visibility import enemy_view
+
+    world = stealthsim.load_level(write_level(_cameras_level(300, 12, seed=3)))
+    h, w = world.walls.shape
+    union = np.zeros_like(world.fov)
+    for e in range(world.n_enemies):
+        t, y, x = enemy_view(
+            world.walls,
+            world.enemies[:, e],
+            float(world.enemy_range[e]),
+            float(world.enemy_fov[e]),
+        )
+        union[t, y, x] = True
+    assert union.tobytes() == world.fov.tobytes()
+
+
+def test_copied_enemies_are_found_by_cell_in_file_order(write_level):
+    import time
+
+    from stealthsim.level.loader import read_source, validate_source
+    from stealthsim.world.checks import _start_poses, copied_enemies
+
+    level = validate_source(read_source(write_level(_cameras_level(400, 8, seed=5))))
+    poses = _start_poses(level)
+    brute = [
+        ((na, la, ca), (nb, lb, cb))
+        for a, (na, la, ca, ha) in enumerate(poses)
+        for nb, lb, cb, hb in poses[a + 1 :]
+        if ca == cb and abs((ha - hb + 180.0) % 360.0 - 180.0) < 1.0
+    ]
+    assert brute and copied_enemies(level) == brute
+    many = validate_source(read_source(write_level(_cameras_level(6000, 200, seed=7), "big.yaml")))
+    began = time.perf_counter()
+    copied_enemies(many)
+    assert time.perf_counter() - began < 2.0  # 18 million pairs took ~6 s compared one by one
+
+
+def test_enemy_poses_count_against_the_size_limit(write_level):
+    import time
+
+    text = (
+        "version: 1\nname: tiny\nsize: [2, 2]\nhorizon: 100000000\n"
+        "start: {at: [0.5, 0.5]}\ngoal: {at: [1.5, 1.5], radius: 0.5}\n"
+        "cameras: [{at: [1.5, 0.5], heading: 0, range: 1}]\n"
+    )
+    began = time.perf_counter()
+    with pytest.raises(LevelError) as info:
+        stealthsim.load_level(write_level(text))  # 400 MB of grid, but 2.4 GB of poses
+    assert time.perf_counter() - began < 5.0
+    (problem,) = info.value.problems
+    assert problem.line == 4 and "poses of its 1 enemy need 2.2 GiB" in problem.message
+    assert "horizon <= 44739242" in problem.message

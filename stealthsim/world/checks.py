@@ -108,7 +108,7 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
     need = level.horizon * w * h
     limit = max_fov_bytes()
     if need <= limit:
-        return None
+        return _poses_problem(level, source, level.horizon, limit)
     fit = max(limit // (w * h), 0)
     hint = f"use horizon <= {fit}" if fit >= 1 else "the map itself is too large"
     return Problem(
@@ -117,6 +117,27 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
         f"level too large to compile: the seen-cell grid needs "
         f"{_size(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
         f"{_size(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
+    )
+
+
+#: Bytes of one enemy's pose at one step (x, y, heading as float64): the compiler holds
+#: ``T x n`` of them, and this grows with the enemies, not the map.
+POSE_BYTES = 24
+
+
+def _poses_problem(level: Level, source: LevelSource, steps: int, limit: int) -> Problem | None:
+    """The problem when the enemies' poses over ``steps`` steps would exceed ``limit`` bytes."""
+    n = len(level.cameras) + len(level.guards)
+    need = steps * n * POSE_BYTES
+    if need <= limit:
+        return None
+    fit = limit // (n * POSE_BYTES)
+    return Problem(
+        source.path,
+        source.line_of(("horizon",)),
+        f"level too large to compile: the poses of its {n} enem{'y' if n == 1 else 'ies'} need "
+        f"{_size(need)} ({steps} steps x {n} x {POSE_BYTES} bytes), the limit is {_size(limit)}; "
+        f"use horizon <= {fit} or fewer enemies (or raise STEALTHSIM_MAX_FOV_MB)",
     )
 
 
@@ -157,11 +178,14 @@ def time_plan(level: Level) -> TimePlan:
     steps = max(horizon, period)
     w, h = level.size
     need, limit = steps * w * h, max_fov_bytes()
+    what = f"{period} steps x {w} x {h} cells"
+    n = len(level.cameras) + len(level.guards)
+    if steps * n * POSE_BYTES > need:  # the enemies' poses are the larger part
+        need, what = steps * n * POSE_BYTES, f"{period} steps x {n} enemies' poses"
     if need > limit:
         why = (
             f"the enemies' common period of {period} steps would need {_size(need)} "
-            f"({period} steps x {w} x {h} cells), over the limit of {_size(limit)} "
-            f"(raise STEALTHSIM_MAX_FOV_MB)"
+            f"({what}), over the limit of {_size(limit)} (raise STEALTHSIM_MAX_FOV_MB)"
         )
         return TimePlan(horizon, horizon, period, horizon, why)
     return TimePlan(horizon, steps, period, None)
@@ -272,10 +296,14 @@ def copied_enemies(level: Level) -> list[tuple[tuple[str, tuple, tuple[int, int]
         order; ``name`` is e.g. ``"guards[1]"`` and ``location`` its key path in the file.
     """
     poses = _start_poses(level)
+    by_cell: dict[tuple[int, int], list[int]] = {}  # only enemies sharing a cell are compared
+    for k, pose in enumerate(poses):
+        by_cell.setdefault(pose[2], []).append(k)
     pairs = []
     for a, (name_a, loc_a, cell_a, head_a) in enumerate(poses):
-        for name_b, loc_b, cell_b, head_b in poses[a + 1 :]:
-            if cell_a == cell_b and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
+        for b in by_cell[cell_a]:
+            name_b, loc_b, cell_b, head_b = poses[b]
+            if b > a and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
                 pairs.append(((name_a, loc_a, cell_a), (name_b, loc_b, cell_b)))
     return pairs
 

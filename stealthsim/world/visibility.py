@@ -27,6 +27,10 @@ _EPS = 1e-9
 #: its temporary arrays (tens of bytes each) however many steps and positions a level has.
 VIEW_CANDIDATES = 1 << 20
 
+#: Enemies looked at in one call of :func:`enemy_view` by :func:`field_of_view` (bounds the
+#: copy of their poses).
+_GROUP_ENEMIES = 256
+
 #: Rays tested per chunk in :func:`line_of_sight` (bounds the temporary arrays).
 _CHUNK_RAYS = 1 << 16
 
@@ -108,6 +112,7 @@ def enemy_view(
     poses: np.ndarray,
     range_cells: float,
     fov_deg: float,
+    owner: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Seen cells of one enemy at every given step, as flat (t, y, x) index arrays.
 
@@ -117,6 +122,9 @@ def enemy_view(
         bool [H, W].
     poses
         float [T, 3]: x, y, heading (degrees) at each step.
+    owner
+        int [T], optional: rows of different owners are never taken for one position (so the
+        poses of several enemies of one range and cone give what one call each would give).
 
     Returns
     -------
@@ -128,6 +136,8 @@ def enemy_view(
         empty = np.zeros(0, np.int64)
         return empty, empty, empty
     key = np.round(poses[:, :2] * 1e6).astype(np.int64)
+    if owner is not None:
+        key = np.column_stack([np.asarray(owner, np.int64), key])
     uniq, inverse = np.unique(key, axis=0, return_inverse=True)
     inverse = inverse.ravel()
     # one exact representative position per distinct (rounded) position
@@ -249,11 +259,20 @@ def field_of_view(
     np.ndarray
         bool [T, H, W], ``[t, y, x]``.
     """
-    n_t = enemies.shape[0]
+    n_t, n = enemies.shape[:2]
     h, w = walls.shape
     fov = np.zeros((n_t, h, w), dtype=bool)
     flat = fov.reshape(-1)
-    for e in range(enemies.shape[1]):
-        t, y, x = enemy_view(walls, enemies[:, e], float(ranges[e]), float(fovs[e]))
-        flat[(t * h + y) * w + x] = True
+    # enemies of one range and cone in one call, each its own owner: the same cells as one call
+    # per enemy, without a call's fixed cost per enemy (1,500 cameras: seconds less)
+    groups: dict[tuple[float, float], list[int]] = {}
+    for e in range(n):
+        groups.setdefault((float(ranges[e]), float(fovs[e])), []).append(e)
+    for (range_cells, fov_deg), members in groups.items():
+        for lo in range(0, len(members), _GROUP_ENEMIES):
+            part = members[lo : lo + _GROUP_ENEMIES]
+            poses = enemies[:, part].transpose(1, 0, 2).reshape(-1, 3)  # enemy-major rows
+            owner = np.repeat(np.arange(len(part)), n_t)
+            t, y, x = enemy_view(walls, poses, range_cells, fov_deg, owner)
+            flat[((t % n_t) * h + y) * w + x] = True
     return fov
