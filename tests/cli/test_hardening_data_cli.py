@@ -105,3 +105,30 @@ def test_report_prints_markup_and_escapes_in_names_as_text(cli, levels, hostile_
     assert result.code == 0, result.stderr
     _shows_plain(result.stderr)
     assert "r[/]/index.html" in result.stderr  # the folder's name as given
+
+
+# -- -o onto a pipe or a device writes into it ---------------------------------------------------
+def test_schema_onto_a_fifo_is_read_from_the_fifo(cli, tmp_path):
+    import os
+    import stat
+    import threading
+
+    fifo = tmp_path / "schema.fifo"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    result = cli("schema", "-o", fifo)
+    reader.join(timeout=10)
+    assert result.code == 0, result.stderr
+    assert json.loads(got[0])["title"]
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode) and len(list(tmp_path.iterdir())) == 1
+
+
+def test_batch_onto_dev_null_keeps_it_a_device(cli, levels):
+    import os
+    import stat
+
+    result = cli("batch", levels, "--methods", "optimal", "-o", "/dev/null", "--junit", "/dev/null")
+    assert result.code == 0, result.stderr
+    assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
