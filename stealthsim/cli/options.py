@@ -24,6 +24,7 @@ from typing import Any
 import typer
 
 from stealthsim.cli.app import out, print_table
+from stealthsim.cli.text import plain
 from stealthsim.errors import StealthsimError
 
 
@@ -161,8 +162,9 @@ def emit(
     elif fmt is Format.markdown:
         _write(markdown(rows, columns, title=title, caption=caption))
     else:
-        from rich.markup import escape
         from rich.table import Table
+
+        from stealthsim.cli.text import markup as escape  # names from files: plain, visible text
 
         table = Table(title=title, caption=caption, title_justify="left")
         for c in columns:
@@ -184,7 +186,7 @@ def markdown(
     """A GitHub table of ``rows`` (``|`` escaped, line breaks as ``<br>``)."""
 
     def md(text: str) -> str:
-        return text.replace("|", "\\|").replace("\n", "<br>")
+        return plain(text.replace("|", "\\|").replace("\n", "<br>"))
 
     lines = [f"**{md(title)}**", ""] if title else []
     lines.append("| " + " | ".join(md(c.header) for c in columns) + " |")

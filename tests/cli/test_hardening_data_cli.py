@@ -132,3 +132,9 @@ def test_batch_onto_dev_null_keeps_it_a_device(cli, levels):
     result = cli("batch", levels, "--methods", "optimal", "-o", "/dev/null", "--junit", "/dev/null")
     assert result.code == 0, result.stderr
     assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+
+
+def test_markdown_tables_show_escapes_in_names_as_text(cli, levels, hostile_runs):
+    result = cli("stats", hostile_runs, "-l", levels / "a.yaml", "--format", "markdown")
+    assert result.code == 0, result.stderr
+    _shows_plain(result.stdout)
