@@ -64,8 +64,8 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
 def is_special_file(path: str | os.PathLike[str]) -> bool:
     """Whether ``path`` is an existing non-regular file (a FIFO, a device, a socket).
 
-    Such targets are written in place. So is any name under ``/dev`` or ``/proc`` (``/dev/stdout``
-    redirected to a file is a regular file, but its link must not be replaced).
+    Such targets are written in place. So is a link under ``/dev`` or ``/proc`` to a regular file
+    (``/dev/stdout`` redirected to a file): the link must not be replaced by a file.
     """
     try:
         mode = os.stat(path).st_mode
@@ -73,7 +73,9 @@ def is_special_file(path: str | os.PathLike[str]) -> bool:
         return False
     if stat.S_ISDIR(mode):
         return False
-    return not stat.S_ISREG(mode) or os.path.abspath(path).startswith(("/dev/", "/proc/"))
+    if not stat.S_ISREG(mode):
+        return True
+    return os.path.islink(path) and os.path.abspath(path).startswith(("/dev/", "/proc/"))
 
 
 def make_dirs(folder: str | os.PathLike[str]) -> Path:
