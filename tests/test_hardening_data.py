@@ -197,7 +197,7 @@ def test_a_range_beyond_the_map_sees_what_the_diagonal_sees(write_level):
     import tracemalloc
 
     diagonal = stealthsim.load_level(write_level(CAMERA_LEVEL.format(range=math.hypot(10, 10))))
-    for huge in ("1000.0", "1000000000000.0", "1.0e+300"):
+    for huge in ("1000.0", "1000000000000.0", "1e12", "1.0e+300"):
         tracemalloc.start()
         world = stealthsim.load_level(write_level(CAMERA_LEVEL.format(range=huge)))
         peak = tracemalloc.get_traced_memory()[1]
@@ -205,6 +205,15 @@ def test_a_range_beyond_the_map_sees_what_the_diagonal_sees(write_level):
         assert (world.fov == diagonal.fov).all()
         assert world.fov.tobytes() == diagonal.fov.tobytes()
         assert peak < 50e6, f"range {huge}: {peak / 1e6:.0f} MB"
+
+
+@pytest.mark.parametrize("value", [".inf", ".nan", "-.inf"])
+def test_an_infinite_or_nan_range_in_a_file_is_one_line(write_level, value):
+    text = CAMERA_LEVEL.format(range=5).replace("range: 5, fov: 100", f"range: {value}, fov: 100")
+    with pytest.raises(LevelError) as info:
+        stealthsim.load_level(write_level(text))
+    (problem,) = info.value.problems
+    assert problem.line == 8 and "finite number" in problem.message
 
 
 @pytest.mark.parametrize("huge", [float("inf"), float("nan"), 1e12])
