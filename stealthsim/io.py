@@ -1,16 +1,23 @@
 """Atomic file output: every file stealthsim writes goes to a temporary sibling, then is renamed.
 
 A crash or Ctrl-C mid-write therefore leaves either the old file or the new one, never half of one.
+A target that is no regular file (a FIFO, ``/dev/null``, ``/dev/stdout``) is written directly:
+renaming over it would replace the device or pipe with a file. Names read from input files become
+file names only through :func:`safe_stem`, and :func:`refuse_inputs_as_outputs` keeps a command
+from writing over the files it reads.
 """
 
 from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
+import re
+import stat
 import tempfile
 import zipfile
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Collection, Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import IO, Any
 
@@ -27,6 +34,9 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
     target = Path(path)
     if target.is_dir():
         raise StealthsimError(f"cannot write {target}: it is a folder (give a file name)")
+    if is_special_file(target):  # a pipe or a device: write into it, never rename over it
+        yield target
+        return
     make_dirs(target.parent)
     try:
         fd, tmp = tempfile.mkstemp(
@@ -51,6 +61,23 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
             tmp_path.unlink()
 
 
+def is_special_file(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is an existing non-regular file (a FIFO, a device, a socket).
+
+    Such targets are written in place. So is a link under ``/dev`` or ``/proc`` to a regular file
+    (``/dev/stdout`` redirected to a file): the link must not be replaced by a file.
+    """
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return False
+    if stat.S_ISDIR(mode):
+        return False
+    if not stat.S_ISREG(mode):
+        return True
+    return os.path.islink(path) and os.path.abspath(path).startswith(("/dev/", "/proc/"))
+
+
 def make_dirs(folder: str | os.PathLike[str]) -> Path:
     """Create ``folder`` and its parents; a file in the way is a one-line StealthsimError."""
     folder = Path(folder)
@@ -66,6 +93,82 @@ def make_dirs(folder: str | os.PathLike[str]) -> Path:
     return folder
 
 
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")
+
+
+def safe_stem(name: str, default: str = "unnamed") -> str:
+    """``name`` as a file name that stays in its folder: ``x/../../y`` becomes ``x-..-..-y``.
+
+    Names from input files (a trajectory's method, a level's name) become file names only through
+    this: every run of characters other than ASCII letters, digits, ``_``, ``.`` and ``-`` becomes
+    one ``-``, and leading dots and dashes go (no hidden file, no ``..``, no option-like name). A
+    slug comes back unchanged; a name with nothing left is ``default``.
+    """
+    stem = _UNSAFE.sub("-", str(name)).lstrip(".-")[:100]
+    return stem or default
+
+
+def unique_stems(names: Iterable[str]) -> dict[str, str]:
+    """A distinct :func:`safe_stem` per name: the second ``a/b`` (or ``a-b``) becomes ``a-b-2``."""
+    stems: dict[str, str] = {}
+    used: set[str] = set()
+    for name in names:
+        if name in stems:
+            continue
+        base = stem = safe_stem(name)
+        n = 1
+        while stem.lower() in used:  # case-insensitive file systems: "A" and "a" are one file
+            n += 1
+            stem = f"{base}-{n}"
+        used.add(stem.lower())
+        stems[name] = stem
+    return stems
+
+
+def refuse_inputs_as_outputs(
+    outputs: Iterable[tuple[str, str | os.PathLike[str] | None]],
+    inputs: Iterable[str | os.PathLike[str]],
+) -> None:
+    """Raise a one-line :class:`StealthsimError` when an output would write over an input.
+
+    Parameters
+    ----------
+    outputs
+        ``(option, path)`` pairs (``("-o", "lv/a.yaml")``); ``None`` paths are skipped.
+    inputs
+        The files the command reads (level files, models, trajectories).
+
+    The same file reached by another name (``./a.yaml``, a symlink, a hard link) counts too. Two
+    outputs onto one file are refused as well: the second would replace the first. A FIFO or a
+    device (``/dev/null``, ``/dev/stdout``) is no file to lose, and never refused.
+    """
+    seen: list[tuple[str, Path]] = []
+    input_paths = [Path(p) for p in inputs]
+    for option, path in outputs:
+        if path is None:
+            continue
+        target = Path(path)
+        if is_special_file(target):
+            continue
+        for source in input_paths:
+            if _same_file(target, source):
+                raise StealthsimError(
+                    f"{option} {target}: that is an input file ({source}); "
+                    "write the output to another file"
+                )
+        for other, earlier in seen:
+            if _same_file(target, earlier):
+                raise StealthsimError(f"{option} {target}: {other} writes that file already")
+        seen.append((option, target))
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:  # one of them does not exist (yet): compare the names
+        return os.path.realpath(a) == os.path.realpath(b)
+
+
 def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
@@ -74,12 +177,14 @@ def _umask() -> int:
 
 def write_atomic(path: str | os.PathLike[str], write: Callable[[IO[bytes]], Any]) -> Path:
     """Call ``write(fileobj)`` on a temporary file, fsync it and rename it to ``path``."""
+    special = is_special_file(path)
     with atomic_path(path) as tmp:
         try:
             with open(tmp, "wb") as fh:
                 write(fh)
                 fh.flush()
-                os.fsync(fh.fileno())
+                if not special:  # a pipe or a device cannot be fsynced (EINVAL)
+                    os.fsync(fh.fileno())
         except OSError as exc:  # a full disk, a quota: the old file stays as it was
             raise StealthsimError(f"cannot write {path}: {exc.strerror or exc}") from exc
     return Path(path)
@@ -109,17 +214,42 @@ def read_json(path: str | os.PathLike[str]) -> Any:
         raise StealthsimError(f"{path}: no such file") from exc
     except json.JSONDecodeError as exc:
         raise StealthsimError(f"{path}:{exc.lineno}: invalid JSON: {exc.msg}") from exc
+    except RecursionError as exc:  # thousands of nested brackets
+        raise StealthsimError(f"{path}: invalid JSON: nested too deeply") from exc
     except UnicodeDecodeError as exc:
         raise StealthsimError(f"{path}: not a JSON file (not UTF-8 text)") from exc
     except OSError as exc:
         raise StealthsimError(f"{path}: cannot read: {exc.strerror}") from exc
 
 
-def read_npz(path: str | os.PathLike[str], what: str) -> dict[str, Any]:
-    """Every array of an ``.npz`` archive; ``what`` names the expected file in error messages.
+#: Largest member :func:`read_npz` reads (bytes, as the archive's directory and the array's header
+#: say): a world's seen-cell grid is at most 1 GiB (its size limit); more is no stealthsim file.
+MAX_NPZ_MEMBER_BYTES = 4 << 30
 
-    A missing file, a folder, a file that is no ``.npz`` (text, a single ``.npy``) and a damaged
-    archive each raise a one-line :class:`StealthsimError` (``PATH: not WHAT (...)``).
+
+def read_npz(
+    path: str | os.PathLike[str],
+    what: str,
+    members: Collection[str] | None = None,
+    max_bytes: int | None = None,
+) -> dict[str, Any]:
+    """The arrays of an ``.npz`` archive; ``what`` names the expected file in error messages.
+
+    Parameters
+    ----------
+    path
+        The archive.
+    what
+        What it should be (``"a stealthsim world file"``), for the messages.
+    members
+        The arrays to read (default: every one); any other member is never read, however large.
+    max_bytes
+        Largest array read (default :data:`MAX_NPZ_MEMBER_BYTES`). Its size is taken from the
+        zip directory and from the array's header before anything is read.
+
+    A missing file, a folder, a file that is no ``.npz`` (text, a single ``.npy``), a damaged
+    archive and a member over ``max_bytes`` each raise a one-line :class:`StealthsimError`
+    (``PATH: not WHAT (...)``).
     """
     import zlib
 
@@ -139,11 +269,40 @@ def read_npz(path: str | os.PathLike[str], what: str) -> dict[str, Any]:
         raise StealthsimError(f"{bad} (a single array, not an .npz archive)")
     if head != b"PK\x03\x04":  # numpy would try to unpickle it, and say so
         raise StealthsimError(f"{bad} (not an .npz archive)")
+    cap = MAX_NPZ_MEMBER_BYTES if max_bytes is None else max_bytes
     try:
         with np.load(path, allow_pickle=False) as data:
-            return {k: data[k] for k in data.files}
+            names = set(data.zip.namelist())
+            out = {}
+            for key in data.files:
+                if members is not None and key not in members:
+                    continue
+                name = f"{key}.npy" if f"{key}.npy" in names else key
+                size = max(data.zip.getinfo(name).file_size, _npy_bytes(data.zip, name))
+                if size > cap:
+                    raise StealthsimError(
+                        f"{bad} (member {key!r} holds {size:,} bytes; at most {cap:,} are read)"
+                    )
+                out[key] = data[key]
+            return out
     except (OSError, ValueError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
         raise StealthsimError(f"{bad} (damaged: {exc})") from exc
+
+
+def _npy_bytes(zf: zipfile.ZipFile, name: str) -> int:
+    """The bytes the array in member ``name`` says it holds (0 when no header says so)."""
+    import numpy as np
+
+    fmt = np.lib.format
+    with zf.open(name) as fh:
+        if fh.read(6) != b"\x93NUMPY":
+            return 0  # numpy reads it as bytes, as large as the directory says
+        version = tuple(fh.read(2))
+        read_header = {(1, 0): fmt.read_array_header_1_0, (2, 0): fmt.read_array_header_2_0}
+        if version not in read_header:
+            return 0
+        shape, _, dtype = read_header[version](fh)
+    return math.prod(shape) * dtype.itemsize
 
 
 def pack_polylines(lines: Sequence[Any]) -> tuple[Any, Any]:

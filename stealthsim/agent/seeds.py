@@ -57,7 +57,8 @@ def level_dirs(names: Sequence[str]) -> list[str]:
     seen: dict[str, int] = {}
     out = []
     for n in names:
-        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n) or "level"
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n)
+        name = name.lstrip(".") or "level"  # a level named ".." must not climb out of --out
         seen[name] = seen.get(name, 0) + 1
         out.append(name if seen[name] == 1 else f"{name}-{seen[name]}")
     return out
@@ -459,7 +460,7 @@ def _listed_models(folder: Path) -> list[Path]:
     try:
         summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
         names = summary["models"]
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, RecursionError):
         return []
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         return []

@@ -34,7 +34,7 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
     need = level.horizon * w * h
     limit = max_fov_bytes()
     if need <= limit:
-        return None
+        return _poses_problem(level, source, level.horizon, limit)
     fit = max(limit // (w * h), 0)
     hint = f"use horizon <= {fit}" if fit >= 1 else "the map itself is too large"
     return source.problem(
@@ -42,6 +42,27 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
         f"level too large to compile: the seen-cell grid needs "
         f"{format_bytes(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
         f"{format_bytes(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
+    )
+
+
+#: Bytes of one enemy's pose at one step (x, y, heading as float64): the compiler holds
+#: ``T x n`` of them, and this grows with the enemies, not the map.
+POSE_BYTES = 24
+
+
+def _poses_problem(level: Level, source: LevelSource, steps: int, limit: int) -> Problem | None:
+    """The problem when the enemies' poses over ``steps`` steps would exceed ``limit`` bytes."""
+    n = len(level.cameras) + len(level.guards)
+    need = steps * n * POSE_BYTES
+    if need <= limit:
+        return None
+    fit = limit // (n * POSE_BYTES)
+    return source.problem(
+        ("horizon",),
+        f"level too large to compile: the poses of its {n} enem{'y' if n == 1 else 'ies'} need "
+        f"{format_bytes(need)} ({steps} steps x {n} x {POSE_BYTES} bytes), the limit is "
+        f"{format_bytes(limit)}; use horizon <= {fit} or fewer enemies "
+        f"(or raise STEALTHSIM_MAX_FOV_MB)",
     )
 
 

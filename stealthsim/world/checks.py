@@ -18,8 +18,8 @@ from shapely.validation import explain_validity
 from stealthsim.errors import Problem
 from stealthsim.level import Level, LevelSource
 from stealthsim.level.limits import DEFAULT_MAX_FOV_BYTES as DEFAULT_MAX_FOV_BYTES  # re-exported
+from stealthsim.level.limits import POSE_BYTES, max_fov_bytes, size_problem
 from stealthsim.level.limits import format_bytes as _size
-from stealthsim.level.limits import max_fov_bytes, size_problem
 from stealthsim.level.schema import Guard
 from stealthsim.world.distances import goal_distances
 from stealthsim.world.enemies import common_period, enemy_poses, level_enemies
@@ -125,11 +125,14 @@ def time_plan(level: Level) -> TimePlan:
     steps = max(horizon, period)
     w, h = level.size
     need, limit = steps * w * h, max_fov_bytes()
+    what = f"{period} steps x {w} x {h} cells"
+    n = len(level.cameras) + len(level.guards)
+    if steps * n * POSE_BYTES > need:  # the enemies' poses are the larger part
+        need, what = steps * n * POSE_BYTES, f"{period} steps x {n} enemies' poses"
     if need > limit:
         why = (
             f"the enemies' common period of {period} steps would need {_size(need)} "
-            f"({period} steps x {w} x {h} cells), over the limit of {_size(limit)} "
-            f"(raise STEALTHSIM_MAX_FOV_MB)"
+            f"({what}), over the limit of {_size(limit)} (raise STEALTHSIM_MAX_FOV_MB)"
         )
         return TimePlan(horizon, horizon, period, horizon, why)
     return TimePlan(horizon, steps, period, None)
@@ -240,10 +243,14 @@ def copied_enemies(level: Level) -> list[tuple[tuple[str, tuple, tuple[int, int]
         order; ``name`` is e.g. ``"guards[1]"`` and ``location`` its key path in the file.
     """
     poses = _start_poses(level)
+    by_cell: dict[tuple[int, int], list[int]] = {}  # only enemies sharing a cell are compared
+    for k, pose in enumerate(poses):
+        by_cell.setdefault(pose[2], []).append(k)
     pairs = []
     for a, (name_a, loc_a, cell_a, head_a) in enumerate(poses):
-        for name_b, loc_b, cell_b, head_b in poses[a + 1 :]:
-            if cell_a == cell_b and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
+        for b in by_cell[cell_a]:
+            name_b, loc_b, cell_b, head_b = poses[b]
+            if b > a and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
                 pairs.append(((name_a, loc_a, cell_a), (name_b, loc_b, cell_b)))
     return pairs
 
