@@ -104,6 +104,8 @@ class QconOptions:
     """The :class:`~stealthsim.agent.QconModel` of each training seed, in seed order."""
     runs: int = DEFAULT_RUNS
     """Greedy replays per model, entering at ``runs`` phases spread over the enemies' cycle."""
+    max_steps: int | None = None
+    """Steps before a replay times out (``None``: the level file's horizon)."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` when there is no model or no run."""
@@ -184,12 +186,12 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
     for model in options.models:
-        replays = simulate(model, world, runs=options.runs)
+        replays = simulate(model, world, runs=options.runs, max_steps=options.max_steps)
         for t in replays:
             t.extra["seed"] = int(model.config.seed)
         trajectories.extend(replays)
         outcomes.append([bool(t.success) for t in replays])
-    safe = entry_safety(world, entry_phases(world, options.runs))
+    safe = entry_safety(world, entry_phases(world, options.runs), options.max_steps)
     return MethodResult(
         "qcon",
         trajectories,

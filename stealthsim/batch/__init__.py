@@ -119,3 +119,9 @@ __all__ = [
     "write_junit",
     "write_level_outputs",
 ]
+
+
+# ``stealthsim.batch(paths, ...)`` is the library's call stealthsim.api.batch: one name for both
+import stealthsim as _stealthsim
+
+_stealthsim._callable_package(__name__)

@@ -1,6 +1,7 @@
 """``stealthsim train`` and ``stealthsim simulate``: the QCON agent from the command line.
 
-Parse, call :mod:`stealthsim.agent`, write files, print to stderr. Output layout::
+Parse, call :func:`stealthsim.api.train` or :func:`stealthsim.api.simulate` (which write the
+files), print. Output layout::
 
     train, one seed:   DIR/model.npz, checkpoint.npz, training.csv, summary.json,
                        learning_curve.png, DIR/<level>/trajectory.json, trajectory.png (phase 0)
@@ -19,7 +20,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, load_world
+from stealthsim.cli.app import app, err
 from stealthsim.cli.options import (
     Column,
     Format,
@@ -29,59 +30,6 @@ from stealthsim.cli.options import (
     out_dir_option,
     resolve_format,
 )
-
-
-def _level_paths(paths: list[Path]) -> list[Path]:
-    """Level files and compiled worlds; folders are searched for level files."""
-    from stealthsim.level.files import find_level_files
-
-    return find_level_files(list(paths))
-
-
-def _load_levels(paths: list[Path]) -> list[Any]:
-    return [load_world(p) for p in _level_paths(paths)]
-
-
-def level_summary(
-    trajectories: list[Any], level: str, model_path: str | None, safe: Any = None
-) -> dict[str, Any]:
-    """The per-level summary of greedy runs (``summary.json`` of ``simulate``).
-
-    ``trajectories`` are every seed's runs (``extra["seed"]``, the same entry phases per seed);
-    ``runs`` and ``phases`` are per seed, ``success_rate`` is the mean over seeds and phases and
-    ``success`` its :func:`~stealthsim.intervals.success_summary` (``safe``: per phase, whether
-    the exact search reaches the goal unseen from there).
-    """
-    from stealthsim.intervals import success_summary
-    from stealthsim.metrics import summarize_runs
-
-    by_seed: dict[Any, list[Any]] = {}
-    for t in trajectories:
-        by_seed.setdefault(t.extra.get("seed"), []).append(t)
-    runs = next(iter(by_seed.values()))
-    summary = success_summary([[t.success for t in ts] for ts in by_seed.values()], safe)
-    means = summarize_runs(
-        [t.success for t in trajectories],
-        [{"steps": t.steps} for t in trajectories],
-        "success",
-        keys=["steps"],
-    )
-    reasons: dict[str, int] = {}
-    for t in trajectories:
-        reasons[t.reason] = reasons.get(t.reason, 0) + 1
-    out: dict[str, Any] = {
-        "level": level,
-        "method": "qcon",
-        "runs": len(runs),
-        "success_rate": summary["success_rate"],
-        "mean_steps_success": means["mean_steps_success"],
-        "reasons": dict(sorted(reasons.items())),
-        "phases": [t.extra.get("phase") for t in runs],
-        "success": summary,
-    }
-    if model_path is not None:
-        out["model"] = model_path
-    return out
 
 
 def _pct(v: float | None) -> str:
@@ -141,96 +89,75 @@ def train_command(
     as_json: bool = json_option(),
 ) -> None:
     """Train the QCON agent on LEVEL... over seeds and replay it greedily on each level."""
-    from stealthsim.agent import TrainConfig, TrainState
-    from stealthsim.agent.presets import DEFAULT_PRESET, DEFAULT_SEEDS, preset_config
-    from stealthsim.agent.seeds import seed_dir, train_seeds
-    from stealthsim.batch import default_workers, make_executor
-    from stealthsim.errors import StealthsimError
-    from stealthsim.io import make_dirs
+    from stealthsim.api import train
 
     fmt = resolve_format(fmt, as_json)
-    if resume is not None and seeds is not None and seeds > 1:
-        raise StealthsimError(
-            "--resume continues one seed's checkpoint; it cannot be combined with --seeds "
-            f"{seeds} (resume each seed's folder on its own)"
-        )
-    n_seeds = seeds if seeds is not None else (1 if resume is not None else DEFAULT_SEEDS)
-    worlds = _load_levels(levels)
-    state = TrainState.load(resume) if resume is not None else None
-    if state is not None:
-        trained_on = state.model.info.get("levels", [])
-        if trained_on != [w.name for w in worlds]:
-            raise StealthsimError(
-                f"{resume}: checkpoint trained on {trained_on}, not {[w.name for w in worlds]}"
-            )
-        config = TrainConfig(
-            **{**state.model.config.__dict__, "epochs": epochs or state.model.config.epochs}
-        )
-        if config.epochs < state.epoch:  # checked before the progress bar shows
-            raise StealthsimError(
-                f"{resume}: the checkpoint has done {state.epoch} epochs; "
-                f"--epochs {config.epochs} cannot shorten it"
-            )
-        if preset is not None and preset != getattr(config, "preset", preset):
-            raise StealthsimError(
-                f"{resume}: the checkpoint was trained with preset {config.preset!r}, "
-                f"not {preset!r}"
-            )
-        # a resumed run continues with the checkpoint's settings; refuse others, never drop them
-        asked = {"hidden": hidden, "time_samples": time_samples, "seed": seed or None}
-        for name, value in asked.items():
-            if value is not None and value != getattr(config, name):
-                raise StealthsimError(
-                    f"{resume}: the checkpoint was trained with {name.replace('_', ' ')} "
-                    f"{getattr(config, name)}, not {value} (a resumed run keeps its settings)"
-                )
-        configs = [config]
-    else:
-        configs = [
-            preset_config(
-                preset or DEFAULT_PRESET,
+    display = _TrainDisplay()
+    try:
+        with display:
+            summary = train(
+                levels,
+                out,
+                seeds=seeds,
+                seed=seed,
+                preset=preset,
                 epochs=epochs,
-                seed=seed + k,
                 time_samples=time_samples,
                 hidden=hidden,
-            )
-            for k in range(n_seeds)
-        ]
-    for c in configs:
-        c.validate()
-    make_dirs(out)
-    n_workers = min(n_seeds, workers or default_workers())
-
-    progress, bars = _progress_bars(configs, state)
-    t0 = time.perf_counter()
-    try:
-        with progress, make_executor(workers=n_workers) as executor:
-
-            def on_epoch(message: dict[str, Any]) -> None:
-                progress.update(
-                    bars[message["seed"]],
-                    completed=message["epoch"],
-                    reached=message["reached"],
-                    failures=message["failures"],
-                )
-
-            def on_done(summary: dict[str, Any]) -> None:
-                task = bars[summary["seed"]]
-                progress.update(task, completed=summary["epochs"])
-
-            summary = train_seeds(
-                worlds,
-                configs,
-                out,
-                executor,
                 runs=runs,
+                resume=resume,
                 checkpoint_every=checkpoint_every,
-                resume=state,
-                progress=on_epoch,
-                done=on_done,
+                workers=workers,
+                progress=display,
             )
     except KeyboardInterrupt:
-        if n_seeds == 1:
+        display.interrupted(out)
+        raise
+    seconds = time.perf_counter() - display.t0
+    _print_train_summary(summary, out, seconds, len(display.configs), fmt)
+
+
+class _TrainDisplay:
+    """The training's progress messages as one rich bar per seed on stderr."""
+
+    def __init__(self) -> None:
+        self.progress: Any = None
+        self.bars: dict[int, Any] = {}
+        self.configs: list[Any] = []
+        self.t0 = time.perf_counter()
+
+    def __enter__(self) -> _TrainDisplay:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.progress is not None:
+            self.progress.stop()
+
+    def __call__(self, message: dict[str, Any]) -> None:
+        event = message["event"]
+        if event == "start":  # the options are checked: the bars show from here
+            self.configs = message["configs"]
+            self.progress, self.bars = _progress_bars(self.configs, message["resume_epoch"])
+            self.progress.start()
+            self.t0 = time.perf_counter()
+        elif event == "epoch":
+            self.progress.update(
+                self.bars[message["seed"]],
+                completed=message["epoch"],
+                reached=message["reached"],
+                failures=message["failures"],
+            )
+        elif event == "seed_done":
+            summary = message["summary"]
+            self.progress.update(self.bars[summary["seed"]], completed=summary["epochs"])
+
+    def interrupted(self, out: Path) -> None:
+        """Say where the checkpoints are, after Ctrl-C."""
+        from stealthsim.agent.seeds import seed_dir
+
+        if not self.configs:
+            return
+        if len(self.configs) == 1:
             checkpoint = out / "checkpoint.npz"
             err.print(
                 f"interrupted: checkpoint written to {checkpoint} "
@@ -238,19 +165,16 @@ def train_command(
                 soft_wrap=True,
             )
         else:
-            example = out / seed_dir(configs[0].seed)
+            example = out / seed_dir(self.configs[0].seed)
             err.print(
                 f"interrupted: each started seed's last checkpoint is in {out}/seed-<s>/"
                 f"checkpoint.npz (continue one with --out {example} --resume "
                 f"{example / 'checkpoint.npz'})",
                 soft_wrap=True,
             )
-        raise
-    seconds = time.perf_counter() - t0
-    _print_train_summary(summary, out, seconds, n_seeds, fmt)
 
 
-def _progress_bars(configs: list[Any], state: Any) -> tuple[Any, dict[int, Any]]:
+def _progress_bars(configs: list[Any], resume_epoch: int | None) -> tuple[Any, dict[int, Any]]:
     """A rich progress display with one bar per seed."""
     from rich.progress import (
         BarColumn,
@@ -275,7 +199,7 @@ def _progress_bars(configs: list[Any], state: Any) -> tuple[Any, dict[int, Any]]
         c.seed: progress.add_task(
             "train" if len(configs) == 1 else f"seed {c.seed}",
             total=c.epochs,
-            completed=state.epoch if state else 0,
+            completed=resume_epoch or 0,
             reached=0.0,
             failures=0.0,
         )
@@ -329,6 +253,13 @@ def _print_train_summary(
         soft_wrap=True,
         markup=False,
     )
+    # compare --train keys its own cache by its options: say how to reuse these models instead
+    err.print(
+        f"replay them with --model {out} (compare, simulate, batch, watch --agent)",
+        highlight=False,
+        soft_wrap=True,
+        markup=False,
+    )
 
 
 @app.command("simulate")
@@ -363,39 +294,20 @@ def simulate_command(
     """Replay trained models greedily on LEVEL... (runs differ by entry phase and seed)."""
     from rich.markup import escape
 
-    from stealthsim import render
-    from stealthsim.agent import entry_phases, simulate
-    from stealthsim.agent.seeds import level_dirs, load_models
+    from stealthsim.api import simulate
     from stealthsim.intervals import format_success
-    from stealthsim.io import write_json
-    from stealthsim.planners.search import entry_safety
-    from stealthsim.trajectory import save_trajectories
 
     fmt = resolve_format(fmt, as_json)
-    models = load_models(model_path)
-    worlds = _load_levels(levels)
-    summaries = []
-    for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):
-        trs = []
-        for _, model in models:
-            for t in simulate(model, world, runs=runs, max_steps=max_steps):
-                t.extra["seed"] = int(model.config.seed)
-                trs.append(t)
-        safe = entry_safety(world, entry_phases(world, runs), max_steps)
-        trs[0].save(out / sub / "trajectory.json")
-        save_trajectories(out / sub / "trajectories.json", trs)
-        summary = level_summary(trs, world.name, str(model_path), safe)
-        summary["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
-        write_json(out / sub / "summary.json", summary)
-        s = summary["success"]
-        runs_text = f"{runs} runs" if s["single_seed"] else f"{s['seeds']} seeds x {runs} runs"
-        fig = render.render_level(
-            world, None, trs, title=f"{world.name}: {summary['success_rate']:.0%} of {runs_text}"
-        )
-        render.save_figure(fig, out / sub / "trajectories.png")
-        summary["folder"] = str(out / sub)
-        summaries.append(summary)
-        err.print(f"wrote {escape(str(out / sub))}/", highlight=False, soft_wrap=True)
+    summaries = simulate(
+        model_path,
+        levels,
+        out,
+        runs=runs,
+        max_steps=max_steps,
+        progress=lambda m: err.print(
+            f"wrote {escape(str(m['folder']))}/", highlight=False, soft_wrap=True
+        ),
+    )
     rows = [
         {
             "level": m["level"],

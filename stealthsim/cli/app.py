@@ -63,8 +63,6 @@ def print_table(table: Any) -> None:
 
 def load_world(path: Path) -> Any:
     """A compiled world (``.npz``) or a level file (YAML, compiled now)."""
-    if path.suffix == ".npz":
-        from stealthsim.world.world import World
+    from stealthsim.api.levels import load_world as _load
 
-        return World.load(path)
-    return stealthsim.load_level(path)
+    return _load(path)

@@ -6,7 +6,6 @@ processes or a Dask cluster) with a progress bar over the jobs on stderr, and pr
 
 from __future__ import annotations
 
-import hashlib
 import json
 import sys
 from pathlib import Path
@@ -80,24 +79,9 @@ def _prepare(
     methods: str, model: Path | None, runs: int, rrt_iterations: int | None
 ) -> tuple[tuple[str, ...], MethodOptions, list[bytes] | None]:
     """The methods, their options and the QCON models' bytes (one per training seed)."""
-    from stealthsim.batch import MethodOptions, parse_methods
+    from stealthsim.api.batches import batch_methods
 
-    chosen = parse_methods(methods, has_model=model is not None)
-    blobs = None
-    sha = ""
-    if "qcon" in chosen and model is not None:
-        from stealthsim.agent.seeds import load_models
-
-        # a wrong file or folder fails here, in one line, before anything runs
-        blobs = [path.read_bytes() for path, _ in load_models(model)]
-        if len(blobs) == 1:
-            sha = hashlib.sha256(blobs[0]).hexdigest()
-        else:  # a training folder: the hash of its models' hashes, in seed order
-            sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
-    budget = {} if rrt_iterations is None else {"rrt_iterations": rrt_iterations}
-    options = MethodOptions(runs=runs, model_sha256=sha, **budget)
-    options.validate()
-    return chosen, options, blobs
+    return batch_methods(methods, model, runs, rrt_iterations)
 
 
 def _cache(no_cache: bool, cache_dir: Path) -> Any:
@@ -106,33 +90,67 @@ def _cache(no_cache: bool, cache_dir: Path) -> Any:
     return None if no_cache else ResultCache(cache_dir)
 
 
+class _JobsBar:
+    """A rich progress bar over a batch's jobs on stderr, fed by the library's messages."""
+
+    def __init__(self, what: str) -> None:
+        self.what = what
+        self.bar: Any = None
+        self.task: Any = None
+        self.description = ""
+
+    def __enter__(self) -> _JobsBar:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.bar is not None:
+            self.bar.stop()
+
+    def start(self, total: int) -> None:
+        """Show the bar, of ``total`` jobs."""
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        columns = (
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("jobs"),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+            TextColumn("{task.fields[last]}", style="dim"),
+        )
+        self.bar = Progress(*columns, console=err, transient=False)
+        self.bar.start()
+        self.task = self.bar.add_task(self.what, total=total, last="")
+
+    def job(self, job: Job, cached: bool) -> None:
+        """One job finished."""
+        self.bar.update(self.task, advance=1, last=job.describe() + (" (cached)" if cached else ""))
+
+    def __call__(self, message: dict[str, Any]) -> None:
+        event = message["event"]
+        if event == "warnings":  # check's design warnings: worth a look, never a failure
+            for line in message["lines"]:
+                err.print(line, style="yellow", highlight=False, soft_wrap=True)
+        elif event == "start":
+            self.description = message["executor"]
+            self.start(message["jobs"])
+        elif event == "job":
+            self.job(message["job"], message["cached"])
+
+
 def _run_with_progress(total: int, what: str, run: Any) -> Any:
     """Call ``run(progress)`` under a rich progress bar of ``total`` jobs on stderr."""
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
-    columns = (
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("jobs"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        TextColumn("{task.fields[last]}", style="dim"),
-    )
-    with Progress(*columns, console=err, transient=False) as bar:
-        task = bar.add_task(what, total=total, last="")
-
-        def progress(job: Job, cached: bool) -> None:
-            bar.update(task, advance=1, last=job.describe() + (" (cached)" if cached else ""))
-
-        return run(progress)
+    with _JobsBar(what) as bar:
+        bar.start(total)
+        return run(bar.job)
 
 
 def _run_jobs(
@@ -231,48 +249,25 @@ def batch(
     happens), 1 when any fails, 2 for invalid input (every invalid file is reported as
     FILE:LINE: message and nothing runs).
     """
-    from stealthsim.batch import BatchReport, load_levels, run_batch, write_junit
+    from stealthsim.api import batch as run_batch
+    from stealthsim.batch import write_junit
 
     fmt = resolve_format(fmt, as_json)
     old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt.value)
-    chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
-    specs, problems, labels = load_levels(folders)
-    for spec in specs:  # check's design warnings: worth a look, never a failure
-        for line in spec.warnings:
-            err.print(line, style="yellow", highlight=False, soft_wrap=True)
-    if problems:
-        bad = len({p.path for p in problems})
-        report = BatchReport(methods=chosen, options=options, problems=problems, labels=labels)
-        if junit:
-            write_junit(junit, report)
-        write_output(output, report.to_dict())
-        if fmt is Format.json:
-            emit([], [], fmt, document=report.to_dict())
-        err.print(
-            f"[red]{bad} of {len(labels)} level files invalid[/]; nothing was run:",
-            highlight=False,
+    with _JobsBar("batch") as bar:
+        report = run_batch(
+            folders,
+            methods,
+            model=model,
+            runs=runs,
+            rrt_iterations=rrt_iterations,
+            workers=workers,
+            scheduler=scheduler,
+            cache=None if no_cache else cache_dir,
+            progress=bar,
         )
-        raise LevelError(problems)
-
-    report, description = _run_jobs(
-        "batch",
-        specs,
-        chosen,
-        options,
-        blob,
-        workers,
-        scheduler,
-        lambda executor, progress: run_batch(
-            specs,
-            chosen,
-            options,
-            executor,
-            cache=_cache(no_cache, cache_dir),
-            model=blob,
-            progress=progress,
-        ),
-    )
-    report.labels = labels
+    if report.problems:
+        _refuse_invalid(report, junit, output, fmt)
     if old_doc is None or fmt is Format.table:  # with --baseline, csv/json/markdown: the comparison
         _print_batch_table(report, fmt)
     for v in report.failures:  # FILE:LINE: lines, for CI logs and problem matchers
@@ -285,7 +280,7 @@ def batch(
             highlight=False,
             soft_wrap=True,
         )
-    err.print(_jobs_line(report.stats, description), highlight=False)
+    err.print(_jobs_line(report.stats, bar.description), highlight=False)
     if out_dir:
         from stealthsim.batch import write_level_outputs
 
@@ -309,6 +304,23 @@ def batch(
         # SystemExit, not typer.Exit: it keeps its code however the app is invoked (click in
         # standalone_mode=False returns an Exit's code instead of exiting with it).
         raise SystemExit(report.exit_code)
+
+
+def _refuse_invalid(report: Any, junit: Path | None, output: Path | None, fmt: Format) -> None:
+    """Invalid level files: the reports say so, then every problem as FILE:LINE (exit 2)."""
+    from stealthsim.batch import write_junit
+
+    bad = len({p.path for p in report.problems})
+    if junit:
+        write_junit(junit, report)
+    write_output(output, report.to_dict())
+    if fmt is Format.json:
+        emit([], [], fmt, document=report.to_dict())
+    err.print(
+        f"[red]{bad} of {len(report.labels)} level files invalid[/]; nothing was run:",
+        highlight=False,
+    )
+    raise LevelError(report.problems)
 
 
 def _baseline_inputs(

@@ -1,7 +1,8 @@
 """``stealthsim reproduce``: train K seeds and judge them on level sets they never saw.
 
-The command behind the tables of docs/reproduction.md: one run per preset, every figure from the
-files it writes (``DIR/reproduce.json``, ``DIR/reproduce.md``, the seeds' training folders).
+The command behind the tables of docs/reproduction.md: parse, call
+:func:`stealthsim.api.reproduce` (which writes ``DIR/reproduce.json``, ``DIR/reproduce.md`` and
+the seeds' training folders), print.
 """
 
 from __future__ import annotations
@@ -51,74 +52,37 @@ def reproduce_command(
     as_json: bool = json_option(),
 ) -> None:
     """Train SEEDS seeds of PRESET and print success per level over seeds and entry phases."""
-    import glob
-    import json
-
-    from stealthsim.agent.evaluate import evaluate_models, markdown_table
-    from stealthsim.agent.presets import preset_config
-    from stealthsim.agent.seeds import load_models, train_seeds
-    from stealthsim.batch import default_workers, make_executor
-    from stealthsim.cli.agent import _load_levels
-    from stealthsim.errors import StealthsimError
-    from stealthsim.io import write_json, write_text
+    from stealthsim.api import reproduce
+    from stealthsim.api.reproduction import eval_sets as parse_eval_sets
+    from stealthsim.api.reproduction import parse_overrides
 
     fmt = resolve_format(fmt, as_json)
-    worlds = _load_levels(train_levels)
-    sets = {}
-    for spec in eval_sets:
-        name, sep, paths = spec.partition("=")
-        if not sep or not name or not paths:
-            raise StealthsimError(f"--eval {spec!r}: expected NAME=PATH[,PATH...]")
-        found: list[Path] = []
-        for p in paths.split(","):
-            matches = sorted(glob.glob(p)) if any(c in p for c in "*?[") else [p]
-            if not matches:
-                raise StealthsimError(f"--eval {name}: no level matches {p}")
-            found += [Path(m) for m in matches]
-        sets[name] = _load_levels(found)
-    trained = {w.name for w in worlds}
-    for name, ws in sets.items():
-        overlap = sorted(trained & {w.name for w in ws})
-        if overlap:
-            raise StealthsimError(f"--eval {name} holds training levels: {', '.join(overlap)}")
-    overrides = {}
-    for spec in options:
-        key, sep, text = spec.partition("=")
-        if not sep or not key:
-            raise StealthsimError(f"--set {spec!r}: expected FIELD=VALUE")
-        try:
-            overrides[key] = json.loads(text)
-        except ValueError:
-            overrides[key] = text
-    configs = [
-        preset_config(preset, seed=s, epochs=epochs, **overrides)
-        for s in range(first_seed, first_seed + seeds)
-    ]
-    for c in configs:
-        c.validate()
-    n = min(seeds, workers or default_workers())
-    err.print(f"training {seeds} seeds of the {preset} preset on {len(worlds)} levels ({n} proc.)")
-    with make_executor(workers=n) as executor:
-        summary = train_seeds(worlds, configs, out_dir / "agent", executor, runs=runs)
-    models = [m for _, m in load_models(out_dir / "agent")]
-    result = evaluate_models(models, sets, runs=runs)
-    # the table holds only figures the same command reproduces exactly (no timings)
-    title = (
-        f"{preset} preset, {seeds} seeds"
-        + (f" from {first_seed}" if first_seed else "")
-        + f" x {runs} entry phases, trained on "
-        f"{len(worlds)} levels ({configs[0].epochs} epochs)"
-        + "".join(f", {k}={v}" for k, v in overrides.items())
+    document = reproduce(
+        out_dir,
+        train=train_levels,
+        sets=parse_eval_sets(eval_sets),
+        preset=preset,
+        seeds=seeds,
+        seed=first_seed,
+        epochs=epochs,
+        runs=runs,
+        workers=workers,
+        options=parse_overrides(options),
+        progress=lambda m: err.print(
+            f"training {m['seeds']} seeds of the {m['preset']} preset on {m['levels']} levels "
+            f"({m['workers']} proc.)"
+        ),
     )
-    table = markdown_table(result, title)
-    timing = {"agent_steps": summary["agent_steps"], "seconds": summary["seconds"]}
-    document = {"preset": preset, "title": title, "training": timing, "sets": result}
-    write_json(out_dir / "reproduce.json", document)
-    write_text(out_dir / "reproduce.md", table)
     if fmt is Format.markdown:  # the table of docs/reproduction.md, as reproduce.md holds it
-        print(table, end="")
+        print((out_dir / "reproduce.md").read_text(encoding="utf-8"), end="")
         return
-    emit(_level_rows(result), LEVEL_COLUMNS, fmt, document=document, title=title)
+    emit(
+        _level_rows(document["sets"]),
+        LEVEL_COLUMNS,
+        fmt,
+        document=document,
+        title=document["title"],
+    )
 
 
 def _pct(v: float | None) -> str:

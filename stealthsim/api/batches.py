@@ -1,0 +1,119 @@
+"""Many levels at once: what ``stealthsim batch`` runs, as one call."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["batch", "batch_methods"]
+
+
+def batch_methods(
+    methods: str | Sequence[str], model: str | os.PathLike[str] | None, runs: int,
+    rrt_iterations: int | None,
+) -> tuple[tuple[str, ...], Any, list[bytes] | None]:  # fmt: skip
+    """The methods, their options and the QCON models' bytes (one per training seed).
+
+    A wrong model file or folder fails here, in one line, before anything runs.
+    """
+    from stealthsim.agent.seeds import load_models
+    from stealthsim.batch import MethodOptions, parse_methods
+
+    chosen = parse_methods(methods, has_model=model is not None)
+    blobs = None
+    sha = ""
+    if model is not None and any(m in chosen for m in _MODEL_METHODS):
+        blobs = [path.read_bytes() for path, _ in load_models(model)]
+        if len(blobs) == 1:
+            sha = hashlib.sha256(blobs[0]).hexdigest()
+        else:  # a training folder: the hash of its models' hashes, in seed order
+            sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
+    budget = {} if rrt_iterations is None else {"rrt_iterations": rrt_iterations}
+    options = MethodOptions(runs=runs, model_sha256=sha, **budget)
+    options.validate()
+    return chosen, options, blobs
+
+
+#: The methods that replay a trained model (``--model``).
+_MODEL_METHODS = ("qcon",)
+
+
+def batch(
+    paths: Sequence[str | os.PathLike[str]],
+    methods: str | Sequence[str] = "auto",
+    *,
+    model: str | os.PathLike[str] | None = None,
+    runs: int = 10,
+    rrt_iterations: int | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    cache: str | os.PathLike[str] | None = ".stealthsim-cache",
+    progress: Callable[[dict[str, Any]], None] | None = None,
+) -> Any:
+    """Run the methods on every level under ``paths`` and check each level's ``expect`` block.
+
+    Parameters
+    ----------
+    paths
+        Level folders (searched recursively) or files.
+    methods
+        ``"auto"`` (optimal and rrt, plus qcon with ``model``), or names such as
+        ``"optimal,rrt"`` or ``["optimal", "qcon"]``.
+    model
+        A trained QCON ``model.npz`` or training folder, for ``qcon``.
+    runs
+        RRT runs (seeds ``0..N-1``) and QCON replays per level.
+    rrt_iterations
+        Samples per RRT run (default: batch's own budget,
+        :data:`stealthsim.batch.BATCH_RRT_ITERATIONS`).
+    workers, scheduler
+        Where the jobs run (:func:`stealthsim.batch.make_executor`): local processes, this
+        process (``workers=1``) or a Dask scheduler (``"local"`` or an address).
+    cache
+        The job result cache folder, ``None`` to run everything and store nothing.
+    progress
+        Called with ``{"event": "warnings", "lines"}`` (the levels' design warnings, when
+        any), ``{"event": "start", "jobs", "executor"}`` before the jobs run, then
+        ``{"event": "job", "job", "cached"}`` as each finishes.
+
+    Returns
+    -------
+    BatchReport
+        Every level's summary and verdicts (``.exit_code``, ``.failures``, ``.to_dict()``). When
+        any file is invalid nothing runs and the report holds only ``.problems`` (``exit_code``
+        2).
+    """
+    from stealthsim.batch import (
+        BatchReport,
+        ResultCache,
+        load_levels,
+        make_executor,
+        plan_jobs,
+        run_batch,
+    )
+
+    chosen, options, blob = batch_methods(methods, model, runs, rrt_iterations)
+    specs, problems, labels = load_levels(paths)
+    notify = progress or (lambda message: None)
+    warnings = [line for spec in specs for line in spec.warnings]
+    if warnings:
+        notify({"event": "warnings", "lines": warnings})
+    if problems:
+        return BatchReport(methods=chosen, options=options, problems=problems, labels=labels)
+    with make_executor(workers, scheduler) as executor:
+        jobs = len(plan_jobs(specs, chosen, options, blob))
+        notify({"event": "start", "jobs": jobs, "executor": executor.description})
+        report = run_batch(
+            specs,
+            chosen,
+            options,
+            executor,
+            cache=None if cache is None else ResultCache(Path(cache)),
+            model=blob,
+            progress=lambda job, cached: notify({"event": "job", "job": job, "cached": cached}),
+        )
+    report.labels = labels
+    return report

@@ -1,0 +1,380 @@
+"""Methods side by side on one level: what ``stealthsim compare`` computes and writes.
+
+:func:`compare` runs each method through :mod:`stealthsim.methods` (training QCON first when no
+model is given, through the model cache of :mod:`stealthsim.api.training`) and returns a
+:class:`Comparison`: per-method summaries, the trajectories, and :meth:`Comparison.save`, which
+writes ``compare.json``, ``METHOD/trajectories.json`` and (optionally) the pictures, exactly as
+the command does.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+from stealthsim.api.levels import level_paths, load_world
+from stealthsim.errors import StealthsimError
+from stealthsim.trajectory import Trajectory
+
+__all__ = ["RRT_STEPS_NOTE", "Comparison", "compare", "method_entry"]
+
+Progress = Callable[[dict[str, Any]], None]
+
+#: What an RRT's ``steps`` is: said next to the number in compare's table and JSON.
+RRT_STEPS_NOTE = (
+    "arrival time: the RRT samples time up to the horizon, so a path may creep or wait long "
+    "before it arrives; path_length is the walk in cells and waits the steps it stands still"
+)
+
+
+@dataclass
+class Comparison:
+    """What :func:`compare` found: one entry per method, in the order asked.
+
+    Attributes
+    ----------
+    world
+        The compared level.
+    file
+        The level file compared (``None`` when a ``World`` was given).
+    search
+        The exact search's facts: ``solvable``, ``optimal_steps``, ``explored_steps``.
+    methods
+        Per method, the entry ``compare.json`` holds: ``runs``, ``successes``,
+        ``success_rate``, metric means (``mean_<metric>_all`` and ``mean_<metric>_success``),
+        ``trajectories`` (every run with its metrics), ``seconds`` and the method's own facts.
+    """
+
+    world: Any
+    file: str | None
+    search: dict[str, Any]
+    methods: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    @property
+    def summary(self) -> dict[str, dict[str, Any]]:
+        """Per method, its entry without the trajectories (success, means, timings, facts)."""
+        return {
+            m: {k: v for k, v in e.items() if k != "trajectories"} for m, e in self.methods.items()
+        }
+
+    @property
+    def trajectories(self) -> dict[str, list[Trajectory]]:
+        """Per method, its runs as :class:`~stealthsim.trajectory.Trajectory` objects."""
+        return {m: [_trajectory(r) for r in e["trajectories"]] for m, e in self.methods.items()}
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``compare.json`` document (without ``plots``, which :meth:`save` adds)."""
+        return {
+            "level": self.world.name,
+            "file": self.file,
+            "solvable": self.search["solvable"],
+            "optimal_steps": self.search["optimal_steps"],
+            "methods": self.methods,
+        }
+
+    def save(self, out_dir: str | os.PathLike[str], *, pictures: bool = True) -> dict[str, Any]:
+        """Write what ``stealthsim compare --out DIR`` writes, into ``out_dir``.
+
+        Parameters
+        ----------
+        out_dir
+            The folder: ``METHOD/trajectories.json`` per method, ``compare.json`` and, with
+            ``pictures``, ``compare.png`` and one ``compare-METHOD.png`` per method.
+        pictures
+            Draw the pictures (matplotlib; slower). Their file names go under ``plots``.
+
+        Returns
+        -------
+        dict
+            The ``compare.json`` document written.
+        """
+        from stealthsim.io import write_json
+        from stealthsim.trajectory import save_trajectories
+
+        out = Path(out_dir)
+        for name, entry in self.methods.items():  # each method's runs, for render, stats, report
+            save_trajectories(
+                out / name / "trajectories.json", [_trajectory(r) for r in entry["trajectories"]]
+            )
+        document = self.to_dict()
+        if pictures:
+            document["plots"] = _plot(self.world, self.trajectories, out)
+        write_json(out / "compare.json", document)
+        return document
+
+
+def _trajectory(record: Mapping[str, Any]) -> Trajectory:
+    return Trajectory.from_dict({k: v for k, v in record.items() if k != "metrics"})
+
+
+def method_entry(world: Any, trajectories: Sequence[Trajectory]) -> dict[str, Any]:
+    """``runs``, ``success_rate``, metric means and every trajectory with its own metrics.
+
+    Parameters
+    ----------
+    world
+        The level the runs are on.
+    trajectories
+        One method's runs.
+
+    Returns
+    -------
+    dict
+        The means come from :func:`stealthsim.metrics.summarize_runs` twice, named by what they
+        average: ``mean_<metric>_all`` over every run and ``mean_<metric>_success`` over the
+        successful ones (steps to goal means something only there). Runs without actions (RRT
+        paths) also count their straight ``segments``, the paper's "it chose only three
+        actions".
+    """
+    from stealthsim.metrics import METRIC_KEYS, summarize, summarize_runs
+
+    rows, metrics, successes = [], [], []
+    for trajectory in trajectories:
+        summary = summarize(trajectory, world)
+        if trajectory.actions is None:
+            summary["segments"] = max(len(trajectory.points) - 1, 0)
+        record = trajectory.to_dict()
+        record["metrics"] = summary
+        rows.append(record)
+        metrics.append(summary)
+        successes.append(bool(trajectory.success))
+    keys = [*METRIC_KEYS, *(["segments"] if any("segments" in m for m in metrics) else [])]
+    every = summarize_runs(successes, metrics, "all", keys=keys)
+    ok = summarize_runs(successes, metrics, "success", keys=keys)
+    entry: dict[str, Any] = {
+        "runs": every["runs"],
+        "successes": every["successes"],
+        "success_rate": every["success_rate"] if rows else 0.0,
+    }
+    entry.update({k: v for k, v in every.items() if k.startswith("mean_")})
+    entry.update({k: v for k, v in ok.items() if k.startswith("mean_")})
+    entry["trajectories"] = rows
+    return entry
+
+
+@dataclass
+class _Ask:
+    """Everything :func:`compare` was asked, for the per-method steps below."""
+
+    world: Any
+    file: Path | None
+    runs: int
+    seed: int
+    model: Path | None
+    train: list[Any] | None
+    seeds: int | None
+    preset: str | None
+    epochs: int | None
+    rrt: dict[str, Any]
+    out: Path | None
+    cache: Path | None
+    progress: Progress
+    search: Any = None
+    """The exact search's result, once it ran (it always runs: its facts head the result)."""
+
+
+def _timed(fn: Callable[..., Any], *args: Any) -> tuple[Any, float]:
+    t0 = time.perf_counter()
+    return fn(*args), time.perf_counter() - t0
+
+
+def _run_optimal(ask: _Ask, registry: Any) -> dict[str, Any]:
+    ask.search, seconds = _timed(registry.solve, "optimal", ask.world)
+    return {**method_entry(ask.world, ask.search.trajectories), "seconds": seconds}
+
+
+def _run_rrt(ask: _Ask, registry: Any) -> dict[str, Any]:
+    options = registry.RrtOptions(runs=ask.runs, seed=ask.seed, **ask.rrt)
+    options.validate()
+    found, seconds = _timed(registry.solve, "rrt", ask.world, options)
+    entry = method_entry(ask.world, found.trajectories)
+    entry["seconds"] = seconds
+    entry["seeds"] = found.facts["seeds"]
+    entry["config"] = asdict(options.config())
+    return entry
+
+
+def _run_qcon(ask: _Ask, registry: Any) -> dict[str, Any]:
+    """Replay the QCON agent (training it first, over seeds, when no model is given).
+
+    The entry holds every seed's runs (``seed`` in each trajectory) and ``success``, the success
+    over seeds and entry phases with its interval and over the phases where the start is safe.
+    """
+    from stealthsim.agent.seeds import load_models
+    from stealthsim.api.training import train, train_cached
+    from stealthsim.intervals import success_summary
+
+    t0 = time.perf_counter()
+    if ask.model is not None:
+        source_path = ask.model
+        source: dict[str, Any] = {"model": str(ask.model)}
+    else:
+        if ask.out is None:
+            raise StealthsimError("training QCON needs out=DIR: its models go to DIR/agent")
+        source_path = ask.out / "agent"
+        levels = ask.train if ask.train else [ask.file or ask.world]
+        paths = level_paths(levels) if ask.train or ask.file else levels
+        options = {"seed": ask.seed, "seeds": ask.seeds, "preset": ask.preset, "epochs": ask.epochs}
+        if all(isinstance(p, Path) for p in paths):
+            cached = train_cached(
+                paths, source_path, cache=ask.cache, progress=ask.progress, **options
+            )
+        else:  # a World object: nothing to key a cache entry by
+            train(paths, source_path, progress=ask.progress, **options)
+            cached = False
+        source = {"model": str(source_path), "trained_on": [str(p) for p in paths]}
+        if cached:
+            source["cached"] = True
+    models = load_models(source_path)
+    options = registry.QconOptions(models=tuple(m for _, m in models), runs=ask.runs)
+    replays = registry.solve("qcon", ask.world, options)
+    entry = method_entry(ask.world, replays.trajectories)
+    entry["success"] = success_summary(replays.facts["outcomes"], replays.facts["entry_safe"])
+    entry["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
+    entry.update(source)
+    entry["seconds"] = time.perf_counter() - t0
+    return entry
+
+
+#: How compare runs each method of the registry and what it adds to the method's entry (with
+#: ``seconds``, the method's own time: the search, the RRT runs, QCON's training and replays).
+_RUNNERS: dict[str, Callable[[_Ask, Any], dict[str, Any]]] = {
+    "optimal": _run_optimal,
+    "rrt": _run_rrt,
+    "qcon": _run_qcon,
+}
+#: Notes a method's entry carries on what its figures mean (said in the table too).
+_STEPS_ARE = {"rrt": RRT_STEPS_NOTE}
+
+
+def compare(
+    world: Any,
+    methods: Sequence[str] = ("optimal", "rrt"),
+    *,
+    runs: int = 10,
+    seed: int = 0,
+    model: str | os.PathLike[str] | None = None,
+    train: Sequence[Any] | None = None,
+    seeds: int | None = None,
+    preset: str | None = None,
+    epochs: int | None = None,
+    rrt: Mapping[str, Any] | None = None,
+    out: str | os.PathLike[str] | None = None,
+    cache: str | os.PathLike[str] | None = None,
+    progress: Progress | None = None,
+) -> Comparison:
+    """Run ``methods`` on one level: success rates, path statistics and every run.
+
+    Parameters
+    ----------
+    world
+        A level file (YAML, Tiled, or a compiled ``.npz``) or a :class:`~stealthsim.world.
+        World`.
+    methods
+        Names of :data:`stealthsim.methods.NAMES`, in the order of the result; the exact search
+        always runs (its facts head the result) but is an entry only when named.
+    runs
+        Runs per method: RRT seeds ``seed .. seed+runs-1``, QCON entry phases per model.
+    seed
+        The first RRT seed, and the first QCON training seed.
+    model
+        A trained ``model.npz`` or training folder for ``qcon`` to replay; without it, QCON is
+        trained first (on ``train``, default the compared level) into ``out/agent``.
+    train
+        Levels or folders to train QCON on.
+    seeds, preset, epochs
+        How QCON trains: seeds ``seed .. seed+K-1`` (default 2), preset (default ``player``),
+        epochs (default the preset's).
+    rrt
+        RRT options over the planner's defaults: ``iterations``, ``goal_bias``, ``max_speed``,
+        ``extend`` (:class:`~stealthsim.methods.RrtOptions`).
+    out
+        Where trained models go (``out/agent``); needed only when QCON trains.
+    cache
+        The trained-model cache folder (``None``: train every time, store nothing).
+    progress
+        Called with ``{"event": "method", "method", "level", "runs"}`` before each method runs,
+        and with the training's messages (:func:`stealthsim.api.training.train`) and
+        ``{"event": "cached", "entry"}`` when QCON's models come from the cache.
+
+    Returns
+    -------
+    Comparison
+        ``.summary[method]``, ``.trajectories[method]`` and ``.save(dir)``.
+
+    Raises
+    ------
+    StealthsimError
+        For contradicting options (``model`` with ``train``, ``seeds`` or ``preset``), an unknown
+        method, a bad RRT option or an unreadable level or model.
+    """
+    from stealthsim import methods as registry
+    from stealthsim.world.world import World
+
+    if model is not None and train:
+        raise StealthsimError("give either --model or --train, not both")
+    if model is not None and (seeds is not None or preset is not None):
+        raise StealthsimError("--seeds and --preset choose how to train: not with --model")
+    for name in methods:
+        registry.get_method(name)
+    file = None if isinstance(world, World) else Path(world)
+    ask = _Ask(
+        world=world if file is None else load_world(file),
+        file=file,
+        runs=runs,
+        seed=seed,
+        model=None if model is None else Path(model),
+        train=list(train) if train else None,
+        seeds=seeds,
+        preset=preset,
+        epochs=epochs,
+        rrt=dict(rrt or {}),
+        out=None if out is None else Path(out),
+        cache=None if cache is None else Path(cache),
+        progress=progress or (lambda message: None),
+    )
+    entries: dict[str, dict[str, Any]] = {}
+    for name in methods:
+        has_runs = "runs" in {f.name for f in fields(registry.get_method(name).options)}
+        ask.progress(
+            {
+                "event": "method",
+                "method": name,
+                "level": ask.world.name,
+                "runs": runs if has_runs else 1,
+            }
+        )
+        entries[name] = _RUNNERS[name](ask, registry)  # each says how long its method took
+    if ask.search is None:
+        _run_optimal(ask, registry)
+    for entry in entries.values():  # after every method's own facts, as compare.json has it
+        entry["seconds"] = round(entry.pop("seconds"), 4)
+    for name, note in _STEPS_ARE.items():
+        if name in entries:
+            entries[name]["steps_are"] = note
+    return Comparison(ask.world, None if file is None else str(file), ask.search.facts, entries)
+
+
+def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[str, str]:
+    """Save the paths of the methods, like the paper's Fig. 9; return the files by method.
+
+    One picture with one run of each (its median-length success, else its median-length
+    failure), ``compare.png`` under ``"all"``, and one per method with every run,
+    ``compare-<method>.png``; none when no method has a run.
+    """
+    from stealthsim import render
+
+    runs = {method: trajectories for method, trajectories in runs.items() if trajectories}
+    files: dict[str, str] = {}
+    if not runs:
+        return files
+    fig = render.render_comparison(world, runs)
+    files["all"] = render.save_figure(fig, out_dir / "compare.png").name
+    for method, trajectories in runs.items():
+        fig = render.render_method_runs(world, method, trajectories)
+        files[method] = render.save_figure(fig, out_dir / f"compare-{method}.png").name
+    return files

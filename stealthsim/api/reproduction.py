@@ -1,0 +1,160 @@
+"""The paper reproduction: train K seeds and judge them on level sets they never saw.
+
+What ``stealthsim reproduce`` runs, and the source of the tables of docs/reproduction.md: one
+run per preset, every figure from the files it writes (``DIR/reproduce.json``,
+``DIR/reproduce.md``, the seeds' training folders under ``DIR/agent``).
+"""
+
+from __future__ import annotations
+
+import glob
+import json
+import os
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from stealthsim.api.levels import load_worlds
+from stealthsim.errors import StealthsimError
+
+__all__ = ["eval_sets", "parse_overrides", "reproduce"]
+
+
+def eval_sets(specs: Sequence[str]) -> dict[str, list[Path]]:
+    """``NAME=PATH[,PATH...]`` level sets (globs allowed) as ``{name: [path, ...]}``.
+
+    Raises
+    ------
+    StealthsimError
+        For a malformed spec or a glob that matches nothing.
+    """
+    sets: dict[str, list[Path]] = {}
+    for spec in specs:
+        name, sep, paths = spec.partition("=")
+        if not sep or not name or not paths:
+            raise StealthsimError(f"--eval {spec!r}: expected NAME=PATH[,PATH...]")
+        found: list[Path] = []
+        for p in paths.split(","):
+            matches = sorted(glob.glob(p)) if any(c in p for c in "*?[") else [p]
+            if not matches:
+                raise StealthsimError(f"--eval {name}: no level matches {p}")
+            found += [Path(m) for m in matches]
+        sets[name] = found
+    return sets
+
+
+def parse_overrides(specs: Sequence[str]) -> dict[str, Any]:
+    """``FIELD=VALUE`` training options (JSON values, else the text itself)."""
+    overrides: dict[str, Any] = {}
+    for spec in specs:
+        key, sep, text = spec.partition("=")
+        if not sep or not key:
+            raise StealthsimError(f"--set {spec!r}: expected FIELD=VALUE")
+        try:
+            overrides[key] = json.loads(text)
+        except ValueError:
+            overrides[key] = text
+    return overrides
+
+
+def reproduce(
+    out: str | os.PathLike[str],
+    *,
+    train: Sequence[Any] = ("levels/train",),
+    sets: Mapping[str, Sequence[Any]] | None = None,
+    preset: str = "player",
+    seeds: int = 10,
+    seed: int = 0,
+    epochs: int | None = None,
+    runs: int = 10,
+    workers: int | None = None,
+    options: Mapping[str, Any] | None = None,
+    progress: Callable[[dict[str, Any]], None] | None = None,
+) -> dict[str, Any]:
+    """Train ``seeds`` seeds of ``preset`` and judge them on level sets they never saw.
+
+    Parameters
+    ----------
+    out
+        The folder: ``reproduce.json``, ``reproduce.md`` and the seeds' training folders
+        (``agent/``).
+    train
+        Training levels or folders.
+    sets
+        Level sets to judge on, ``{name: [level or folder, ...]}`` (default: ``paper`` =
+        ``levels/paper`` and ``heldout`` = ``levels/heldout/h*.yaml``); none may hold a training
+        level.
+    preset
+        ``"player"`` or ``"paper"``.
+    seeds, seed
+        Train seeds ``seed .. seed+seeds-1``.
+    epochs
+        Epochs (default: the preset's).
+    runs
+        Entry phases per level.
+    workers
+        Processes (default: the cores).
+    options
+        Training options over the preset's (e.g. ``{"patience": 16}``).
+    progress
+        Called with ``{"event": "start", "seeds", "preset", "levels", "workers"}`` before the
+        training.
+
+    Returns
+    -------
+    dict
+        The ``reproduce.json`` document: ``preset``, ``title``, ``training`` (agent-steps and
+        seconds) and ``sets`` (per set, per level success over seeds and entry phases);
+        ``out/reproduce.md`` holds its markdown table.
+    """
+    from stealthsim.agent.evaluate import evaluate_models, markdown_table
+    from stealthsim.agent.presets import preset_config
+    from stealthsim.agent.seeds import load_models, train_seeds
+    from stealthsim.batch import default_workers, make_executor
+    from stealthsim.io import write_json, write_text
+
+    out = Path(out)
+    if sets is None:
+        sets = eval_sets(["paper=levels/paper", "heldout=levels/heldout/h*.yaml"])
+    worlds = load_worlds(list(train))
+    judged = {name: load_worlds(list(levels)) for name, levels in sets.items()}
+    trained = {w.name for w in worlds}
+    for name, ws in judged.items():
+        overlap = sorted(trained & {w.name for w in ws})
+        if overlap:
+            raise StealthsimError(f"--eval {name} holds training levels: {', '.join(overlap)}")
+    overrides = dict(options or {})
+    configs = [
+        preset_config(preset, seed=s, epochs=epochs, **overrides) for s in range(seed, seed + seeds)
+    ]
+    for c in configs:
+        c.validate()
+    n = min(seeds, workers or default_workers())
+    if progress is not None:
+        progress(
+            {
+                "event": "start",
+                "seeds": seeds,
+                "preset": preset,
+                "levels": len(worlds),
+                "workers": n,
+            }
+        )
+    with make_executor(workers=n) as executor:
+        summary = train_seeds(worlds, configs, out / "agent", executor, runs=runs)
+    models = [m for _, m in load_models(out / "agent")]
+    result = evaluate_models(models, judged, runs=runs)
+    # the table holds only figures the same command reproduces exactly (no timings)
+    title = (
+        f"{preset} preset, {seeds} seeds"
+        + (f" from {seed}" if seed else "")
+        + f" x {runs} entry phases, trained on "
+        f"{len(worlds)} levels ({configs[0].epochs} epochs)"
+        + "".join(f", {k}={v}" for k, v in overrides.items())
+    )
+    table = markdown_table(result, title)
+    timing = {"agent_steps": summary["agent_steps"], "seconds": summary["seconds"]}
+    document = {"preset": preset, "title": title, "training": timing, "sets": result}
+    write_json(out / "reproduce.json", document)
+    write_text(out / "reproduce.md", table)
+    return document

@@ -1,0 +1,107 @@
+"""The exact space-time search on one level or many: what ``stealthsim solve`` computes."""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from stealthsim.api.levels import level_paths, load_world
+
+__all__ = ["solve", "solve_levels"]
+
+
+def solve(world: Any) -> Any:
+    """Is the level solvable, in how few steps, and by which path (the exact search).
+
+    Parameters
+    ----------
+    world
+        A :class:`~stealthsim.world.World`, or a level file or compiled ``.npz`` to load.
+
+    Returns
+    -------
+    SearchResult
+        ``solvable``, ``optimal_steps``, ``states``, ``actions`` and ``to_trajectory(level)``
+        (:class:`stealthsim.planners.search.SearchResult`); "no path" is ``solvable=False``,
+        not an exception.
+    """
+    from stealthsim.planners.search import plan_optimal
+    from stealthsim.world.world import World
+
+    return plan_optimal(world if isinstance(world, World) else load_world(world))
+
+
+def solve_levels(
+    levels: Sequence[str | os.PathLike[str]], out: str | os.PathLike[str] | None = None
+) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
+    """Solve every level of ``levels`` (files or folders): the JSON rows and the table rows.
+
+    Parameters
+    ----------
+    levels
+        Level files, compiled worlds or folders of levels.
+    out
+        Also write ``NAME.optimal.json`` and the safe-region mask ``NAME.safe.npz`` per level
+        here.
+
+    Returns
+    -------
+    rows, table
+        Per level, the JSON object (``level``, ``file``, ``solvable``, ``optimal_steps``,
+        ``horizon``, ``trajectory``; with ``out`` the ``safe_region`` file and
+        ``safe_cells_at_start``) and the table row (its action counts and the time in ms).
+    """
+    from stealthsim.constants import Action
+    from stealthsim.io import write_atomic
+    from stealthsim.planners.search import plan_optimal, safe_region
+
+    rows, table = [], []
+    for path in level_paths(levels):
+        world = load_world(path)
+        t0 = time.perf_counter()
+        result = plan_optimal(world)
+        seconds = time.perf_counter() - t0
+        trajectory = result.to_trajectory(world.name)
+        row: dict[str, Any] = {
+            "level": world.name,
+            "file": str(path),
+            "solvable": result.solvable,
+            "optimal_steps": result.optimal_steps,
+            "horizon": world.horizon,
+            "trajectory": trajectory.to_dict(),
+        }
+        if out is not None:
+            safe = safe_region(world)
+            trajectory.save(Path(out) / f"{world.name}.optimal.json")
+            safe_path = Path(out) / f"{world.name}.safe.npz"
+            write_atomic(safe_path, lambda fh, s=safe: _save_safe(fh, s))
+            row["safe_region"] = str(safe_path)
+            row["safe_cells_at_start"] = int(safe[0].sum())
+        rows.append(row)
+        actions = result.actions or []
+        counted = result.solvable
+        table.append(
+            {
+                "level": world.name,
+                "solvable": result.solvable,
+                "optimal_steps": result.optimal_steps,
+                # the same words as the metrics: a turn is on the spot, a wait stands still
+                "forward": actions.count(Action.FORWARD) if counted else None,
+                "turns": actions.count(Action.LEFT) + actions.count(Action.RIGHT)
+                if counted
+                else None,
+                "waits": actions.count(Action.STAY) if counted else None,
+                "horizon": world.horizon,
+                "ms": round(seconds * 1000, 1),
+            }
+        )
+    return rows, table
+
+
+def _save_safe(fh: Any, safe: Any) -> None:
+    import numpy as np
+
+    np.savez_compressed(fh, safe=safe)

@@ -1,0 +1,77 @@
+"""The command line stays thin: parse, one library call, print (issue 19).
+
+Read with ``ast`` (nothing is imported): no function of ``stealthsim/cli/`` has a body over
+:data:`MAX_BODY` lines, and no cli module compares a method's name (it asks
+:mod:`stealthsim.methods` instead). A function's body is counted from its first statement after
+the docstring to its last line: a command's typer signature is its option list (parsing), not
+work, and a long one is no reason to move logic out.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+from conftest import REPO
+
+from stealthsim.methods import NAMES
+
+CLI = REPO / "stealthsim" / "cli"
+MAX_BODY = 60
+
+
+def _body_lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
+    body = node.body[1:] if ast.get_docstring(node) is not None else node.body
+    if not body:
+        return 0
+    return body[-1].end_lineno - body[0].lineno + 1  # type: ignore[operator]
+
+
+def _long_functions(source: str, limit: int = MAX_BODY) -> list[tuple[str, int]]:
+    tree = ast.parse(source)
+    return [
+        (node.name, _body_lines(node))
+        for node in ast.walk(tree)
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and _body_lines(node) > limit
+    ]
+
+
+def _name_comparisons(source: str) -> list[int]:
+    """Lines comparing something with a method's name (``==``, ``!=``, ``in``, ``not in``)."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if not isinstance(node, ast.Compare):
+            continue
+        operands = [node.left, *node.comparators]
+        named = any(isinstance(o, ast.Constant) and o.value in NAMES for o in operands)
+        if named and any(isinstance(op, (ast.Eq, ast.NotEq, ast.In, ast.NotIn)) for op in node.ops):
+            found.append(node.lineno)
+    return found
+
+
+CLI_FILES = sorted(CLI.glob("*.py"))
+
+
+@pytest.mark.parametrize("path", CLI_FILES, ids=lambda p: p.name)
+def test_no_cli_function_is_over_60_lines(path: Path) -> None:
+    assert _long_functions(path.read_text(encoding="utf-8")) == []
+
+
+#: cli modules whose tables still name methods (the batch and sweep tables: their columns are
+#: to come from the registry, which declares them).
+NAMES_LEFT = {"batch.py"}
+
+
+@pytest.mark.parametrize("path", [p for p in CLI_FILES if p.name not in NAMES_LEFT], ids=str)
+def test_no_cli_module_compares_method_names(path: Path) -> None:
+    assert _name_comparisons(path.read_text(encoding="utf-8")) == []
+
+
+def test_the_checks_can_fail() -> None:
+    body = "\n".join(f"    x{i} = {i}" for i in range(61))
+    assert _long_functions(f'def f():\n    """Doc."""\n{body}\n') == [("f", 61)]
+    assert _long_functions(f"def f():\n{body[: body.rindex(chr(10))]}\n") == []
+    assert _name_comparisons('if method == "rrt":\n    pass\n') == [1]
+    assert _name_comparisons('if "qcon" in methods:\n    pass\n') == [1]
+    assert _name_comparisons('solve("optimal", world)\n') == []
