@@ -4,16 +4,14 @@ Run from the repository root with the venv's Python (about a minute and a half; 
 
     python scripts/gallery.py
 
-The pictures come from the real commands (``compare``, ``sweep``) and the render functions; they
-are written small (80 dpi PNG) so the gallery stays under about 3 MB.
+The pictures come from the library calls behind the commands (``stealthsim.compare``,
+``stealthsim.api.sweep``) and the render functions; they are written small (80 dpi PNG) so the
+gallery stays under about 3 MB.
 """
 
 from __future__ import annotations
 
-import json
 import shutil
-import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
@@ -22,15 +20,12 @@ OUT = ROOT / "docs" / "gallery"
 DPI = 80
 
 
-def _cli(*args: str) -> None:
-    exe = Path(sys.executable).parent / "stealthsim"
-    subprocess.run([str(exe), *args], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
-
-
 def main() -> None:
+    """Regenerate every picture of docs/gallery/."""
     import stealthsim
     from stealthsim import render
-    from stealthsim.trajectory import Trajectory
+    from stealthsim.api import sweep
+    from stealthsim.sweep import write_sweep
 
     OUT.mkdir(parents=True, exist_ok=True)
     for old in OUT.glob("*.png"):
@@ -48,15 +43,19 @@ def main() -> None:
 
     with tempfile.TemporaryDirectory(prefix="stealthsim-gallery-") as tmp:
         runs_dir = Path(tmp) / "fig9"
-        _cli("compare", "levels/paper/fig9.yaml", "--out", str(runs_dir), "--rrt",
-             "--seeds", "1", "--epochs", "20", "--runs", "6")  # fmt: skip
+        result = stealthsim.compare(
+            ROOT / "levels/paper/fig9.yaml",
+            ["optimal", "rrt", "qcon"],
+            runs=6,
+            seeds=1,
+            epochs=20,
+            out=runs_dir,
+            cache=ROOT / ".stealthsim-cache" / "models",
+        )
+        result.save(runs_dir)
         for png in sorted(runs_dir.glob("compare*.png")):
             shutil.copy(png, OUT / f"fig9-{png.name}")
-        doc = json.loads((runs_dir / "compare.json").read_text(encoding="utf-8"))
-        runs = {
-            m: [Trajectory.from_dict(r) for r in e["trajectories"]]
-            for m, e in doc["methods"].items()
-        }
+        runs = result.trajectories
         pooled = [tr for m in ("qcon", "rrt") for tr in runs.get(m, [])]
         save(render.render_heatmap(fig9, pooled), "fig9-heatmap.png")
         curve = next(runs_dir.rglob("learning_curve.png"), None)
@@ -73,9 +72,15 @@ def main() -> None:
             im.convert("RGB").save(OUT / "fig9-animation-frame.png", optimize=True)
 
         sweep_dir = Path(tmp) / "sweep"
-        _cli("sweep", "levels/paper/fig6.yaml", "--set", "guards[0].speed=0.5:1.5:3",
-             "--methods", "optimal,rrt", "--runs", "3", "--rrt-iterations", "3000",
-             "--out", str(sweep_dir), "--no-cache")  # fmt: skip
+        swept = sweep(
+            ROOT / "levels/paper/fig6.yaml",
+            ["guards[0].speed=0.5:1.5:3"],
+            "optimal,rrt",
+            runs=3,
+            rrt_iterations=3000,
+            cache=None,
+        )
+        write_sweep(swept, sweep_dir)
         plots = sorted((sweep_dir / "plots").glob("*.png"), key=lambda p: "success" not in p.name)
         for png in plots[:2]:
             shutil.copy(png, OUT / f"sweep-fig6-{png.name}")

@@ -12,6 +12,7 @@ docs/api.md shows them at work.
   same through the model cache that ``compare --train`` uses;
 * :func:`simulate` -- greedy replays of trained models on levels;
 * :func:`batch` -- every level of some folders, with its ``expect`` verdicts (a ``BatchReport``);
+  :func:`sweep` -- a level's variants over a grid of parameter values;
 * :func:`write_report` -- the self-contained HTML report of a level and its runs;
 * :func:`reproduce` -- the paper reproduction (train K seeds, judge on unseen level sets).
 
@@ -21,7 +22,7 @@ The library never prints or exits: progress arrives as plain dicts through each 
 
 from __future__ import annotations
 
-from stealthsim.api.batches import batch
+from stealthsim.api.batches import batch, sweep
 from stealthsim.api.comparison import Comparison, compare, method_entry
 from stealthsim.api.levels import load_world
 from stealthsim.api.reproduction import reproduce
@@ -40,6 +41,7 @@ __all__ = [
     "simulate",
     "solve",
     "solve_levels",
+    "sweep",
     "train",
     "train_cached",
     "write_report",

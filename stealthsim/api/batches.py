@@ -1,4 +1,4 @@
-"""Many levels at once: what ``stealthsim batch`` runs, as one call."""
+"""Many levels at once: what ``stealthsim batch`` and ``stealthsim sweep`` run, as one call each."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["batch", "batch_methods"]
+__all__ = ["batch", "batch_methods", "sweep"]
 
 
 def batch_methods(
@@ -117,3 +117,65 @@ def batch(
         )
     report.labels = labels
     return report
+
+
+def sweep(
+    level: str | os.PathLike[str],
+    sets: Sequence[str],
+    methods: str | Sequence[str] = "auto",
+    *,
+    model: str | os.PathLike[str] | None = None,
+    runs: int = 10,
+    rrt_iterations: int | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    cache: str | os.PathLike[str] | None = ".stealthsim-cache",
+    progress: Callable[[dict[str, Any]], None] | None = None,
+) -> Any:
+    """Run a level's variants over a grid of parameter values (``stealthsim sweep``).
+
+    Parameters
+    ----------
+    level
+        The level file to vary.
+    sets
+        ``PATH=VALUES`` specs, e.g. ``"guards[0].speed=0.5:1.5:3"`` or ``"horizon=100,200"``
+        (:func:`stealthsim.sweep.parse_set`); the grid is their product.
+    methods, model, runs, rrt_iterations, workers, scheduler, cache
+        As for :func:`batch`.
+    progress
+        Called with ``{"event": "planned", "points", "methods", "sets"}`` once the grid is
+        checked, then as :func:`batch` calls it.
+
+    Returns
+    -------
+    SweepResult
+        Every point's values and summary (:class:`stealthsim.sweep.SweepResult`);
+        :func:`stealthsim.sweep.write_sweep` writes ``sweep.csv``, ``sweep.json`` and the plots.
+    """
+    from stealthsim.batch import ResultCache, make_executor, plan_jobs
+    from stealthsim.level.loader import read_source
+    from stealthsim.sweep import parse_set, plan_sweep, run_sweep
+    from stealthsim.world import check_source
+
+    chosen, options, blob = batch_methods(methods, model, runs, rrt_iterations)
+    source = read_source(level)
+    check_source(source)  # the file itself first: its problems are the file's, not a --set's
+    specs = [parse_set(s) for s in sets]
+    points = plan_sweep(source, specs)
+    notify = progress or (lambda message: None)
+    notify({"event": "planned", "points": len(points), "methods": chosen, "sets": specs})
+    with make_executor(workers, scheduler) as executor:
+        jobs = len(plan_jobs([p.spec for p in points], chosen, options, blob))
+        notify({"event": "start", "jobs": jobs, "executor": executor.description})
+        return run_sweep(
+            source,
+            specs,
+            chosen,
+            options,
+            executor,
+            cache=None if cache is None else ResultCache(Path(cache)),
+            model=blob,
+            progress=lambda job, cached: notify({"event": "job", "job": job, "cached": cached}),
+            points=points,
+        )

@@ -139,41 +139,17 @@ class _JobsBar:
         if event == "warnings":  # check's design warnings: worth a look, never a failure
             for line in message["lines"]:
                 err.print(line, style="yellow", highlight=False, soft_wrap=True)
+        elif event == "planned":
+            err.print(
+                f"{message['points']} points x {', '.join(message['methods'])}: "
+                + " x ".join(f"{s.path} ({len(s.values)})" for s in message["sets"]),
+                highlight=False,
+            )
         elif event == "start":
             self.description = message["executor"]
             self.start(message["jobs"])
         elif event == "job":
             self.job(message["job"], message["cached"])
-
-
-def _run_with_progress(total: int, what: str, run: Any) -> Any:
-    """Call ``run(progress)`` under a rich progress bar of ``total`` jobs on stderr."""
-    with _JobsBar(what) as bar:
-        bar.start(total)
-        return run(bar.job)
-
-
-def _run_jobs(
-    what: str,
-    specs: list[Any],
-    chosen: tuple[str, ...],
-    options: MethodOptions,
-    blob: list[bytes] | None,
-    workers: int | None,
-    scheduler: str | None,
-    run: Any,
-) -> tuple[Any, str]:
-    """Call ``run(executor, progress)`` on a new executor, under a progress bar over the jobs.
-
-    The bar counts the jobs :func:`~stealthsim.batch.plan_jobs` plans for ``specs``; returns
-    what ``run`` returned and the executor's description.
-    """
-    from stealthsim.batch import make_executor, plan_jobs
-
-    with make_executor(workers, scheduler) as executor:
-        n_jobs = len(plan_jobs(specs, chosen, options, blob))
-        result = _run_with_progress(n_jobs, what, lambda progress: run(executor, progress))
-        return result, executor.description
 
 
 def _pct(v: float | None) -> str:
@@ -478,43 +454,25 @@ def sweep(
     as_json: bool = json_option(),
 ) -> None:
     """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots."""
-    from stealthsim.level.loader import read_source
-    from stealthsim.sweep import parse_set, plan_sweep, run_sweep, write_sweep
-    from stealthsim.world import check_source
+    from stealthsim.api import sweep as run_sweep
+    from stealthsim.sweep import write_sweep
 
     fmt = resolve_format(fmt, as_json)
-    chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
-    source = read_source(level)
-    check_source(source)  # the file itself first: its problems are the file's, not a --set's
-    specs = [parse_set(s) for s in sets]
-    points = plan_sweep(source, specs)
-    err.print(
-        f"{len(points)} points x {', '.join(chosen)}: "
-        + " x ".join(f"{s.path} ({len(s.values)})" for s in specs),
-        highlight=False,
-    )
-    result, description = _run_jobs(
-        "sweep",
-        [p.spec for p in points],
-        chosen,
-        options,
-        blob,
-        workers,
-        scheduler,
-        lambda executor, progress: run_sweep(
-            source,
-            specs,
-            chosen,
-            options,
-            executor,
-            cache=_cache(no_cache, cache_dir),
-            model=blob,
-            progress=progress,
-            points=points,
-        ),
-    )
+    with _JobsBar("sweep") as bar:
+        result = run_sweep(
+            level,
+            sets,
+            methods,
+            model=model,
+            runs=runs,
+            rrt_iterations=rrt_iterations,
+            workers=workers,
+            scheduler=scheduler,
+            cache=None if no_cache else cache_dir,
+            progress=bar,
+        )
     if result.report is not None:
-        err.print(_jobs_line(result.report.stats, description), highlight=False)
+        err.print(_jobs_line(result.report.stats, bar.description), highlight=False)
     written = write_sweep(result, out_dir)
     _print_sweep_table(result, fmt)
     err.print(f"wrote {len(written)} files to {out_dir}/ (sweep.csv, sweep.json, plots/)")
