@@ -125,3 +125,23 @@ def test_train_checks_a_resume_before_training(hall: Path, tmp_path: Path) -> No
     summaries = stealthsim.simulate(tmp_path / "run", [hall], tmp_path / "sim", runs=2)
     assert summaries[0]["runs"] == 2
     assert (Path(summaries[0]["folder"]) / "summary.json").is_file()
+
+
+def test_every_public_call_has_a_numpydoc_docstring() -> None:
+    import inspect
+
+    import stealthsim.api as api
+
+    modules = {getattr(api, n).__module__ for n in api.__all__} - {"stealthsim.report"}
+    checked = 0
+    for module in map(sys.modules.get, sorted(modules)):
+        for name in module.__all__:
+            fn = getattr(module, name)
+            if not inspect.isfunction(fn):
+                continue
+            doc = inspect.getdoc(fn) or ""
+            takes = [p for p in inspect.signature(fn).parameters if p not in ("self",)]
+            assert not takes or "Parameters\n----------" in doc, f"{module.__name__}.{name}"
+            assert "Returns\n-------" in doc, f"{module.__name__}.{name}"
+            checked += 1
+    assert checked >= 15

@@ -18,6 +18,21 @@ def batch_methods(
     """The methods, their options and the QCON models' bytes (one per training seed).
 
     A wrong model file or folder fails here, in one line, before anything runs.
+
+    Parameters
+    ----------
+    methods
+        ``"auto"`` or method names (:func:`stealthsim.batch.parse_methods`).
+    model
+        The trained model file or training folder, for the methods that replay one.
+    runs, rrt_iterations
+        Runs per method and level, samples per RRT run (``None``: batch's own budget).
+
+    Returns
+    -------
+    methods, options, models
+        The method names in report order, their :class:`~stealthsim.batch.MethodOptions`, and
+        every seed's model bytes (``None`` without a model).
     """
     from stealthsim.agent.seeds import load_models
     from stealthsim.batch import MethodOptions, parse_methods

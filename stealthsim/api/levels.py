@@ -42,14 +42,36 @@ def load_world(path: str | os.PathLike[str]) -> Any:
 
 
 def level_paths(paths: Sequence[str | os.PathLike[str]]) -> list[Path]:
-    """Level files and compiled worlds of ``paths``; folders are searched for level files."""
+    """Level files and compiled worlds of ``paths``; folders are searched for level files.
+
+    Parameters
+    ----------
+    paths
+        Level files, compiled worlds (``.npz``) or folders.
+
+    Returns
+    -------
+    list of Path
+        The files, folders expanded in name order.
+    """
     from stealthsim.level.files import find_level_files
 
     return find_level_files([Path(p) for p in paths])
 
 
 def load_worlds(levels: Sequence[Any]) -> list[Any]:
-    """Worlds of ``levels``: ``World`` objects as they are, paths loaded (folders searched)."""
+    """Worlds of ``levels``: ``World`` objects as they are, paths loaded (folders searched).
+
+    Parameters
+    ----------
+    levels
+        ``World`` objects, or level files and folders (not a mix of both).
+
+    Returns
+    -------
+    list of World
+        One per level file (or given world), in order.
+    """
     from stealthsim.errors import StealthsimError
     from stealthsim.world.world import World
 

@@ -23,6 +23,16 @@ __all__ = ["eval_sets", "parse_overrides", "reproduce"]
 def eval_sets(specs: Sequence[str]) -> dict[str, list[Path]]:
     """``NAME=PATH[,PATH...]`` level sets (globs allowed) as ``{name: [path, ...]}``.
 
+    Parameters
+    ----------
+    specs
+        The ``--eval`` values.
+
+    Returns
+    -------
+    dict
+        The paths of each set, globs expanded in name order.
+
     Raises
     ------
     StealthsimError
@@ -44,7 +54,18 @@ def eval_sets(specs: Sequence[str]) -> dict[str, list[Path]]:
 
 
 def parse_overrides(specs: Sequence[str]) -> dict[str, Any]:
-    """``FIELD=VALUE`` training options (JSON values, else the text itself)."""
+    """``FIELD=VALUE`` training options (JSON values, else the text itself).
+
+    Parameters
+    ----------
+    specs
+        The ``--set`` values, e.g. ``["patience=16"]``.
+
+    Returns
+    -------
+    dict
+        ``{field: value}``, for :func:`reproduce`'s ``options``.
+    """
     overrides: dict[str, Any] = {}
     for spec in specs:
         key, sep, text = spec.partition("=")

@@ -218,6 +218,18 @@ def cache_key(
     """The cache key of a training: levels' bytes, options, version and code (32 hex digits).
 
     The same seeds train the same models, so a cached model is the one this call would train.
+
+    Parameters
+    ----------
+    paths
+        The training level files, in training order.
+    seed, seeds, preset, epochs
+        The training options, as :func:`train` takes them (``None``: the default).
+
+    Returns
+    -------
+    str
+        The entry's folder name in the cache.
     """
     import stealthsim
     from stealthsim.batch.cache import code_fingerprint
@@ -260,8 +272,17 @@ def remove_leftovers(cache: Path) -> list[Path]:
     """Remove the ``.training-*`` folders of runs that died (their process is gone).
 
     A folder named ``.training-<pid>-*`` whose process still runs is another call training now
-    and is left alone; one without a readable pid (an older layout) is removed. Returns what was
-    removed.
+    and is left alone; one without a readable pid (an older layout) is removed.
+
+    Parameters
+    ----------
+    cache
+        The cache folder.
+
+    Returns
+    -------
+    list of Path
+        The folders removed.
     """
     removed = []
     if not cache.is_dir():
