@@ -111,7 +111,9 @@ def batch(
     )
 
     chosen, options, blob = batch_methods(methods, model, runs, rrt_iterations)
-    specs, problems, labels = load_levels(paths)
+    specs, problems, labels = load_levels(
+        [paths] if isinstance(paths, (str, os.PathLike)) else paths
+    )
     notify = progress or (lambda message: None)
     warnings = [line for spec in specs for line in spec.warnings]
     if warnings:

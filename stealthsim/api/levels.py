@@ -56,6 +56,8 @@ def level_paths(paths: Sequence[str | os.PathLike[str]]) -> list[Path]:
     """
     from stealthsim.level.files import find_level_files
 
+    if isinstance(paths, (str, os.PathLike)):  # one path, not its characters
+        paths = [paths]
     return find_level_files([Path(p) for p in paths])
 
 
@@ -75,6 +77,8 @@ def load_worlds(levels: Sequence[Any]) -> list[Any]:
     from stealthsim.errors import StealthsimError
     from stealthsim.world.world import World
 
+    if isinstance(levels, (str, os.PathLike, World)):  # one level, not a sequence of them
+        levels = [levels]
     if all(isinstance(lv, World) for lv in levels):
         return list(levels)
     if any(isinstance(lv, World) for lv in levels):
