@@ -56,6 +56,10 @@ def __getattr__(name: str) -> Any:
         import stealthsim.batch
 
         return stealthsim.batch
+    if name == "api":
+        import stealthsim.api
+
+        return stealthsim.api
     raise AttributeError(f"module 'stealthsim' has no attribute {name!r}")
 
 
