@@ -145,3 +145,19 @@ def test_every_public_call_has_a_numpydoc_docstring() -> None:
             assert "Returns\n-------" in doc, f"{module.__name__}.{name}"
             checked += 1
     assert checked >= 15
+
+
+def test_load_world_reads_every_level_format(tmp_path: Path) -> None:
+    from conftest import LEVELS
+
+    fig6 = stealthsim.load_world(FIG6)
+    fig6.save(tmp_path / "fig6.npz")
+    assert stealthsim.load_world(tmp_path / "fig6.npz").name == "fig6"
+    assert stealthsim.load_world(LEVELS / "tiled" / "vault.tmj").name == "vault"
+    assert stealthsim.load_world(str(LEVELS / "tiled" / "yard.tmx")).name == "yard"
+    with pytest.raises(stealthsim.LevelError):
+        stealthsim.load_world(LEVELS / "tiled" / "walls.tsx")
+    assert (
+        stealthsim.solve(tmp_path / "fig6.npz").optimal_steps
+        == stealthsim.solve(fig6).optimal_steps
+    )
