@@ -13,7 +13,8 @@ docs/api.md shows them at work.
 * :func:`simulate` -- greedy replays of trained models on levels;
 * :func:`batch` -- every level of some folders, with its ``expect`` verdicts (a ``BatchReport``);
   :func:`sweep` -- a level's variants over a grid of parameter values;
-* :func:`write_report` -- the self-contained HTML report of a level and its runs;
+* :func:`write_report` -- the self-contained HTML report of a level and its runs
+  (:func:`report_level`: with the planners' paths, as ``stealthsim report`` writes it);
 * :func:`reproduce` -- the paper reproduction (train K seeds, judge on unseen level sets).
 
 The library never prints or exits: progress arrives as plain dicts through each call's
@@ -25,6 +26,7 @@ from __future__ import annotations
 from stealthsim.api.batches import batch, sweep
 from stealthsim.api.comparison import Comparison, compare, method_entry
 from stealthsim.api.levels import load_world
+from stealthsim.api.reporting import report_level
 from stealthsim.api.reproduction import reproduce
 from stealthsim.api.search import solve, solve_levels
 from stealthsim.api.simulation import simulate
@@ -37,6 +39,7 @@ __all__ = [
     "compare",
     "load_world",
     "method_entry",
+    "report_level",
     "reproduce",
     "simulate",
     "solve",

@@ -288,7 +288,7 @@ def report(
     ),
 ) -> None:
     """Write a self-contained HTML report: level, paths and metrics per method, heatmap, film."""
-    from stealthsim.report import write_report
+    from stealthsim.api.reporting import report_level
 
     if rrt_runs < 0:
         raise StealthsimError(f"--rrt-runs must be >= 0, got {rrt_runs}")
@@ -297,43 +297,47 @@ def report(
     notes = []
     if paths:
         notes.append(f"{len(paths)} path(s) from {', '.join(str(p) for p in trajectory or [])}.")
-    if planners:
-        found, note = _plan(world, rrt_runs)
-        paths = found + paths
-        notes.extend(note)
-    bar = _Progress("animating", min_total=50)
+    show = _ReportProgress()
     try:
-        page = write_report(
+        page, n_paths = report_level(
             world,
             out_dir,
             paths,
+            planners=planners,
+            rrt_runs=rrt_runs,
             notes=notes,
             animation=animation,
-            progress=lambda stage, d, n: bar(d, n) if stage == "animation" else None,
+            progress=show,
         )
     finally:
-        bar.close()
-    err.print(f"wrote {page} ({page.stat().st_size / 1e6:.1f} MB, {len(paths)} paths)")
+        show.close()
+    err.print(f"wrote {page} ({page.stat().st_size / 1e6:.1f} MB, {n_paths} paths)")
 
 
-def _plan(world: Any, rrt_runs: int) -> tuple[list[Any], list[str]]:
-    """The exact search's optimal path and ``rrt_runs`` RRT paths, with a note on each."""
-    from stealthsim import methods
+class _ReportProgress:
+    """The report's progress: a status while a method runs, a bar while the film is drawn."""
 
-    found: list[Any] = []
-    notes: list[str] = []
-    with err.status("exact search..."):
-        result = methods.solve("optimal", world)
-    if result.facts["solvable"]:
-        found.extend(result.trajectories)
-        steps = result.facts["optimal_steps"]
-        notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
-    else:
-        notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
-    if rrt_runs > 0:
-        with err.status(f"RRT x {rrt_runs}..."):
-            runs = methods.run("rrt", world, methods.RrtOptions(runs=rrt_runs, seed=0))
-        wins = sum(r.success for r in runs)
-        found.extend(runs)
-        notes.append(f"RRT: {wins} of {rrt_runs} runs (seeds 0..{rrt_runs - 1}) reached the goal.")
-    return found, notes
+    def __init__(self) -> None:
+        self.status: Any = None
+        self.bar = _Progress("animating", min_total=50)
+
+    def __call__(self, message: dict[str, Any]) -> None:
+        if message["event"] == "method":
+            self._status(f"{message['method']} x {message['runs']}...")
+        elif message["event"] == "render":
+            self._status(None)
+            if message["stage"] == "animation":
+                self.bar(message["done"], message["total"])
+
+    def _status(self, text: str | None) -> None:
+        if self.status is not None:
+            self.status.stop()
+            self.status = None
+        if text is not None:
+            self.status = err.status(text)
+            self.status.start()
+
+    def close(self) -> None:
+        """Stop whatever shows."""
+        self._status(None)
+        self.bar.close()
