@@ -352,6 +352,9 @@ def train_cached(
                 scratch.rename(entry)  # atomic: a cache entry is whole or absent
             except OSError:  # another call stored the same entry first
                 pass
+            if not entry.is_dir():  # not stored (the cache refused it): the models are here
+                shutil.copytree(scratch, out, dirs_exist_ok=True)
+                return False
         finally:
             shutil.rmtree(scratch, ignore_errors=True)
     shutil.copytree(entry, out, dirs_exist_ok=True)
