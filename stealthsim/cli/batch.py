@@ -6,7 +6,6 @@ processes or a Dask cluster) with a progress bar over the jobs on stderr, and pr
 
 from __future__ import annotations
 
-import hashlib
 import json
 import sys
 from pathlib import Path
@@ -80,24 +79,9 @@ def _prepare(
     methods: str, model: Path | None, runs: int, rrt_iterations: int | None
 ) -> tuple[tuple[str, ...], MethodOptions, list[bytes] | None]:
     """The methods, their options and the QCON models' bytes (one per training seed)."""
-    from stealthsim.batch import MethodOptions, parse_methods
+    from stealthsim.api.batches import batch_methods
 
-    chosen = parse_methods(methods, has_model=model is not None)
-    blobs = None
-    sha = ""
-    if "qcon" in chosen and model is not None:
-        from stealthsim.agent.seeds import load_models
-
-        # a wrong file or folder fails here, in one line, before anything runs
-        blobs = [path.read_bytes() for path, _ in load_models(model)]
-        if len(blobs) == 1:
-            sha = hashlib.sha256(blobs[0]).hexdigest()
-        else:  # a training folder: the hash of its models' hashes, in seed order
-            sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
-    budget = {} if rrt_iterations is None else {"rrt_iterations": rrt_iterations}
-    options = MethodOptions(runs=runs, model_sha256=sha, **budget)
-    options.validate()
-    return chosen, options, blobs
+    return batch_methods(methods, model, runs, rrt_iterations)
 
 
 def _cache(no_cache: bool, cache_dir: Path) -> Any:
@@ -106,56 +90,66 @@ def _cache(no_cache: bool, cache_dir: Path) -> Any:
     return None if no_cache else ResultCache(cache_dir)
 
 
-def _run_with_progress(total: int, what: str, run: Any) -> Any:
-    """Call ``run(progress)`` under a rich progress bar of ``total`` jobs on stderr."""
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
+class _JobsBar:
+    """A rich progress bar over a batch's jobs on stderr, fed by the library's messages."""
 
-    columns = (
-        TextColumn("[bold]{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("jobs"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        TextColumn("{task.fields[last]}", style="dim"),
-    )
-    with Progress(*columns, console=err, transient=False) as bar:
-        task = bar.add_task(what, total=total, last="")
+    def __init__(self, what: str) -> None:
+        self.what = what
+        self.bar: Any = None
+        self.task: Any = None
+        self.description = ""
 
-        def progress(job: Job, cached: bool) -> None:
-            bar.update(task, advance=1, last=job.describe() + (" (cached)" if cached else ""))
+    def __enter__(self) -> _JobsBar:
+        return self
 
-        return run(progress)
+    def __exit__(self, *exc: object) -> None:
+        if self.bar is not None:
+            self.bar.stop()
 
+    def start(self, total: int) -> None:
+        """Show the bar, of ``total`` jobs."""
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
 
-def _run_jobs(
-    what: str,
-    specs: list[Any],
-    chosen: tuple[str, ...],
-    options: MethodOptions,
-    blob: list[bytes] | None,
-    workers: int | None,
-    scheduler: str | None,
-    run: Any,
-) -> tuple[Any, str]:
-    """Call ``run(executor, progress)`` on a new executor, under a progress bar over the jobs.
+        columns = (
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("jobs"),
+            TimeElapsedColumn(),
+            TimeRemainingColumn(),
+            TextColumn("{task.fields[last]}", style="dim"),
+        )
+        self.bar = Progress(*columns, console=err, transient=False)
+        self.bar.start()
+        self.task = self.bar.add_task(self.what, total=total, last="")
 
-    The bar counts the jobs :func:`~stealthsim.batch.plan_jobs` plans for ``specs``; returns
-    what ``run`` returned and the executor's description.
-    """
-    from stealthsim.batch import make_executor, plan_jobs
+    def job(self, job: Job, cached: bool) -> None:
+        """One job finished."""
+        self.bar.update(self.task, advance=1, last=job.describe() + (" (cached)" if cached else ""))
 
-    with make_executor(workers, scheduler) as executor:
-        n_jobs = len(plan_jobs(specs, chosen, options, blob))
-        result = _run_with_progress(n_jobs, what, lambda progress: run(executor, progress))
-        return result, executor.description
+    def __call__(self, message: dict[str, Any]) -> None:
+        event = message["event"]
+        if event == "warnings":  # check's design warnings: worth a look, never a failure
+            for line in message["lines"]:
+                err.print(line, style="yellow", highlight=False, soft_wrap=True)
+        elif event == "planned":
+            err.print(
+                f"{message['points']} points x {', '.join(message['methods'])}: "
+                + " x ".join(f"{s.path} ({len(s.values)})" for s in message["sets"]),
+                highlight=False,
+            )
+        elif event == "start":
+            self.description = message["executor"]
+            self.start(message["jobs"])
+        elif event == "job":
+            self.job(message["job"], message["cached"])
 
 
 def _pct(v: float | None) -> str:
@@ -231,52 +225,27 @@ def batch(
     happens), 1 when any fails, 2 for invalid input (every invalid file is reported as
     FILE:LINE: message and nothing runs).
     """
-    from stealthsim.batch import BatchReport, load_levels, run_batch, write_junit
-    from stealthsim.io import refuse_inputs_as_outputs
+    from stealthsim.api import batch as run_batch
+    from stealthsim.batch import write_junit
 
     fmt = resolve_format(fmt, as_json)
     old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt.value)
-    chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
-    specs, problems, labels = load_levels(folders)
-    refuse_inputs_as_outputs(  # before anything is written, even the report of invalid files
-        [("--junit", junit), ("-o", output)], [*labels, *filter(None, (model, baseline))]
-    )
-    for spec in specs:  # check's design warnings: worth a look, never a failure
-        for line in spec.warnings:
-            err.print(line, style="yellow", highlight=False, soft_wrap=True)
-    if problems:
-        bad = len({p.path for p in problems})
-        report = BatchReport(methods=chosen, options=options, problems=problems, labels=labels)
-        if junit:
-            write_junit(junit, report)
-        write_output(output, report.to_dict())
-        if fmt is Format.json:
-            emit([], [], fmt, document=report.to_dict())
-        err.print(
-            f"[red]{bad} of {len(labels)} level files invalid[/]; nothing was run:",
-            highlight=False,
+    with _JobsBar("batch") as bar:
+        report = run_batch(
+            folders,
+            methods,
+            model=model,
+            runs=runs,
+            rrt_iterations=rrt_iterations,
+            workers=workers,
+            scheduler=scheduler,
+            cache=None if no_cache else cache_dir,
+            progress=bar,
+            outputs=[("--junit", junit), ("-o", output)],
+            keep=[baseline] if baseline else [],
         )
-        raise LevelError(problems)
-
-    report, description = _run_jobs(
-        "batch",
-        specs,
-        chosen,
-        options,
-        blob,
-        workers,
-        scheduler,
-        lambda executor, progress: run_batch(
-            specs,
-            chosen,
-            options,
-            executor,
-            cache=_cache(no_cache, cache_dir),
-            model=blob,
-            progress=progress,
-        ),
-    )
-    report.labels = labels
+    if report.problems:
+        _refuse_invalid(report, junit, output, fmt)
     if old_doc is None or fmt is Format.table:  # with --baseline, csv/json/markdown: the comparison
         _print_batch_table(report, fmt)
     for v in report.failures:  # FILE:LINE: lines, for CI logs and problem matchers
@@ -289,7 +258,7 @@ def batch(
             highlight=False,
             soft_wrap=True,
         )
-    err.print(_jobs_line(report.stats, description), highlight=False)
+    err.print(_jobs_line(report.stats, bar.description), highlight=False)
     if out_dir:
         from stealthsim.batch import write_level_outputs
 
@@ -313,6 +282,23 @@ def batch(
         # SystemExit, not typer.Exit: it keeps its code however the app is invoked (click in
         # standalone_mode=False returns an Exit's code instead of exiting with it).
         raise SystemExit(report.exit_code)
+
+
+def _refuse_invalid(report: Any, junit: Path | None, output: Path | None, fmt: Format) -> None:
+    """Invalid level files: the reports say so, then every problem as FILE:LINE (exit 2)."""
+    from stealthsim.batch import write_junit
+
+    bad = len({p.path for p in report.problems})
+    if junit:
+        write_junit(junit, report)
+    write_output(output, report.to_dict())
+    if fmt is Format.json:
+        emit([], [], fmt, document=report.to_dict())
+    err.print(
+        f"[red]{bad} of {len(report.labels)} level files invalid[/]; nothing was run:",
+        highlight=False,
+    )
+    raise LevelError(report.problems)
 
 
 def _baseline_inputs(
@@ -470,43 +456,25 @@ def sweep(
     as_json: bool = json_option(),
 ) -> None:
     """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots."""
-    from stealthsim.level.loader import read_source
-    from stealthsim.sweep import parse_set, plan_sweep, run_sweep, write_sweep
-    from stealthsim.world import check_source
+    from stealthsim.api import sweep as run_sweep
+    from stealthsim.sweep import write_sweep
 
     fmt = resolve_format(fmt, as_json)
-    chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
-    source = read_source(level)
-    check_source(source)  # the file itself first: its problems are the file's, not a --set's
-    specs = [parse_set(s) for s in sets]
-    points = plan_sweep(source, specs)
-    err.print(
-        f"{len(points)} points x {', '.join(chosen)}: "
-        + " x ".join(f"{s.path} ({len(s.values)})" for s in specs),
-        highlight=False,
-    )
-    result, description = _run_jobs(
-        "sweep",
-        [p.spec for p in points],
-        chosen,
-        options,
-        blob,
-        workers,
-        scheduler,
-        lambda executor, progress: run_sweep(
-            source,
-            specs,
-            chosen,
-            options,
-            executor,
-            cache=_cache(no_cache, cache_dir),
-            model=blob,
-            progress=progress,
-            points=points,
-        ),
-    )
+    with _JobsBar("sweep") as bar:
+        result = run_sweep(
+            level,
+            sets,
+            methods,
+            model=model,
+            runs=runs,
+            rrt_iterations=rrt_iterations,
+            workers=workers,
+            scheduler=scheduler,
+            cache=None if no_cache else cache_dir,
+            progress=bar,
+        )
     if result.report is not None:
-        err.print(_jobs_line(result.report.stats, description), highlight=False)
+        err.print(_jobs_line(result.report.stats, bar.description), highlight=False)
     written = write_sweep(result, out_dir)
     _print_sweep_table(result, fmt)
     err.print(f"wrote {len(written)} files to {out_dir}/ (sweep.csv, sweep.json, plots/)")
