@@ -307,8 +307,11 @@ def train_seeds(
         if isinstance(executor, InProcessExecutor):
             channel = _Direct(progress)
         else:
-            manager = _manager()
-            channel = manager.Queue()
+            from stealthsim.batch.interrupts import deferred
+
+            with deferred():  # a manager interrupted while it starts prints a traceback
+                manager = _manager()
+                channel = manager.Queue()
             drain = threading.Thread(target=_drain, args=(channel, progress), daemon=True)
             drain.start()
     jobs = [
@@ -409,11 +412,9 @@ def _aggregate(
 
 def _manager() -> Any:
     """A multiprocessing manager (for a progress queue that worker processes can reach)."""
-    import multiprocessing
+    from stealthsim.batch.executors import worker_context
 
-    methods = multiprocessing.get_all_start_methods()
-    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    return ctx.Manager()
+    return worker_context().Manager()
 
 
 def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:

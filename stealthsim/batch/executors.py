@@ -16,6 +16,13 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol, TypeVar
 
 from stealthsim.batch.cache import ResultCache
+from stealthsim.batch.interrupts import (
+    deferred,
+    run_in_worker,
+    start_forkserver,
+    stop_workers,
+    worker_init,
+)
 from stealthsim.batch.jobs import Job, run_job_guarded
 from stealthsim.errors import StealthsimError
 
@@ -85,6 +92,21 @@ class InProcessExecutor(_ClosesOnExit):
         """Release nothing: the jobs ran in this process."""
 
 
+def worker_context() -> Any:
+    """The multiprocessing context of local workers: a quiet forkserver that preloaded stealthsim.
+
+    On platforms without a forkserver, ``spawn``.
+    """
+    import multiprocessing
+
+    methods = multiprocessing.get_all_start_methods()
+    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+    if ctx.get_start_method() == "forkserver":
+        ctx.set_forkserver_preload(list(_PRELOAD))
+        start_forkserver()
+    return ctx
+
+
 class ProcessExecutor(_ClosesOnExit):
     """Runs jobs in ``workers`` local processes (``concurrent.futures.ProcessPoolExecutor``).
 
@@ -102,22 +124,29 @@ class ProcessExecutor(_ClosesOnExit):
         """Yield ``(i, fn(items[i]))`` for every item, in completion order.
 
         Each call starts its own pool of at most ``workers`` processes and shuts it down when
-        the iteration ends (or stops early: pending jobs are cancelled).
+        the iteration ends. When it stops early (an interrupt, an error), pending jobs are
+        cancelled and the running ones interrupted: every worker is gone within
+        :data:`~stealthsim.batch.interrupts.STOP_GRACE` seconds (see
+        :mod:`stealthsim.batch.interrupts`).
         """
-        import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
         if not items:
             return
-        methods = multiprocessing.get_all_start_methods()
-        ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-        if ctx.get_start_method() == "forkserver":
-            ctx.set_forkserver_preload(list(_PRELOAD))
-        pool = ProcessPoolExecutor(max_workers=min(self.workers, len(items)), mp_context=ctx)
+        ctx = worker_context()
+        pool = ProcessPoolExecutor(
+            max_workers=min(self.workers, len(items)), mp_context=ctx, initializer=worker_init
+        )
         try:
-            futures = {pool.submit(fn, item): i for i, item in enumerate(items)}
+            with deferred():  # workers start here; an interrupt meanwhile comes right after
+                futures = {pool.submit(run_in_worker, fn, item): i for i, item in enumerate(items)}
             for future in as_completed(futures):
                 yield futures[future], future.result()
+        except BaseException:  # interrupted (or stopped early): stop every worker, boundedly
+            processes = list((getattr(pool, "_processes", None) or {}).values())
+            pool.shutdown(wait=False, cancel_futures=True)
+            stop_workers(processes)
+            raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
 

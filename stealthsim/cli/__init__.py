@@ -4,11 +4,19 @@
 becomes one line per problem on stderr and exit code 2, and so does a usage error (an unknown
 option, a missing argument, a flag value out of range), as one ``error:`` line. Any other
 exception is a bug and keeps its traceback (``--debug`` adds locals).
+
+Ctrl-C exits 130 and SIGTERM 143, both after the same clean-up (a training writes its checkpoint,
+every worker process stops) and with one line on stderr: ``interrupted``, or the command's own
+note (:func:`stealthsim.cli.app.note_interrupt`).
 """
 
 from __future__ import annotations
 
+import signal
 import sys
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 import typer
 
@@ -27,12 +35,47 @@ from stealthsim.cli import (  # noqa: F401 (registers the commands)
 from stealthsim.cli.app import app, state
 from stealthsim.errors import LevelError, StealthsimError
 
+_EXIT_CODE = {signal.SIGINT: 130, signal.SIGTERM: 143}
+
+
+@contextmanager
+def _interrupts(received: list[int]) -> Iterator[None]:
+    """SIGINT and SIGTERM raise KeyboardInterrupt (one clean-up for both), noted in ``received``."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def interrupt(signum: int, frame: object) -> None:
+        received.append(signum)
+        raise KeyboardInterrupt
+
+    old = {s: signal.signal(s, interrupt) for s in _EXIT_CODE}
+    try:
+        yield
+    finally:
+        for s, handler in old.items():
+            signal.signal(s, handler)
+
+
+def _interrupted(received: list[int]) -> None:
+    """One line on stderr, then exit 130 (Ctrl-C) or 143 (SIGTERM)."""
+    term = signal.SIGTERM in received
+    note = str(state.pop("interrupted", None) or "interrupted")
+    if term and note.startswith("interrupted"):
+        note = "terminated" + note[len("interrupted") :]
+    print(note, file=sys.stderr)
+    sys.exit(_EXIT_CODE[signal.SIGTERM] if term else _EXIT_CODE[signal.SIGINT])
+
 
 def main(argv: list[str] | None = None) -> None:
     """Run the CLI; user errors exit 2 with one line each."""
+    received: list[int] = []
+    state.pop("interrupted", None)
     try:
-        # not standalone: typer's usage errors come here, to be printed as one line too
-        code = app(args=argv, prog_name="stealthsim", standalone_mode=False)
+        # not standalone: typer's usage errors come here, to be printed as one line too; typer
+        # turns a KeyboardInterrupt into the code 130 (no command returns 130 itself)
+        with _interrupts(received):
+            code = app(args=argv, prog_name="stealthsim", standalone_mode=False)
     except typer.TyperException as exc:  # a bad flag value, unknown option, missing argument
         if type(exc).__name__ == "NoArgsIsHelpError":  # the help has been printed already
             sys.exit(2)
@@ -41,8 +84,7 @@ def main(argv: list[str] | None = None) -> None:
         print(f"error: {exc.format_message()}{hint}", file=sys.stderr)
         sys.exit(2)
     except typer.Abort:
-        print("interrupted", file=sys.stderr)
-        sys.exit(130)
+        _interrupted(received)
     except LevelError as exc:
         for problem in exc.problems:
             print(str(problem), file=sys.stderr)
@@ -52,8 +94,7 @@ def main(argv: list[str] | None = None) -> None:
             print(f"error: {line}", file=sys.stderr)
         sys.exit(2)
     except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        sys.exit(130)
+        _interrupted(received)
     except Exception:
         if state.get("debug"):
             from rich.console import Console
@@ -61,5 +102,7 @@ def main(argv: list[str] | None = None) -> None:
             Console(stderr=True).print_exception(show_locals=True)
             sys.exit(1)
         raise
+    if code == _EXIT_CODE[signal.SIGINT]:
+        _interrupted(received)
     if isinstance(code, int) and code:  # typer.Exit(code), returned when not standalone
         sys.exit(code)

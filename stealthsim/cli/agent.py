@@ -19,7 +19,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err, load_world
+from stealthsim.cli.app import app, err, load_world, note_interrupt
 from stealthsim.cli.options import (
     Column,
     Format,
@@ -232,18 +232,16 @@ def train_command(
     except KeyboardInterrupt:
         if n_seeds == 1:
             checkpoint = out / "checkpoint.npz"
-            err.print(
+            note_interrupt(
                 f"interrupted: checkpoint written to {checkpoint} "
-                f"(continue with --resume {checkpoint})",
-                soft_wrap=True,
+                f"(continue with --resume {checkpoint})"
             )
         else:
             example = out / seed_dir(configs[0].seed)
-            err.print(
+            note_interrupt(
                 f"interrupted: each started seed's last checkpoint is in {out}/seed-<s>/"
                 f"checkpoint.npz (continue one with --out {example} --resume "
-                f"{example / 'checkpoint.npz'})",
-                soft_wrap=True,
+                f"{example / 'checkpoint.npz'})"
             )
         raise
     seconds = time.perf_counter() - t0

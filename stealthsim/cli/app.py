@@ -46,7 +46,12 @@ def _root(
     state["debug"] = debug
 
 
-state: dict[str, bool] = {"debug": False}
+state: dict[str, Any] = {"debug": False}
+
+
+def note_interrupt(message: str) -> None:
+    """The one line printed instead of ``interrupted`` if the command is interrupted now."""
+    state["interrupted"] = message
 
 
 def print_table(table: Any) -> None:

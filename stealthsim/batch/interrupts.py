@@ -1,0 +1,147 @@
+"""Ctrl-C and SIGTERM while jobs run in local worker processes: every worker stops, boundedly.
+
+A Ctrl-C in a terminal reaches every process of the group (this one, the forkserver, the
+workers); ``kill PID`` reaches this process only. Either way the same happens:
+
+* worker processes never print a traceback for an interrupt at start-up: the forkserver ignores
+  Ctrl-C from its first instruction (:func:`start_forkserver`), and a worker only records an
+  interrupt until it runs a job (:func:`worker_init`);
+* a worker running a job gets one :class:`KeyboardInterrupt` (a training writes its checkpoint
+  then), further signals are ignored, and a job that had not started is refused;
+* this process forwards the interrupt to every worker and waits at most :data:`STOP_GRACE`
+  seconds before killing the ones left (:func:`stop_workers`), so it never hangs;
+* :func:`deferred` holds an interrupt back while a process is being started (a half-started
+  forkserver or manager prints tracebacks and can hang) and delivers it afterwards.
+
+The library installs no handler of its own in this process: SIGTERM becomes an interrupt only
+where the caller (the CLI) says so.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+__all__ = [
+    "STOP_GRACE",
+    "deferred",
+    "run_in_worker",
+    "start_forkserver",
+    "stop_workers",
+    "worker_init",
+]
+
+#: Seconds the workers get to finish an interrupted job (write a checkpoint) before being killed.
+STOP_GRACE = 15.0
+
+_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+# in a worker process: an interrupt has arrived / a job is running
+_stopping = False
+_in_job = False
+
+
+@contextmanager
+def deferred(deliver: bool = True) -> Iterator[None]:
+    """Hold SIGINT and SIGTERM back inside the block; deliver the first one after it.
+
+    Outside the main thread (where handlers cannot be set) this does nothing. With
+    ``deliver=False`` a signal that arrived is dropped (an interrupt is already being handled).
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    arrived: list[int] = []
+
+    def hold(signum: int, frame: Any) -> None:
+        arrived.append(signum)
+
+    old = {s: signal.signal(s, hold) for s in _SIGNALS}
+    try:
+        yield
+    finally:
+        for s, handler in old.items():
+            signal.signal(s, handler)
+        if arrived and deliver:
+            signal.raise_signal(arrived[0])
+
+
+def start_forkserver() -> None:
+    """Start multiprocessing's forkserver (if it is not running) with Ctrl-C ignored.
+
+    An ignored signal stays ignored across ``exec``, so the forkserver (and the resource tracker
+    it starts) import stealthsim without a traceback for a Ctrl-C; the forkserver ignores it
+    afterwards anyway. A Ctrl-C in the few milliseconds of the start itself is lost.
+    """
+    from multiprocessing import forkserver
+
+    if threading.current_thread() is not threading.main_thread():
+        forkserver.ensure_running()
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        forkserver.ensure_running()
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _on_signal(signum: int, frame: Any) -> None:
+    global _stopping
+    first = not _stopping
+    _stopping = True
+    if first and _in_job:
+        raise KeyboardInterrupt
+
+
+def worker_init() -> None:
+    """In a new worker process: an interrupt is recorded, and stops the job that is running."""
+    global _stopping
+    _stopping = False
+    for s in _SIGNALS:
+        signal.signal(s, _on_signal)
+
+
+def run_in_worker(fn: Callable[[Any], Any], item: Any) -> Any:
+    """``fn(item)`` in a worker, unless an interrupt has arrived (then KeyboardInterrupt)."""
+    global _in_job
+    if _stopping:
+        raise KeyboardInterrupt
+    _in_job = True
+    try:
+        return fn(item)
+    finally:
+        _in_job = False
+
+
+def stop_workers(processes: list[Any], grace: float = STOP_GRACE) -> None:
+    """Forward an interrupt to every live worker, wait up to ``grace`` s, kill the rest.
+
+    ``processes`` are ``multiprocessing.Process`` objects; a worker exits once its pool sends it
+    the end of work (the caller shuts the pool down without waiting first).
+    """
+    with deferred(deliver=False):  # a second Ctrl-C must not cut the clean-up short
+        deadline = time.monotonic() + grace
+        for _ in range(2):  # twice: a worker that was still starting may have missed the first
+            for p in processes:
+                _signal(p, signal.SIGINT)
+            for p in processes:
+                p.join(timeout=min(0.5, max(0.0, deadline - time.monotonic())))
+        for p in processes:
+            p.join(timeout=max(0.0, deadline - time.monotonic()))
+        for p in processes:
+            if p.is_alive():
+                p.kill()
+                p.join(timeout=5)
+
+
+def _signal(process: Any, signum: int) -> None:
+    if process.pid is None or not process.is_alive():
+        return
+    try:
+        os.kill(process.pid, signum)
+    except (ProcessLookupError, PermissionError):
+        pass

@@ -1,0 +1,125 @@
+"""Ctrl-C and SIGTERM on a real ``stealthsim train --seeds 2``: bounded exit, no process left.
+
+These start the console script as a subprocess in its own process group, as a shell would, and
+signal it the way a terminal (Ctrl-C: the whole group) or ``kill PID`` (SIGTERM: the main process
+only) does.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+psutil = pytest.importorskip("psutil")
+
+pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+
+TINY = """\
+version: 1
+name: tiny
+size: [8, 3]
+horizon: 40
+start: {at: [0.5, 1.5], heading: east}
+goal: {at: [7.5, 1.5], radius: 0.5}
+cameras:
+  - {at: [4.5, 2.5], range: 1, fov: 90, heading: 270}
+"""
+#: Seconds a signalled training may take to exit (workers get 15 s to write a checkpoint).
+EXIT_BOUND = 30
+
+
+def _start(tmp_path: Path, *extra: str) -> tuple[subprocess.Popen, Path, Path]:
+    level = tmp_path / "tiny.yaml"
+    level.write_text(TINY, encoding="utf-8")
+    out = tmp_path / "run"
+    log = tmp_path / "stderr.txt"
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[2])}
+    cmd = [sys.executable, "-c", "from stealthsim.cli import main; main()", "train", str(level)]
+    cmd += ["--seeds", "2", "--workers", "2", "--epochs", "100000", "--out", str(out), *extra]
+    with log.open("w") as err:
+        proc = subprocess.Popen(
+            cmd, stdout=subprocess.DEVNULL, stderr=err, env=env, start_new_session=True
+        )
+    return proc, out, log
+
+
+def _descendants(proc: subprocess.Popen) -> list:
+    try:
+        return psutil.Process(proc.pid).children(recursive=True)
+    except psutil.NoSuchProcess:
+        return []
+
+
+def _alive(processes: list) -> list:
+    alive = []
+    for p in processes:
+        try:
+            if p.is_running() and p.status() != psutil.STATUS_ZOMBIE:
+                alive.append(p)
+        except psutil.NoSuchProcess:
+            pass
+    return alive
+
+
+def _finish(proc: subprocess.Popen, children: list) -> tuple[int, float]:
+    t0 = time.monotonic()
+    try:
+        code = proc.wait(timeout=EXIT_BOUND)
+    except subprocess.TimeoutExpired:
+        code = None
+    seconds = time.monotonic() - t0
+    deadline = time.monotonic() + 5  # the forkserver and resource tracker see the main's exit
+    while _alive(children) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    left = _alive(children)
+    for p in left + ([psutil.Process(proc.pid)] if code is None else []):
+        p.kill()
+    assert code is not None, f"no exit within {EXIT_BOUND} s of the signal (a hang)"
+    assert not left, f"processes left behind: {[' '.join(p.cmdline())[:80] for p in left]}"
+    return code, seconds
+
+
+@pytest.mark.parametrize("delay", [1.0, 2.5])
+def test_ctrl_c_during_worker_start_up_exits_130_quietly(tmp_path: Path, delay: float) -> None:
+    proc, _, log = _start(tmp_path)
+    time.sleep(delay)
+    children = _descendants(proc)
+    os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does
+    code, _ = _finish(proc, children)
+    text = log.read_text()
+    assert code == 130, text
+    assert "Traceback" not in text and "Error" not in text, text
+    assert text.strip().splitlines()[-1].startswith("interrupted"), text
+
+
+def test_sigterm_stops_every_worker_writes_checkpoints_and_exits_143(tmp_path: Path, cli) -> None:
+    proc, out, log = _start(tmp_path, "--checkpoint-every", "5")
+    checkpoint = out / "seed-0" / "checkpoint.npz"
+    deadline = time.monotonic() + 120
+    while not checkpoint.exists() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    assert checkpoint.exists(), log.read_text()
+    children = _descendants(proc)
+    assert len(children) >= 3  # the forkserver, the resource tracker, the workers
+    proc.send_signal(signal.SIGTERM)  # `kill PID`: the main process only
+    code, _ = _finish(proc, children)
+    text = log.read_text()
+    assert code == 143, text
+    assert "Traceback" not in text, text
+    assert text.strip().splitlines()[-1].startswith("terminated: each started seed"), text
+
+    from stealthsim.agent import TrainState
+
+    state = TrainState.load(checkpoint)
+    assert state.epoch >= 5
+    level = tmp_path / "tiny.yaml"
+    more = str(state.epoch + 3)
+    r = cli("train", level, "--out", out / "seed-0", "--resume", checkpoint, "--epochs", more)
+    assert r.code == 0, r.stderr
+    assert TrainState.load(checkpoint).epoch == state.epoch + 3
