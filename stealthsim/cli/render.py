@@ -297,8 +297,9 @@ def report(
     notes = []
     if paths:
         notes.append(f"{len(paths)} path(s) from {', '.join(str(p) for p in trajectory or [])}.")
-    if planners:
-        found, note = _plan(world, rrt_runs)
+    if planners:  # only the methods the given files lack: runs are never counted twice
+        given = {p.method for p in paths}
+        found, note = _plan(world, rrt_runs, skip=given)
         paths = found + paths
         notes.extend(note)
     bar = _Progress("animating", min_total=50)
@@ -316,21 +317,27 @@ def report(
     err.print(f"wrote {page} ({page.stat().st_size / 1e6:.1f} MB, {len(paths)} paths)")
 
 
-def _plan(world: Any, rrt_runs: int) -> tuple[list[Any], list[str]]:
-    """The exact search's optimal path and ``rrt_runs`` RRT paths, with a note on each."""
+def _plan(world: Any, rrt_runs: int, skip: set[str] = frozenset()) -> tuple[list[Any], list[str]]:
+    """The exact search's optimal path and ``rrt_runs`` RRT paths, with a note on each.
+
+    Methods in ``skip`` (their runs came from ``--trajectory`` files) are not run again.
+    """
     from stealthsim import methods
 
     found: list[Any] = []
     notes: list[str] = []
-    with err.status("exact search..."):
-        result = methods.solve("optimal", world)
-    if result.facts["solvable"]:
-        found.extend(result.trajectories)
-        steps = result.facts["optimal_steps"]
-        notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
-    else:
-        notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
-    if rrt_runs > 0:
+    for name in sorted({"optimal", "rrt"} & set(skip)):
+        notes.append(f"{name}: the runs of the given files (not run again).")
+    if "optimal" not in skip:
+        with err.status("exact search..."):
+            result = methods.solve("optimal", world)
+        if result.facts["solvable"]:
+            found.extend(result.trajectories)
+            steps = result.facts["optimal_steps"]
+            notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
+        else:
+            notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
+    if rrt_runs > 0 and "rrt" not in skip:
         with err.status(f"RRT x {rrt_runs}..."):
             runs = methods.run("rrt", world, methods.RrtOptions(runs=rrt_runs, seed=0))
         wins = sum(r.success for r in runs)

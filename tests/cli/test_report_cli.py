@@ -35,3 +35,23 @@ def test_report_command_user_error_exits_2(tmp_path, cli):
     code, _, err = cli("report", tmp_path / "missing.yaml", "--out", tmp_path / "r")
     assert code == 2
     assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_report_of_a_compare_json_counts_every_run_once(tmp_path, cli):
+    """compare.json's optimal and RRT runs are not run again by the report's planners."""
+    level = tmp_path / "hall.yaml"
+    level.write_text(LEVEL.lstrip())
+    cmp = tmp_path / "cmp"
+    result = cli("compare", level, "--out", cmp, "--rrt", "--no-qcon")
+    assert result.code == 0, result.stderr
+    given = json.loads((cmp / "compare.json").read_text())["methods"]
+    out = tmp_path / "report"
+    args = ("--trajectory", cmp / "compare.json", "--rrt-runs", "3", "--no-animation")
+    result = cli("report", level, "--out", out, *args)
+    assert result.code == 0, result.stderr
+    stats = json.loads((out / "stats.json").read_text())
+    for method in ("optimal", "rrt"):
+        assert stats["means"][method]["runs"] == len(given[method]["trajectories"])
+    rrt = [json.dumps(r["points"]) for r in json.loads((out / "trajectories.json").read_text())]
+    assert len(rrt) == len(set(rrt))  # no run twice
+    assert "RRT: 3 of 3" not in (out / "static.html").read_text(encoding="utf-8")
