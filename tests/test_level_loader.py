@@ -332,9 +332,9 @@ def test_binary_data_is_one_problem_at_its_own_line(tmp_path, tail, message, cli
     with pytest.raises(LevelError, match=message) as info:
         read_source(path)
     assert info.value.line == 3 and len(info.value.problems) == 1
-    code, _, err = cli("check", path)
+    code, out, _ = cli("check", path)
     assert code != 0  # the check exits (SystemExit) with a failure
-    assert err.count("\n") == 1 and err.startswith(f"{path}:3: ")
+    assert out.count("\n") == 1 and out.startswith(f"{path}:3: ")
 
 
 def test_missing_file_and_folder(tmp_path):

@@ -25,15 +25,20 @@ def check(
 ) -> None:
     """Validate level files without compiling them: one FILE:LINE: message per problem.
 
-    Warnings and notes (``FILE:LINE: warning: ...``) are printed too, even with --quiet; they
-    never fail the check, unless --strict makes the warnings errors.
+    Findings go to stdout, as a linter's do: problems, warnings and their notes
+    (FILE:LINE: warning: ...), even with --quiet. Warnings never fail the check, unless
+    --strict makes them errors. The "ok FILE" lines go to stderr.
     """
     from stealthsim.level.files import find_level_files
     from stealthsim.world.checks import time_plan
     from stealthsim.world.compile import check_file
 
     problems = []
-    for path in find_level_files(levels):
+    try:
+        files = find_level_files(levels)
+    except LevelError as exc:  # a missing file or an empty folder: findings too
+        files, problems = [], list(exc.problems)
+    for path in files:
         warnings: list = []
         try:
             level = check_file(path, warnings)
@@ -51,9 +56,11 @@ def check(
                 soft_wrap=True,  # one line per file, never a path broken across lines
             )
         for warning in warnings:
-            err.print(str(warning), markup=False, highlight=False, soft_wrap=True)
+            print(str(warning), flush=True)  # findings on stdout, plain text
     if problems:
-        raise LevelError(problems)
+        for problem in problems:
+            print(str(problem))
+        raise typer.Exit(2)
 
 
 @app.command("compile")

@@ -14,10 +14,15 @@ from test_compile_warnings import BASE, CASES, WALL
 
 
 def check(cli, *args: object) -> tuple[int, str]:
-    """``stealthsim check ARGS``: exit code and stderr, after asserting stdout is empty."""
+    """``stealthsim check ARGS``: exit code, then its findings (stdout) and ok lines (stderr).
+
+    Asserts that the findings are on stdout, as a linter's, and only the ok lines on stderr.
+    """
     code, out, err = cli("check", *args)
-    assert out == "" and "Traceback" not in err
-    return code, err
+    assert "Traceback" not in err
+    assert all(line.startswith("ok ") for line in err.splitlines()), err
+    assert not any(line.startswith("ok ") for line in out.splitlines()), out
+    return code, out + err
 
 
 def warnings_of(cli, path: Path) -> list[str]:

@@ -279,8 +279,8 @@ def test_check_reports_each_problem_on_its_line(write_level, cli, text, expected
     path = write_level(text)
     code, out, err = cli("check", path)
     assert code == 2
-    assert out == ""
-    got = problem_lines(path, err)
+    assert err == ""  # findings go to stdout, as a linter's
+    got = problem_lines(path, out)
     assert [line for line, _ in got] == [line for line, _ in expected], got
     for (_, message), (_, pattern) in zip(got, expected, strict=True):
         assert re.search(pattern, message), (message, pattern)
@@ -304,18 +304,18 @@ def test_too_large_level_fails_fast(write_level, cli):
     )
     for command in (["check", path], ["compile", path, "-o", path.with_suffix(".npz")]):
         began = time.perf_counter()
-        code, _, err = cli(*command)
+        code, out, err = cli(*command)
         assert time.perf_counter() - began < 1.0
         assert code == 2
-        ((line, message),) = problem_lines(path, err)
+        ((line, message),) = problem_lines(path, out if command[0] == "check" else err)
         assert line == 4 and "use horizon <= 42" in message  # a smaller horizon that fits
 
 
 def test_python_tag_is_never_executed(write_level, cli, tmp_path):
     marker = tmp_path / "pwned"
     path = write_level(BASE + f"expect: !!python/object/apply:os.system ['touch {marker}']\n")
-    code, _, err = cli("check", path)
-    assert code == 2 and len(problem_lines(path, err)) == 1
+    code, out, _ = cli("check", path)
+    assert code == 2 and len(problem_lines(path, out)) == 1
     assert not marker.exists()
 
 
@@ -331,16 +331,16 @@ def test_alias_bomb_errors_quickly(tmp_path):
     )
     assert time.perf_counter() - began < 20
     assert proc.returncode == 2
-    ((line, message),) = problem_lines(path, proc.stderr)
+    ((line, message),) = problem_lines(path, proc.stdout)
     assert "too large" in message and 7 <= line <= len(lines)
 
 
 def test_missing_file(cli, tmp_path):
     path = tmp_path / "nope.yaml"
     for command in (["check", path], ["compile", path]):
-        code, _, err = cli(*command)
+        code, out, err = cli(*command)
         assert code == 2
-        ((line, message),) = problem_lines(path, err)
+        ((line, message),) = problem_lines(path, out if command[0] == "check" else err)
         assert line == 1 and "no such file" in message
 
 
@@ -352,9 +352,9 @@ def test_folder_given_to_compile(cli, tmp_path):
 
 
 def test_folder_without_levels_given_to_check(cli, tmp_path):
-    code, _, err = cli("check", tmp_path)
+    code, out, _ = cli("check", tmp_path)
     assert code == 2
-    ((line, message),) = problem_lines(tmp_path, err)
+    ((line, message),) = problem_lines(tmp_path, out)
     assert line == 1 and "no level files" in message
 
 
@@ -362,10 +362,10 @@ def test_check_reports_every_bad_file_and_passes_good_ones(write_level, cli):
     good = write_level(BASE, name="good.yaml")
     bad1 = write_level(BASE.replace("horizon:", "horizn:"), name="bad1.yaml")
     bad2 = write_level(BASE + "walls:\n  - polygon: [[1, 1], [2, 2]]\n", name="bad2.yaml")
-    code, _, err = cli("check", bad1, good, bad2)
+    code, out, err = cli("check", bad1, good, bad2)
     assert code == 2
-    lines = err.splitlines()
-    assert any(line.startswith("ok ") and "good.yaml" in line for line in lines)
+    assert any(line.startswith("ok ") and "good.yaml" in line for line in err.splitlines())
+    lines = out.splitlines()  # the findings, on stdout
     assert f"{bad1}:4: unknown key 'horizn'; did you mean 'horizon'?" in lines
     assert f"{bad2}:8: walls[0]: a polygon needs at least 3 points, got 2" in lines
     assert "Traceback" not in err
@@ -384,8 +384,9 @@ SLOW_GUARD = "guards:\n  - path: [[1.5, 5.5], [8.5, 5.5]]\n    speed: 0.5\n    m
 def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, cli, quiet):
     path = write_level(BASE + SLOW_GUARD)
     code, out, err = cli("check", *(["--quiet"] if quiet else []), path)
-    assert code == 0 and out == ""  # a warning never fails the check
-    warnings = [line for line in err.splitlines() if not line.startswith("ok ")]
+    assert code == 0  # a warning never fails the check
+    assert all(line.startswith("ok ") for line in err.splitlines())  # findings: stdout
+    warnings = out.splitlines()
     assert warnings == [
         f"{path}:4: warning: horizon 20 is shorter than the enemies' common period 28 steps; "
         "compiled to 28 steps so that every step is exact"
@@ -393,16 +394,16 @@ def test_check_warns_about_a_horizon_shorter_than_the_period(write_level, cli, q
     assert any(line.startswith("ok ") for line in err.splitlines()) is not quiet
     if not quiet:  # the ok line states the compiled horizon, as compile does
         assert any(line.startswith("ok ") and "T=28," in line for line in err.splitlines())
-    code, _, err = cli("check", write_level(BASE.replace("20", "28") + SLOW_GUARD))
-    assert code == 0 and "warning" not in err and "note" not in err
+    code, out, err = cli("check", write_level(BASE.replace("20", "28") + SLOW_GUARD))
+    assert code == 0 and out == "" and "warning" not in err and "note" not in err
 
 
 def test_check_still_reports_problems_beside_a_warning(write_level, cli):
     good = write_level(BASE + SLOW_GUARD, name="warned.yaml")
     bad = write_level(BASE.replace("horizon:", "horizn:"), name="bad.yaml")
-    code, _, err = cli("check", good, bad)
+    code, out, _ = cli("check", good, bad)
     assert code == 2
-    lines = err.splitlines()
+    lines = out.splitlines()
     assert f"{bad}:4: unknown key 'horizn'; did you mean 'horizon'?" in lines
     assert sum(f"{good}:4: warning: horizon 20 is shorter" in line for line in lines) == 1
 
@@ -425,9 +426,9 @@ def test_check_searches_a_folder(cli):
 
 
 def test_shipped_levels_give_no_warning_or_note(cli):
-    code, _, err = cli("check", REPO / "levels")
+    code, out, err = cli("check", REPO / "levels")
     assert code == 0, err
-    assert all(line.startswith("ok ") for line in err.splitlines()), err
+    assert out == "" and all(line.startswith("ok ") for line in err.splitlines()), out + err
 
 
 # -- compile -------------------------------------------------------------------------------------
@@ -542,9 +543,9 @@ def test_usage_errors_are_one_error_line(cli, argv, message):
 
 def test_a_tab_in_the_indentation_is_named(write_level, cli):
     path = write_level(BASE.replace("start: {", "start:\n\tat: [0.5, 0.5]\nx: {"))
-    code, _, err = cli("check", path)
+    code, out, _ = cli("check", path)
     assert code == 2
-    assert problem_lines(path, err) == [
+    assert problem_lines(path, out) == [
         (6, "YAML syntax error: a tab character; YAML indents with spaces only")
     ]
 
@@ -553,9 +554,9 @@ def test_a_compiled_world_is_not_a_level_file(write_level, cli, tmp_path):
     level = write_level(BASE)
     world = tmp_path / "tiny.npz"
     assert cli("compile", level, "-o", world)[0] == 0
-    code, _, err = cli("check", world)
+    code, out, _ = cli("check", world)
     assert code == 2
-    assert problem_lines(world, err) == [
+    assert problem_lines(world, out) == [
         (1, "a compiled world (.npz) or other archive, not a level file")
     ]
 
@@ -577,6 +578,6 @@ def test_a_path_with_a_space_keeps_the_file_line_format(tmp_path, cli):
     folder.mkdir()
     path = folder / "a.yaml"
     path.write_text(BASE.replace("horizon:", "horizn:"))
-    code, _, err = cli("check", path)
+    code, out, _ = cli("check", path)
     assert code == 2
-    assert problem_lines(path, err) == [(4, "unknown key 'horizn'; did you mean 'horizon'?")]
+    assert problem_lines(path, out) == [(4, "unknown key 'horizn'; did you mean 'horizon'?")]

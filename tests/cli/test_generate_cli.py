@@ -99,7 +99,7 @@ def test_generated_levels_pass_stealthsim_check_without_warnings(tmp_path, cli):
     generate_cli(cli, tmp_path, "--count", "3", "--seed", "9", "--size", "16", "12")
     code, out, err = cli("check", tmp_path)
     assert code == 0, err
-    assert err.count("ok ") == 3 and "warning" not in err and "note" not in err
+    assert err.count("ok ") == 3 and out == ""  # no finding: no warning, no note
 
 
 def test_an_existing_folder_keeps_the_files_it_does_not_write(tmp_path, cli):

@@ -160,7 +160,7 @@ def test_each_error_names_the_file_and_the_object(tmp_path, fmt, case, cli):
     assert any(line.startswith(f"{path}: ") and expected in line for line in lines), lines
     code, out, err = cli("check", path)
     assert code == 2 and "Traceback" not in err
-    assert any(expected in line for line in err.splitlines()), err
+    assert any(expected in line for line in out.splitlines()), out
 
 
 def test_all_problems_of_a_map_come_at_once(tmp_path, cli):
@@ -174,7 +174,7 @@ def test_all_problems_of_a_map_come_at_once(tmp_path, cli):
     path = write_map(tmp_path, m, "json")
     code, out, err = cli("check", path)
     assert code == 2 and "Traceback" not in err
-    lines = err.strip().splitlines()
+    lines = out.strip().splitlines()
     assert (
         lines[0] == f"{path}: object 12 'guard-east' (layer 'enemies'): speed must be > 0, got -1"
     )
@@ -198,9 +198,9 @@ def test_all_problems_of_a_map_come_at_once(tmp_path, cli):
 def test_a_broken_json_map_is_one_line(tmp_path, cli, text, message):
     path = tmp_path / "broken.tmj"
     path.write_text(text)
-    code, _, err = cli("check", path)
+    code, out, err = cli("check", path)
     assert code == 2 and "Traceback" not in err
-    assert err.strip().splitlines() == [err.strip()] and message in err
+    assert out.strip().splitlines() == [out.strip()] and message in out
 
 
 # -- untrusted files -------------------------------------------------------------------------------
@@ -247,9 +247,9 @@ def test_hostile_tmx_is_refused_quickly_in_one_line(tmp_path, cli, text, message
     code, out, err = cli("check", path)
     assert time.perf_counter() - began < 2
     assert code == 2 and "Traceback" not in err
-    assert err.strip().splitlines() == [err.strip()]
-    assert err.startswith(f"{path}: ") and message in err
-    assert "root:" not in err  # nothing of the file it names was read
+    assert out.strip().splitlines() == [out.strip()]
+    assert out.startswith(f"{path}: ") and message in out
+    assert "root:" not in out  # nothing of the file it names was read
 
 
 def test_a_huge_declared_map_is_refused_before_its_tiles_are_decoded(tmp_path, cli):
@@ -263,11 +263,11 @@ def test_a_huge_declared_map_is_refused_before_its_tiles_are_decoded(tmp_path, c
         path = tmp_path / f"huge.{'tmj' if fmt == 'json' else 'tmx'}"
         path.write_text(json.dumps(m) if fmt == "json" else to_tmx({**m, "layers": []}))
         began = time.perf_counter()
-        code, _, err = cli("check", path)
+        code, out, err = cli("check", path)
         assert time.perf_counter() - began < 2
         assert code == 2 and "Traceback" not in err
-        assert f"{path}: map: level too large to compile" in err
-        assert "(1000 steps x 10000 x 10000 cells)" in err
+        assert f"{path}: map: level too large to compile" in out
+        assert "(1000 steps x 10000 x 10000 cells)" in out
 
 
 def test_a_folder_may_mix_yaml_and_both_tiled_formats(tmp_path, cli):

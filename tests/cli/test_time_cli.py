@@ -33,15 +33,15 @@ def test_a_period_over_the_memory_limit_keeps_the_horizon(monkeypatch, write_lev
 
     path = write_level(BIG)
     code, out, err = cli("check", path)
-    assert code == 0 and out == ""
-    notes = [line for line in err.splitlines() if ": note: " in line]
+    assert code == 0 and ": note: " not in err  # findings, notes too, go to stdout
+    notes = [line for line in out.splitlines() if ": note: " in line]
     assert notes == [
         f"{path}:4: note: only steps 0..49 are exact; later steps wrap at the horizon 50 and "
         "approximate the enemies' motion: the enemies' common period of 396 steps would need "
         "3.8 MiB (396 steps x 100 x 100 cells), over the limit of 1.0 MiB "
         "(raise STEALTHSIM_MAX_FOV_MB)"
     ]
-    assert "warning" not in err
+    assert "warning" not in out
 
     monkeypatch.delenv("STEALTHSIM_MAX_FOV_MB")  # within the default limit: exact again
     assert compile_text(BIG).horizon == 396
@@ -53,8 +53,8 @@ def test_a_period_that_is_not_a_whole_number_keeps_the_horizon(write_level, cli)
     assert world.meta["period"] is None
     assert world.horizon == 10 == world.exact_steps == world.period
     path = write_level(text)
-    code, _, err = cli("check", "--quiet", path)
+    code, out, _ = cli("check", "--quiet", path)
     assert code == 0
-    ((line,),) = [[ln for ln in err.splitlines()]]
+    ((line,),) = [[ln for ln in out.splitlines()]]
     assert line.startswith(f"{path}:4: note: only steps 0..9 are exact")
     assert line.endswith("the enemies' common period is not a whole number of steps")
