@@ -55,6 +55,15 @@ def json_option() -> Any:
     )
 
 
+def json_lines_option() -> Any:
+    """``--json-lines``: JSON with one compact object per line, for streaming (``jq -c``)."""
+    return typer.Option(
+        False,
+        "--json-lines",
+        help="Print the results as JSON Lines on stdout: one object per line, for streaming.",
+    )
+
+
 def output_option(help: str, default: Any = None) -> Any:
     """``-o/--output FILE``: always a file, never a folder."""
     return typer.Option(

@@ -21,6 +21,7 @@ from stealthsim.cli.options import (
     Format,
     emit,
     format_option,
+    json_lines_option,
     json_option,
     out_dir_option,
     resolve_format,
@@ -61,18 +62,20 @@ def solve(
     ),
     fmt: Format = format_option(),
     as_json: bool = json_option(),
+    json_lines: bool = json_lines_option(),
     out_dir: Path = out_dir_option(
         "Also write NAME.optimal.json and the safe-region mask NAME.safe.npz per level here."
     ),
 ) -> None:
     """Exact space-time search: is each level solvable, in how few steps, and by which path.
 
-    JSON is one object per level per line (with the path), the table one row per level.
+    JSON is one list with an object per level (with the path); --json-lines prints the same
+    objects one per line. The table has one row per level.
     """
     from stealthsim.constants import Action
     from stealthsim.planners.search import plan_optimal, safe_region
 
-    fmt = resolve_format(fmt, as_json)
+    fmt = resolve_format(fmt, as_json or json_lines)
     rows, table = [], []
     for path in _level_paths(levels):
         world = _load_world(path)
@@ -118,7 +121,7 @@ def solve(
         SOLVE_COLUMNS,
         fmt,
         document=rows,
-        json_lines=True,
+        json_lines=json_lines,
         title="exact space-time search",
     )
 

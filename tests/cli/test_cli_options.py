@@ -186,7 +186,7 @@ def test_solve_prints_every_format_on_stdout(two_levels, fmt, cli):
         assert [r["level"] for r in rows] == ["one", "two"]
         assert rows[0]["optimal_steps"] == "5" and rows[0]["turns"] == "0"
     elif fmt == "json":
-        docs = [json.loads(line) for line in out.splitlines()]
+        docs = json.loads(out)  # one document
         assert [d["level"] for d in docs] == ["one", "two"] and docs[0]["optimal_steps"] == 5
     elif fmt == "markdown":
         assert out.splitlines()[2].startswith("| level | solvable | optimal steps |")

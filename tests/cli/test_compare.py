@@ -56,10 +56,15 @@ def sealed(tmp_path: Path) -> Path:
     return path
 
 
-def test_solve_json_is_one_object_per_line(hall: Path, sealed: Path, cli) -> None:
-    code, stdout, _ = cli("solve", str(hall), str(sealed), "--json")
+def test_solve_json_is_one_document_and_json_lines_one_object_per_line(
+    hall: Path, sealed: Path, cli
+) -> None:
+    code, stdout, _ = cli("solve", str(hall), str(sealed), "--json-lines")
     assert code == 0
     lines = [json.loads(line) for line in stdout.splitlines()]
+    code, stdout, _ = cli("solve", str(hall), str(sealed), "--json")
+    assert code == 0
+    assert json.loads(stdout) == lines  # one JSON document: the list of the same objects
     assert [row["level"] for row in lines] == ["tiny-hall", "sealed"]
     for row in lines:
         assert {"level", "solvable", "optimal_steps", "trajectory"} <= set(row)
@@ -86,7 +91,7 @@ def test_solve_out_writes_path_and_safe_region(hall: Path, tmp_path: Path, cli) 
     out = tmp_path / "solved"
     code, stdout, _ = cli("solve", str(hall), "--json", "--out", str(out))
     assert code == 0
-    row = json.loads(stdout)
+    (row,) = json.loads(stdout)
     trajectory = json.loads((out / "tiny-hall.optimal.json").read_text())
     assert trajectory == row["trajectory"]
     with np.load(out / "tiny-hall.safe.npz") as data:
