@@ -12,6 +12,7 @@ note (:func:`stealthsim.cli.app.note_interrupt`).
 
 from __future__ import annotations
 
+import inspect
 import signal
 import sys
 import threading
@@ -36,6 +37,19 @@ from stealthsim.cli.app import app, state
 from stealthsim.errors import LevelError, StealthsimError
 
 _EXIT_CODE = {signal.SIGINT: 130, signal.SIGTERM: 143}
+
+
+def _reflow_help() -> None:
+    """Each command's help paragraphs as running text, wrapped to the terminal by rich.
+
+    Rich help keeps a docstring's own line breaks, which broke sentences in two at 80 columns.
+    """
+    for command in app.registered_commands:
+        doc = command.help or inspect.getdoc(command.callback) or ""
+        command.help = "\n\n".join(" ".join(p.split("\n")) for p in doc.split("\n\n"))
+
+
+_reflow_help()
 
 
 @contextmanager
@@ -95,6 +109,10 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(2)
     except KeyboardInterrupt:
         _interrupted(received)
+    except SystemExit as exc:  # rich and typer exit 1 when stdout is closed early (`| head`)
+        if isinstance(exc.__context__, BrokenPipeError):
+            sys.exit(0)  # the reader has what it wanted: not a failure
+        raise
     except Exception:
         if state.get("debug"):
             from rich.console import Console

@@ -449,8 +449,8 @@ def sweep(
     sets: list[str] = typer.Option(
         ...,
         "--set",
-        help="PATH=start:stop:count or PATH=a,b,c, e.g. guards[0].speed=0.25:1.5:6; "
-        "several --set give their grid product.",
+        help="PATH=start:stop:count or PATH=a,b,c (an example above); several --set give "
+        "their grid product.",
         show_default=False,
     ),
     methods: str = _METHODS,
@@ -465,7 +465,11 @@ def sweep(
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
-    """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots."""
+    """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots.
+
+    For example, --set guards[0].speed=0.25:1.5:6 runs six variants, the first guard's speed
+    from 0.25 to 1.5.
+    """
     from stealthsim.level.loader import read_source
     from stealthsim.sweep import parse_set, plan_sweep, run_sweep, write_sweep
     from stealthsim.world import check_source

@@ -157,7 +157,7 @@ def compare(
         ..., help="Level file or compiled .npz world.", show_default=False
     ),
     out_dir: Path = out_dir_option(
-        "Folder for compare.json, each method's runs (METHOD/trajectories.json) and the pictures.",
+        "Folder for compare.json, the pictures and each method's runs (a folder per method).",
         required=True,
     ),
     rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),

@@ -178,7 +178,7 @@ def stats(
     """Risk metrics (danger, line of sight, near miss, ...) of trajectories of any method.
 
     The table shows each run, or with many runs each method's means over all its runs; CSV has
-    one row per run, JSON both (``rows`` and ``by_method``, with ``mean_<metric>_all``).
+    one row per run, JSON both (rows, and by_method with mean_<metric>_all).
     """
     from stealthsim.metrics import METRIC_KEYS, summarize, summarize_runs
 

@@ -37,7 +37,9 @@ def reproduce_command(
     eval_sets: list[str] = typer.Option(
         ["paper=levels/paper", "heldout=levels/heldout/h*.yaml"],
         "--eval",
-        help="NAME=PATH[,PATH...] level sets to judge on (repeatable; globs allowed).",
+        help="NAME=PATH[,PATH...] level sets to judge on (repeatable; globs allowed). "
+        "Default: the shipped paper and heldout levels.",
+        show_default=False,
     ),
     epochs: int = typer.Option(None, "--epochs", min=1, help="Epochs (the preset's default)."),
     runs: int = typer.Option(10, "--runs", min=1, max=1000, help="Entry phases per level."),
