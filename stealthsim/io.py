@@ -16,6 +16,10 @@ from typing import IO, Any
 
 from stealthsim.errors import StealthsimError
 
+#: Every temporary file starts with this, then the writer's process id: ``.stealthsim-tmp-PID-``
+#: + the target's name + a random part (:func:`remove_stale_temp_files` finds them).
+TEMP_PREFIX = ".stealthsim-tmp-"
+
 
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iterator[Path]:
@@ -30,7 +34,7 @@ def atomic_path(path: str | os.PathLike[str], suffix: str | None = None) -> Iter
     make_dirs(target.parent)
     try:
         fd, tmp = tempfile.mkstemp(
-            prefix=f".{target.name}.",
+            prefix=f"{TEMP_PREFIX}{os.getpid()}-{target.name}.",
             suffix=suffix if suffix is not None else target.suffix,
             dir=target.parent,
         )
@@ -185,3 +189,42 @@ def unpack_polylines(xy: Any, lengths: Any, bad: str) -> tuple[Any, ...]:
         raise StealthsimError(f"{bad} ({len(xy)} polyline points, {int(lengths.sum())} counted)")
     ends = np.cumsum(lengths)
     return tuple(xy[e - n : e].astype(np.float64) for n, e in zip(lengths, ends, strict=True))
+
+
+def remove_stale_temp_files(folder: str | os.PathLike[str]) -> list[Path]:
+    """Remove the temporary files in ``folder`` whose writer is gone (killed mid-write).
+
+    Files of a process still running on this machine are kept (it may be writing them);
+    ``.NAME.XXXXXXXX.SUFFIX`` files of older versions are removed too. Returns the removed files.
+    """
+    import re
+
+    legacy = re.compile(r"^\.(.+)(\.[^.]+)\.[a-z0-9_]{8}\2$")
+    removed = []
+    root = Path(folder)
+    if not root.is_dir():
+        return removed
+    for path in root.iterdir():
+        name = path.name
+        if name.startswith(TEMP_PREFIX):
+            pid = name[len(TEMP_PREFIX) :].split("-", 1)[0]
+            if pid.isdigit() and _running(int(pid)):
+                continue
+        elif not legacy.match(name):
+            continue
+        with contextlib.suppress(OSError):
+            path.unlink()
+            removed.append(path)
+    return removed
+
+
+def _running(pid: int) -> bool:
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OSError):
+        return True  # it exists, under another user
+    return True

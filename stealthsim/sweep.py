@@ -505,8 +505,10 @@ def plot_sweep(result: SweepResult, out_dir: str | os.PathLike[str]) -> list[Pat
     method measured (say the risk metrics of a level that is never solved) are left out.
     """
     from stealthsim import render
+    from stealthsim.io import remove_stale_temp_files
 
     root = Path(out_dir)
+    remove_stale_temp_files(root)  # left by a run killed mid-write
     written: list[Path] = []
     for metric in SWEEP_METRICS:
         methods = [

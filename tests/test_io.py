@@ -134,3 +134,19 @@ def test_a_world_file_with_broken_routes_is_refused(write_level, tmp_path):
     np.savez_compressed(tmp_path / "bad.npz", **arrays)
     with pytest.raises(StealthsimError, match="not a stealthsim world file .*3 routes"):
         World.load(tmp_path / "bad.npz")
+
+
+def test_temporary_files_carry_a_recognisable_prefix_and_the_writers_pid(tmp_path):
+    import os
+
+    from stealthsim.io import TEMP_PREFIX, atomic_path, remove_stale_temp_files
+
+    with atomic_path(tmp_path / "a.png") as tmp:
+        assert tmp.name.startswith(f"{TEMP_PREFIX}{os.getpid()}-a.png.")
+        tmp.write_bytes(b"x")
+        # a live writer's temporary file is never removed
+        assert remove_stale_temp_files(tmp_path) == []
+    keep = tmp_path / ".hidden-config"
+    keep.write_text("mine")
+    assert remove_stale_temp_files(tmp_path) == []
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".hidden-config", "a.png"]

@@ -133,3 +133,28 @@ def test_sweep_results_follow_the_parameter(level, tmp_path):
         cache=ResultCache(tmp_path),
     )  # fmt: skip
     assert again.report.stats.cached == 1 and not again.report.stats.run
+
+
+def test_temporary_plots_of_a_killed_run_are_removed_by_the_next(level, tmp_path):
+    """A SIGKILL mid-write leaves a temporary plot behind; the next run removes it."""
+    import subprocess
+    import sys
+
+    from stealthsim.io import TEMP_PREFIX
+    from stealthsim.sweep import write_sweep
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    plots = tmp_path / "out" / "plots"
+    plots.mkdir(parents=True)
+    stale = plots / f"{TEMP_PREFIX}{dead.stdout.strip()}-success_rate.png.k2j3h4g5.png"
+    legacy = plots / ".success_rate.png.a1b2c3d4.png"  # an older version's name
+    for f in (stale, legacy):
+        f.write_bytes(b"\x89PNG half")
+    source = read_source(level)
+    result = run_sweep(
+        source, [parse_set("goal.at[0]=6.5:10.5:2")], ("optimal",), OPTIONS, InProcessExecutor()
+    )
+    write_sweep(result, tmp_path / "out")
+    names = sorted(p.name for p in plots.iterdir())
+    assert names and all(n.endswith(".png") and not n.startswith(".") for n in names), names
