@@ -249,37 +249,16 @@ def train_command(
 
 
 def _progress_bars(configs: list[Any], state: Any) -> tuple[Any, dict[int, Any]]:
-    """A rich progress display with one bar per seed."""
-    from rich.progress import (
-        BarColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
+    """One bar per seed with an ETA in a terminal, else a plain line every few seconds."""
+    from stealthsim.cli.progress import FORGIVEN_NOTE, training_progress
 
-    progress = Progress(
-        TextColumn("[bold]{task.description}[/]"),
-        BarColumn(bar_width=16),
-        TextColumn("epoch {task.completed}/{task.total}"),
-        TextColumn("reached (failures forgiven) {task.fields[reached]:.0%}"),
-        TextColumn("failures {task.fields[failures]:.1f}"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        console=err,
-        transient=False,
-    )
-    bars = {
-        c.seed: progress.add_task(
-            "train" if len(configs) == 1 else f"seed {c.seed}",
-            total=c.epochs,
-            completed=state.epoch if state else 0,
-            reached=0.0,
-            failures=0.0,
-        )
+    err.print(FORGIVEN_NOTE, markup=False, highlight=False, soft_wrap=True)
+    labels = [
+        ("train" if len(configs) == 1 else f"seed {c.seed}", c.epochs, state.epoch if state else 0)
         for c in configs
-    }
-    return progress, bars
+    ]
+    progress, tasks = training_progress(err, labels)
+    return progress, {c.seed: t for c, t in zip(configs, tasks, strict=True)}
 
 
 def _print_train_summary(
