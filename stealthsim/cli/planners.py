@@ -258,6 +258,9 @@ def compare(
 
     if rrt:
         rrt_options.validate()
+        from stealthsim.planners import rrt as rrt_planner
+
+        rrt_planner.warm_up()  # numba compiles here, outside the RRT's time column
         t0 = time.perf_counter()
         with err.status(f"RRT: {runs} runs on {world.name}"):
             found = registry.solve("rrt", world, rrt_options)

@@ -305,3 +305,26 @@ def test_compare_help_states_the_planner_defaults(cli) -> None:
     assert f"(default: the planner's own, {defaults.iterations:,})" in text
     assert f"(default: the planner's own, {defaults.goal_bias:g})" in text
     assert f"(default: the planner's own, {defaults.max_speed:g})" in text
+
+
+def test_the_rrt_time_leaves_the_jit_warm_up_out(hall: Path, tmp_path: Path, cli, monkeypatch):
+    """numba's compile time (here a 2 s stand-in) is not charged to the RRT's time column."""
+    import time as clock
+
+    from stealthsim.planners import rrt
+
+    warm_up = rrt.warm_up
+    calls = []
+
+    def slow_warm_up() -> None:
+        calls.append(1)
+        warm_up()
+        clock.sleep(2.0)
+
+    monkeypatch.setattr(rrt, "warm_up", slow_warm_up)
+    out = tmp_path / "cmp"
+    code, _, err = cli("compare", hall, "--out", out, "--rrt", "--no-qcon", "--runs", "2")
+    assert code == 0, err
+    assert calls == [1]
+    seconds = json.loads((out / "compare.json").read_text())["methods"]["rrt"]["seconds"]
+    assert seconds < 2.0
