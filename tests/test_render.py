@@ -463,3 +463,28 @@ def test_an_unsolvable_level_says_why(write_level):
     assert render.no_path_reason(stealthsim.load_level(write_level(BIG))).startswith(
         "no path: enemies see every way"
     )
+
+
+def test_heatmap_marks_timeouts_and_the_time_scale_leaves_them_out(yard):
+    long_wait = grid_path([(0, 0)] * 3 + [(1, 0), (2, 0), (2, 1)] + [(2, 1)] * 17, reason="timeout")
+    runs = [grid_path(WALK), long_wait]  # 14 steps to the goal, 23 waiting for the horizon
+    fig = render.render_heatmap(yard, runs)
+    assert by_gid(fig, "ends-timeout")
+    texts = {t.get_text() for t in fig.legends[0].get_texts()}
+    assert "timed out here (size: how many runs)" in texts
+    fig = render.render_level(yard, None, runs)
+    (bar,) = by_gid(fig, "colorbar-time")
+    assert bar.get_xlim() == (0, len(WALK) - 1)  # scaled to the walk, not the horizon
+    label = bar.get_xlabel()
+    assert "scale: runs that did not time out" in label
+
+
+def test_reached_the_goal_is_not_drawn_as_the_goal_area(yard):
+    fig = render.render_level(yard, None, [grid_path(WALK)])
+    legend = fig.legends[0]
+    markers = {
+        t.get_text(): h.get_marker()
+        for t, h in zip(legend.get_texts(), legend.legend_handles, strict=True)
+        if hasattr(h, "get_marker")
+    }
+    assert markers["goal area"] != markers["ended: reached the goal"], markers

@@ -30,6 +30,7 @@ from stealthsim.render.map import (
 from stealthsim.render.paths import _legend_parts, _overlay
 from stealthsim.render.style import (
     COLORS,
+    END_WORDS,
     SWEEP_CMAP,
     VISITS_CMAP,
     method_style,
@@ -126,7 +127,12 @@ def _heat_panel(
     img.set_gid(f"visits-{method}" if method else "visits")
     level = _draw_level(ax, world, t=None, seen="none")
     handles += [h for h in level if not _has_label(handles, h)]
-    for reason, marker, color in (("caught", "X", COLORS["caught"]), ("collision", "x", "black")):
+    ends_drawn = (
+        ("caught", "X", COLORS["caught"]),
+        ("collision", "x", "black"),
+        ("timeout", "s", COLORS["timeout"]),
+    )
+    for reason, marker, color in ends_drawn:
         ends = end_counts(world, runs, reason)
         ys, xs = np.nonzero(ends)
         if len(xs) == 0:
@@ -139,7 +145,7 @@ def _heat_panel(
             marker=marker,
             c=color,
             linewidths=1.2,
-            edgecolors="white" if marker == "X" else None,
+            edgecolors="white" if marker in ("X", "s") else None,
             zorder=15,
             gid=f"ends-{reason}",
         )
@@ -150,7 +156,7 @@ def _heat_panel(
             ms=8,
             color=color,
             ls="",
-            label=f"{reason} here (size: how many runs)",
+            label=f"{END_WORDS[reason]} here (size: how many runs)",
         )
         if not _has_label(handles, h):
             handles.append(h)

@@ -306,7 +306,9 @@ def _overlay_runs(
     if not trajectories:
         return out
     series = [step_series(tr, world, risk=False) for tr in trajectories]
-    longest = max(int(s.t[-1] - s.t[0]) for s in series)
+    # runs that timed out last the whole horizon: scaling to them would darken every other path
+    ended = [s for tr, s in zip(trajectories, series, strict=True) if tr.reason != "timeout"]
+    longest = max(int(s.t[-1] - s.t[0]) for s in ended or series)
     norm = Normalize(vmin=0, vmax=max(longest, 1))
     full = len(trajectories) <= 3 and highlight is None
     show = labels if labels is not None else full or highlight is not None
@@ -338,7 +340,8 @@ def _overlay_runs(
         pad=0.02,
         aspect=40,
     )
-    cb.set_label("steps since entry (path colour)", fontsize=8)
+    scale = " (scale: runs that did not time out)" if ended and len(ended) < len(series) else ""
+    cb.set_label(f"steps since entry (path colour){scale}", fontsize=8)
     cb.ax.tick_params(labelsize=7)
     cb.ax.set_gid("colorbar-time")
     method = trajectories[0].method

@@ -13,6 +13,7 @@ COLORS: dict[str, str] = {
     "camera": "#6a3d9a",
     "guard": "#c0262d",
     "caught": "#d62728",
+    "timeout": "#7f7f7f",
     "grid": "#cbc8bb",
 }
 #: Colour and line style of each method; other methods cycle through :data:`_EXTRA_COLORS`.
@@ -41,10 +42,11 @@ def method_style(method: str) -> tuple[str, str]:
 def _end_marker(reason: str) -> tuple[str, str, float]:
     """Marker, colour and size of where a run ended."""
     return {
-        "goal": ("*", COLORS["goal"], 12.0),
+        # a diamond, not the goal area's star: "reached it" must not read as "the goal is here"
+        "goal": ("D", COLORS["goal"], 8.0),
         "caught": ("X", COLORS["caught"], 10.0),
         "collision": ("x", "black", 9.0),
-        "timeout": ("s", "#7f7f7f", 7.0),
+        "timeout": ("s", COLORS["timeout"], 7.0),
         "no_path": ("o", "white", 9.0),
     }.get(reason, ("o", "#7f7f7f", 6.0))
 
