@@ -202,6 +202,8 @@ def write_diff(diff: LevelDiff, out_dir: str | os.PathLike[str]) -> list[Path]:
         new_paths=diff.new_paths,
         old_title=f"before: {Path(diff.old_file).name}",
         new_title=f"after: {Path(diff.new_file).name}",
+        old_solvable=diff.old_summary.get("solvable"),
+        new_solvable=diff.new_summary.get("solvable"),
     )
     return [
         save_figure(fig, root / "diff.png"),

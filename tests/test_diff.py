@@ -52,3 +52,18 @@ def test_changed_cells(versions):
     assert xy["seen_more"] and xy["seen_less"]  # the camera looks elsewhere
     assert not (cells["seen_more"] & cells["seen_less"]).any()
     assert not any(m.any() for m in changed_cells(old, old).values())
+
+
+def test_the_picture_says_so_on_the_panel_of_an_unsolvable_version(versions):
+    from stealthsim.render import figure_rgb, render_diff
+
+    old, new = (stealthsim.load_level(p) for p in versions)
+    cells = changed_cells(old, new)
+    plain = figure_rgb(render_diff(old, new, cells, dpi=50))
+    lost = figure_rgb(render_diff(old, new, cells, new_solvable=False, dpi=50))
+    assert plain.shape == lost.shape
+    changed = np.argwhere((plain != lost).any(axis=2))
+    half = plain.shape[1] // 2
+    assert len(changed) > 100 and changed[:, 1].min() > half  # on the new side only
+    red = (lost[..., 0] > 180) & (lost[..., 1] < 80) & (lost[..., 2] < 80)  # the note's colour
+    assert red[:, half:].sum() > red[:, :half].sum() + 50

@@ -18,7 +18,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch, Rectangle
 
 from stealthsim.render.files import figure_rgb
-from stealthsim.render.paths import render_level
+from stealthsim.render.paths import no_path_reason, render_level
+from stealthsim.render.style import COLORS
 
 __all__ = ["DIFF_MARKS", "render_diff"]
 
@@ -63,8 +64,16 @@ def _side(
     cells: Mapping[str, np.ndarray],
     title: str,
     dpi: float,
+    unsolvable: bool = False,
 ) -> np.ndarray:
     fig = render_level(world, trajectories=paths, title=title, labels=False, dpi=dpi)
+    if unsolvable:  # a lost solution must show on the panel, not only in the table
+        fig.axes[0].text(
+            0.5, 0.5, f"unsolvable: {no_path_reason(world).removeprefix('no path: ')}",
+            transform=fig.axes[0].transAxes, ha="center", va="center", fontsize=10,
+            color=COLORS["caught"], fontweight="bold", zorder=30, gid="unsolvable",
+            bbox={"boxstyle": "round", "fc": "white", "ec": COLORS["caught"], "alpha": 0.92},
+        )  # fmt: skip
     handles = _mark_cells(fig.axes[0], cells)
     if handles:
         fig.legend(
@@ -83,6 +92,8 @@ def render_diff(
     new_paths: Sequence[Any] = (),
     old_title: str = "before",
     new_title: str = "after",
+    old_solvable: bool | None = None,
+    new_solvable: bool | None = None,
     dpi: float = 100,
 ) -> Figure:
     """Both versions of a level side by side, changed cells marked on both.
@@ -98,14 +109,17 @@ def render_diff(
         Trajectories drawn on each side (the optimal path of each version).
     old_title, new_title, dpi
         Titles of the two sides and the resolution.
+    old_solvable, new_solvable
+        Whether the exact search solves each version; ``False`` writes "unsolvable" and why
+        on that panel (``None``: not known, nothing written).
 
     Returns
     -------
     matplotlib.figure.Figure
         One figure holding the two pictures as an image (no resampling at ``dpi``).
     """
-    left = _side(old_world, old_paths, cells, old_title, dpi)
-    right = _side(new_world, new_paths, cells, new_title, dpi)
+    left = _side(old_world, old_paths, cells, old_title, dpi, old_solvable is False)
+    right = _side(new_world, new_paths, cells, new_title, dpi, new_solvable is False)
     height = max(left.shape[0], right.shape[0])
     gap = np.full((height, 12, 3), 255, dtype=np.uint8)
     joined = np.hstack([_pad(left, height), gap, _pad(right, height)])
