@@ -106,3 +106,31 @@ def test_measure_render_draws_the_trajectories_it_is_given():
     assert out["animation_frames"] == 4
     assert out["still_seconds"] > 0 and out["animation_seconds"] > 0
     assert out["seconds_per_frame"] == pytest.approx(out["animation_seconds"] / 4)
+
+
+@pytest.mark.parametrize(
+    ("value", "unit", "baseline", "target", "quick", "verdict"),
+    [
+        (0.4, "s", None, "< 2 s", False, "met"),
+        (2.5, "s", None, "< 2 s", False, "missed"),
+        (60_663.0, "steps/s", None, ">= 300,000 steps/s", False, "missed"),
+        (211.0, "steps/s", 1.0, ">= 70x DQN", False, "met"),
+        (234.0, "steps/s", 1.0, ">= 700x DQN", False, "missed"),
+        (1.0, "steps/s", 1.0, "~1x", False, "met"),
+        (100.0, "steps/s", None, ">= 70x DQN", False, ""),  # no baseline measured: no verdict
+        (1.0, "s", None, "", False, ""),
+    ],
+)
+def test_a_row_says_whether_it_met_its_target(value, unit, baseline, target, quick, verdict):
+    row = bench.BenchRow("case", value, unit, baseline, target=target)
+    assert row.verdict(quick) == verdict
+
+
+def test_a_quick_figure_that_cannot_stand_for_the_full_one_is_not_held_against_its_target():
+    row = bench.BenchRow("2 seeds", 11_249.0, "steps/s", 11_516.0, target=">= 1.8x", full_only=True)
+    assert row.verdict(quick=False) == "missed"
+    assert row.verdict(quick=True) == "not comparable at --quick"
+    report = bench.BenchReport({}, True, [row, bench.BenchRow("c", 3.0, "s", target="< 2 s")], 1.0)
+    data = report.to_dict()
+    assert [r["verdict"] for r in data["rows"]] == ["not comparable at --quick", "missed"]
+    assert data["missed"] == ["c"]

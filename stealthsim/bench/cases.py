@@ -330,7 +330,8 @@ class BenchReport:
             "machine": self.machine,
             "quick": self.quick,
             "seconds": self.seconds,
-            "rows": [r.to_dict() for r in self.rows],
+            "rows": [r.to_dict() | {"verdict": r.verdict(self.quick)} for r in self.rows],
+            "missed": [r.case for r in self.rows if r.verdict(self.quick) == "missed"],
             "ratios": ratios(self.rows),
         }
 
@@ -341,8 +342,8 @@ def run_bench(quick: bool = False, progress: Callable[[str], None] | None = None
     Parameters
     ----------
     quick
-        One repeat and small budgets (:data:`~stealthsim.bench.timing.QUICK`): under a minute on
-        two cores.
+        One repeat and small budgets (:data:`~stealthsim.bench.timing.QUICK`): about a minute on
+        two cores (most of it process start-up and JIT compilation).
     progress
         Called with each case's one-line description before it runs.
 

@@ -33,6 +33,36 @@ class BenchRow:
     target: str = ""
     note: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    full_only: bool = False
+    """The ``--quick`` figure cannot stand for the full one: it is not held against the target."""
+
+    def verdict(self, quick: bool = False) -> str:
+        """``met``, ``missed``, ``not comparable at --quick``, or ``""`` (no target, no figure).
+
+        Targets read ``< 2 s`` (the value), ``>= 300,000 steps/s`` (the value), ``>= 70x DQN``
+        or ``>= 1.8x`` (the ratio to the baseline) and ``~1x`` (the ratio within 1.5x of 1).
+        """
+        import re
+
+        if not self.target:
+            return ""
+        if quick and self.full_only:
+            return "not comparable at --quick"
+        m = re.fullmatch(r"\s*(<|<=|>=|>|~)\s*([\d,.]+)\s*(x)?.*", self.target)
+        if m is None:
+            return ""
+        op, number, times = m.group(1), float(m.group(2).replace(",", "")), m.group(3)
+        got = self.ratio if times else self.value
+        if got is None:
+            return ""
+        ok = {
+            "<": got < number,
+            "<=": got <= number,
+            ">": got > number,
+            ">=": got >= number,
+            "~": number / 1.5 <= got <= number * 1.5,
+        }[op]
+        return "met" if ok else "missed"
 
     @property
     def ratio(self) -> float | None:

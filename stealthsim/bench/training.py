@@ -276,6 +276,8 @@ def bench_presets(budget: BenchBudget = FULL, worlds: WorldCache | None = None) 
             target=">= 1.8x",
             note=f"{budget.seed_epochs} epochs per seed, whole train_seeds runs incl. replays",
             extra={"ratio_key": "seeds2_over_seeds1"},
+            # at the quick budget process start-up outweighs the training: 1.0x for the 1.9x
+            full_only=True,
         ),
     ]
     return rows

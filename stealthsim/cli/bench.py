@@ -24,20 +24,34 @@ def _number(value: float) -> str:
     return f"{value:,.0f}" if abs(value) >= 100 else f"{value:#.3g}"
 
 
+def _shown_target(target: str, verdict: str) -> str:
+    """The target with its verdict: a missed one stands out, a met one gets a tick."""
+    if verdict == "missed":
+        return f"{target}: MISSED"
+    if verdict == "met":
+        return f"{target} ✓"
+    return f"{target} ({verdict})" if verdict else target
+
+
 @app.command()
 def bench(
     output: Path = output_option("Write every row and the ratios as JSON to this file."),
     fmt: Format = format_option(),
     as_json: bool = json_option(),
     quick: bool = typer.Option(
-        False, "--quick", help="Small budgets, one repeat (under a minute)."
+        False,
+        "--quick",
+        help="Small budgets, one repeat: about a minute on two cores, more under load.",
     ),
 ) -> None:
     """Measure compile, search, training, RRT and rendering speed beside their baselines.
 
     Baselines: a numpy loop of the QCON maths, SB3 DQN and OMPL's RRT (when installed).
 
-    About a minute on two cores; --quick 10-20 seconds. See docs/performance.md.
+    --quick takes about a minute on two busy cores (63 s and 105 s measured), much of it process
+    start-up and JIT compilation; docs/performance.md has the full run's times. Each run prints
+    its own duration last. A target is marked met or MISSED; a --quick figure that cannot stand
+    for the full one is marked "not comparable at --quick" instead. See docs/performance.md.
     """
     from rich.markup import escape
 
@@ -56,10 +70,12 @@ def bench(
                 "shown_value": "n/a" if r.value is None else f"{_number(r.value)} {r.unit}",
                 "shown_baseline": base,
                 "shown_ratio": "" if r.ratio is None else f"{r.ratio:,.1f}x",
+                "verdict": r.verdict(quick),
+                "shown_target": _shown_target(r.target, r.verdict(quick)),
             }
         )
     if fmt is Format.csv:
-        keys = ("case", "value", "unit", "baseline", "baseline_name", "ratio", "target")
+        keys = ("case", "value", "unit", "baseline", "baseline_name", "ratio", "target", "verdict")
         columns = [Column(k, k) for k in keys]
     else:
         columns = [
@@ -67,7 +83,7 @@ def bench(
             Column("shown_value", "value"),
             Column("shown_baseline", "baseline", justify="left"),
             Column("shown_ratio", "ratio"),
-            Column("target", "target", justify="left"),
+            Column("shown_target", "target", justify="left"),
         ]
     title = "stealthsim bench" + (" (quick)" if quick else "")
     emit(rows, columns, fmt, document=report.to_dict(), title=title)

@@ -42,7 +42,14 @@ def test_quick_bench_writes_every_row_and_the_headline_ratios(tmp_path):
     ):
         assert any(case.startswith(expected) for case in cases), (expected, cases)
     for row in report["rows"]:
-        assert {"value", "unit", "baseline", "ratio", "target", "note"} <= row.keys()
+        assert {"value", "unit", "baseline", "ratio", "target", "note", "verdict"} <= row.keys()
+    seeds = next(r for r in report["rows"] if "2 seeds in 2 processes" in r["case"])
+    assert seeds["verdict"] == "not comparable at --quick"  # never held against its target
+    missed = [r["case"] for r in report["rows"] if r["verdict"] == "missed"]
+    assert report["missed"] == missed
+    assert all(f"{case}" in proc.stdout for case in missed) and proc.stdout.count("MISSED") == len(
+        missed
+    )
     for key in bench.HEADLINE_RATIOS:
         assert key in report["ratios"]
         assert report["ratios"][key] is None or report["ratios"][key] > 0
