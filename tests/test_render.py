@@ -488,3 +488,42 @@ def test_reached_the_goal_is_not_drawn_as_the_goal_area(yard):
         if hasattr(h, "get_marker")
     }
     assert markers["goal area"] != markers["ended: reached the goal"], markers
+
+
+def test_compare_ends_at_one_goal_share_one_label_and_the_legend_fits_under_the_map(yard):
+    ends = [grid_path(WALK, "optimal"), shifted(grid_path(WALK, "qcon"), 30)]
+    fig = render.render_comparison(yard, {tr.method: [tr] for tr in ends})
+    texts = [t for t, _ in label_boxes(fig)]
+    (end,) = [t for t in texts if "reached the goal" in t]  # one box, a line per method
+    assert end.splitlines() == [
+        "optimal: reached the goal after 13 steps",
+        "qcon: reached the goal after 13 steps (entered t=30)",
+    ]
+    (legend,) = fig.legends
+    renderer = fig.canvas.get_renderer()
+    map_box = fig.axes[0].get_window_extent(renderer)
+    assert legend.get_window_extent(renderer).width <= map_box.width
+    assert legend.get_window_extent(renderer).y1 <= map_box.y0  # under the map
+
+
+def test_one_step_waits_the_metrics_count_are_drawn(yard):
+    cells, actions = [], []
+    for y in range(7):  # creeping: a one-step STAY at every cell
+        cells += [(0, y), (0, y)]
+        actions += [0, 1]
+    run = grid_path(cells, actions=actions[:-1])
+    assert metrics.summarize(run, yard)["waits"] == 7
+    fig = render.render_level(yard, trajectories=[run])
+    (ticks,) = by_gid(fig, "pause")
+    assert len(ticks.get_xdata()) == 7
+    assert "7 one-step waits" in [t for t, _ in label_boxes(fig)]
+    texts = {t.get_text() for t in fig.legends[0].get_texts()}
+    assert "waited one step" in texts
+
+
+def test_the_legend_promises_wait_labels_only_when_they_are_drawn(yard):
+    runs = [grid_path(WALK) for _ in range(4)]  # four runs: no labels
+    fig = render.render_level(yard, trajectories=runs)
+    assert not label_boxes(fig)
+    texts = {t.get_text() for t in fig.legends[0].get_texts()}
+    assert "stood still >= 2 steps" in texts and not any("label:" in t for t in texts)

@@ -15,7 +15,8 @@ decision is made on what will actually be drawn:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -226,3 +227,47 @@ def place_labels(
         ann.xyann = ((box.x0 + pad - px) / scale, (box.y0 + pad - py) / scale)
         placed.append(box)
     return placed
+
+
+def merge_end_labels(labels: list[LabelRequest], near: float = 1.5) -> list[LabelRequest]:
+    """One label for the runs that end at the same spot (the goal, mostly), a line per run.
+
+    Several methods' end labels at one goal piled up into a stack of boxes and arrows.
+    """
+    merged: list[LabelRequest] = []
+    for label in labels:
+        if label.priority == 1:
+            for i, other in enumerate(merged):
+                if other.priority == 1 and math.hypot(other.x - label.x, other.y - label.y) < near:
+                    merged[i] = replace(other, text=f"{other.text}\n{label.text}")
+                    break
+            else:
+                merged.append(label)
+        else:
+            merged.append(label)
+    return merged
+
+
+def place_legend_below(
+    fig: Figure, ax: Axes, handles: list[Any], handler_map: dict[Any, Any], grow: bool
+) -> None:
+    """The legend under the map, in as many columns as fit: never wider than the map."""
+    renderer = fig.canvas.get_renderer()
+    fig.draw_without_rendering()
+    width = ax.get_window_extent(renderer).width
+    for ncols in range(min(len(handles), 4), 0, -1):
+        leg = fig.legend(
+            handles=handles,
+            handler_map=handler_map,
+            loc="outside lower center",
+            ncols=ncols,
+            fontsize=7,
+            frameon=False,
+        )
+        box = leg.get_window_extent(renderer)
+        if box.width <= width or ncols == 1:
+            break
+        leg.remove()
+    if grow:  # room for the legend's rows, so the map keeps its size
+        w, h = fig.get_size_inches()
+        fig.set_size_inches(w, h + box.height / fig.dpi)

@@ -33,7 +33,7 @@ from matplotlib.lines import Line2D
 from stealthsim.constants import Action
 from stealthsim.errors import StealthsimError
 from stealthsim.metrics import HIDE_MIN_STEPS, StepSeries, step_series, still_runs
-from stealthsim.render.layout import LabelRequest
+from stealthsim.render.layout import LabelRequest, merge_end_labels, place_legend_below
 from stealthsim.render.map import _draw_level, _figure, _finish, _map_axes
 from stealthsim.render.style import COLORS, END_WORDS, TIME_CMAP, _end_marker, method_style
 from stealthsim.trajectory import Trajectory
@@ -101,20 +101,30 @@ def _nice_step(span: float) -> int:
     return int(10 * base)
 
 
-def _waits(traj: Trajectory, series: StepSeries) -> list[tuple[int, int]]:
+def _waits(
+    traj: Trajectory, series: StepSeries, min_steps: int = WAIT_MIN_STEPS
+) -> list[tuple[int, int]]:
     """Still runs worth a ring.
 
     At least :data:`WAIT_MIN_STEPS` steps and, for grid methods, with a STAY in them (a turn on
     the spot also keeps the player in place, but marking every corner or every one-step pause of
     an optimal path would bury the real waits).
     """
-    runs = still_runs(series.still, WAIT_MIN_STEPS)
+    runs = still_runs(series.still, min_steps)
     if traj.actions is None or len(traj.actions) != len(traj.points) - 1:
         return runs
     acts = np.asarray(traj.actions, dtype=np.int64)
     stay_t = np.asarray(traj.points, dtype=float)[:-1, 0][acts == int(Action.STAY)]
     t = series.t
     return [(a, b) for a, b in runs if np.any((stay_t >= t[a] - 1e-6) & (stay_t < t[b] - 1e-6))]
+
+
+def _pauses(traj: Trajectory, series: StepSeries) -> list[int]:
+    """Sample indices of the waits too short for a ring (a path creeping at half speed).
+
+    The metrics count them (``waits``), so the picture marks them too, smaller than a ring.
+    """
+    return [a for a, b in _waits(traj, series, 1) if b - a < WAIT_MIN_STEPS]
 
 
 def _end_text(world: World, traj: Trajectory, series: StepSeries, prefix: str) -> str:
@@ -220,6 +230,24 @@ def _draw_run(
         )
         if labels and b - a >= HIDE_MIN_STEPS:
             out.labels.append(LabelRequest(x, y, f"{prefix}waits {b - a}", priority=3))
+    pauses = _pauses(traj, series)
+    if pauses:
+        ax.plot(
+            xy[pauses, 0],
+            xy[pauses, 1],
+            marker="|",
+            ms=7,
+            mew=1.3,
+            color=color if norm is None else "black",
+            ls="",
+            zorder=12.8,
+            gid="pause",
+            alpha=max(alpha, 0.6),
+        )
+        if labels and len(pauses) >= HIDE_MIN_STEPS:
+            px, py = xy[pauses[len(pauses) // 2]]
+            text = f"{prefix}{len(pauses)} one-step waits"
+            out.labels.append(LabelRequest(px, py, text, priority=4))
     marker, mcolor, ms = _end_marker(traj.reason)
     ex, ey = xy[-1]
     mec = COLORS["caught"] if traj.reason == "no_path" else "black"
@@ -280,18 +308,27 @@ def _end_handles(trajectories: Sequence[Trajectory]) -> list[Any]:
     return handles
 
 
-def _wait_handle(color: str = "black") -> Line2D:
-    return Line2D(
-        [],
-        [],
-        marker="o",
-        ms=6,
-        mfc="white",
-        mec=color,
-        mew=1.1,
-        ls="",
-        label=f"stood still >= {WAIT_MIN_STEPS} steps (label: how long)",
-    )
+def _wait_handles(
+    trajectories: Sequence[Trajectory], series: Sequence[StepSeries], labelled: bool
+) -> list[Line2D]:
+    """Legend entries for the rings (long waits) and ticks (one-step waits) that were drawn.
+
+    "(label: how long)" only when the labels are drawn: a legend never promises a hidden label.
+    """
+    pairs = list(zip(trajectories, series, strict=True))
+    handles = []
+    if any(_waits(tr, s) for tr, s in pairs):
+        how_long = " (label: how long)" if labelled else ""
+        handles.append(
+            Line2D([], [], marker="o", ms=6, mfc="white", mec="black", mew=1.1, ls="",
+                   label=f"stood still >= {WAIT_MIN_STEPS} steps{how_long}")
+        )  # fmt: skip
+    if any(_pauses(tr, s) for tr, s in pairs):
+        handles.append(
+            Line2D([], [], marker="|", ms=7, mew=1.3, color="black", ls="",
+                   label="waited one step")
+        )  # fmt: skip
+    return handles
 
 
 def _overlay_runs(
@@ -351,8 +388,7 @@ def _overlay_runs(
         if n:
             h = Line2D([], [], label=f"{method}: {n} run{'s' if n != 1 else ''} {word}")
             out.handles.append((h, ls))
-    if any(_waits(tr, s) for tr, s in zip(trajectories, series, strict=True)):
-        out.handles.append(_wait_handle())
+    out.handles += _wait_handles(trajectories, series, bool(show))
     out.handles += _end_handles(trajectories)
     return out
 
@@ -409,9 +445,9 @@ def _overlay_methods(
                 label=label,
             )
         )
-    if any(_waits(tr, s) for tr, s in zip(trajectories, series, strict=True)):
-        out.handles.append(_wait_handle())
+    out.handles += _wait_handles(trajectories, series, bool(show))
     out.handles += _end_handles(trajectories)
+    out.labels = merge_end_labels(out.labels)
     return out
 
 
@@ -446,14 +482,17 @@ def _map_with_paths(
     legend: bool,
     figsize: tuple[float, float] | None,
     dpi: float,
+    legend_below: bool = False,
 ) -> Figure:
-    fig = _figure(world, figsize, dpi, side=2.6)
+    fig = _figure(world, figsize, dpi, side=0.3 if legend_below else 2.6)
     ax = _map_axes(fig, world)
     handles = _draw_level(ax, world, t=t, seen=seen, enemies_at=t)
     drawn: _Overlay = overlay(ax)
     plain, handler_map = _legend_parts(handles + drawn.handles)
     ax.set_title(title, fontsize=10)
-    if legend and plain:
+    if legend and plain and legend_below:
+        place_legend_below(fig, ax, plain, handler_map, grow=figsize is None)
+    elif legend and plain:
         fig.legend(
             handles=plain,
             handler_map=handler_map,

@@ -129,4 +129,5 @@ def render_comparison(
         legend,
         figsize,
         dpi,
+        legend_below=True,
     )
