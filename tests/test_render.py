@@ -527,3 +527,9 @@ def test_the_legend_promises_wait_labels_only_when_they_are_drawn(yard):
     assert not label_boxes(fig)
     texts = {t.get_text() for t in fig.legends[0].get_texts()}
     assert "stood still >= 2 steps" in texts and not any("label:" in t for t in texts)
+
+
+def test_the_reached_marker_is_neither_the_goal_star_nor_the_closest_diamond():
+    from stealthsim.render.style import _end_marker
+
+    assert _end_marker("goal")[0] not in ("*", "D")

@@ -42,8 +42,9 @@ def method_style(method: str) -> tuple[str, str]:
 def _end_marker(reason: str) -> tuple[str, str, float]:
     """Marker, colour and size of where a run ended."""
     return {
-        # a diamond, not the goal area's star: "reached it" must not read as "the goal is here"
-        "goal": ("D", COLORS["goal"], 8.0),
+        # a hexagon, not the goal area's star ("reached it" must not read as "the goal is here")
+        # nor a diamond (the closest approach to an enemy)
+        "goal": ("h", COLORS["goal"], 9.0),
         "caught": ("X", COLORS["caught"], 10.0),
         "collision": ("x", "black", 9.0),
         "timeout": ("s", COLORS["timeout"], 7.0),
