@@ -114,6 +114,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     from stealthsim import render
     from stealthsim.agent import simulate, train
     from stealthsim.agent.train import CSV_COLUMNS
+    from stealthsim.interrupts import check_interrupt
     from stealthsim.intervals import success_summary
     from stealthsim.io import make_dirs, write_json, write_text
     from stealthsim.metrics import summarize_runs
@@ -126,6 +127,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     last = [0.0]
 
     def on_epoch(r: Any) -> None:
+        check_interrupt()  # an interrupt the worker swallowed (in numba's compiler) stops here
         steps[0] += int(r.agent_steps)
         now = time.perf_counter()
         if job.progress is not None and (now - last[0] >= _PROGRESS_EVERY or r.epoch == r.epochs):
@@ -307,7 +309,7 @@ def train_seeds(
         if isinstance(executor, InProcessExecutor):
             channel = _Direct(progress)
         else:
-            from stealthsim.batch.interrupts import deferred
+            from stealthsim.interrupts import deferred
 
             with deferred():  # a manager interrupted while it starts prints a traceback
                 manager = _manager()

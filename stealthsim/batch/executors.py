@@ -16,15 +16,15 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol, TypeVar
 
 from stealthsim.batch.cache import ResultCache
-from stealthsim.batch.interrupts import (
+from stealthsim.batch.jobs import Job, run_job_guarded
+from stealthsim.errors import StealthsimError
+from stealthsim.interrupts import (
     deferred,
     run_in_worker,
     start_forkserver,
     stop_workers,
     worker_init,
 )
-from stealthsim.batch.jobs import Job, run_job_guarded
-from stealthsim.errors import StealthsimError
 
 __all__ = [
     "DaskExecutor",
@@ -126,8 +126,8 @@ class ProcessExecutor(_ClosesOnExit):
         Each call starts its own pool of at most ``workers`` processes and shuts it down when
         the iteration ends. When it stops early (an interrupt, an error), pending jobs are
         cancelled and the running ones interrupted: every worker is gone within
-        :data:`~stealthsim.batch.interrupts.STOP_GRACE` seconds (see
-        :mod:`stealthsim.batch.interrupts`).
+        :data:`~stealthsim.interrupts.STOP_GRACE` seconds (see
+        :mod:`stealthsim.interrupts`).
         """
         from concurrent.futures import ProcessPoolExecutor, as_completed
 

@@ -85,12 +85,17 @@ def _finish(proc: subprocess.Popen, children: list) -> tuple[int, float]:
     return code, seconds
 
 
-@pytest.mark.parametrize("delay", [1.0, 2.5])
-def test_ctrl_c_during_worker_start_up_exits_130_quietly(tmp_path: Path, delay: float) -> None:
+@pytest.mark.parametrize(("delay", "group"), [(1.0, True), (2.5, True), (1.5, False)])
+def test_ctrl_c_during_worker_start_up_exits_130_quietly(
+    tmp_path: Path, delay: float, group: bool
+) -> None:
     proc, _, log = _start(tmp_path)
     time.sleep(delay)
     children = _descendants(proc)
-    os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does
+    if group:
+        os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does
+    else:
+        proc.send_signal(signal.SIGINT)  # `kill -INT PID`: the workers hear nothing of it
     code, _ = _finish(proc, children)
     text = log.read_text()
     assert code == 130, text

@@ -29,6 +29,7 @@ from typing import Any
 
 __all__ = [
     "STOP_GRACE",
+    "check_interrupt",
     "deferred",
     "run_in_worker",
     "start_forkserver",
@@ -40,9 +41,10 @@ __all__ = [
 STOP_GRACE = 15.0
 
 _SIGNALS = (signal.SIGINT, signal.SIGTERM)
-# in a worker process: an interrupt has arrived / a job is running
+# in a worker process: an interrupt has arrived / a job is running / the job has been told
 _stopping = False
 _in_job = False
+_told = False
 
 
 @contextmanager
@@ -98,11 +100,37 @@ def _on_signal(signum: int, frame: Any) -> None:
 
 
 def worker_init() -> None:
-    """In a new worker process: an interrupt is recorded, and stops the job that is running."""
+    """In a new worker process: an interrupt is recorded, and stops the job that is running.
+
+    An interrupt raised inside a C callback (numba compiling) is swallowed there with an
+    "Exception ignored" traceback: that report is left out, and :func:`check_interrupt` raises it
+    again where the job can act on it.
+    """
+    import sys
+
     global _stopping
     _stopping = False
     for s in _SIGNALS:
         signal.signal(s, _on_signal)
+    default = sys.unraisablehook
+
+    def quiet(report: Any) -> None:
+        if not isinstance(report.exc_value, KeyboardInterrupt):
+            default(report)
+
+    sys.unraisablehook = quiet
+
+
+def check_interrupt() -> None:
+    """In a job: raise KeyboardInterrupt once if an interrupt arrived and the job went on.
+
+    A long job calls this between its steps (a training after each epoch), so an interrupt
+    that was swallowed still stops it, at a point where it can write its checkpoint.
+    """
+    global _told
+    if _stopping and _in_job and not _told:
+        _told = True
+        raise KeyboardInterrupt
 
 
 def run_in_worker(fn: Callable[[Any], Any], item: Any) -> Any:
