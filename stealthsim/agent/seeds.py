@@ -113,6 +113,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     from stealthsim import render
     from stealthsim.agent import simulate, train
     from stealthsim.agent.train import CSV_COLUMNS
+    from stealthsim.interrupts import check_interrupt
     from stealthsim.io import make_dirs, write_json, write_text
     from stealthsim.metrics import success_over_seeds, summarize_runs
     from stealthsim.tables import csv_text
@@ -125,6 +126,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     last = [0.0]
 
     def on_epoch(r: Any) -> None:
+        check_interrupt()  # an interrupt the worker swallowed (in numba's compiler) stops here
         steps[0] += int(r.agent_steps)
         now = time.perf_counter()
         if job.progress is not None and (now - last[0] >= _PROGRESS_EVERY or r.epoch == r.epochs):
@@ -302,8 +304,11 @@ def train_seeds(
         if getattr(executor, "in_process", False):  # its jobs can call the callback
             channel = _Direct(progress)
         else:
-            manager = _manager()
-            channel = manager.Queue()
+            from stealthsim.interrupts import deferred
+
+            with deferred():  # a manager interrupted while it starts prints a traceback
+                manager = _manager()
+                channel = manager.Queue()
             drain = threading.Thread(target=_drain, args=(channel, progress), daemon=True)
             drain.start()
     jobs = [
@@ -404,11 +409,9 @@ def _aggregate(
 
 def _manager() -> Any:
     """A multiprocessing manager (for a progress queue that worker processes can reach)."""
-    import multiprocessing
+    from stealthsim.batch.executors import worker_context
 
-    methods = multiprocessing.get_all_start_methods()
-    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    return ctx.Manager()
+    return worker_context().Manager()
 
 
 def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:

@@ -190,6 +190,9 @@ def _run_optimal(ask: _Ask, registry: Any) -> dict[str, Any]:
 def _run_rrt(ask: _Ask, registry: Any) -> dict[str, Any]:
     options = registry.RrtOptions(runs=ask.runs, seed=ask.seed, **ask.rrt)
     options.validate()
+    from stealthsim.planners import rrt as rrt_planner
+
+    rrt_planner.warm_up()  # numba compiles here, outside the RRT's time column
     found, seconds = _timed(registry.solve, "rrt", ask.world, options)
     entry = method_entry(ask.world, found.trajectories)
     entry["seconds"] = seconds

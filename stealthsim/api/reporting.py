@@ -13,9 +13,15 @@ Progress = Callable[[dict[str, Any]], None]
 
 
 def planner_runs(
-    world: Any, rrt_runs: int = 5, progress: Progress | None = None
+    world: Any,
+    rrt_runs: int = 5,
+    progress: Progress | None = None,
+    skip: Sequence[str] = (),
 ) -> tuple[list[Any], list[str]]:
     """The exact search's optimal path and ``rrt_runs`` RRT paths, with a note on each.
+
+    Methods in ``skip`` (whose runs the caller already has, e.g. from a ``compare.json``) are
+    not run again, so a report never counts a method's runs twice.
 
     Parameters
     ----------
@@ -25,6 +31,8 @@ def planner_runs(
         RRT runs, seeds ``0 .. rrt_runs-1`` (0: none).
     progress
         Called with ``{"event": "method", "method", "level", "runs"}`` before each method runs.
+    skip
+        Method names not to run.
 
     Returns
     -------
@@ -37,15 +45,18 @@ def planner_runs(
     notify = progress or (lambda message: None)
     found: list[Any] = []
     notes: list[str] = []
-    notify({"event": "method", "method": "optimal", "level": world.name, "runs": 1})
-    result = methods.solve("optimal", world)
-    if result.facts["solvable"]:
-        found.extend(result.trajectories)
-        steps = result.facts["optimal_steps"]
-        notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
-    else:
-        notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
-    if rrt_runs > 0:
+    for name in sorted({"optimal", "rrt"} & set(skip)):
+        notes.append(f"{name}: the runs of the given files (not run again).")
+    if "optimal" not in skip:
+        notify({"event": "method", "method": "optimal", "level": world.name, "runs": 1})
+        result = methods.solve("optimal", world)
+        if result.facts["solvable"]:
+            found.extend(result.trajectories)
+            steps = result.facts["optimal_steps"]
+            notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
+        else:
+            notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
+    if rrt_runs > 0 and "rrt" not in skip:
         notify({"event": "method", "method": "rrt", "level": world.name, "runs": rrt_runs})
         runs = methods.run("rrt", world, methods.RrtOptions(runs=rrt_runs, seed=0))
         wins = sum(r.success for r in runs)
@@ -102,8 +113,8 @@ def report_level(
     world = world if isinstance(world, World) else load_world(world)
     paths = list(trajectories)
     notes = list(notes)
-    if planners:
-        found, note = planner_runs(world, rrt_runs, progress)
+    if planners:  # only the methods the given files lack: runs are never counted twice
+        found, note = planner_runs(world, rrt_runs, progress, skip={p.method for p in paths})
         paths = found + paths
         notes.extend(note)
     notify = progress or (lambda message: None)

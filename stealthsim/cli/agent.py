@@ -20,7 +20,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err
+from stealthsim.cli.app import app, err, note_interrupt
 from stealthsim.cli.options import (
     Column,
     Format,
@@ -159,53 +159,30 @@ class _TrainDisplay:
             return
         if len(self.configs) == 1:
             checkpoint = out / "checkpoint.npz"
-            err.print(
+            note_interrupt(
                 f"interrupted: checkpoint written to {checkpoint} "
-                f"(continue with --resume {checkpoint})",
-                soft_wrap=True,
+                f"(continue with --resume {checkpoint})"
             )
         else:
             example = out / seed_dir(self.configs[0].seed)
-            err.print(
+            note_interrupt(
                 f"interrupted: each started seed's last checkpoint is in {out}/seed-<s>/"
                 f"checkpoint.npz (continue one with --out {example} --resume "
-                f"{example / 'checkpoint.npz'})",
-                soft_wrap=True,
+                f"{example / 'checkpoint.npz'})"
             )
 
 
 def _progress_bars(configs: list[Any], resume_epoch: int | None) -> tuple[Any, dict[int, Any]]:
-    """A rich progress display with one bar per seed."""
-    from rich.progress import (
-        BarColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
+    """One bar per seed with an ETA in a terminal, else a plain line every few seconds."""
+    from stealthsim.cli.progress import FORGIVEN_NOTE, training_progress
 
-    progress = Progress(
-        TextColumn("[bold]{task.description}[/]"),
-        BarColumn(bar_width=16),
-        TextColumn("epoch {task.completed}/{task.total}"),
-        TextColumn("reached (failures forgiven) {task.fields[reached]:.0%}"),
-        TextColumn("failures {task.fields[failures]:.1f}"),
-        TimeElapsedColumn(),
-        TimeRemainingColumn(),
-        console=err,
-        transient=False,
-    )
-    bars = {
-        c.seed: progress.add_task(
-            "train" if len(configs) == 1 else f"seed {c.seed}",
-            total=c.epochs,
-            completed=resume_epoch or 0,
-            reached=0.0,
-            failures=0.0,
-        )
+    err.print(FORGIVEN_NOTE, markup=False, highlight=False, soft_wrap=True)
+    labels = [
+        ("train" if len(configs) == 1 else f"seed {c.seed}", c.epochs, resume_epoch or 0)
         for c in configs
-    }
-    return progress, bars
+    ]
+    progress, tasks = training_progress(err, labels)
+    return progress, {c.seed: t for c, t in zip(configs, tasks, strict=True)}
 
 
 def _print_train_summary(

@@ -439,8 +439,8 @@ def sweep(
     sets: list[str] = typer.Option(
         ...,
         "--set",
-        help="PATH=start:stop:count or PATH=a,b,c, e.g. guards[0].speed=0.25:1.5:6; "
-        "several --set give their grid product.",
+        help="PATH=start:stop:count or PATH=a,b,c (an example above); several --set give "
+        "their grid product.",
         show_default=False,
     ),
     methods: str = _METHODS,
@@ -455,7 +455,11 @@ def sweep(
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
-    """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots."""
+    """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots.
+
+    For example, --set guards[0].speed=0.25:1.5:6 runs six variants, the first guard's speed
+    from 0.25 to 1.5.
+    """
     from stealthsim.api import sweep as run_sweep
     from stealthsim.sweep import write_sweep
 

@@ -18,6 +18,7 @@ from stealthsim.cli.options import (
     Format,
     emit,
     format_option,
+    json_lines_option,
     json_option,
     out_dir_option,
     resolve_format,
@@ -43,24 +44,26 @@ def solve(
     ),
     fmt: Format = format_option(),
     as_json: bool = json_option(),
+    json_lines: bool = json_lines_option(),
     out_dir: Path = out_dir_option(
         "Also write NAME.optimal.json and the safe-region mask NAME.safe.npz per level here."
     ),
 ) -> None:
     """Exact space-time search: is each level solvable, in how few steps, and by which path.
 
-    JSON is one object per level per line (with the path), the table one row per level.
+    JSON is one list with an object per level (with the path); --json-lines prints the same
+    objects one per line. The table has one row per level.
     """
     from stealthsim.api import solve_levels
 
-    fmt = resolve_format(fmt, as_json)
+    fmt = resolve_format(fmt, as_json or json_lines)
     rows, table = solve_levels(levels, out_dir)
     emit(
         table,
         SOLVE_COLUMNS,
         fmt,
         document=rows,
-        json_lines=True,
+        json_lines=json_lines,
         title="exact space-time search",
     )
 
@@ -90,7 +93,7 @@ def compare(
         ..., help="Level file or compiled .npz world.", show_default=False
     ),
     out_dir: Path = out_dir_option(
-        "Folder for compare.json, each method's runs (METHOD/trajectories.json) and the pictures.",
+        "Folder for compare.json, the pictures and each method's runs (a folder per method).",
         required=True,
     ),
     rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),
