@@ -34,6 +34,7 @@ __all__ = [
     "run_in_worker",
     "start_forkserver",
     "stop_workers",
+    "worker_context",
     "worker_init",
 ]
 
@@ -173,3 +174,29 @@ def _signal(process: Any, signum: int) -> None:
         os.kill(process.pid, signum)
     except (ProcessLookupError, PermissionError):
         pass
+
+
+#: Imported once by the forkserver, so every local worker starts with them (a missing one is
+#: skipped by multiprocessing).
+_PRELOAD = (
+    "stealthsim.batch",
+    "stealthsim.world",
+    "stealthsim.planners",
+    "stealthsim.metrics",
+    "stealthsim.agent",
+)
+
+
+def worker_context() -> Any:
+    """The multiprocessing context of local workers: a quiet forkserver that preloaded stealthsim.
+
+    On platforms without a forkserver, ``spawn``.
+    """
+    import multiprocessing
+
+    methods = multiprocessing.get_all_start_methods()
+    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+    if ctx.get_start_method() == "forkserver":
+        ctx.set_forkserver_preload(list(_PRELOAD))
+        start_forkserver()
+    return ctx

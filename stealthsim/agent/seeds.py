@@ -409,7 +409,7 @@ def _aggregate(
 
 def _manager() -> Any:
     """A multiprocessing manager (for a progress queue that worker processes can reach)."""
-    from stealthsim.batch.executors import worker_context
+    from stealthsim.interrupts import worker_context
 
     return worker_context().Manager()
 

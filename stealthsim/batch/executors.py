@@ -21,8 +21,8 @@ from stealthsim.errors import StealthsimError
 from stealthsim.interrupts import (
     deferred,
     run_in_worker,
-    start_forkserver,
     stop_workers,
+    worker_context,
     worker_init,
 )
 
@@ -36,16 +36,6 @@ __all__ = [
     "make_executor",
     "run_jobs",
 ]
-
-#: Imported once by the forkserver, so every local worker starts with them (a missing one is
-#: skipped by multiprocessing).
-_PRELOAD = (
-    "stealthsim.batch",
-    "stealthsim.world",
-    "stealthsim.planners",
-    "stealthsim.metrics",
-    "stealthsim.agent",
-)
 
 
 class Executor(Protocol):
@@ -92,21 +82,6 @@ class InProcessExecutor(_ClosesOnExit):
 
     def close(self) -> None:
         """Release nothing: the jobs ran in this process."""
-
-
-def worker_context() -> Any:
-    """The multiprocessing context of local workers: a quiet forkserver that preloaded stealthsim.
-
-    On platforms without a forkserver, ``spawn``.
-    """
-    import multiprocessing
-
-    methods = multiprocessing.get_all_start_methods()
-    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    if ctx.get_start_method() == "forkserver":
-        ctx.set_forkserver_preload(list(_PRELOAD))
-        start_forkserver()
-    return ctx
 
 
 class ProcessExecutor(_ClosesOnExit):

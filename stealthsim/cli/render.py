@@ -317,7 +317,10 @@ def report(
         )
     finally:
         show.close()
-    err.print(f"wrote {markup(page)} ({page.stat().st_size / 1e6:.1f} MB, {n_paths} paths)")
+    err.print(
+        f"wrote {markup(page)} ({page.stat().st_size / 1e6:.1f} MB, {n_paths} paths)",
+        soft_wrap=True,
+    )
 
 
 class _ReportProgress:

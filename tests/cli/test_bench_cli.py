@@ -18,7 +18,7 @@ def test_quick_bench_writes_every_row_and_the_headline_ratios(tmp_path):
         [str(STEALTHSIM), "bench", "--quick", "-o", str(out)],
         capture_output=True,
         text=True,
-        timeout=180,
+        timeout=600,  # about a minute idle; several under load
     )
     assert proc.returncode == 0, proc.stderr
     # the table is the result (stdout, full width outside a terminal); progress goes to stderr
