@@ -84,6 +84,13 @@ class SeedJob:
     """A :class:`~stealthsim.agent.train.TrainState` to continue from (one-seed runs only)."""
     progress: Any = None
     """Something with ``put(message)`` for progress messages, or None."""
+    practice: bool = False
+    """Practice (:mod:`stealthsim.agent.practice`): the reverse curriculum, then the better of
+    the starting and the practised model."""
+    start_model: Any = None
+    """The :class:`~stealthsim.agent.qcon.QconModel` to start from (None: fresh networks)."""
+    start_name: str | None = None
+    """How the starting model is named in the summary ("shipped", "scratch" or its file)."""
 
 
 def _put(progress: Any, message: dict[str, Any]) -> None:
@@ -141,6 +148,9 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
                 },
             )
 
+    from stealthsim.agent import practice
+
+    curriculum = practice.ReverseCurriculum.for_world(worlds[0]) if job.practice else None
     t0 = time.perf_counter()
     model = train(
         worlds,
@@ -149,9 +159,17 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         checkpoint=out / "checkpoint.npz",
         checkpoint_every=job.checkpoint_every,
         resume=job.resume,
+        curriculum=curriculum,
+        initial=job.start_model,
     )
     seconds = time.perf_counter() - t0
     config = model.config
+    practised = None
+    if job.practice:
+        safe0 = job.safe[0] if job.safe is not None else None
+        practised = practice.keep_better(model, job.start_model, worlds[0], job.runs, safe0)
+        practised["start_model"] = job.start_name
+        practised["curriculum"] = curriculum.summary() if curriculum is not None else None
     model.save(out / "model.npz")
     rows = ([row.get(c) for c in CSV_COLUMNS] for row in model.history)
     write_text(out / "training.csv", csv_text(CSV_COLUMNS, rows))
@@ -216,7 +234,12 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "greedy": greedy,
         "model": "model.npz",
         "models": ["model.npz"],
+        "converged": practice.converged(model.history),
+        "converged_window": practice.CONVERGE_WINDOW,
     }
+    if practised is not None:
+        summary["practice"] = practised
+        summary["kept"] = practised["kept"]
     write_json(out / "summary.json", summary)
     return summary
 
@@ -243,6 +266,8 @@ def train_seeds(
     resume: Any = None,
     progress: Callable[[dict[str, Any]], None] | None = None,
     done: Callable[[dict[str, Any]], None] | None = None,
+    practice: bool | None = None,
+    start: str | None = None,
 ) -> dict[str, Any]:
     """Train one model per configuration (one per seed) through ``executor``.
 
@@ -265,6 +290,14 @@ def train_seeds(
         training, a few times a second per seed and after the last epoch.
     done
         Called with each seed's summary as it finishes.
+    practice
+        Practise (:mod:`stealthsim.agent.practice`: reverse curriculum, keep the better of the
+        starting and the practised model); None: when training one level with the player
+        preset and no ``resume`` (:func:`~stealthsim.agent.practice.practice_enabled`).
+    start
+        The starting model (:func:`~stealthsim.agent.practice.starting_model`); None: in
+        practice the shipped first-time model if available else fresh networks, otherwise
+        fresh networks.
 
     Returns
     -------
@@ -289,6 +322,16 @@ def train_seeds(
         raise StealthsimError(f"training seeds must differ, got {seeds}")
     if resume is not None and len(configs) > 1:
         raise StealthsimError("--resume continues one seed's checkpoint; use --seeds 1")
+    from stealthsim.agent import practice as practice_mod
+
+    if practice is None:
+        practice = practice_mod.practice_enabled(worlds, configs[0], resume)
+    start_model, start_name = None, None
+    if practice or start is not None:
+        if resume is not None:
+            raise StealthsimError("--resume continues a checkpoint; it takes no starting model")
+        start_model, start_name = practice_mod.starting_model(start)
+        configs = [practice_mod.practice_config(c, start_model) for c in configs]
     root = Path(out)
     make_dirs(root)
     safe = tuple(tuple(bool(s) for s in entry_safety(w, entry_phases(w, runs))) for w in worlds)
@@ -316,6 +359,9 @@ def train_seeds(
             checkpoint_every=checkpoint_every,
             resume=resume,
             progress=channel,
+            practice=bool(practice),
+            start_model=start_model,
+            start_name=start_name,
         )
         for c, o in zip(configs, jobs_out, strict=True)
     ]
@@ -393,6 +439,8 @@ def _aggregate(
                 "training_reached_rate": s["training_reached_rate"],
                 "greedy_success_rate": s["greedy_success_rate"],
                 "seconds": s["seconds"],
+                "converged": s["converged"],
+                **({"kept": s["kept"], "practice": s["practice"]} if "kept" in s else {}),
             }
             for s in summaries
         ],

@@ -114,6 +114,8 @@ def train(
     checkpoint: str | os.PathLike[str] | None = None,
     checkpoint_every: int = 100,
     resume: TrainState | None = None,
+    curriculum: Any = None,
+    initial: QconModel | None = None,
 ) -> QconModel:
     """Train QCON networks on ``worlds`` (cycled through) and return the model.
 
@@ -131,6 +133,12 @@ def train(
         run is interrupted (KeyboardInterrupt is re-raised after writing it).
     resume
         A :class:`TrainState` to continue from.
+    curriculum
+        A :class:`~stealthsim.agent.practice.ReverseCurriculum` choosing each epoch's start
+        state (one level only; practice), or None: every epoch from the level's start.
+    initial
+        Networks to start from instead of fresh ones (their inputs and hidden units must be
+        ``config``'s); ignored with ``resume``.
 
     Returns
     -------
@@ -145,6 +153,8 @@ def train(
                 "checkpoint has already done (a resumed run can only be extended)"
             )
     config.validate()
+    if curriculum is not None and len(worlds) != 1:
+        raise StealthsimError("a reverse curriculum trains on one level")
     packed = PackedWorlds.from_worlds(worlds, config)
     rng = seeding.rng(config.seed)
     if resume is not None:
@@ -153,10 +163,27 @@ def train(
         model.config = config
         history = list(resume.history)
         first = resume.epoch
+    elif initial is not None:
+        if (initial.n_inputs, initial.hidden) != (config.inputs, config.hidden):
+            raise StealthsimError(
+                f"the starting model has {initial.n_inputs} inputs and {initial.hidden} hidden "
+                f"units, not the {config.inputs} and {config.hidden} of this training"
+            )
+        model = QconModel(
+            initial.w_in.copy(),
+            initial.b_hidden.copy(),
+            initial.w_out.copy(),
+            initial.b_out.copy(),
+            config,
+        )
+        history = []
+        first = 0
     else:
         model = QconModel.initial(config, rng)
         history = []
         first = 0
+    # the curriculum draws its start states from a stream of its own
+    path_rng = seeding.rng(config.seed, 1) if curriculum is not None else None
     w_in, b_hid, w_out, b_out, mask = model.packed()
     offsets = window_offsets(config.view, config.world_aligned)
     spec = config.spec()
@@ -188,8 +215,16 @@ def train(
             temp = config.temperature(epoch)
             lr_eff = config.step_size(epoch) * batch_scale
             levels, parts = [], []
+            args = packed.kernel_args()
+            on_path = None
+            if curriculum is not None:
+                on_path = curriculum.start(epoch, config.epochs, path_rng)
+                if on_path is not None:  # this epoch starts on the optimal path
+                    args = args._replace(start=np.array([on_path[1:4]], dtype=np.int64))
             for level in epoch_rounds(config.agents, len(worlds)):
-                if config.start_phase == "random":
+                if on_path is not None:
+                    phase = np.full(config.agents, on_path[0], dtype=np.int64)
+                elif config.start_phase == "random":
                     phase = rng.integers(0, packed.period[level])
                 else:
                     phase = np.zeros(config.agents, dtype=np.int64)
@@ -197,7 +232,7 @@ def train(
                 parts.append(
                     run_epoch(
                         EpochState(
-                            packed.kernel_args(),
+                            args,
                             offsets,
                             spec,
                             w_in,
@@ -228,6 +263,10 @@ def train(
             level = np.concatenate(levels)
             stats = np.concatenate(parts)
             rows = _rows(epoch, level, stats, packed.names, temp)
+            if curriculum is not None:
+                curriculum.record(epoch, float(stats[:, STAT_REACHED].mean()))
+                for row in rows:
+                    row["start"] = "real" if on_path is None else "path"
             history += rows
             recent = (recent + [float(np.mean([row["reached"] for row in rows]))])[-20:]
             committed = (

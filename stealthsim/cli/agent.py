@@ -137,6 +137,13 @@ def train_command(
     checkpoint_every: int = typer.Option(
         100, "--checkpoint-every", min=1, help="Epochs between checkpoints."
     ),
+    start: str = typer.Option(
+        None,
+        "--start",
+        help="Model to start from: a model.npz, 'shipped' or 'scratch' (default: practice on one "
+        "level starts from the shipped model if installed, else from scratch).",
+        show_default=False,
+    ),
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
@@ -228,6 +235,7 @@ def train_command(
                 resume=state,
                 progress=on_epoch,
                 done=on_done,
+                start=start,
             )
     except KeyboardInterrupt:
         if n_seeds == 1:
@@ -288,6 +296,7 @@ def _print_train_summary(
     summary: dict[str, Any], out: Path, seconds: float, k: int, fmt: Format
 ) -> None:
     """Notes on the training on stderr; the greedy replay per level as the results table."""
+    from stealthsim.agent.practice import seed_lines
     from stealthsim.intervals import format_success
 
     reached = summary["training_reached_rate"]
@@ -300,6 +309,8 @@ def _print_train_summary(
         per_seed = ", ".join(_pct(s["training_reached_rate"]) for s in summary["per_seed"])
         line += f" (mean of {per_seed})"
     err.print(line, highlight=False, soft_wrap=True, markup=False)
+    for note in seed_lines(summary):
+        err.print(note, highlight=False, soft_wrap=True, markup=False)
     rows = []
     for g in summary["greedy"]:
         row = {

@@ -1,0 +1,270 @@
+"""Practice on one level: a reverse curriculum along the exact path, a starting model, a verdict.
+
+``stealthsim train LEVEL`` on a single level with the player preset is *practice*
+(:func:`practice_enabled`). Three things make it converge where plain training stalls:
+
+1. **A reverse curriculum** (Florensa et al. 2017; Salimans & Chen 2018, who learned Montezuma's
+   Revenge from one demonstration this way). :class:`ReverseCurriculum` cuts the exact search's
+   optimal path (:func:`~stealthsim.planners.search.plan_optimal`) into :data:`BANDS` bands of
+   start states. An episode starts at a state of the current band: the path's cell and heading,
+   entered at the world step at which the path is there (so it lies inside the
+   :func:`~stealthsim.planners.search.safe_region` at that step). The first band is next to the
+   goal; once the episodes from the band reach the goal in at least :data:`THRESHOLD` of the last
+   :data:`WINDOW` of them, the band moves one step back toward the real start. After the last
+   band (the real start itself, entered at step 0) is passed, or at :data:`SHARE` of the epochs
+   at the latest, the rest of the epochs start from the real start at random entry phases, as
+   plain training does.
+2. **The starting model** (:func:`starting_model`): the shipped first-time model when the
+   installation has one (``stealthsim.agent.shipped.shipped_model``), else a model or checkpoint
+   given by the caller, else fresh networks.
+3. **Never worse than first time** (:func:`keep_better`): after practice both the starting model
+   and the practised one are replayed greedily at the entry phases; the better one over the
+   phases the exact search gets through is kept (a tie keeps the practised one).
+
+Each seed also says whether it *converged* (:func:`converged`): whether its training episodes
+from the real start reached the goal in at least half of the last :data:`CONVERGE_WINDOW` epochs.
+A seed that did not is reported (``converged: false`` in the summary and the table), not
+restarted: a restart would double the time of practice, and the better-of-two rule already keeps
+the first-time model when practice did not help.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from stealthsim.errors import StealthsimError
+
+__all__ = [
+    "BANDS",
+    "CONVERGE_WINDOW",
+    "SHARE",
+    "THRESHOLD",
+    "WINDOW",
+    "ReverseCurriculum",
+    "converged",
+    "keep_better",
+    "practice_config",
+    "practice_enabled",
+    "starting_model",
+]
+
+#: Bands of start states along the optimal path (the last band holds the real start).
+BANDS = 8
+#: Episodes from a band over which its success is measured.
+WINDOW = 10
+#: Success from the current band (over its last WINDOW episodes) that moves the band back.
+THRESHOLD = 0.8
+#: At most this share of the epochs starts on the path; the rest start from the real start.
+SHARE = 0.5
+#: ``converged`` looks at the last this many epochs from the real start.
+CONVERGE_WINDOW = 20
+
+
+@dataclass
+class ReverseCurriculum:
+    """Start states along the optimal path, moved back toward the start as the agent succeeds.
+
+    ``path`` holds rows ``(t, x, y, heading)`` of the optimal path from the real start (row 0,
+    step 0) to the goal. Call :meth:`start` before an epoch and :meth:`record` after it.
+    """
+
+    path: np.ndarray
+    bands: int = BANDS
+    window: int = WINDOW
+    threshold: float = THRESHOLD
+    share: float = SHARE
+    band: int = 0
+    """The current band: 0 is next to the goal, ``bands - 1`` ends at the real start."""
+    done_at: int | None = None
+    """The epoch at which the curriculum ended (None while it runs)."""
+    passed: int = 0
+    """Bands the agent has passed."""
+    _recent: list[float] = field(default_factory=list)
+    _on_path: bool = False
+
+    @classmethod
+    def for_world(cls, world: Any, **options: Any) -> ReverseCurriculum | None:
+        """The curriculum of ``world``, or None when the exact search finds no path."""
+        from stealthsim.planners.search import plan_optimal, safe_region
+
+        result = plan_optimal(world)
+        if not result.solvable or result.states is None or len(result.states) < 2:
+            return None
+        path = np.asarray(result.states, dtype=np.int64)[:-1]  # the last row is the goal
+        safe = safe_region(world)
+        inside = safe[path[:, 0] % safe.shape[0], path[:, 2], path[:, 1]]
+        if not inside.all():  # pragma: no cover - an optimal path lies in the safe region
+            path = path[inside]
+        if len(path) == 0:  # pragma: no cover
+            return None
+        return cls(path=path, **options)
+
+    def band_rows(self, band: int) -> range:
+        """Rows of ``path`` in ``band`` (band 0 next to the goal)."""
+        n = len(self.path)
+        k = self.bands - band
+        lo = n * (k - 1) // self.bands
+        hi = max(lo + 1, n * k // self.bands)
+        return range(lo, hi)
+
+    def start(self, epoch: int, epochs: int, rng: np.random.Generator) -> np.ndarray | None:
+        """``(t, x, y, heading)`` to start this epoch from, or None for the real start."""
+        if self.done_at is None and epoch >= int(self.share * epochs):
+            self.done_at = epoch
+        if self.done_at is not None:
+            self._on_path = False
+            return None
+        rows = self.band_rows(self.band)
+        self._on_path = True
+        return self.path[rows.start + int(rng.integers(0, len(rows)))]
+
+    def record(self, epoch: int, reached: float) -> None:
+        """The epoch's success; moves the band back when the agent succeeds from it."""
+        if not self._on_path:
+            return
+        self._recent = (self._recent + [reached])[-self.window :]
+        if len(self._recent) >= self.window and np.mean(self._recent) >= self.threshold:
+            self.passed += 1
+            self._recent = []
+            if self.band + 1 >= self.bands:
+                self.done_at = epoch + 1
+            else:
+                self.band += 1
+
+    def summary(self) -> dict[str, Any]:
+        """What the curriculum did, for the training summary."""
+        return {
+            "path_steps": int(len(self.path)),
+            "bands": self.bands,
+            "bands_passed": self.passed,
+            "curriculum_epochs": self.done_at,
+            "window": self.window,
+            "threshold": self.threshold,
+            "share": self.share,
+        }
+
+
+def practice_enabled(worlds: Any, config: Any, resume: Any = None) -> bool:
+    """Whether a training run is practice: one level, the player preset, not a resumed run."""
+    return len(worlds) == 1 and getattr(config, "preset", None) == "player" and resume is None
+
+
+def _shipped() -> Any:
+    """The shipped first-time model, or None when this installation has none."""
+    try:
+        from stealthsim.agent.shipped import shipped_model  # type: ignore[import-not-found]
+    except ImportError:
+        return None
+    try:
+        return shipped_model()
+    except StealthsimError:
+        return None
+
+
+def starting_model(start: str | None) -> tuple[Any, str]:
+    """The model practice starts from and how it is named in the summary.
+
+    ``start`` is ``None`` or ``"auto"`` (the shipped model if available, else fresh networks),
+    ``"scratch"``, ``"shipped"`` (an error when there is none), or the path of a ``model.npz`` or
+    ``checkpoint.npz``. Returns ``(model or None, name)``.
+    """
+    from stealthsim.agent.qcon import QconModel
+
+    if start in (None, "auto"):
+        model = _shipped()
+        return (model, "shipped") if model is not None else (None, "scratch")
+    if start == "scratch":
+        return None, "scratch"
+    if start == "shipped":
+        model = _shipped()
+        if model is None:
+            raise StealthsimError("no shipped first-time model in this installation")
+        return model, "shipped"
+    path = Path(start)
+    if not path.is_file():
+        raise StealthsimError(f"{path}: no such model file (--start takes a model.npz)")
+    return QconModel.load(path), str(path)
+
+
+def practice_config(config: Any, model: Any) -> Any:
+    """``config`` with the starting model's network settings (its inputs and hidden units).
+
+    The epochs, seed and time samples stay the practice run's own.
+    """
+    from stealthsim.agent.config import TrainConfig
+
+    if model is None:
+        return config
+    values = asdict(model.config)
+    for name in ("epochs", "seed", "time_samples"):
+        values[name] = getattr(config, name)
+    return TrainConfig(**values)
+
+
+def converged(history: list[dict[str, Any]], window: int = CONVERGE_WINDOW) -> bool:
+    """Whether the episodes from the real start reached the goal in >= half the last epochs."""
+    rows = [r for r in history if r.get("start", "real") == "real"][-window:]
+    return bool(rows) and float(np.mean([float(r["reached"]) for r in rows])) >= 0.5
+
+
+def _rate(outcomes: list[bool], safe: tuple[bool, ...] | None) -> float:
+    pick = [o for o, s in zip(outcomes, safe, strict=True) if s] if safe and any(safe) else outcomes
+    return sum(pick) / len(pick) if pick else 0.0
+
+
+def keep_better(
+    practised: Any, first_time: Any, world: Any, runs: int, safe: tuple[bool, ...] | None
+) -> dict[str, Any]:
+    """Keep the better of the practised and the first-time model (in ``practised``, in place).
+
+    Both are replayed greedily at ``runs`` entry phases; success is over the phases where the
+    exact search gets through (``safe``; all phases when none is). When the first-time model
+    does strictly better its weights replace the practised ones (the configuration and training
+    log stay, so the seeds of one training folder still agree). Returns ``kept``
+    (``"practised"`` or ``"first-time"``) and both rates.
+    """
+    from stealthsim.agent.replay import simulate
+
+    mine = _rate([t.success for t in simulate(practised, world, runs=runs)], safe)
+    if first_time is None:
+        return {"kept": "practised", "practised_rate": mine, "first_time_rate": None}
+    theirs = _rate([t.success for t in simulate(first_time, world, runs=runs)], safe)
+    kept = "first-time" if theirs > mine else "practised"
+    if kept == "first-time":
+        practised.w_in = first_time.w_in.copy()
+        practised.b_hidden = first_time.b_hidden.copy()
+        practised.w_out = first_time.w_out.copy()
+        practised.b_out = first_time.b_out.copy()
+    practised.info["kept"] = kept
+    return {"kept": kept, "practised_rate": mine, "first_time_rate": theirs}
+
+
+def seed_lines(summary: dict[str, Any]) -> list[str]:
+    """One line per seed of a training summary: converged or not, and which model was kept."""
+    seeds = summary.get("per_seed") or [summary]
+    lines = []
+    for s in seeds:
+        if "converged" not in s:
+            continue
+        line = f"seed {s['seed']}: " + (
+            "converged"
+            if s["converged"]
+            else "did NOT converge (never reliably reached the goal "
+            f"from the start in its last {CONVERGE_WINDOW} epochs)"
+        )
+        p = s.get("practice")
+        if p is not None:
+            mine = f"{p['practised_rate']:.0%}"
+            if p["first_time_rate"] is None:
+                line += f"; practised from scratch: {mine} over exact-safe phases"
+            else:
+                line += (
+                    f"; kept the {p['kept']} model (practised {mine}, first time "
+                    f"{p['first_time_rate']:.0%} over exact-safe phases)"
+                )
+        lines.append(line)
+    return lines
