@@ -48,6 +48,7 @@ __all__ = [
     "converged",
     "keep_better",
     "practice_config",
+    "practice_epochs",
     "practice_enabled",
     "starting_model",
 ]
@@ -62,6 +63,11 @@ THRESHOLD = 0.8
 SHARE = 0.5
 #: ``converged`` looks at the last this many epochs from the real start.
 CONVERGE_WINDOW = 20
+#: Epochs of practice when none are asked for (the player preset's 3000 are for many levels).
+PRACTICE_EPOCHS = 600
+#: Lesson-replay passes over each episode that reached the goal, in practice (Lin 1992): with
+#: the curriculum's short episodes near the goal this carries the goal's value down the path.
+PRACTICE_REPLAY = 2
 
 
 @dataclass
@@ -190,25 +196,45 @@ def starting_model(start: str | None) -> tuple[Any, str]:
     return QconModel.load(path), str(path)
 
 
-def practice_config(config: Any, model: Any) -> Any:
-    """``config`` with the starting model's network settings (its inputs and hidden units).
+def practice_epochs(worlds: Any, preset: str | None, epochs: int | None, resume: Any) -> int | None:
+    """The epochs of a ``train`` command: :data:`PRACTICE_EPOCHS` for practice unless asked."""
+    from stealthsim.agent.presets import DEFAULT_PRESET
 
-    The epochs, seed and time samples stay the practice run's own.
+    if epochs is None and resume is None and len(worlds) == 1:
+        if (preset or DEFAULT_PRESET) == "player":
+            return PRACTICE_EPOCHS
+    return epochs
+
+
+def practice_config(config: Any, model: Any, practice: bool = True) -> Any:
+    """The configuration of a practice run (or of a run from a starting ``model``).
+
+    The starting model's network settings (inputs, hidden units) with the run's own epochs,
+    seed and time samples; in practice, lesson replay :data:`PRACTICE_REPLAY` when it is off.
     """
     from stealthsim.agent.config import TrainConfig
 
-    if model is None:
-        return config
-    values = asdict(model.config)
+    values = asdict(config if model is None else model.config)
     for name in ("epochs", "seed", "time_samples"):
         values[name] = getattr(config, name)
+    if practice and values["replay"] == 0:
+        values["replay"] = PRACTICE_REPLAY
     return TrainConfig(**values)
 
 
-def converged(history: list[dict[str, Any]], window: int = CONVERGE_WINDOW) -> bool:
-    """Whether the episodes from the real start reached the goal in >= half the last epochs."""
+def converged(
+    history: list[dict[str, Any]], greedy_rate: float, window: int = CONVERGE_WINDOW
+) -> bool:
+    """Whether a seed learned the level(s).
+
+    True when its training episodes from the real start reached the goal in at least half of
+    the last ``window`` epochs *and* its greedy replay reaches the goal at some entry phase
+    (``greedy_rate > 0``): exploring its way there is not enough.
+    """
     rows = [r for r in history if r.get("start", "real") == "real"][-window:]
-    return bool(rows) and float(np.mean([float(r["reached"]) for r in rows])) >= 0.5
+    if not rows or greedy_rate <= 0:
+        return False
+    return float(np.mean([float(r["reached"]) for r in rows])) >= 0.5
 
 
 def _rate(outcomes: list[bool], safe: tuple[bool, ...] | None) -> float:

@@ -234,7 +234,9 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "greedy": greedy,
         "model": "model.npz",
         "models": ["model.npz"],
-        "converged": practice.converged(model.history),
+        "converged": practice.converged(
+            model.history, sum(g["greedy_success_rate"] for g in greedy) / len(greedy)
+        ),
         "converged_window": practice.CONVERGE_WINDOW,
     }
     if practised is not None:
@@ -331,7 +333,7 @@ def train_seeds(
         if resume is not None:
             raise StealthsimError("--resume continues a checkpoint; it takes no starting model")
         start_model, start_name = practice_mod.starting_model(start)
-        configs = [practice_mod.practice_config(c, start_model) for c in configs]
+        configs = [practice_mod.practice_config(c, start_model, practice) for c in configs]
     root = Path(out)
     make_dirs(root)
     safe = tuple(tuple(bool(s) for s in entry_safety(w, entry_phases(w, runs))) for w in worlds)

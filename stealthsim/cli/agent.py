@@ -149,6 +149,7 @@ def train_command(
 ) -> None:
     """Train the QCON agent on LEVEL... over seeds and replay it greedily on each level."""
     from stealthsim.agent import TrainConfig, TrainState
+    from stealthsim.agent.practice import practice_epochs
     from stealthsim.agent.presets import DEFAULT_PRESET, DEFAULT_SEEDS, preset_config
     from stealthsim.agent.seeds import seed_dir, train_seeds
     from stealthsim.batch import default_workers, make_executor
@@ -193,6 +194,7 @@ def train_command(
                 )
         configs = [config]
     else:
+        epochs = practice_epochs(worlds, preset, epochs, None)  # practice: fewer epochs
         configs = [
             preset_config(
                 preset or DEFAULT_PRESET,
