@@ -1,0 +1,200 @@
+"""Practice on one level: the reverse curriculum, the starting model, keeping the better model."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from conftest import grid_world
+
+from stealthsim.agent import QconModel, train
+from stealthsim.agent.practice import (
+    PRACTICE_EPOCHS,
+    ReverseCurriculum,
+    converged,
+    keep_better,
+    practice_enabled,
+    practice_epochs,
+    starting_model,
+)
+from stealthsim.agent.presets import preset_config
+from stealthsim.constants import Action
+from stealthsim.errors import StealthsimError
+from stealthsim.planners.search import plan_optimal, safe_region
+
+TINY = """
+version: 1
+name: tiny
+size: [9, 5]
+horizon: 40
+start: {at: [0.5, 2.5], heading: east}
+goal: {at: [8.5, 2.5], radius: 0.5}
+walls:
+  - rect: [4, 2, 1, 2]
+"""
+
+#: A corridor with a blinking patch half way: the optimal path must wait for it.
+CORRIDOR = ["S..........G"]
+
+
+def corridor_world():
+    fov = np.zeros((24, 1, 12), bool)
+    for t in range(24):
+        if t % 6 < 3:
+            fov[t, 0, 6] = True
+    world = grid_world(CORRIDOR, fov=fov, horizon=24, name="corridor")
+    world.meta["period"] = 6
+    return world
+
+
+def test_curriculum_starts_on_the_optimal_path_inside_the_safe_region_near_the_goal_first():
+    world = corridor_world()
+    cur = ReverseCurriculum.for_world(world, bands=4, window=3, threshold=0.6, share=0.9)
+    path = plan_optimal(world).states
+    safe = safe_region(world)
+    assert len(cur.path) == len(path) - 1  # every state before the goal
+    rng = np.random.default_rng(0)
+    first = [cur.start(0, 100, rng) for _ in range(20)]
+    for t, x, y, _ in first:
+        assert safe[t, y, x]
+        assert (path[:, 0] == t).any() and tuple(path[path[:, 0] == t][0][1:3]) == (x, y)
+    # band 0 is the last quarter of the path: all its starts are nearer the goal than the start
+    assert min(int(s[0]) for s in first) >= len(cur.path) * 3 // 4
+    # failures keep the band; successes from it move it back
+    for e in range(5):
+        cur.start(e, 100, rng)
+        cur.record(e, 0.0)
+    assert cur.band == 0
+    for e in range(5, 8):
+        cur.start(e, 100, rng)
+        cur.record(e, 1.0)
+    assert cur.band == 1 and cur.passed == 1
+    # passing the last band (which holds the real start) ends the curriculum
+    e = 8
+    while cur.done_at is None:
+        cur.start(e, 100, rng)
+        cur.record(e, 1.0)
+        e += 1
+    assert cur.passed == 4 and cur.band_rows(3).start == 0
+    assert cur.start(e, 100, rng) is None  # from now on: the real start
+
+
+def test_curriculum_ends_at_its_share_of_the_epochs_even_without_success():
+    cur = ReverseCurriculum.for_world(corridor_world(), share=0.5)
+    rng = np.random.default_rng(1)
+    assert cur.start(49, 100, rng) is not None
+    assert cur.start(50, 100, rng) is None and cur.done_at == 50
+
+
+def test_an_unsolvable_level_has_no_curriculum():
+    fov = np.ones((10, 1, 5), bool)
+    fov[:, 0, 0] = False
+    world = grid_world(["S...G"], fov=fov, horizon=10)
+    assert ReverseCurriculum.for_world(world) is None
+
+
+def test_training_with_the_curriculum_logs_where_episodes_started_and_is_reproducible():
+    world = corridor_world()
+    cfg = preset_config("player", epochs=60, time_samples=60, seed=3)
+
+    def run():
+        cur = ReverseCurriculum.for_world(world, window=4, share=0.5)
+        return train([world], cfg, curriculum=cur), cur
+
+    m1, cur = run()
+    m2, _ = run()
+    assert np.array_equal(m1.w_in, m2.w_in)
+    starts = [r["start"] for r in m1.history]
+    assert starts[: cur.done_at] == ["path"] * cur.done_at
+    assert set(starts[cur.done_at :]) == {"real"} and cur.done_at <= 30
+    # episodes from near the goal are short
+    assert m1.history[0]["steps"] < m1.history[-1]["steps"] or m1.history[0]["reached"] == 1.0
+    plain = train([world], cfg)
+    assert "start" not in plain.history[0]  # without a curriculum: today's rows
+    with pytest.raises(StealthsimError, match="one level"):
+        train([world, world], cfg, curriculum=cur)
+
+
+def _biased(config, action: int) -> QconModel:
+    """A model whose greedy choice is always ``action``."""
+    model = QconModel.initial(config, np.random.default_rng(0))
+    model.w_in[:] = 0
+    model.w_out[:] = 0
+    model.b_out[:] = 0
+    model.b_out[action] = 1.0
+    return model
+
+
+def test_keep_better_keeps_the_first_time_model_when_practice_did_worse():
+    world = grid_world(["S...G"], horizon=20)
+    cfg = preset_config("player", epochs=1)
+    walker, idler = _biased(cfg, Action.FORWARD), _biased(cfg, Action.STAY)
+    practised = _biased(cfg, Action.STAY)
+    verdict = keep_better(practised, walker, world, 4, (True,) * 4)
+    assert verdict == {"kept": "first-time", "practised_rate": 0.0, "first_time_rate": 1.0}
+    assert np.array_equal(practised.b_out, walker.b_out) and practised.info["kept"] == "first-time"
+    practised = _biased(cfg, Action.FORWARD)
+    verdict = keep_better(practised, idler, world, 4, (True,) * 4)
+    assert verdict["kept"] == "practised" and verdict["practised_rate"] == 1.0
+    assert keep_better(practised, None, world, 4, None)["first_time_rate"] is None
+
+
+def test_train_starts_from_a_given_model_and_refuses_another_layout():
+    world = corridor_world()
+    cfg = preset_config("player", epochs=1, time_samples=5)
+    start = _biased(cfg, Action.FORWARD)
+    model = train([world], cfg, initial=start)
+    assert not np.array_equal(model.w_in, QconModel.initial(cfg, np.random.default_rng(0)).w_in)
+    assert model.b_out[Action.FORWARD] > 0.5  # it went on from the given networks
+    other = preset_config("player", epochs=1, hidden=7)
+    with pytest.raises(StealthsimError, match="hidden"):
+        train([world], other, initial=start)
+
+
+def test_converged_needs_the_real_start_and_a_greedy_success():
+    rows = [{"reached": 1.0, "start": "path"}] * 30 + [{"reached": 0.0, "start": "real"}] * 20
+    assert not converged(rows, 1.0)  # only ever reached from the path
+    rows += [{"reached": 1.0}] * 20
+    assert converged(rows, 0.5) and not converged(rows, 0.0)
+
+
+def test_practice_is_one_level_with_the_player_preset_and_not_a_resumed_run(tmp_path):
+    one, two = [corridor_world()], [corridor_world(), corridor_world()]
+    player, paper = preset_config("player"), preset_config("paper")
+    assert practice_enabled(one, player) and not practice_enabled(two, player)
+    assert not practice_enabled(one, paper) and not practice_enabled(one, player, resume=object())
+    assert practice_epochs(one, None, None, None) == PRACTICE_EPOCHS
+    assert practice_epochs(one, "player", 77, None) == 77
+    assert practice_epochs(one, "paper", None, None) is None
+    assert practice_epochs(two, None, None, None) is None
+    assert starting_model("scratch") == (None, "scratch")
+    with pytest.raises(StealthsimError, match="no such model"):
+        starting_model(str(tmp_path / "missing.npz"))
+
+
+def test_train_command_practises_one_level_and_reports_every_seed(tmp_path, write_level, cli):
+    level = write_level(TINY, "tiny.yaml")
+    out = tmp_path / "practice"
+    code, _, err = cli(
+        "train", str(level), "--out", str(out), "--epochs", "40", "--time-samples", "80", "-j", "1"
+    )
+    assert code == 0, err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["config"]["replay"] == 2  # practice's lesson replay
+    for seed in summary["per_seed"]:
+        assert isinstance(seed["converged"], bool)
+        assert seed["kept"] == "practised" and seed["practice"]["start_model"] == "scratch"
+        assert seed["practice"]["curriculum"]["bands"] == 8
+    assert "seed 0: " in err and "seed 1: " in err
+    # the paper preset is not practice: no curriculum, its own settings
+    paper = tmp_path / "paper"
+    code, _, err = cli(
+        "train", str(level), "--out", str(paper), "--preset", "paper", "--epochs", "5",
+        "--seeds", "1",
+    )  # fmt: skip
+    assert code == 0, err
+    summary = json.loads((paper / "summary.json").read_text())
+    assert "practice" not in summary and summary["config"]["replay"] == 0
+    code, _, err = cli("train", str(level), "--out", str(paper), "--start", "nope.npz")
+    assert code == 2 and "no such model" in err and "Traceback" not in err
