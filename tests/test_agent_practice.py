@@ -55,12 +55,16 @@ def test_curriculum_starts_on_the_optimal_path_inside_the_safe_region_near_the_g
     safe = safe_region(world)
     assert len(cur.path) == len(path) - 1  # every state before the goal
     rng = np.random.default_rng(0)
-    first = [cur.start(0, 100, rng) for _ in range(20)]
-    for t, x, y, _ in first:
-        assert safe[t, y, x]
-        assert (path[:, 0] == t).any() and tuple(path[path[:, 0] == t][0][1:3]) == (x, y)
-    # band 0 is the last quarter of the path: all its starts are nearer the goal than the start
-    assert min(int(s[0]) for s in first) >= len(cur.path) * 3 // 4
+    first = [cur.start(0, 100, rng) for _ in range(40)]
+    on_time = 0
+    for t, x, y, h in first:
+        assert safe[t, y, x]  # inside the safe region at the step it is entered
+        rows = [r for r in path if tuple(r[1:]) == (x, y, h)]
+        assert rows  # a state of the optimal path ...
+        # ... in band 0, the last quarter of the path, next to the goal
+        assert max(int(r[0]) for r in rows) >= len(cur.path) * 3 // 4
+        on_time += any(int(r[0]) == t for r in rows)
+    assert 5 < on_time < 40  # entered at the path's own step about half of the time
     # failures keep the band; successes from it move it back
     for e in range(5):
         cur.start(e, 100, rng)

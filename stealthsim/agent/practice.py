@@ -89,6 +89,10 @@ class ReverseCurriculum:
     """The epoch at which the curriculum ended (None while it runs)."""
     passed: int = 0
     """Bands the agent has passed."""
+    safe_times: list[np.ndarray] | None = None
+    """Per path row, the steps in ``[0, period)`` at which its cell is in the safe region; an
+    episode from a row enters at one of them drawn at random half of the time (else at the
+    path's own step), so the curriculum also teaches other timings than the path's."""
     _recent: list[float] = field(default_factory=list)
     _on_path: bool = False
 
@@ -107,7 +111,9 @@ class ReverseCurriculum:
             path = path[inside]
         if len(path) == 0:  # pragma: no cover
             return None
-        return cls(path=path, **options)
+        period = max(1, min(int(world.period), safe.shape[0]))
+        times = [np.flatnonzero(safe[:period, y, x]) for _, x, y, _ in path]
+        return cls(path=path, safe_times=times, **options)
 
     def band_rows(self, band: int) -> range:
         """Rows of ``path`` in ``band`` (band 0 next to the goal)."""
@@ -126,7 +132,12 @@ class ReverseCurriculum:
             return None
         rows = self.band_rows(self.band)
         self._on_path = True
-        return self.path[rows.start + int(rng.integers(0, len(rows)))]
+        k = rows.start + int(rng.integers(0, len(rows)))
+        row = self.path[k].copy()
+        times = self.safe_times[k] if self.safe_times is not None else None
+        if times is not None and len(times) and rng.random() < 0.5:
+            row[0] = times[int(rng.integers(0, len(times)))]
+        return row
 
     def record(self, epoch: int, reached: float) -> None:
         """The epoch's success; moves the band back when the agent succeeds from it."""
