@@ -41,6 +41,7 @@ from stealthsim.errors import StealthsimError
 __all__ = [
     "BANDS",
     "CONVERGE_WINDOW",
+    "FINETUNE_TEMP",
     "SHARE",
     "THRESHOLD",
     "WINDOW",
@@ -68,6 +69,9 @@ PRACTICE_EPOCHS = 600
 #: Lesson-replay passes over each episode that reached the goal, in practice (Lin 1992): with
 #: the curriculum's short episodes near the goal this carries the goal's value down the path.
 PRACTICE_REPLAY = 2
+#: Boltzmann temperature at the first epoch when practice starts from a trained model (fresh
+#: networks keep the preset's 1.0): a trained model explored at 1.0 forgets what it knew.
+FINETUNE_TEMP = 0.3
 
 
 @dataclass
@@ -221,7 +225,8 @@ def practice_config(config: Any, model: Any, practice: bool = True) -> Any:
     """The configuration of a practice run (or of a run from a starting ``model``).
 
     The starting model's network settings (inputs, hidden units) with the run's own epochs,
-    seed and time samples; in practice, lesson replay :data:`PRACTICE_REPLAY` when it is off.
+    seed and time samples; in practice, lesson replay :data:`PRACTICE_REPLAY` when it is off,
+    and from a trained model the first temperature :data:`FINETUNE_TEMP` (at most).
     """
     from stealthsim.agent.config import TrainConfig
 
@@ -230,6 +235,8 @@ def practice_config(config: Any, model: Any, practice: bool = True) -> Any:
         values[name] = getattr(config, name)
     if practice and values["replay"] == 0:
         values["replay"] = PRACTICE_REPLAY
+    if practice and model is not None:
+        values["temp_start"] = min(values["temp_start"], FINETUNE_TEMP)
     return TrainConfig(**values)
 
 

@@ -268,7 +268,7 @@ def train_seeds(
     resume: Any = None,
     progress: Callable[[dict[str, Any]], None] | None = None,
     done: Callable[[dict[str, Any]], None] | None = None,
-    practice: bool | None = None,
+    practice: bool | None = False,
     start: str | None = None,
 ) -> dict[str, Any]:
     """Train one model per configuration (one per seed) through ``executor``.
@@ -294,8 +294,9 @@ def train_seeds(
         Called with each seed's summary as it finishes.
     practice
         Practise (:mod:`stealthsim.agent.practice`: reverse curriculum, keep the better of the
-        starting and the practised model); None: when training one level with the player
-        preset and no ``resume`` (:func:`~stealthsim.agent.practice.practice_enabled`).
+        starting and the practised model); False (the default) never; None: when training one
+        level with the player preset and no ``resume``, what ``stealthsim train`` asks
+        (:func:`~stealthsim.agent.practice.practice_enabled`).
     start
         The starting model (:func:`~stealthsim.agent.practice.starting_model`); None: in
         practice the shipped first-time model if available else fresh networks, otherwise

@@ -237,6 +237,7 @@ def train_command(
                 resume=state,
                 progress=on_epoch,
                 done=on_done,
+                practice=None,  # one level with the player preset: practice
                 start=start,
             )
     except KeyboardInterrupt:
