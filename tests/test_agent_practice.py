@@ -202,3 +202,16 @@ def test_train_command_practises_one_level_and_reports_every_seed(tmp_path, writ
     assert "practice" not in summary and summary["config"]["replay"] == 0
     code, _, err = cli("train", str(level), "--out", str(paper), "--start", "nope.npz")
     assert code == 2 and "no such model" in err and "Traceback" not in err
+
+
+def test_practice_config_keeps_the_starting_networks_and_cools_a_trained_model():
+    from stealthsim.agent.practice import FINETUNE_TEMP, practice_config
+
+    run = preset_config("player", epochs=123, seed=4, time_samples=77)
+    start = _biased(preset_config("player", hidden=9, epochs=3000, seed=0), Action.FORWARD)
+    cfg = practice_config(run, start)
+    assert (cfg.hidden, cfg.epochs, cfg.seed, cfg.time_samples) == (9, 123, 4, 77)
+    assert cfg.replay == 2 and cfg.temp_start == FINETUNE_TEMP
+    fresh = practice_config(run, None)
+    assert fresh.temp_start == run.temp_start and fresh.hidden == run.hidden
+    assert practice_config(run, start, practice=False).replay == run.replay
