@@ -144,16 +144,23 @@ class QconOptions:
     """Which trained QCON models replay, and at how many entry phases each."""
 
     models: tuple[Any, ...] = field(default=(), repr=False)
-    """The :class:`~stealthsim.agent.QconModel` of each training seed, in seed order."""
+    """The :class:`~stealthsim.agent.QconModel` of each training seed, in seed order; empty:
+    the shipped first-time models (:func:`~stealthsim.agent.shipped.shipped_model`)."""
     runs: int = DEFAULT_RUNS
     """Greedy replays per model, entering at ``runs`` phases spread over the enemies' cycle."""
 
     def validate(self) -> None:
-        """Raise :class:`StealthsimError` when there is no model or no run."""
-        if not self.models:
-            raise StealthsimError("qcon needs a trained model (--model MODEL.npz)")
+        """Raise :class:`StealthsimError` when there is no run."""
         if self.runs < 1:
             raise StealthsimError(f"QCON runs must be at least 1, got {self.runs}")
+
+    def resolved(self) -> tuple[Any, ...]:
+        """The models that replay: :attr:`models`, or the shipped first-time models."""
+        if self.models:
+            return self.models
+        from stealthsim.agent.shipped import shipped_model
+
+        return tuple(shipped_model())
 
 
 @dataclass
@@ -380,7 +387,8 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
 
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
-    for model in options.models:
+    models = options.resolved()
+    for model in models:
         replays = simulate(model, world, runs=options.runs)
         for t in replays:
             t.extra["seed"] = int(model.config.seed)
@@ -391,7 +399,7 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
         "qcon",
         trajectories,
         {
-            "model_seeds": [int(m.config.seed) for m in options.models],
+            "model_seeds": [int(m.config.seed) for m in models],
             "outcomes": outcomes,
             "entry_safe": [bool(s) for s in safe],
         },

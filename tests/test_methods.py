@@ -83,8 +83,12 @@ def test_qcon_replays_are_the_agent_replays(hall):
                                         for i in range(2)]  # fmt: skip
     safe = entry_safety(hall, entry_phases(hall, 4))
     assert result.facts["entry_safe"] == [bool(s) for s in safe]
-    with pytest.raises(StealthsimError, match="needs a trained model"):
-        methods.solve("qcon", hall)
+    # no model: the shipped first-time models replay, every seed of them
+    from stealthsim.agent.shipped import shipped_model
+
+    shipped = methods.solve("qcon", hall, methods.QconOptions(runs=2))
+    assert shipped.facts["model_seeds"] == [m.config.seed for m in shipped_model()]
+    assert len(shipped.trajectories) == 2 * len(shipped_model())
 
 
 def test_unknown_method_is_a_user_error_listing_the_known_ones(hall):

@@ -82,14 +82,18 @@ def _prepare(
     """The methods, their options and the QCON models' bytes (one per training seed)."""
     from stealthsim.batch import MethodOptions, parse_methods
 
-    chosen = parse_methods(methods, has_model=model is not None)
+    # --methods qcon without --model replays the shipped first-time model (auto still leaves
+    # qcon out without --model, so a default batch runs what it always ran)
+    named = {n.strip().lower() for n in methods.split(",")}
+    shipped = model is None and "qcon" in named
+    chosen = parse_methods(methods, has_model=model is not None or shipped)
     blobs = None
     sha = ""
-    if "qcon" in chosen and model is not None:
-        from stealthsim.agent.seeds import load_models
+    if "qcon" in chosen:
+        from stealthsim.agent.shipped import model_blobs_or_shipped
 
-        # a wrong file or folder fails here, in one line, before anything runs
-        blobs = [path.read_bytes() for path, _ in load_models(model)]
+        # a wrong file or folder (or a damaged shipped model) fails here, in one line
+        blobs = model_blobs_or_shipped(model)
         if len(blobs) == 1:
             sha = hashlib.sha256(blobs[0]).hexdigest()
         else:  # a training folder: the hash of its models' hashes, in seed order

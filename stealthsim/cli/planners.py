@@ -168,7 +168,8 @@ def compare(
     train_levels: list[Path] = typer.Option(
         None,
         "--train",
-        help="Train QCON on these levels or folders first (default: the compared level). The "
+        help="Train QCON on these levels or folders first (default: no training, the shipped "
+        "first-time model; --seeds, --preset or --epochs alone train on the compared level). The "
         "trained models are cached by the levels' content and the training options, so the "
         "same call trains once; they are also copied to DIR/agent, to replay with --model.",
     ),
@@ -322,12 +323,15 @@ def _run_qcon(
     over seeds and entry phases with its interval and over the phases where the start is safe.
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.seeds import load_models
+    from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.intervals import success_summary
 
     if model_path is not None:
         source_path = model_path
         source: dict[str, Any] = {"model": str(model_path)}
+    elif not train_levels and seeds is None and preset is None and epochs is None:
+        source_path = None  # no --model, no --train: the shipped first-time model
+        source = shipped_source()
     else:
         paths = _level_paths(list(train_levels)) if train_levels else [level]
         source_path = out_dir / "agent"
@@ -335,7 +339,7 @@ def _run_qcon(
         source = {"model": str(source_path), "trained_on": [str(p) for p in paths]}
         if cached:
             source["cached"] = True
-    models = load_models(source_path)
+    models = models_or_shipped(source_path)
     options = registry.QconOptions(models=tuple(m for _, m in models), runs=runs)
     replays = registry.solve("qcon", world, options)
     entry = _method_entry(world, replays.trajectories)

@@ -176,7 +176,10 @@ def watch(
         help="Folder for an HTML report rewritten on every save.",
     ),
     agent: Path = typer.Option(
-        None, "--agent", help="Trained model (or training folder) to replay; never retrained."
+        None,
+        "--agent",
+        help="Trained model (or training folder) to replay; never retrained (default: the "
+        "shipped first-time model).",
     ),
     runs: int = typer.Option(10, "--runs", min=1, max=1000, help="Agent runs per save."),
 ) -> None:
@@ -186,11 +189,10 @@ def watch(
     from stealthsim.io import refuse_inputs_as_outputs
 
     refuse_inputs_as_outputs([("-o", output)], [level, *([agent] if agent else [])])
-    models: list[tuple[Path, Any]] = []
-    if agent is not None:
-        from stealthsim.agent.seeds import load_models
+    from stealthsim.agent.shipped import models_or_shipped
 
-        models = load_models(agent)
+    # no --agent: the shipped first-time model
+    models: list[tuple[Path, Any]] = models_or_shipped(agent)
 
     def on_save() -> None:
         for line in rebuild(level, output, report_dir, models, runs).lines:

@@ -1,0 +1,105 @@
+"""Train the shipped first-time QCON model (stealthsim/models/firsttime-<seed>.npz).
+
+    python scripts/train_shipped.py --out runs/shipped
+
+trains the ``player`` preset, one model per seed, on ``--levels`` generated levels of
+``stealthsim generate --seed GEN_SEED --style mix`` (every style, the motifs included) plus
+the six hand-written training levels, and writes ``OUT/firsttime-<seed>.npz`` with their
+sha256. The same arguments give the same bytes on any x86-64 machine. The validation set
+(``stealthsim generate --seed 500``) and the generated held-out set (``--seed 1000``) are
+never trained on: those generator seeds are refused.
+
+To ship: copy the files into stealthsim/models/ and paste the printed sha256 into
+``stealthsim.agent.shipped.SHIPPED``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+# the defaults of the shipped model (docs/reproduction.md)
+GEN_SEED = 1700
+LEVELS = 400
+EPOCHS = 80
+SEEDS = 2
+
+
+def _generated(job: tuple[int, int]) -> object:
+    from stealthsim.generate import GenerateOptions, generate_level
+    from stealthsim.world import compile_level
+
+    seed, index = job
+    return compile_level(generate_level(index, GenerateOptions(seed=seed)).level)
+
+
+def _train(job: tuple[list, object, str]) -> object:
+    from stealthsim.agent.train import train
+
+    worlds, config, checkpoint = job
+    return train(worlds, config, checkpoint=checkpoint, checkpoint_every=10)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Train the models and print their sha256; 0 when done."""
+    from stealthsim.agent.presets import preset_config
+    from stealthsim.errors import StealthsimError
+    from stealthsim.io import make_dirs
+    from stealthsim.world import load_world
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", type=Path, required=True, help="folder for the models")
+    ap.add_argument("--levels", type=int, default=LEVELS, help="generated training levels")
+    ap.add_argument("--gen-seed", type=int, default=GEN_SEED, help="generator seed (not 500)")
+    ap.add_argument("--epochs", type=int, default=EPOCHS, help="epochs (each plays every level)")
+    ap.add_argument("--seeds", type=int, default=SEEDS, help="training seeds 0 .. K-1")
+    ap.add_argument("--workers", type=int, default=2, help="processes (one seed each)")
+    ap.add_argument("--no-train-levels", action="store_true", help="leave out levels/train")
+    ap.add_argument("--set", action="append", default=[], help="TrainConfig FIELD=VALUE")
+    args = ap.parse_args(argv)
+    if args.gen_seed in (500, 1000):
+        raise StealthsimError(f"--gen-seed {args.gen_seed} is a validation or held-out set")
+
+    t0 = time.perf_counter()
+    hand = [] if args.no_train_levels else sorted(ROOT.glob("levels/train/*.yaml"))
+    worlds = [load_world(p) for p in hand]
+    with ProcessPoolExecutor(max_workers=args.workers) as pool:
+        worlds += list(pool.map(_generated, [(args.gen_seed, i) for i in range(args.levels)]))
+    print(f"{len(worlds)} training levels in {time.perf_counter() - t0:.0f} s", flush=True)
+
+    overrides = {}
+    for spec in args.set:
+        key, _, text = spec.partition("=")
+        try:
+            overrides[key] = json.loads(text)
+        except ValueError:
+            overrides[key] = text
+    configs = [
+        preset_config("player", seed=s, epochs=args.epochs, **overrides) for s in range(args.seeds)
+    ]
+    for c in configs:
+        c.validate()
+    out = make_dirs(args.out)
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=min(args.workers, args.seeds)) as pool:
+        jobs = [(worlds, c, str(out / f"checkpoint-{c.seed}.npz")) for c in configs]
+        models = list(pool.map(_train, jobs))
+    print(f"trained in {time.perf_counter() - t0:.0f} s", flush=True)
+    for model in models:
+        target = out / f"firsttime-{model.config.seed}.npz"
+        model.save(target)
+        digest = hashlib.sha256(target.read_bytes()).hexdigest()
+        print(f'    "{target.name}": "{digest}",')
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
