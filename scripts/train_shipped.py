@@ -3,7 +3,7 @@
     python scripts/train_shipped.py --out runs/shipped
 
 trains the ``player`` preset, one model per seed, on ``--levels`` generated levels of
-``stealthsim generate --seed GEN_SEED --style mix`` (every style, the motifs included) plus
+``stealthsim generate --seed GEN_SEED --style broad`` (every style and motif) plus
 the six hand-written training levels, and writes ``OUT/firsttime-<seed>.npz`` with their
 sha256. The same arguments give the same bytes on any x86-64 machine. The validation set
 (``stealthsim generate --seed 500``) and the generated held-out set (``--seed 1000``) are
@@ -33,12 +33,12 @@ EPOCHS = 80
 SEEDS = 2
 
 
-def _generated(job: tuple[int, int]) -> object:
+def _generated(job: tuple[int, str, int]) -> object:
     from stealthsim.generate import GenerateOptions, generate_level
     from stealthsim.world import compile_level
 
-    seed, index = job
-    return compile_level(generate_level(index, GenerateOptions(seed=seed)).level)
+    seed, style, index = job
+    return compile_level(generate_level(index, GenerateOptions(seed=seed, style=style)).level)
 
 
 def _train(job: tuple[list, object, str]) -> object:
@@ -59,6 +59,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, required=True, help="folder for the models")
     ap.add_argument("--levels", type=int, default=LEVELS, help="generated training levels")
     ap.add_argument("--gen-seed", type=int, default=GEN_SEED, help="generator seed (not 500)")
+    ap.add_argument("--style", default="broad", help="generator style (broad: all seven)")
     ap.add_argument("--epochs", type=int, default=EPOCHS, help="epochs (each plays every level)")
     ap.add_argument("--seeds", type=int, default=SEEDS, help="training seeds 0 .. K-1")
     ap.add_argument("--workers", type=int, default=2, help="processes (one seed each)")
@@ -72,7 +73,8 @@ def main(argv: list[str] | None = None) -> int:
     hand = [] if args.no_train_levels else sorted(ROOT.glob("levels/train/*.yaml"))
     worlds = [load_world(p) for p in hand]
     with ProcessPoolExecutor(max_workers=args.workers) as pool:
-        worlds += list(pool.map(_generated, [(args.gen_seed, i) for i in range(args.levels)]))
+        jobs = [(args.gen_seed, args.style, i) for i in range(args.levels)]
+        worlds += list(pool.map(_generated, jobs))
     print(f"{len(worlds)} training levels in {time.perf_counter() - t0:.0f} s", flush=True)
 
     overrides = {}

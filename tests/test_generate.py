@@ -18,8 +18,10 @@ import stealthsim
 from stealthsim.agent.replay import entry_phases
 from stealthsim.errors import LevelError, StealthsimError
 from stealthsim.generate import (
+    ALL_STYLES,
     MAX_PERIOD,
     MIN_HORIZON,
+    MOTIFS,
     SAFE_RUNS,
     STYLES,
     GenerateOptions,
@@ -102,6 +104,36 @@ def test_200_seeds_give_valid_solvable_distinct_levels(tmp_path):
     assert len(bodies) == 200, "two seeds gave the same level"
     assert len(walls) >= 195  # wall grids (alone) differ too, but for a rare small-map clash
     assert all(styles.count(s) >= 66 for s in STYLES)
+
+
+@pytest.mark.parametrize("style", MOTIFS)
+def test_motif_styles_give_sound_levels_of_their_motif(tmp_path, style):
+    fast = 0
+    for seed in range(6):
+        generated = generate_level(seed, GenerateOptions(seed=seed, style=style))
+        path = tmp_path / generated.file_name
+        path.write_text(generated.text, encoding="utf-8")
+        assert_sound(path)
+        assert generated.style == style and f"# Style {style}:" in generated.text
+        level = generated.level
+        fast += sum(g.speed == 1.0 for g in level.guards)
+        if style == "duct":  # one-cell runs: most free cells have at most two free neighbours
+            world = stealthsim.compile_level(level)
+            free = ~world.walls
+            pad = np.pad(free, 1)
+            nbrs = pad[:-2, 1:-1].astype(int) + pad[2:, 1:-1] + pad[1:-1, :-2] + pad[1:-1, 2:]
+            assert (nbrs[free] <= 2).mean() > 0.6
+        if style == "swept":  # every camera sweeps
+            assert level.cameras and all(c.sweep is not None for c in level.cameras)
+    if style in ("duct", "gallery", "office"):
+        assert fast > 0, "no guard at speed 1.0"
+
+
+def test_broad_cycles_every_style_and_mix_is_unchanged():
+    got = [generate_level(i, GenerateOptions(seed=9, style="broad")).style for i in range(7)]
+    assert tuple(got) == ALL_STYLES
+    # mix still cycles the three styles only, level for level the same as before the motifs
+    assert [generate_level(i, GenerateOptions(seed=9)).style for i in range(3)] == list(STYLES)
 
 
 @pytest.mark.parametrize(

@@ -112,17 +112,22 @@ def generate(
     cameras: str = typer.Option(
         None,
         "--cameras",
-        help="Cameras per level, A:B inclusive or N (default: rooms 1:3, hall 0:1, maze 2:4).",
+        help="Cameras per level, A:B inclusive or N (default: rooms 1:3, hall 0:1, maze 2:4, "
+        "duct 0:1, gallery 1:2, swept 2:4, office 1:2).",
         show_default=False,
     ),
     guards: str = typer.Option(
         None,
         "--guards",
-        help="Guards per level, A:B inclusive or N (default: rooms 2:3, hall 1:3, maze 0:1).",
+        help="Guards per level, A:B inclusive or N (default: rooms 2:3, hall 1:3, maze 0:1, "
+        "duct 1:2, gallery 1:3, swept 0:1, office 2:4).",
         show_default=False,
     ),
     style: str = typer.Option(
-        "mix", "--style", help="rooms, hall, maze, or mix (rooms, hall, maze in turn)."
+        "mix",
+        "--style",
+        help="rooms, hall, maze, or mix (rooms, hall, maze in turn); a motif: duct, gallery, "
+        "swept, office; or broad (all seven in turn).",
     ),
     min_safe: float = typer.Option(
         0.5,

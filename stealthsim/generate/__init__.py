@@ -38,6 +38,8 @@ import numpy as np
 from stealthsim.errors import StealthsimError
 from stealthsim.generate.attempt import _attempt, _finish
 from stealthsim.generate.options import (
+    ALL_STYLES,
+    BROAD,
     DEFAULT_CAMERAS,
     DEFAULT_GUARDS,
     DEFAULT_HEIGHT,
@@ -50,6 +52,7 @@ from stealthsim.generate.options import (
     MIN_HORIZON,
     MIN_SIDE,
     MIX,
+    MOTIFS,
     SAFE_RUNS,
     SCHEMA_REF,
     STYLES,
@@ -58,6 +61,9 @@ from stealthsim.generate.options import (
 )
 
 __all__ = [
+    "ALL_STYLES",
+    "BROAD",
+    "MOTIFS",
     "DEFAULT_CAMERAS",
     "DEFAULT_GUARDS",
     "DEFAULT_HEIGHT",
@@ -106,7 +112,9 @@ def parse_range(text: str, option: str) -> tuple[int, int]:
 
 
 def style_of(index: int, style: str) -> str:
-    """The style of level ``index``: ``style`` itself, or for ``mix`` rooms, hall, maze in turn."""
+    """The style of level ``index``: ``style``, or the next of ``mix`` or ``broad`` in turn."""
+    if style == BROAD:
+        return ALL_STYLES[index % len(ALL_STYLES)]
     return STYLES[index % len(STYLES)] if style == MIX else style
 
 

@@ -20,6 +20,7 @@ from stealthsim.generate.enemies import (
     _pick_guards,
     _place_cameras,
 )
+from stealthsim.generate.motifs import BUILDERS as _BUILDERS
 from stealthsim.generate.options import (
     DEFAULT_CAMERAS,
     DEFAULT_GUARDS,
@@ -32,7 +33,6 @@ from stealthsim.generate.options import (
     GeneratedLevel,
     GenerateOptions,
 )
-from stealthsim.generate.styles import _BUILDERS
 from stealthsim.generate.yaml_out import _level_data, _yaml
 from stealthsim.level.schema import Level
 
@@ -57,7 +57,7 @@ def _attempt(
     lo, hi = options.guards or DEFAULT_GUARDS[style]
     n_guards = int(rng.integers(lo, hi + 1))
     # halls run along the longer side more often than not; rooms and mazes either way
-    long_side = 0.75 if style == "hall" else 0.5
+    long_side = 0.75 if style in ("hall", "swept") else 0.5
     transpose = bool(rng.random() < (long_side if height > width else 1 - long_side))
     w, h = (height, width) if transpose else (width, height)
 

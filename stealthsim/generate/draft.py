@@ -68,6 +68,7 @@ class _Draft:
     # cells near some short path from the start to the goal (set by _attempt): enemies are
     # drawn there more often, so that they matter
     near_path: np.ndarray | None = None
+    speeds: tuple[float, ...] | None = None  # guard speeds to draw from (None: the usual)
 
 
 @dataclass

@@ -35,6 +35,7 @@ def _pick_guards(rng: np.random.Generator, draft: _Draft, n: int) -> list[_Guard
     near = draft.near_path if draft.near_path is not None else ~draft.walls
     weights = [1.0 + 4.0 * _on(near, r.variants[r.length]) for r in routes]
     order = _weighted_order(rng, weights)
+    speeds = draft.speeds or _GUARD_SPEEDS
     guards = []
     for g in range(n):
         route = routes[order[g % len(order)]]
@@ -45,9 +46,7 @@ def _pick_guards(rng: np.random.Generator, draft: _Draft, n: int) -> list[_Guard
             if route.mode == "loop" or _near(_reversed(route), draft.start, view):
                 return None
             route = _reversed(route)
-        guards.append(
-            _Guard(route, float(rng.choice(_GUARD_SPEEDS)), view, int(rng.choice(_GUARD_FOVS)))
-        )
+        guards.append(_Guard(route, float(rng.choice(speeds)), view, int(rng.choice(_GUARD_FOVS))))
     return guards
 
 

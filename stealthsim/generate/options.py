@@ -16,6 +16,11 @@ from stealthsim.level.schema import Level
 #: The styles, in the order ``mix`` cycles through them (level ``i`` gets ``STYLES[i % 3]``).
 STYLES: tuple[str, ...] = ("rooms", "hall", "maze")
 MIX = "mix"
+#: The motif styles (:mod:`~stealthsim.generate.motifs`): never in ``mix``.
+MOTIFS: tuple[str, ...] = ("duct", "gallery", "swept", "office")
+#: ``broad`` cycles through every style and motif (level ``i`` gets ``ALL_STYLES[i % 7]``).
+BROAD = "broad"
+ALL_STYLES: tuple[str, ...] = (*STYLES, *MOTIFS)
 #: Entry phases the safe share is measured over (as ``stealthsim simulate --runs 10``).
 SAFE_RUNS = 10
 DEFAULT_MIN_SAFE = 0.5
@@ -29,6 +34,8 @@ DEFAULT_WIDTH, DEFAULT_HEIGHT = (30, 40), (20, 30)
 #: Cameras and guards per style when ``--cameras`` / ``--guards`` are not given (inclusive).
 DEFAULT_CAMERAS = {"rooms": (1, 3), "hall": (0, 1), "maze": (2, 4)}
 DEFAULT_GUARDS = {"rooms": (2, 3), "hall": (1, 3), "maze": (0, 1)}
+DEFAULT_CAMERAS.update({"duct": (0, 1), "gallery": (1, 2), "swept": (2, 4), "office": (1, 2)})
+DEFAULT_GUARDS.update({"duct": (1, 2), "gallery": (1, 3), "swept": (0, 1), "office": (2, 4)})
 #: Most enemies of one kind a range may ask for.
 MAX_ENEMIES = 12
 #: Drafts tried for one level before giving up with an error.
@@ -57,9 +64,9 @@ class GenerateOptions:
     def __post_init__(self) -> None:
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise StealthsimError(f"--seed must be a whole number >= 0, got {self.seed!r}")
-        if self.style not in (*STYLES, MIX):
+        if self.style not in (*ALL_STYLES, MIX, BROAD):
             raise StealthsimError(
-                f"--style must be one of {', '.join((*STYLES, MIX))}, got {self.style!r}"
+                f"--style must be one of {', '.join((*ALL_STYLES, MIX, BROAD))}, got {self.style!r}"
             )
         if self.size is not None:
             w, h = self.size

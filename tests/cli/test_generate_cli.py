@@ -125,7 +125,11 @@ def test_an_existing_folder_keeps_the_files_it_does_not_write(tmp_path, cli):
         (["--cameras", "0:99"], "at most 12 per level"),
         (["--size", "5", "20"], "--size: the width must be within 12..200 cells, got 5"),
         (["--size", "20", "x"], "Invalid value for '--size'"),
-        (["--style", "roms"], "--style must be one of rooms, hall, maze, mix, got 'roms'"),
+        (
+            ["--style", "roms"],
+            "--style must be one of rooms, hall, maze, duct, gallery, swept, "
+            "office, mix, broad, got 'roms'",
+        ),
         (["--min-safe", "1.5"], "Invalid value for '--min-safe'"),
         (["--count", "0"], "Invalid value for '--count'"),
         (["--seed", "-1"], "Invalid value for '--seed'"),
