@@ -64,6 +64,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=SEEDS, help="training seeds 0 .. K-1")
     ap.add_argument("--workers", type=int, default=2, help="processes (one seed each)")
     ap.add_argument("--no-train-levels", action="store_true", help="leave out levels/train")
+    ap.add_argument(
+        "--hand-weight", type=int, default=1, help="play each of levels/train K times per epoch"
+    )
     ap.add_argument("--set", action="append", default=[], help="TrainConfig FIELD=VALUE")
     args = ap.parse_args(argv)
     if args.gen_seed in (500, 1000):
@@ -71,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
 
     t0 = time.perf_counter()
     hand = [] if args.no_train_levels else sorted(ROOT.glob("levels/train/*.yaml"))
-    worlds = [load_world(p) for p in hand]
+    worlds = [load_world(p) for p in hand] * args.hand_weight
     with ProcessPoolExecutor(max_workers=args.workers) as pool:
         jobs = [(args.gen_seed, args.style, i) for i in range(args.levels)]
         worlds += list(pool.map(_generated, jobs))

@@ -16,8 +16,8 @@ from stealthsim.errors import StealthsimError
 
 #: The golden sha256 of every shipped file: a new model changes this table and shipped.SHIPPED.
 GOLDEN = {
-    "firsttime-0.npz": "8c628b539c7ded98d0dafe409a03ea786e9d24a60bca23f2ec44dc6fadebbd70",
-    "firsttime-1.npz": "3f7e8ec65665ed7f0902a570b09e6fbf02b7464ac7eaa0ae378b162f6eaeb0cc",
+    "firsttime-0.npz": "cd5f3901cafbed5e1a3d213cc826fe27a0e2eed19e0d2e5eb2f04c57154a04b1",
+    "firsttime-1.npz": "dfe828e68c0c03d757312b2aa625fae86e0ad7cfd679a44064185026fb22410f",
 }
 
 
