@@ -188,7 +188,9 @@ def test_train_command_practises_one_level_and_reports_every_seed(tmp_path, writ
     assert summary["config"]["replay"] == 2  # practice's lesson replay
     for seed in summary["per_seed"]:
         assert isinstance(seed["converged"], bool)
-        assert seed["kept"] == "practised" and seed["practice"]["start_model"] == "scratch"
+        # the shipped first-time model is the default start; the better of the two is kept
+        assert seed["practice"]["start_model"] == "shipped"
+        assert seed["kept"] in ("practised", "first-time")
         assert seed["practice"]["curriculum"]["bands"] == 8
     assert "seed 0: " in err and "seed 1: " in err
     # the paper preset is not practice: no curriculum, its own settings

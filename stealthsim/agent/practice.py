@@ -175,15 +175,18 @@ def practice_enabled(worlds: Any, config: Any, resume: Any = None) -> bool:
 
 
 def _shipped() -> Any:
-    """The shipped first-time model, or None when this installation has none."""
+    """The shipped first-time model, or None when this installation has none.
+
+    The shipped models are one per training seed; practice starts every seed from the first
+    (seed 0), so that two practice seeds differ only by their own training draws.
+    """
+    from stealthsim.agent.shipped import shipped_model
+
     try:
-        from stealthsim.agent.shipped import shipped_model  # type: ignore[import-not-found]
-    except ImportError:
-        return None
-    try:
-        return shipped_model()
+        models = shipped_model()
     except StealthsimError:
         return None
+    return models[0] if models else None
 
 
 def starting_model(start: str | None) -> tuple[Any, str]:

@@ -24,7 +24,8 @@ def batch_methods(
     methods
         ``"auto"`` or method names (:func:`stealthsim.batch.parse_methods`).
     model
-        The trained model file or training folder, for the methods that replay one.
+        The trained model file or training folder, for the methods that replay one (``None``:
+        the shipped first-time model, when such a method is named).
     runs, rrt_iterations
         Runs per method and level, samples per RRT run (``None``: batch's own budget).
 
@@ -34,14 +35,21 @@ def batch_methods(
         The method names in report order, their :class:`~stealthsim.batch.MethodOptions`, and
         every seed's model bytes (``None`` without a model).
     """
-    from stealthsim.agent.seeds import load_models
+    from stealthsim.agent.shipped import model_blobs_or_shipped
     from stealthsim.batch import MethodOptions, parse_methods
 
-    chosen = parse_methods(methods, has_model=model is not None)
+    # a method that replays a model, named without --model, replays the shipped first-time
+    # model ("auto" still leaves it out without --model, so a default batch runs what it ran)
+    named = {
+        n.strip().lower() for n in (methods.split(",") if isinstance(methods, str) else methods)
+    }
+    shipped = model is None and any(m in named for m in _MODEL_METHODS)
+    chosen = parse_methods(methods, has_model=model is not None or shipped)
     blobs = None
     sha = ""
-    if model is not None and any(m in chosen for m in _MODEL_METHODS):
-        blobs = [path.read_bytes() for path, _ in load_models(model)]
+    if any(m in chosen for m in _MODEL_METHODS):
+        # a wrong file or folder (or a damaged shipped model) fails here, in one line
+        blobs = model_blobs_or_shipped(model)
         if len(blobs) == 1:
             sha = hashlib.sha256(blobs[0]).hexdigest()
         else:  # a training folder: the hash of its models' hashes, in seed order

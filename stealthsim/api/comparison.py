@@ -202,12 +202,15 @@ def _run_rrt(ask: _Ask, registry: Any) -> dict[str, Any]:
 
 
 def _run_qcon(ask: _Ask, registry: Any) -> dict[str, Any]:
-    """Replay the QCON agent (training it first, over seeds, when no model is given).
+    """Replay the QCON agent: a given model, one trained first, else the shipped model.
+
+    It trains first with ``train``, or with ``seeds``, ``preset`` or ``epochs`` alone (then on
+    the compared level); with none of them it replays the shipped first-time model.
 
     The entry holds every seed's runs (``seed`` in each trajectory) and ``success``, the success
     over seeds and entry phases with its interval and over the phases where the start is safe.
     """
-    from stealthsim.agent.seeds import load_models
+    from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.api.training import train, train_cached
     from stealthsim.intervals import success_summary
 
@@ -215,6 +218,9 @@ def _run_qcon(ask: _Ask, registry: Any) -> dict[str, Any]:
     if ask.model is not None:
         source_path = ask.model
         source: dict[str, Any] = {"model": str(ask.model)}
+    elif not ask.train and ask.seeds is None and ask.preset is None and ask.epochs is None:
+        source_path = None  # no model, no training asked for: the shipped first-time model
+        source = shipped_source()
     else:
         if ask.out is None:
             raise StealthsimError("training QCON needs out=DIR: its models go to DIR/agent")
@@ -227,12 +233,12 @@ def _run_qcon(ask: _Ask, registry: Any) -> dict[str, Any]:
                 paths, source_path, cache=ask.cache, progress=ask.progress, **options
             )
         else:  # a World object: nothing to key a cache entry by
-            train(paths, source_path, progress=ask.progress, **options)
+            train(paths, source_path, progress=ask.progress, practice=False, **options)
             cached = False
         source = {"model": str(source_path), "trained_on": [str(p) for p in paths]}
         if cached:
             source["cached"] = True
-    models = load_models(source_path)
+    models = models_or_shipped(source_path)
     options = registry.QconOptions(models=tuple(m for _, m in models), runs=ask.runs)
     replays = registry.solve("qcon", ask.world, options)
     entry = method_entry(ask.world, replays.trajectories)

@@ -96,6 +96,7 @@ def train(
     workers: int | None = None,
     progress: Progress | None = None,
     start: str | os.PathLike[str] | None = None,
+    practice: bool | None = None,
 ) -> dict[str, Any]:
     """Train the QCON agent on ``levels`` over seeds and replay it greedily on each level.
 
@@ -137,6 +138,9 @@ def train(
     start
         The model practice starts from: a ``model.npz``, ``"shipped"`` or ``"scratch"``
         (default: the shipped first-time model when installed, else from scratch).
+    practice
+        ``None``: practise on one level with the player preset (above); ``False``: never (what
+        ``compare --train`` and its model cache use, so its models are trained as before).
 
     Returns
     -------
@@ -176,7 +180,8 @@ def train(
             hidden=hidden,
         )
     else:
-        epochs = practice_epochs(worlds, preset, epochs, None)  # practice: fewer epochs
+        if practice is not False:
+            epochs = practice_epochs(worlds, preset, epochs, None)  # practice: fewer epochs
         configs = [
             preset_config(
                 preset or DEFAULT_PRESET,
@@ -212,7 +217,7 @@ def train(
             resume=state,
             progress=None if progress is None else lambda m: notify({"event": "epoch", **m}),
             done=None if progress is None else lambda s: notify(_seed_done(s)),
-            practice=None,  # one level with the player preset: practice
+            practice=practice,  # None: one level with the player preset practises
             start=None if start is None else str(start),
         )
 
@@ -344,7 +349,7 @@ def train_cached(
     """
     options = {"seed": seed, "seeds": seeds, "preset": preset, "epochs": epochs}
     if cache is None:
-        train(paths, out, progress=progress, **options)
+        train(paths, out, progress=progress, practice=False, **options)
         return False
     cache = Path(cache)
     remove_leftovers(cache)
@@ -357,7 +362,7 @@ def train_cached(
         cache.mkdir(parents=True, exist_ok=True)
         scratch = Path(tempfile.mkdtemp(prefix=f"{SCRATCH_PREFIX}{os.getpid()}-", dir=cache))
         try:
-            train(paths, scratch, progress=progress, **options)
+            train(paths, scratch, progress=progress, practice=False, **options)
             if entry.exists() and not _entry_is_whole(entry):
                 shutil.rmtree(entry, ignore_errors=True)  # damaged: replaced by this training
             try:

@@ -107,7 +107,8 @@ def compare(
     train_levels: list[Path] = typer.Option(
         None,
         "--train",
-        help="Train QCON on these levels or folders first (default: the compared level). The "
+        help="Train QCON on these levels or folders first (default: no training, the shipped "
+        "first-time model; --seeds, --preset or --epochs alone train on the compared level). The "
         "trained models are cached by the levels' content and the training options, so the "
         "same call trains once; they are also copied to DIR/agent, to replay with --model.",
     ),

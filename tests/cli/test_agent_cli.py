@@ -166,7 +166,8 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, cli):
     success = greedy["success"]
     assert success["seeds"] == 2 and not success["single_seed"]
     assert success["interval_method"] == "bootstrap over seeds"
-    assert success["per_seed"] == [p["greedy_success_rate"] for p in summary["per_seed"]]
+    rates = [p["greedy_success_rate"] for p in summary["per_seed"]]
+    assert success["per_seed"] == pytest.approx(rates, abs=1e-9)  # rounded to 9 digits
     assert summary["greedy_success_rate"] == success["success_rate"]
     world = load_level(level)
     safe = entry_safety(world, entry_phases(world, 10))
@@ -188,7 +189,8 @@ def test_train_two_seeds_then_simulate_the_folder(tmp_path, write_level, cli):
     runs = json.loads((sim / "blink/trajectories.json").read_text())
     assert [r["seed"] for r in runs] == [0] * 6 + [1] * 6
     assert [r["phase"] for r in runs[:6]] == summary["phases"] == [r["phase"] for r in runs[6:]]
-    assert s["per_seed"] == [sum(r["success"] for r in runs[k * 6 : k * 6 + 6]) / 6 for k in (0, 1)]
+    per_seed = [sum(r["success"] for r in runs[k * 6 : k * 6 + 6]) / 6 for k in (0, 1)]
+    assert s["per_seed"] == pytest.approx(per_seed, abs=1e-9)  # rounded to 9 digits
     assert "over 2 seeds x 6 phases; " in stdout and f"({s['safe_phases']}/6 safe)" in stdout
 
 
