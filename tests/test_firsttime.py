@@ -1,0 +1,341 @@
+"""The first-time player: legal, never luckier than the exact search, blind to what it cannot see.
+
+The information tests use pairs of tiny levels that differ only in something hidden (a guard's
+route, an extra guard, a camera's sweep, the level's name). The step ``t*`` until which the two
+levels look the same to the player is computed here, independently of the planner: the union of
+the views (line of sight from cell centres) of every cell the player could have walked to by
+step ``k`` must show the same enemies and the same seen cells in both levels at every step up
+to ``k``. Before ``t*`` the two runs must take the same actions; a planner that peeks at the
+world's frames (shown by :func:`test_a_peeking_player_fails_the_pairs`) does not.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import FIG6, FIG7, FIG9, LEVELS
+
+from stealthsim import load_level
+from stealthsim.agent.dynamics import step_world
+from stealthsim.constants import CAUGHT, Action
+from stealthsim.planners import firsttime as ft
+from stealthsim.planners.firsttime import FirstTimeConfig, firsttime_runs, paint_cones, play
+from stealthsim.world.visibility import line_of_sight
+from stealthsim.world.world import World
+
+H7 = LEVELS / "heldout" / "h7-office-block.yaml"
+T2 = LEVELS / "train" / "t2-alcove-lane.yaml"
+H5 = LEVELS / "heldout" / "h5-camera-doorways.yaml"
+
+
+def _world(write_level, text: str, name: str) -> World:
+    return load_level(write_level(text, f"{name}.yaml"))
+
+
+# -- the seeing rule ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("path", [FIG6, FIG7, FIG9, H5], ids=lambda p: p.stem)
+def test_predicted_cones_paint_exactly_the_worlds_seen_cells(path: Path) -> None:
+    """Cones painted from the true poses are the compiled fov, cell for cell, at every step."""
+    world = load_level(path)
+    views = ft.Views(world.walls, None)
+    steps = range(0, world.horizon, max(1, world.horizon // 60))
+    grid = np.zeros((len(steps), *world.walls.shape), bool)
+    ks, poses, ranges, fovs = [], [], [], []
+    for k, t in enumerate(steps):
+        for e in range(world.n_enemies):
+            ks.append(k)
+            poses.append(tuple(float(v) for v in world.enemies[t, e]))
+            ranges.append(float(world.enemy_range[e]))
+            fovs.append(float(world.enemy_fov[e]))
+    paint_cones(views, grid, ks, poses, ranges, fovs)
+    np.testing.assert_array_equal(grid, world.fov[list(steps)])
+
+
+# -- legal paths, and never luckier than the exact search --------------------------------------
+
+
+def _assert_legal(world: World, traj) -> None:
+    headings = traj.extra["headings"]
+    pts = traj.points
+    t0 = int(pts[0, 0])
+    x, y, h = int(pts[0, 1]), int(pts[0, 2]), headings[0]
+    assert (x, y, h) == tuple(int(v) for v in world.start)
+    for i, action in enumerate(traj.actions):
+        r = step_world(world, t0 + i, x, y, h, action)
+        assert r.outcome_name != "collision", f"step {i}: {Action(action).name} into a wall"
+        x, y, h = r.x, r.y, r.heading
+        assert (x + 0.5, y + 0.5, h) == (pts[i + 1, 1], pts[i + 1, 2], headings[i + 1])
+        assert int(pts[i + 1, 0]) == t0 + i + 1
+        seen = bool(world.fov[world.time_index(t0 + i + 1), y, x])
+        last = i == len(traj.actions) - 1
+        assert not seen or (last and traj.reason == "caught"), f"in a seen cell at step {i + 1}"
+        assert not world.walls[y, x]
+    if traj.success:
+        assert world.goal[y, x]
+
+
+@pytest.mark.parametrize("path", [FIG6, FIG9, H5], ids=lambda p: p.stem)
+def test_every_step_is_a_legal_move_outside_the_seen_cells(path: Path) -> None:
+    world = load_level(path)
+    result = firsttime_runs(world, 4)
+    assert any(result.fair), "it gets through somewhere (a player that never moves would pass)"
+    for traj in result.trajectories:
+        _assert_legal(world, traj)
+        assert traj.reason in {"goal", "caught", "timeout"}
+
+
+@pytest.mark.parametrize("path", [FIG9, H7, T2], ids=lambda p: p.stem)
+def test_never_through_where_the_exact_search_is_not(path: Path) -> None:
+    """With 60 steps to make it, some phases are exactly unsafe; the player fails all of them."""
+    world = load_level(path)
+    result = firsttime_runs(world, 16, max_steps=60)
+    assert not all(result.entry_safe), "the level has exactly-unsafe phases at this time-out"
+    assert any(result.fair)
+    for fair, safe in zip(result.fair, result.entry_safe, strict=True):
+        assert safe or not fair
+
+
+def test_the_same_options_give_the_same_runs() -> None:
+    world = load_level(FIG7)
+    a = firsttime_runs(world, 3)
+    b = firsttime_runs(world, 3)
+    assert [t.to_dict() for t in a.trajectories] == [t.to_dict() for t in b.trajectories]
+    assert a.facts() == b.facts()
+
+
+# -- information: pairs of levels the player cannot tell apart before t* ------------------------
+
+# A corridor east from the start forks at x = 6 into a northern and a southern branch, which run
+# east along the map's top and bottom rows around a solid block and meet again in a column at
+# x = 15 holding the goal. From the fork neither branch's east-west part can be seen: it lies
+# round a corner. A hidden guard or camera on one branch blocks it for good.
+BASE = """
+version: 1
+name: {name}
+size: [16, 12]
+horizon: 240
+start: {{at: [0.5, 5.5], heading: east}}
+goal: {{at: [15.5, 5.5], radius: 0.5}}
+walls:
+  - rect: [0, 0, 6, 5]
+  - rect: [0, 6, 6, 6]
+  - rect: [7, 1, 8, 10]
+{enemies}
+"""
+GUARD_A = """
+guards:
+  - {path: [[9.5, 11.5], [13.5, 11.5]], speed: 0.5, mode: pingpong, range: 3, fov: 90}
+"""
+GUARD_B = """
+guards:
+  - {path: [[9.5, 0.5], [13.5, 0.5]], speed: 0.5, mode: pingpong, range: 3, fov: 90}
+"""
+TWO_GUARDS = """
+guards:
+  - {path: [[9.5, 11.5], [13.5, 11.5]], speed: 0.5, mode: pingpong, range: 3, fov: 90}
+  - {path: [[9.5, 0.5], [12.5, 0.5]], speed: 0.25, mode: pingpong, range: 4, fov: 120}
+"""
+CAMERA_STILL = """
+cameras:
+  - {at: [15.5, 11.5], heading: 180, range: 5, fov: 60}
+"""
+CAMERA_SWEEP = """
+cameras:
+  - {at: [15.5, 11.5], range: 5, fov: 60, sweep: {from: 180, to: 270, period: 40}}
+"""
+PAIRS = {
+    "guard-route": (GUARD_A, GUARD_B),
+    "extra-guard": (GUARD_A, TWO_GUARDS),
+    "camera-sweep": (CAMERA_STILL, CAMERA_SWEEP),
+}
+
+
+def _walk_distance(world: World) -> np.ndarray:
+    """Steps from the start to every cell, over free cells (a lower bound on the player's)."""
+    h, w = world.walls.shape
+    dist = np.full((h, w), -1)
+    sx, sy = int(world.start[0]), int(world.start[1])
+    dist[sy, sx] = 0
+    frontier = [(sx, sy)]
+    while frontier:
+        nxt = []
+        for x, y in frontier:
+            for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+                nx, ny = x + dx, y + dy
+                if 0 <= nx < w and 0 <= ny < h and not world.walls[ny, nx] and dist[ny, nx] < 0:
+                    dist[ny, nx] = dist[y, x] + 1
+                    nxt.append((nx, ny))
+        frontier = nxt
+    return dist
+
+
+def _view(world: World, x: int, y: int) -> np.ndarray:
+    h, w = world.walls.shape
+    ys, xs = np.nonzero(~world.walls)
+    targets = np.column_stack([xs + 0.5, ys + 0.5])
+    clear = line_of_sight(world.walls, np.tile([x + 0.5, y + 0.5], (len(xs), 1)), targets)
+    view = np.zeros((h, w), bool)
+    view[ys[clear], xs[clear]] = True
+    return view
+
+
+def _visible_enemies(world: World, t: int, region: np.ndarray) -> set:
+    out = set()
+    for e in range(world.n_enemies):
+        x, y, heading = world.enemies[world.time_index(t), e]
+        if region[int(math.floor(y)), int(math.floor(x))]:
+            out.add((round(x, 6), round(y, 6), round(heading % 360, 6)))
+    return out
+
+
+def blind_until(a: World, b: World) -> int:
+    """The first step ``t*`` at which the player could tell ``a`` from ``b`` (an upper bound).
+
+    Up to step ``k`` the player can only have stood in cells within walking distance ``k`` of the
+    start; if the union of their views shows the same things in both levels at every step up to
+    ``k``, its observations up to ``k`` are the same.
+    """
+    dist = _walk_distance(a)
+    region = np.zeros(a.walls.shape, bool)
+    for k in range(a.horizon):
+        for y, x in zip(*np.nonzero(dist == k), strict=True):
+            region |= _view(a, int(x), int(y))
+        for t in range(k + 1):
+            same_cells = np.array_equal(a.fov[t] & region, b.fov[t] & region)
+            if not same_cells or _visible_enemies(a, t, region) != _visible_enemies(b, t, region):
+                return k
+    return a.horizon
+
+
+def _actions(world: World, phase: int = 0) -> list[int]:
+    return play(world, phase).trajectory.actions
+
+
+@pytest.mark.parametrize("pair", sorted(PAIRS))
+def test_levels_alike_until_t_star_give_the_same_actions_until_t_star(write_level, pair) -> None:
+    one, two = PAIRS[pair]
+    a = _world(write_level, BASE.format(name="alike", enemies=one), "a")
+    b = _world(write_level, BASE.format(name="alike", enemies=two), "b")
+    assert not np.array_equal(
+        a.fov[: min(a.horizon, b.horizon)], b.fov[: min(a.horizon, b.horizon)]
+    )
+    t_star = blind_until(a, b)
+    assert t_star >= 8, "the pair is alike for a while"
+    run_a, run_b = _actions(a), _actions(b)
+    assert run_a[:t_star] == run_b[:t_star]
+
+
+def test_the_levels_name_and_file_do_not_matter(write_level) -> None:
+    a = _world(write_level, BASE.format(name="alpha", enemies=GUARD_A), "alpha")
+    b = _world(write_level, BASE.format(name="omega", enemies=GUARD_A), "omega-other-file")
+    assert _actions(a) == _actions(b)
+
+
+def test_a_peeking_player_fails_the_pairs(write_level, monkeypatch) -> None:
+    """The pair test can fail: a player that sees through walls acts on hidden differences."""
+
+    class XRay(ft.Views):
+        def player(self, x: int, y: int) -> np.ndarray:
+            return ~self.walls  # every cell, walls or not in the way
+
+    monkeypatch.setattr(ft, "Views", XRay)
+    differs = 0
+    for one, two in PAIRS.values():
+        a = _world(write_level, BASE.format(name="alike", enemies=one), "a")
+        b = _world(write_level, BASE.format(name="alike", enemies=two), "b")
+        t_star = blind_until(a, b)
+        differs += _actions(a)[:t_star] != _actions(b)[:t_star]
+    assert differs >= 1
+
+
+# -- unfair moments ------------------------------------------------------------------------------
+
+# A corridor east (y 1) to a one-cell passage north (x 10) with the goal at its top. A guard walks
+# down the passage at one cell a step: its cone reaches the corner cell (10, 1) at step 9, just as
+# the player steps into it, and the player can never see up the passage from the corridor.
+SURPRISE = """
+version: 1
+name: surprise
+size: [12, 15]
+horizon: 100
+start: {at: [1.5, 1.5], heading: east}
+goal: {at: [10.5, 13.5], radius: 0.5}
+walls:
+  - rect: [0, 0, 12, 1]
+  - rect: [0, 2, 10, 13]
+  - rect: [11, 1, 1, 14]
+guards:
+  - {path: [[10.5, 13.5], [10.5, 1.5]], speed: 1, mode: pingpong, range: 3, fov: 90}
+"""
+
+
+def test_a_guard_from_nowhere_is_an_unfair_moment(write_level) -> None:
+    world = _world(write_level, SURPRISE, "surprise")
+    result = firsttime_runs(world, 1)
+    traj = result.trajectories[0]
+    assert traj.reason == "caught"
+    assert traj.extra["caught_by"] == 0 and traj.extra["first_seen"] is None
+    assert result.unfair == [
+        {
+            "run": 0,
+            "phase": 0,
+            "t": 9,
+            "x": 10.5,
+            "y": 1.5,
+            "enemy": 0,
+            "kind": "guard",
+            "first_seen": None,
+            "seen_for": None,
+        }
+    ]
+    # the world agrees: that cell is seen at that step, by that guard
+    assert world.fov[9, 1, 10]
+    assert step_world(world, 8, 9, 1, 0, int(Action.FORWARD)).outcome == CAUGHT
+
+
+def test_a_capture_by_a_long_known_guard_is_not_unfair() -> None:
+    """fig9's player is caught, if at all, by the one guard it has watched for many steps."""
+    world = load_level(FIG9)
+    result = firsttime_runs(world, 10, FirstTimeConfig(guard_turns=False))
+    caught = [t for t in result.trajectories if t.reason == "caught"]
+    assert caught, "this configuration follows the guard too closely somewhere"
+    for t in caught:
+        assert t.points[-1, 0] - t.extra["first_seen"] >= 4
+    assert result.unfair == []
+
+
+def test_options_are_checked() -> None:
+    from stealthsim.errors import StealthsimError
+
+    for bad in (
+        {"predict": "psychic"},
+        {"horizon": 0},
+        {"view_radius": 0.0},
+        {"memory": -1},
+    ):
+        with pytest.raises(StealthsimError):
+            FirstTimeConfig(**bad).validate()
+
+
+def test_every_option_is_documented() -> None:
+    import ast
+    import inspect
+
+    src = inspect.getsource(FirstTimeConfig)
+    body = ast.parse(src).body[0].body
+    for i, node in enumerate(body):
+        if isinstance(node, ast.AnnAssign):
+            doc = body[i + 1]
+            assert isinstance(doc, ast.Expr) and isinstance(doc.value, ast.Constant), node.target.id
+
+
+def test_the_reachable_model_runs_legally() -> None:
+    world = load_level(FIG9)
+    result = firsttime_runs(world, 2, FirstTimeConfig(predict="reachable"))
+    for traj in result.trajectories:
+        _assert_legal(world, traj)
