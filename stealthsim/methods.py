@@ -14,6 +14,8 @@ is adding one entry here.
   alone or among others).
 * ``qcon``: greedy replays of trained QCON models (:func:`~stealthsim.agent.replay.simulate`),
   ``runs`` entry phases per model, each trajectory tagged with its model's training ``seed``.
+* ``firsttime``: the first-time player (:mod:`stealthsim.planners.firsttime`), ``runs`` entry
+  phases; deterministic.
 
 The defaults of :class:`RrtOptions` are the planner's own (:class:`~stealthsim.planners.rrt.
 RrtConfig`), read from it rather than restated; ``stealthsim batch`` runs a smaller budget of its
@@ -35,6 +37,7 @@ from stealthsim.world.world import World
 
 __all__ = [
     "DEFAULT_RUNS",
+    "FirstTimeOptions",
     "NAMES",
     "REGISTRY",
     "Method",
@@ -201,6 +204,35 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     )
 
 
+@dataclass(frozen=True)
+class FirstTimeOptions:
+    """How the first-time player plays (defaults: the planner's own, :class:`FirstTimeConfig`)."""
+
+    runs: int = DEFAULT_RUNS
+    """Entry phases, spread over the enemies' cycle as QCON's replays enter."""
+    config: Any = None
+    """A :class:`~stealthsim.planners.firsttime.FirstTimeConfig` (``None``: its defaults)."""
+
+    def validate(self) -> None:
+        """Raise :class:`StealthsimError` for values a user could pass on the command line."""
+        if self.runs < 1:
+            raise StealthsimError(f"first-time runs must be at least 1, got {self.runs}")
+        if self.config is not None:
+            self.config.validate()
+
+
+def _solve_firsttime(world: World, options: FirstTimeOptions, rng: Rng) -> MethodResult:
+    """The first-time player at each entry phase.
+
+    Facts: ``phases``, ``fair`` and ``entry_safe`` per phase, ``fair_phases`` (the counts,
+    :func:`~stealthsim.metrics.fairness.fair_share`) and ``unfair_moments``.
+    """
+    from stealthsim.planners.firsttime import firsttime_runs
+
+    result = firsttime_runs(world, options.runs, options.config)
+    return MethodResult("firsttime", result.trajectories, result.facts())
+
+
 #: Every method, in report order.
 REGISTRY: dict[str, Method] = {
     m.name: m
@@ -208,6 +240,9 @@ REGISTRY: dict[str, Method] = {
         Method("optimal", OptimalOptions, _solve_optimal, "the exact space-time search"),
         Method("rrt", RrtOptions, _solve_rrt, "the space-time RRT baseline"),
         Method("qcon", QconOptions, _solve_qcon, "greedy replays of a trained QCON agent"),
+        Method(
+            "firsttime", FirstTimeOptions, _solve_firsttime, "a player who knows only what it saw"
+        ),
     )
 }
 #: The method names, in report order.

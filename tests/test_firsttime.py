@@ -21,6 +21,7 @@ from conftest import FIG6, FIG7, FIG9, LEVELS
 from stealthsim import load_level
 from stealthsim.agent.dynamics import step_world
 from stealthsim.constants import CAUGHT, Action
+from stealthsim.errors import StealthsimError
 from stealthsim.planners import firsttime as ft
 from stealthsim.planners.firsttime import FirstTimeConfig, firsttime_runs, paint_cones, play
 from stealthsim.world.visibility import line_of_sight
@@ -310,8 +311,6 @@ def test_a_capture_by_a_long_known_guard_is_not_unfair() -> None:
 
 
 def test_options_are_checked() -> None:
-    from stealthsim.errors import StealthsimError
-
     for bad in (
         {"predict": "psychic"},
         {"horizon": 0},
@@ -339,3 +338,20 @@ def test_the_reachable_model_runs_legally() -> None:
     result = firsttime_runs(world, 2, FirstTimeConfig(predict="reachable"))
     for traj in result.trajectories:
         _assert_legal(world, traj)
+
+
+def test_the_registry_runs_it_with_its_facts(write_level) -> None:
+    from stealthsim import methods
+
+    world = _world(write_level, SURPRISE, "surprise")
+    result = methods.solve("firsttime", world, methods.FirstTimeOptions(runs=2))
+    assert result.method == "firsttime" and len(result.trajectories) == 2
+    facts = result.facts
+    assert facts["fair"] == [t.success for t in result.trajectories]
+    assert len(facts["entry_safe"]) == 2 and facts["fair_phases"]["phases"] == 2
+    assert [m["run"] for m in facts["unfair_moments"]] == [
+        i for i, t in enumerate(result.trajectories) if t.extra.get("unfair")
+    ]
+    assert facts["unfair_moments"][0]["t"] == 9
+    with pytest.raises(StealthsimError):
+        methods.solve("firsttime", world, methods.FirstTimeOptions(runs=0))

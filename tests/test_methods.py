@@ -92,7 +92,7 @@ def test_unknown_method_is_a_user_error_listing_the_known_ones(hall):
         methods.run("astar", hall)
     assert "unknown method 'astar'" in str(info.value)
     assert "optimal, rrt, qcon" in str(info.value)
-    assert methods.NAMES == ("optimal", "rrt", "qcon")
+    assert methods.NAMES == ("optimal", "rrt", "qcon", "firsttime")
     with pytest.raises(TypeError, match="RrtOptions"):
         methods.run("rrt", hall, methods.QconOptions())
     with pytest.raises(StealthsimError, match="iterations"):

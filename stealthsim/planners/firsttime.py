@@ -22,7 +22,7 @@ step, only what lies in its own line of sight:
 :func:`play` runs it from the start at one entry phase, judged by the real world (the agent's own
 :func:`~stealthsim.agent.dynamics.step`); :func:`firsttime_runs` plays every entry phase and
 tells which enemy caught it and how long before the player had first seen that enemy, the
-*unfair moments* (:func:`unfair_moments`).
+*unfair moments* (:func:`stealthsim.metrics.fairness.unfair_moments`).
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ from stealthsim.constants import (
     Reason,
 )
 from stealthsim.errors import StealthsimError
+from stealthsim.metrics.fairness import UNFAIR_STEPS, fair_share, unfair_moments
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.visibility import line_of_sight, stencil
 from stealthsim.world.world import World
@@ -71,7 +72,7 @@ class FirstTimeConfig:
     """A guard's speed (cells per step) before it has been seen to move: the player's own."""
     guard_turns: bool = True
     """Also fear each guard's cone turned back (a guard may turn round at the end of its walk)."""
-    unfair_steps: int = 4
+    unfair_steps: int = UNFAIR_STEPS
     """A capture is an unfair moment when the player first saw the enemy fewer steps before."""
 
     def validate(self) -> None:
@@ -724,6 +725,9 @@ def play(
         extra["caught_by_kind"] = None if caught_by is None else _kind(world, caught_by)
         first = None if caught_by is None else belief.first_seen.get(caught_by)
         extra["first_seen"] = first
+        extra["unfair"] = caught_by is not None and (
+            first is None or t - first < config.unfair_steps
+        )
     extra["enemies_seen"] = {str(e): int(s) for e, s in sorted(belief.first_seen.items())}
     times = int(phase) + np.arange(len(cells))
     points = np.column_stack(
@@ -782,7 +786,7 @@ class FirstTimeResult:
     entry_safe: list[bool]
     """Whether the exact search gets through at each entry phase (:func:`entry_safety`)."""
     unfair: list[dict[str, Any]]
-    """The unfair moments (:func:`unfair_moments`)."""
+    """The unfair moments (:func:`stealthsim.metrics.fairness.unfair_moments`)."""
 
     def facts(self) -> dict[str, Any]:
         """The method's facts as plain data (``MethodResult.facts``)."""
@@ -793,53 +797,6 @@ class FirstTimeResult:
             "fair_phases": fair_share(self.fair, self.entry_safe),
             "unfair_moments": list(self.unfair),
         }
-
-
-def fair_share(fair: list[bool], entry_safe: list[bool]) -> dict[str, Any]:
-    """The fair phases beside the exact ones: counts, and the share of safe phases got through."""
-    safe = sum(entry_safe)
-    through = sum(1 for f, s in zip(fair, entry_safe, strict=True) if f and s)
-    return {
-        "fair": int(sum(fair)),
-        "safe": int(safe),
-        "phases": len(fair),
-        "rate": sum(fair) / len(fair) if fair else None,
-        "of_safe": through / safe if safe else None,
-    }
-
-
-def unfair_moments(
-    world: World, trajectories: list[Trajectory], unfair_steps: int
-) -> list[dict[str, Any]]:
-    """Captures by an enemy the player first saw fewer than ``unfair_steps`` steps before.
-
-    Each is ``{run, phase, t, x, y, enemy, kind, first_seen, seen_for}`` (``first_seen`` and
-    ``seen_for`` are ``None`` for an enemy never seen before it caught the player).
-    """
-    out = []
-    for run, traj in enumerate(trajectories):
-        if traj.reason != Reason.CAUGHT.label or traj.extra.get("caught_by") is None:
-            continue
-        t, x, y = (float(v) for v in traj.points[-1])
-        first = traj.extra.get("first_seen")
-        seen_for = None if first is None else int(t) - int(first)
-        if seen_for is not None and seen_for >= unfair_steps:
-            continue
-        e = int(traj.extra["caught_by"])
-        out.append(
-            {
-                "run": run,
-                "phase": int(traj.extra.get("phase", 0)),
-                "t": int(t),
-                "x": x,
-                "y": y,
-                "enemy": e,
-                "kind": _kind(world, e),
-                "first_seen": first,
-                "seen_for": seen_for,
-            }
-        )
-    return out
 
 
 def firsttime_runs(
@@ -873,7 +830,7 @@ def firsttime_runs(
         [int(p) for p in phases],
         [bool(t.success) for t in trajectories],
         [bool(s) for s in safe],
-        unfair_moments(world, trajectories, config.unfair_steps),
+        unfair_moments(trajectories),
     )
 
 
@@ -886,7 +843,6 @@ __all__ = [
     "Observation",
     "Play",
     "Views",
-    "fair_share",
     "firsttime_runs",
     "judge_capture",
     "observe",
@@ -896,5 +852,4 @@ __all__ = [
     "predict_reachable",
     "predict_velocity",
     "remember",
-    "unfair_moments",
 ]
