@@ -64,6 +64,12 @@ def solve(
     out_dir: Path = out_dir_option(
         "Also write NAME.optimal.json and the safe-region mask NAME.safe.npz per level here."
     ),
+    firsttime: bool = typer.Option(
+        False,
+        "--firsttime",
+        help="Also play the first-time player at 10 entry phases: its fair phases beside the "
+        "exact search's safe phases, and its unfair moments.",
+    ),
 ) -> None:
     """Exact space-time search: is each level solvable, in how few steps, and by which path.
 
@@ -113,9 +119,17 @@ def solve(
                 "ms": round(seconds * 1000, 1),
             }
         )
+        if firsttime:
+            from stealthsim.metrics.fairness import fairness_lines, fairness_row
+
+            facts = _firsttime_facts(world)
+            row["firsttime"] = facts
+            table[-1].update(fairness_row(facts))
+            for line in fairness_lines(facts)[1:]:
+                err.print(f"{world.name}: {line.strip()}", highlight=False, soft_wrap=True)
     emit(
         table,
-        SOLVE_COLUMNS,
+        SOLVE_COLUMNS + (FAIRNESS_COLUMNS if firsttime else ()),
         fmt,
         document=rows,
         json_lines=True,
@@ -139,6 +153,23 @@ SOLVE_COLUMNS = (
 )
 
 
+FAIRNESS_COLUMNS = (
+    Column("safe_phases", "safe phases"),
+    Column("fair_phases", "fair phases"),
+    Column("unfair", "unfair moments"),
+)
+
+
+def _firsttime_facts(world: Any) -> dict[str, Any]:
+    """The first-time player's facts at the entry phases of the exact ``safe_phases``."""
+    from stealthsim import methods as registry
+    from stealthsim.level.expectations import SAFE_PHASE_RUNS
+
+    options = registry.FirstTimeOptions(runs=SAFE_PHASE_RUNS)
+    facts = registry.solve("firsttime", world, options).facts
+    return {k: facts[k] for k in ("phases", "fair", "entry_safe", "fair_phases", "unfair_moments")}
+
+
 def _save_safe(fh: Any, safe: Any) -> None:
     import numpy as np
 
@@ -159,6 +190,12 @@ def compare(
     ),
     rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),
     qcon: bool = typer.Option(True, "--qcon/--no-qcon", help="Include the QCON agent."),
+    firsttime: bool = typer.Option(
+        False,
+        "--firsttime",
+        help="Include the first-time player (knows only what it has seen): fair phases and "
+        "unfair moments.",
+    ),
     model: Path = typer.Option(
         None,
         "--model",
@@ -238,8 +275,8 @@ def compare(
         raise StealthsimError("give either --model or --train, not both")
     if model is not None and (seeds is not None or preset is not None):
         raise StealthsimError("--seeds and --preset choose how to train: not with --model")
-    if not (rrt or qcon):
-        raise StealthsimError("nothing to compare with: pass --rrt, or keep --qcon")
+    if not (rrt or qcon or firsttime):
+        raise StealthsimError("nothing to compare with: pass --rrt or --firsttime, or keep --qcon")
     chosen = {"iterations": iterations, "goal_bias": goal_bias, "max_speed": max_speed}
     rrt_options = registry.RrtOptions(
         runs=runs, seed=seed, extend=extend, **{k: v for k, v in chosen.items() if v is not None}
@@ -270,6 +307,13 @@ def compare(
             world, level, model, train_levels, runs, seed, epochs, out_dir, seeds, preset, cache
         )
         timings["qcon"] = time.perf_counter() - t0
+
+    if firsttime:
+        t0 = time.perf_counter()
+        with err.status(f"first-time player: {runs} entry phases on {world.name}"):
+            found = registry.solve("firsttime", world, registry.FirstTimeOptions(runs=runs))
+        timings["firsttime"] = time.perf_counter() - t0
+        methods["firsttime"] = {**_method_entry(world, found.trajectories), **found.facts}
 
     for name, seconds in timings.items():
         methods[name]["seconds"] = round(seconds, 4)
@@ -517,6 +561,11 @@ def _print_compare_table(
     if fmt is Format.csv:  # the success rate as a number, beside the text with its interval
         columns.insert(3, Column("success_rate", "success_rate"))
     emit(rows, columns, fmt, document=report, title=title, caption=caption)
+    if fmt is Format.table and "firsttime" in methods:
+        from stealthsim.metrics.fairness import fairness_lines
+
+        for line in fairness_lines(methods["firsttime"]):
+            out.print(f"firsttime: {line}", soft_wrap=True, markup=False, highlight=False)
     if fmt is Format.table and "success" in methods.get("qcon", {}):
         from stealthsim.intervals import format_success
 
@@ -560,5 +609,9 @@ def _plot(world: Any, methods: dict[str, dict[str, Any]], out_dir: Path) -> dict
     files["all"] = render.save_figure(fig, out_dir / "compare.png").name
     for method, trajectories in runs.items():
         fig = render.render_method_runs(world, method, trajectories)
+        if methods[method].get("unfair_moments"):
+            from stealthsim.render.unfair import mark_unfair
+
+            mark_unfair(fig, world, methods[method]["unfair_moments"])
         files[method] = render.save_figure(fig, out_dir / f"compare-{method}.png").name
     return files

@@ -19,7 +19,14 @@ from typing import Any
 
 from stealthsim.trajectory import Trajectory
 
-__all__ = ["UNFAIR_STEPS", "describe_moment", "fair_share", "fairness_lines", "unfair_moments"]
+__all__ = [
+    "UNFAIR_STEPS",
+    "describe_moment",
+    "fair_share",
+    "fairness_lines",
+    "fairness_row",
+    "unfair_moments",
+]
 
 #: Default ``k``: a capture by an enemy first seen fewer than this many steps before is unfair.
 #: Four steps are what a player needs to see a threat and get out of its way: turn round (two
@@ -107,3 +114,13 @@ def fairness_lines(facts: dict[str, Any]) -> list[str]:
     ]
     lines += [f"  unfair: {describe_moment(m)}" for m in moments]
     return lines
+
+
+def fairness_row(facts: dict[str, Any]) -> dict[str, Any]:
+    """Table cells of the facts: ``safe_phases``, ``fair_phases`` (``"8/10"``) and ``unfair``."""
+    share = facts.get("fair_phases") or fair_share(facts["fair"], facts["entry_safe"])
+    return {
+        "safe_phases": f"{share['safe']}/{share['phases']}",
+        "fair_phases": f"{share['fair']}/{share['phases']}",
+        "unfair": len(facts.get("unfair_moments", [])),
+    }
