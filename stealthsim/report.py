@@ -185,6 +185,7 @@ def write_report(
     )
     done += 1
     step("pictures", done, total)
+    fairness = _fairness(world, methods.get("firsttime", []))
     for method, runs in methods.items():
         fig = render.render_level(
             world,
@@ -192,6 +193,10 @@ def write_report(
             dpi=dpi,
             title=f"{world.name}: {method} ({len(runs)} run{'s' if len(runs) != 1 else ''})",
         )
+        if method == "firsttime" and fairness is not None:
+            from stealthsim.render.unfair import mark_unfair
+
+            mark_unfair(fig, world, fairness["unfair_moments"])
         pictures.append(
             (
                 f"paths-{method}",
@@ -239,9 +244,40 @@ def write_report(
     if trajectories:
         save_trajectories(out / "trajectories.json", trajectories)
     name = title or world.name
+    if fairness is not None:
+        means["firsttime"]["fairness"] = fairness
+        write_json(out / "fairness.json", fairness)
     write_text(out / STATIC_PAGE, _page(world, name, notes, pictures, rows, means, gif))
     page = _interactive_page(world, name, notes, methods, rows, means)
     return write_text(out / "index.html", page)
+
+
+def _fairness(world: World, runs: Sequence[Trajectory]) -> dict[str, Any] | None:
+    """The first-time player's fair phases and unfair moments, when its runs are shown."""
+    if not runs:
+        return None
+    from stealthsim.planners.firsttime import facts_of_runs
+
+    return facts_of_runs(world, list(runs))
+
+
+def _fairness_html(means: dict[str, dict[str, Any]]) -> str:
+    """The first-time player's section: fair phases beside safe ones, each unfair moment."""
+    from stealthsim.metrics.fairness import describe_moment, fairness_lines
+
+    facts = means.get("firsttime", {}).get("fairness")
+    if facts is None:
+        return ""
+    esc = html.escape
+    moments = "".join(f"<li>{esc(describe_moment(m))}</li>" for m in facts["unfair_moments"])
+    return (
+        '<section id="fairness"><h2>First-time player</h2>'
+        f"<p>{esc(fairness_lines(facts)[0])}.</p>"
+        + (f"<ol class=unfair>{moments}</ol>" if moments else "")
+        + "<p class=note>An unfair moment is a capture by an enemy the player first saw only "
+        "a few steps before, or never (docs/planners.md); the numbers match the rings on the "
+        "first-time player's picture.</p></section>"
+    )
 
 
 def _head(world: World, title: str, notes: Sequence[str], css: str) -> list[str]:
@@ -288,6 +324,7 @@ def _interactive_page(
         + "</section>"
     )
     parts.append(_table(rows, means))
+    parts.append(_fairness_html(means))
     parts.append(_help())
     parts.append(_footer(world))
     return "\n".join(parts) + "\n"
@@ -328,6 +365,7 @@ def _page(
             "<section><h2>Paths by method</h2>" + "".join(figure(*p) for p in paths) + "</section>"
         )
     parts.append(_table(rows, means))
+    parts.append(_fairness_html(means))
     if heat:
         parts.append(
             "<section><h2>Risk heatmap</h2>" + "".join(figure(*p) for p in heat) + "</section>"

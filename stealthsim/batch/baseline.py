@@ -91,6 +91,8 @@ FIGURES: tuple[LevelFigure, ...] = (
                 "share of RRT runs reaching the goal", kind="share"),
     LevelFigure("agent_success", "qcon", ("agent_success",), "interval",
                 "share of QCON greedy replays reaching the goal", kind="share"),
+    LevelFigure("fair_phases", "firsttime", ("fair_phase_share",), "exact",
+                "share of entry phases the first-time player gets through", kind="share"),
     _risk("danger", "danger (1/l^2)"),
     _risk("danger3", "danger (1/l^3)"),
     _risk("danger_seen", "danger weighted by exposure"),

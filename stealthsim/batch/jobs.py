@@ -315,6 +315,8 @@ def run_job(job: Job) -> dict[str, Any]:
         out.update(result.facts, entry_safe=_entry_safe(world, SAFE_PHASE_RUNS))
     elif job.method == "qcon":
         out.update(model_seed=result.facts["model_seeds"][0], entry_safe=result.facts["entry_safe"])
+    elif job.method == "firsttime":  # fair and exactly safe per phase, and the unfair moments
+        out.update(_jsonable(result.facts))
     from stealthsim.metrics import summarize
 
     out["trajectories"] = [_jsonable(t.to_dict()) for t in trajectories]

@@ -98,6 +98,10 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
             summary["success"] = success_summary(outcomes, rs[0].get("entry_safe"))
             # the mean over seeds and phases (every model has the same entry phases)
             summary["success_rate"] = summary["success"]["success_rate"]
+        elif method == "firsttime":
+            from stealthsim.metrics.fairness import batch_summary
+
+            summary.update(batch_summary(rs[0]))
         methods[method] = summary
     opt = methods.get("optimal", {})
     qcon = methods.get("qcon", {})
@@ -112,6 +116,7 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         "rrt_success": methods.get("rrt", {}).get("success_rate"),
         "agent_success": qcon.get("success_rate"),
         "agent_interval": qcon["success"]["interval"] if "success" in qcon else None,
+        "fair_phase_share": methods.get("firsttime", {}).get("fair_phase_share"),
         "methods": methods,
     }
     if spec.warnings:

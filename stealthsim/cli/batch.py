@@ -36,7 +36,8 @@ _METHODS = typer.Option(
     "auto",
     "--methods",
     "-m",
-    help="Comma-separated: optimal, rrt, qcon. Default: optimal,rrt, plus qcon with --model.",
+    help="Comma-separated: optimal, rrt, qcon, firsttime. Default: optimal,rrt, plus qcon with "
+    "--model.",
 )
 _MODEL = typer.Option(
     None,
@@ -170,6 +171,22 @@ def _qcon_cell(level: dict[str, Any]) -> str:
     lo, hi = success["interval"]
     label = "1 seed" if success["single_seed"] else f"{success['seeds']} seeds"
     return f"{_pct(success['success_rate'])} [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
+
+
+#: The first-time player's columns, shown when it ran: fair phases beside the safe ones.
+_FAIRNESS_COLUMNS = (
+    Column("safe_phases", "safe phases"),
+    Column("fair_phases", "fair phases"),
+    Column("unfair", "unfair moments"),
+)
+
+
+def _fairness_cells(level: dict[str, Any]) -> dict[str, Any]:
+    """``safe_phases``, ``fair_phases`` and ``unfair`` of a level whose first-time player ran."""
+    from stealthsim.metrics.fairness import fairness_row
+
+    found = level["methods"].get("firsttime")
+    return fairness_row(found) if found else {"safe_phases": "–", "fair_phases": "–", "unfair": "–"}
 
 
 def _jobs_line(stats: Any, description: str) -> str:
@@ -411,6 +428,7 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
                 "rrt_success": level["rrt_success"],
                 "qcon_success": level["agent_success"],
                 "qcon": _qcon_cell(level),
+                **_fairness_cells(level),
                 "expect": "\n".join(cells) or "(no expect)",
                 "failed": sum(v.status == "fail" for v in verdicts),
             }
@@ -433,6 +451,7 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
         Column("optimal_steps", "optimal steps", show=lambda v: "–" if v is None else str(v)),
         Column("rrt_success", "RRT success", show=_pct),
         Column("qcon", "QCON success"),
+        *(_FAIRNESS_COLUMNS if "firsttime" in report.methods else ()),
         Column("expect", "expect", rich=expect_cell, justify="left"),
     ]
     if fmt is Format.csv:  # numbers for machines, beside the text

@@ -147,6 +147,7 @@ def render(
             fig = r.render_heatmap(world, runs, overlay=paths, dpi=dpi)
         else:
             fig = r.render_level(world, t=t, trajectories=paths, dpi=dpi)
+        _mark_unfair(fig, world, paths)
         r.save_figure(fig, target, format=fmt, dpi=dpi)
         err.print(f"wrote {target}")
     if animate is not None:
@@ -159,6 +160,17 @@ def render(
             f"wrote {animate}: a {result.duration:.1f} s film, {result.frames} frames at "
             f"{result.fps:g} fps, {result.size[0]}x{result.size[1]} px"
         )
+
+
+def _mark_unfair(fig: Any, world: Any, paths: list[Any]) -> None:
+    """Draw the first-time player's unfair moments among ``paths`` on ``fig`` and list them."""
+    from stealthsim.metrics.fairness import describe_moment, unfair_moments
+    from stealthsim.render.unfair import mark_unfair
+
+    moments = unfair_moments(paths)
+    mark_unfair(fig, world, moments)
+    for i, moment in enumerate(moments, start=1):
+        err.print(f"unfair moment {i}: {describe_moment(moment)}", highlight=False, soft_wrap=True)
 
 
 @app.command()
@@ -283,6 +295,11 @@ def report(
         True, "--planners/--no-planners", help="Run the exact search and a few RRT runs too."
     ),
     rrt_runs: int = typer.Option(5, "--rrt-runs", help="RRT runs (seeds 0..N-1)."),
+    firsttime: bool = typer.Option(
+        False,
+        "--firsttime",
+        help="Play the first-time player at 10 entry phases too: fair phases, unfair moments.",
+    ),
     animation: bool = typer.Option(
         True, "--animation/--no-animation", help="Embed an animation of one run per method."
     ),
@@ -301,6 +318,11 @@ def report(
         found, note = _plan(world, rrt_runs)
         paths = found + paths
         notes.extend(note)
+    if firsttime:
+        from stealthsim import methods
+
+        with err.status("first-time player..."):
+            paths += methods.run("firsttime", world, methods.FirstTimeOptions())
     bar = _Progress("animating", min_total=50)
     try:
         page = write_report(

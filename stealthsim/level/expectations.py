@@ -65,4 +65,10 @@ EXPECTATIONS: tuple[Expectation, ...] = (
         "share of QCON greedy replays reaching the goal, over model seeds and entry phases",
         share="a success rate",
     ),
+    Expectation(
+        "fair_phases", "firsttime", "fair_phase_share", "within",
+        f"share of {SAFE_PHASE_RUNS} entry phases (those of safe_phases) at which the "
+        "first-time player, knowing only what it has seen, reaches the goal",
+        share="a share of entry phases",
+    ),
 )  # fmt: skip

@@ -21,6 +21,7 @@ from stealthsim.trajectory import Trajectory
 
 __all__ = [
     "UNFAIR_STEPS",
+    "batch_summary",
     "describe_moment",
     "fair_share",
     "fairness_lines",
@@ -123,4 +124,20 @@ def fairness_row(facts: dict[str, Any]) -> dict[str, Any]:
         "safe_phases": f"{share['safe']}/{share['phases']}",
         "fair_phases": f"{share['fair']}/{share['phases']}",
         "unfair": len(facts.get("unfair_moments", [])),
+    }
+
+
+def batch_summary(result: dict[str, Any]) -> dict[str, Any]:
+    """What a batch keeps of a first-time job's result (its facts as plain data).
+
+    ``fair``, ``entry_safe``, ``fair_phases`` (:func:`fair_share`), ``unfair_moments`` and
+    ``fair_phase_share``, the figure the ``fair_phases`` expectation checks.
+    """
+    share = fair_share(result["fair"], result["entry_safe"])
+    return {
+        "fair": list(result["fair"]),
+        "entry_safe": list(result["entry_safe"]),
+        "fair_phases": share,
+        "fair_phase_share": share["rate"],
+        "unfair_moments": list(result.get("unfair_moments", [])),
     }

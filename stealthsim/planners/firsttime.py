@@ -843,6 +843,7 @@ __all__ = [
     "Observation",
     "Play",
     "Views",
+    "facts_of_runs",
     "firsttime_runs",
     "judge_capture",
     "observe",
@@ -853,3 +854,27 @@ __all__ = [
     "predict_velocity",
     "remember",
 ]
+
+
+def facts_of_runs(world: World, trajectories: list[Trajectory]) -> dict[str, Any] | None:
+    """The first-time facts of saved runs (e.g. a ``trajectories.json``), or ``None``.
+
+    The runs' own ``phase`` values are judged again by the exact search
+    (:func:`~stealthsim.planners.search.entry_safety`), so a report shows fair phases beside safe
+    ones for runs it did not play itself. ``None`` when a run has no whole ``phase``.
+    """
+    from stealthsim.planners.search import entry_safety
+
+    runs = [t for t in trajectories if t.method == "firsttime"]
+    phases = [t.extra.get("phase") for t in runs]
+    if not runs or not all(isinstance(p, int) for p in phases):
+        return None
+    safe = [bool(s) for s in entry_safety(world, np.asarray(phases, np.int64))]
+    fair = [bool(t.success) for t in runs]
+    return {
+        "phases": phases,
+        "fair": fair,
+        "entry_safe": safe,
+        "fair_phases": fair_share(fair, safe),
+        "unfair_moments": unfair_moments(runs),
+    }
