@@ -256,20 +256,23 @@ def test_a_peeking_player_fails_the_pairs(write_level, monkeypatch) -> None:
 
 # -- unfair moments ------------------------------------------------------------------------------
 
-# A corridor east (y 1) to a one-cell passage north (x 10) with the goal at its top. A guard walks
-# down the passage at one cell a step: its cone reaches the corner cell (10, 1) at step 9, just as
-# the player steps into it, and the player can never see up the passage from the corridor.
+# A corridor east (y 1) to a one-cell passage north (x 10), with the goal in a pocket off its
+# side (x 11..13, y 7). A guard walks up and down the passage at one cell a step: its cone
+# reaches the corner cell (10, 1) at step 9, just as the player steps into it, and the player can
+# never see up the passage from the corridor. The level is fair to an omniscient player, who
+# waits for the guard to turn back up and follows it to the pocket.
 SURPRISE = """
 version: 1
 name: surprise
-size: [12, 15]
+size: [13, 15]
 horizon: 100
 start: {at: [1.5, 1.5], heading: east}
-goal: {at: [10.5, 13.5], radius: 0.5}
+goal: {at: [12.5, 7.5], radius: 0.5}
 walls:
-  - rect: [0, 0, 12, 1]
+  - rect: [0, 0, 13, 1]
   - rect: [0, 2, 10, 13]
-  - rect: [11, 1, 1, 14]
+  - rect: [11, 1, 2, 6]
+  - rect: [11, 8, 2, 7]
 guards:
   - {path: [[10.5, 13.5], [10.5, 1.5]], speed: 1, mode: pingpong, range: 3, fov: 90}
 """
@@ -278,6 +281,7 @@ guards:
 def test_a_guard_from_nowhere_is_an_unfair_moment(write_level) -> None:
     world = _world(write_level, SURPRISE, "surprise")
     result = firsttime_runs(world, 1)
+    assert result.entry_safe == [True]
     traj = result.trajectories[0]
     assert traj.reason == "caught"
     assert traj.extra["caught_by"] == 0 and traj.extra["first_seen"] is None
@@ -355,3 +359,22 @@ def test_the_registry_runs_it_with_its_facts(write_level) -> None:
     assert facts["unfair_moments"][0]["t"] == 9
     with pytest.raises(StealthsimError):
         methods.solve("firsttime", world, methods.FirstTimeOptions(runs=0))
+
+
+@pytest.mark.parametrize("path", [FIG7, H5, LEVELS / "heldout" / "h8-warehouse-yard.yaml"])
+def test_the_compiled_sight_line_is_line_of_sight(path: Path) -> None:
+    """The player's view is the world's wall rule, for cell centres and points off them."""
+    world = load_level(path)
+    rng = np.random.default_rng(0)
+    h, w = world.walls.shape
+    ys, xs = np.nonzero(~world.walls)
+    padded = np.pad(world.walls, 1, constant_values=True)
+    for i in range(8):
+        j = rng.integers(len(xs))
+        ox, oy = (xs[j] + 0.5, ys[j] + 0.5) if i < 5 else tuple(rng.uniform([0, 0], [w, h]))
+        targets = np.vstack(
+            [np.column_stack([xs + 0.5, ys + 0.5]), rng.uniform([0, 0], [w, h], (300, 2))]
+        )
+        expected = line_of_sight(world.walls, np.tile([ox, oy], (len(targets), 1)), targets)
+        found = ft.sight_from(padded, float(ox), float(oy), targets)
+        np.testing.assert_array_equal(found, expected)

@@ -48,7 +48,7 @@ from stealthsim.constants import (
 from stealthsim.errors import StealthsimError
 from stealthsim.metrics.fairness import UNFAIR_STEPS, fair_share, unfair_moments
 from stealthsim.trajectory import Trajectory
-from stealthsim.world.visibility import line_of_sight, stencil
+from stealthsim.world.visibility import stencil
 from stealthsim.world.world import World
 
 _EPS = 1e-9  # the seeing rule's tolerance (stealthsim.world.visibility)
@@ -137,6 +137,7 @@ class Views:
         ys, xs = np.nonzero(~walls)
         self._open_xy = np.column_stack([xs + 0.5, ys + 0.5])
         self._open_flat = ys * w + xs
+        self._padded = np.pad(walls, 1, constant_values=True)
         self._player: dict[int, np.ndarray] = {}
         self._index: dict[tuple[int, int, float], int] = {}
         self.starts = np.zeros(16, np.int64)
@@ -154,14 +155,13 @@ class Views:
         key = y * w + x
         view = self._player.get(key)
         if view is None:
-            origin = np.array([x + 0.5, y + 0.5])
             targets = self._open_xy
             flat = self._open_flat
             if self.view_radius is not None:
-                d2 = ((targets - origin) ** 2).sum(axis=1)
+                d2 = ((targets - [x + 0.5, y + 0.5]) ** 2).sum(axis=1)
                 keep = d2 <= self.view_radius**2 + _EPS
                 targets, flat = targets[keep], flat[keep]
-            clear = line_of_sight(self.walls, np.broadcast_to(origin, targets.shape), targets)
+            clear = sight_from(self._padded, x + 0.5, y + 0.5, targets)
             view = np.zeros(h * w, bool)
             view[flat[clear]] = True
             view = view.reshape(h, w)
@@ -194,7 +194,7 @@ class Views:
         visible = np.zeros(len(dx), bool)
         (idx,) = np.nonzero(cand)
         targets = np.column_stack([cell_x[idx] + 0.5, cell_y[idx] + 0.5])
-        visible[idx] = line_of_sight(walls, np.broadcast_to([x, y], targets.shape), targets)
+        visible[idx] = sight_from(self._padded, float(x), float(y), targets)
         own = (dx == 0) & (dy == 0) & open_
         norm = np.sqrt(dist2)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -217,6 +217,52 @@ class Views:
         self.own[lo:hi] = own[keep]
         self.starts[index], self.ends[index] = lo, hi
         self._used = hi
+
+
+@nb.njit(cache=True)
+def sight_from(padded, ox, oy, targets):
+    """Whether each segment from ``(ox, oy)`` to ``targets[i]`` touches no wall cell.
+
+    :func:`~stealthsim.world.visibility.line_of_sight` for one origin, term for term (the same
+    grid-line crossings, the same four cells looked up at each, the same tolerance), compiled:
+    the player's view from a cell is thousands of such segments. ``padded`` is the wall grid
+    with a wall border (``numpy.pad(walls, 1, constant_values=True)``).
+    """
+    hp, wp = padded.shape
+    n = targets.shape[0]
+    out = np.empty(n, np.bool_)
+    o = np.array([ox, oy])
+    for i in range(n):
+        p = targets[i]
+        blocked = False
+        for q in (o, p):
+            qx = min(max(int(np.floor(q[0])) + 1, 0), wp - 1)
+            qy = min(max(int(np.floor(q[1])) + 1, 0), hp - 1)
+            blocked |= padded[qy, qx]
+        d0, d1 = p[0] - o[0], p[1] - o[1]
+        for axis in range(2):
+            if blocked:
+                break
+            if axis == 0:
+                oa, ob, da, db = o[0], o[1], d0, d1
+            else:
+                oa, ob, da, db = o[1], o[0], d1, d0
+            lo, hi = min(oa, p[axis]), max(oa, p[axis])
+            k = np.floor(lo) + 1.0
+            while k < hi and not blocked:
+                lam = (k - oa) / da
+                cross = ob + lam * db
+                a0 = int(k) - 1
+                b0 = int(np.floor(cross - 1e-9))
+                b1 = int(np.floor(cross + 1e-9))
+                for a in (a0, a0 + 1):
+                    for b in (b0, b1):
+                        ax, by = (a, b) if axis == 0 else (b, a)
+                        if padded[min(max(by + 1, 0), hp - 1), min(max(ax + 1, 0), wp - 1)]:
+                            blocked = True
+                k += 1.0
+        out[i] = not blocked
+    return out
 
 
 @nb.njit(cache=True)
@@ -384,28 +430,42 @@ def remember(belief: Belief, obs: Observation, views: Views, config: FirstTimeCo
 # -- what the player expects -----------------------------------------------------------------------
 
 
-def _guard_pose(
-    m: Memory, t: int, walls: np.ndarray, assumed_speed: float
-) -> tuple[float, float, float]:
-    """Dead reckoning: the guard walks on along its last heading at its speed, stopping at walls.
+def _guard_poses(
+    m: Memory, t_from: int, t_to: int, walls: np.ndarray, assumed_speed: float
+) -> list[tuple[float, float, float]]:
+    """Dead reckoning: a guard's poses at steps ``t_from .. t_to``.
 
-    Before it has been seen on two consecutive steps its speed is ``assumed_speed``.
+    It walks on from where it was last seen along its last heading at its speed, and stops at the
+    first wall cell in its way. Before it has been seen on two consecutive steps its speed is
+    ``assumed_speed``.
     """
     speed = assumed_speed if m.speed is None else m.speed
-    steps = t - m.last_seen
-    if steps <= 0 or speed <= 0:
-        return m.x, m.y, m.heading
     h, w = walls.shape
     rad = math.radians(m.heading)
     vx, vy = speed * math.cos(rad), speed * math.sin(rad)
     x, y = m.x, m.y
-    for _ in range(steps):
-        nx, ny = x + vx, y + vy
-        cx, cy = int(math.floor(nx)), int(math.floor(ny))
-        if not (0 <= cx < w and 0 <= cy < h) or walls[cy, cx]:
-            break
-        x, y = nx, ny
-    return x, y, m.heading
+    out = []
+    stopped = speed <= 0
+    for t in range(m.last_seen + 1, t_to + 1):
+        if not stopped:
+            nx, ny = x + vx, y + vy
+            cx, cy = int(math.floor(nx)), int(math.floor(ny))
+            if not (0 <= cx < w and 0 <= cy < h) or walls[cy, cx]:
+                stopped = True
+            else:
+                x, y = nx, ny
+        if t >= t_from:
+            out.append((x, y, m.heading))
+    if t_from <= m.last_seen:
+        out = [(m.x, m.y, m.heading)] * (m.last_seen - t_from + 1) + out
+    return out
+
+
+def _guard_pose(
+    m: Memory, t: int, walls: np.ndarray, assumed_speed: float
+) -> tuple[float, float, float]:
+    """The dead-reckoned pose at step ``t`` alone (:func:`_guard_poses`)."""
+    return _guard_poses(m, t, t, walls, assumed_speed)[0]
 
 
 def _camera_heading(m: Memory, steps: int) -> float:
@@ -441,23 +501,22 @@ def _cones(
         m = belief.enemies[e]
         if m.kind == GUARD and not lost_guards and e not in here:
             continue
-        for k in range(1, config.horizon + 1):
-            since = t + k - m.last_seen
-            if m.kind == CAMERA:
-                pose = (m.x, m.y, _camera_heading(m, since))
-            elif since > config.memory:
-                break
-            else:
-                pose = _guard_pose(m, t + k, views.walls, config.assumed_speed)
-                if config.guard_turns:
-                    ks.append(k)
-                    poses.append((pose[0], pose[1], pose[2] + 180.0))
-                    ranges.append(m.range_cells)
-                    fovs.append(m.fov_deg)
-            ks.append(k)
-            poses.append(pose)
-            ranges.append(m.range_cells)
-            fovs.append(m.fov_deg)
+        if m.kind == CAMERA:
+            steps = range(1, config.horizon + 1)
+            track = [(m.x, m.y, _camera_heading(m, t + k - m.last_seen)) for k in steps]
+        else:  # remembered until ``memory`` steps after it was last seen
+            last = min(t + config.horizon, m.last_seen + config.memory)
+            steps = range(1, last - t + 1)
+            track = _guard_poses(m, t + 1, last, views.walls, config.assumed_speed)
+            if config.guard_turns:  # it may turn round: its cone facing back, too
+                ks.extend(steps)
+                poses.extend((x, y, heading + 180.0) for x, y, heading in track)
+                ranges.extend([m.range_cells] * len(track))
+                fovs.extend([m.fov_deg] * len(track))
+        ks.extend(steps)
+        poses.extend(track)
+        ranges.extend([m.range_cells] * len(track))
+        fovs.extend([m.fov_deg] * len(track))
     paint_cones(views, danger, ks, poses, ranges, fovs)
     return danger
 
