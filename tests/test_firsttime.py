@@ -378,3 +378,14 @@ def test_the_compiled_sight_line_is_line_of_sight(path: Path) -> None:
         expected = line_of_sight(world.walls, np.tile([ox, oy], (len(targets), 1)), targets)
         found = ft.sight_from(padded, float(ox), float(oy), targets)
         np.testing.assert_array_equal(found, expected)
+
+
+def test_the_bench_case_times_whole_runs_on_a_60x40_level() -> None:
+    from stealthsim.bench.cases import CASES, bench_firsttime
+    from stealthsim.bench.timing import QUICK
+
+    assert bench_firsttime in CASES
+    (row,) = bench_firsttime(QUICK)
+    assert row.case == "first-time player, one run, 60x40" and row.unit == "s"
+    assert row.extra["runs"] == 3 and min(row.extra["steps"]) > 100
+    assert 0 < row.value < 10  # the target is 1 s; a loaded test machine gets slack

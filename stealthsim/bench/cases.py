@@ -291,6 +291,47 @@ def bench_rendering(budget: BenchBudget = FULL, worlds: WorldCache | None = None
     ]
 
 
+# -- the first-time player -----------------------------------------------------------------------
+
+#: The first-time player's level: generated (seed 0, level 0, a hall), 60 x 40 cells.
+FIRSTTIME_SIZE = (60, 40)
+
+
+def bench_firsttime(budget: BenchBudget = FULL, worlds: WorldCache | None = None) -> list[BenchRow]:
+    """The first-time player: one run on a generated 60 x 40 level (target < 1 s a run).
+
+    The run re-plans every step (observe, remember, predict, a 32-step space-time search); a
+    warm-up run first loads the compiled kernels. The row is the median over ``repeats`` entry
+    phases spread over the enemies' cycle (each run from an empty sight-line cache), the note
+    the slowest.
+    """
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.level.generate import GenerateOptions, generate_level
+    from stealthsim.planners.firsttime import play
+    from stealthsim.world import compile_level
+
+    options = GenerateOptions(seed=0, style="hall", size=FIRSTTIME_SIZE)
+    world = compile_level(generate_level(0, options).level)
+    play(world, 0, max_steps=20)  # warm-up: compiled kernels
+    times, steps = [], []
+    for phase in entry_phases(world, max(budget.repeats, 3)):
+        with Stopwatch() as clock:
+            run = play(world, int(phase)).trajectory
+        times.append(clock.seconds)
+        steps.append(run.steps)
+    width, height = FIRSTTIME_SIZE
+    return [
+        BenchRow(
+            f"first-time player, one run, {width}x{height}",
+            statistics.median(times),
+            "s",
+            target="< 1 s",
+            note=f"slowest {max(times):.3g} s; {min(steps)}-{max(steps)} steps a run",
+            extra={"runs": len(times), "steps": steps, "seconds": times, "level": world.name},
+        )
+    ]
+
+
 # -- the run --------------------------------------------------------------------------------------
 
 
@@ -312,6 +353,7 @@ CASES: list[Case] = [
     bench_presets,
     bench_rrt,
     bench_rendering,
+    bench_firsttime,
 ]
 
 
