@@ -294,11 +294,16 @@ def paint_cones(
     """
     if not ks:
         return
-    positions = np.array(
-        [views.position(x, y, r) for (x, y, _), r in zip(poses, ranges, strict=True)], np.int64
-    )
+    found: dict[tuple[float, float, float], int] = {}  # a camera's fan: one position, many poses
+    positions = np.empty(len(ks), np.int64)
+    for i, ((x, y, _), r) in enumerate(zip(poses, ranges, strict=True)):
+        index = found.get((x, y, r))
+        if index is None:
+            index = found[(x, y, r)] = views.position(x, y, r)
+        positions[i] = index
     heading = np.radians(np.array([p[2] for p in poses]))
-    cos_half = np.array([math.cos(math.radians(min(f, 360.0) / 2.0)) for f in fovs])
+    halves = {f: math.cos(math.radians(min(f, 360.0) / 2.0)) for f in set(fovs)}
+    cos_half = np.array([halves[f] for f in fovs])
     k, h, w = danger.shape
     _paint(
         danger.reshape(k, h * w), np.asarray(ks, np.int64), positions, np.cos(heading),
@@ -357,11 +362,10 @@ class Memory:
     """A camera's last angular step (degrees per step); ``None`` until seen on consecutive steps."""
     max_rate: float = 0.0
     """A camera's largest angular step seen (its sweep speed)."""
-    low: float = math.inf
-    high: float = -math.inf
-    """A camera's lowest and highest (unwrapped) headings seen."""
-    reversed: bool = False
-    """Whether a camera has been seen to turn back: its sweep's ends are then ``low``, ``high``."""
+    turn_low: float | None = None
+    turn_high: float | None = None
+    """Where a camera was seen to turn back, at the low and the high end of its sweep (unwrapped
+    headings); ``None`` until it has been seen to turn there."""
 
 
 @dataclass
@@ -398,7 +402,7 @@ def remember(belief: Belief, obs: Observation, views: Views, config: FirstTimeCo
             heading = s.heading % 360.0
             belief.enemies[s.enemy] = Memory(
                 s.kind, s.range_cells, s.fov_deg, belief.first_seen[s.enemy], t, s.x, s.y,
-                heading, low=heading, high=heading,
+                heading,
             )  # fmt: skip
             continue
         consecutive = m.last_seen == t - 1
@@ -411,12 +415,12 @@ def remember(belief: Belief, obs: Observation, views: Views, config: FirstTimeCo
             heading = m.heading + _wrap180(s.heading - m.heading)
             if consecutive:
                 rate = heading - m.heading
-                if m.rate is not None and abs(rate) > _EPS and abs(m.rate) > _EPS:
-                    m.reversed |= (rate > 0) != (m.rate > 0)
-                m.rate = rate
                 m.max_rate = max(m.max_rate, abs(rate))
+                if m.rate is not None and abs(rate) > _EPS and abs(m.rate) > _EPS:
+                    if (rate > 0) != (m.rate > 0):  # it turned back within the last step
+                        _turned(m, heading, rate)
+                m.rate = rate
             m.heading = heading
-            m.low, m.high = min(m.low, heading), max(m.high, heading)
         m.x, m.y, m.last_seen = s.x, s.y, t
     for e in [e for e, m in belief.enemies.items() if m.kind == GUARD and e not in here]:
         m = belief.enemies[e]
@@ -468,20 +472,52 @@ def _guard_pose(
     return _guard_poses(m, t, t, walls, assumed_speed)[0]
 
 
-def _camera_heading(m: Memory, steps: int) -> float:
-    """A camera's heading ``steps`` after it was last seen: its sweep continued, or still."""
+def _turned(m: Memory, heading: float, rate: float) -> None:
+    """Record the end of a camera's sweep where it turned between its last heading and ``heading``.
+
+    Sweeping at ``r = max_rate`` degrees a step, from ``h0`` to the end ``E`` and back to
+    ``h1`` in one step means ``|h0 - E| + |E - h1| = r``, so ``E = (h0 + h1 -+ r) / 2``: the end
+    itself even when no step fell on it.
+    """
+    r = m.max_rate
+    if rate > 0:  # it was going down: the low end
+        m.turn_low = 0.5 * (m.heading + heading - r)
+    else:
+        m.turn_high = 0.5 * (m.heading + heading + r)
+
+
+def _camera_headings(m: Memory, steps: int, watched: bool) -> list[float]:
+    """The headings a camera may have ``steps`` after it was last seen.
+
+    Still when seen still (or seen once). Once both ends of its sweep have been seen (where it
+    turned back), one heading: the sweep continued as a triangle wave between them. Before that,
+    a camera in view (``watched``) may turn back at any moment at the end it has not yet been
+    seen to reach, so every heading within ``max_rate * steps`` of the last one (and between the
+    ends it has been seen to turn at) is possible: that fan is returned as headings half a cone
+    apart, whose cones cover it. A camera out of view sweeps on (turning back at the ends it has
+    been seen to turn at): a fan that grew for ever would wall off its room for good.
+    """
     if m.rate is None or m.max_rate <= _EPS or abs(m.rate) <= _EPS:
-        return m.heading
+        return [m.heading]
     rate = math.copysign(m.max_rate, m.rate)
+    lo = -math.inf if m.turn_low is None else m.turn_low
+    hi = math.inf if m.turn_high is None else m.turn_high
     h = m.heading + rate * steps
-    if not m.reversed or m.high - m.low <= _EPS:
-        return h
-    # a triangle wave between the ends seen: reflect
-    span = m.high - m.low
-    u = math.fmod(h - m.low, 2.0 * span)
-    if u < 0:
-        u += 2.0 * span
-    return m.low + (u if u <= span else 2.0 * span - u)
+    if math.isfinite(lo) and math.isfinite(hi) and hi - lo > _EPS:
+        span = hi - lo  # a triangle wave between the two ends
+        u = math.fmod(h - lo, 2.0 * span)
+        if u < 0:
+            u += 2.0 * span
+        return [lo + (u if u <= span else 2.0 * span - u)]
+    if not watched:  # on, with one reflection at the one end known
+        return [2.0 * lo - h if h < lo else 2.0 * hi - h if h > hi else h]
+    a = max(lo, m.heading - m.max_rate * steps)
+    b = min(hi, m.heading + m.max_rate * steps)
+    if b - a >= 360.0:
+        a, b = m.heading - 180.0, m.heading + 180.0
+    spacing = max(min(m.fov_deg, 360.0) / 2.0, 1.0)
+    n = int(math.ceil((b - a) / spacing))
+    return [a + (b - a) * i / n for i in range(n)] + [b] if n > 0 else [a]
 
 
 def _cones(
@@ -502,8 +538,12 @@ def _cones(
         if m.kind == GUARD and not lost_guards and e not in here:
             continue
         if m.kind == CAMERA:
-            steps = range(1, config.horizon + 1)
-            track = [(m.x, m.y, _camera_heading(m, t + k - m.last_seen)) for k in steps]
+            fans = [
+                _camera_headings(m, t + k - m.last_seen, e in here)
+                for k in range(1, config.horizon + 1)
+            ]
+            steps = [k for k, fan in enumerate(fans, start=1) for _ in fan]
+            track = [(m.x, m.y, heading) for fan in fans for heading in fan]
         else:  # remembered until ``memory`` steps after it was last seen
             last = min(t + config.horizon, m.last_seen + config.memory)
             steps = range(1, last - t + 1)
