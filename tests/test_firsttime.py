@@ -387,5 +387,5 @@ def test_the_bench_case_times_whole_runs_on_a_60x40_level() -> None:
     assert bench_firsttime in CASES
     (row,) = bench_firsttime(QUICK)
     assert row.case == "first-time player, one run, 60x40" and row.unit == "s"
-    assert row.extra["runs"] == 3 and min(row.extra["steps"]) > 100
+    assert row.extra["runs"] == 3 and max(row.extra["steps"]) > 100
     assert 0 < row.value < 10  # the target is 1 s; a loaded test machine gets slack

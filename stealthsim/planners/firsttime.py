@@ -70,7 +70,7 @@ class FirstTimeConfig:
     """Steps the receding-horizon search looks ahead."""
     assumed_speed: float = 1.0
     """A guard's speed (cells per step) before it has been seen to move: the player's own."""
-    guard_turns: bool = True
+    guard_turns: bool = False
     """Also fear each guard's cone turned back (a guard may turn round at the end of its walk)."""
     unfair_steps: int = UNFAIR_STEPS
     """A capture is an unfair moment when the player first saw the enemy fewer steps before."""

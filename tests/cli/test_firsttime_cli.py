@@ -3,7 +3,7 @@
 Every command runs it on the level built to surprise it (tests/test_firsttime.py's SURPRISE: a
 guard comes down a passage the player cannot see into, just as the player turns into it), so
 each output must show its one unfair moment (at the first entry phase; it gets through at the
-other nine), and fig9, where it gets through at every phase.
+other nine), and fig9, where it is caught once, by the guard it has long been watching.
 """
 
 from __future__ import annotations
@@ -48,11 +48,11 @@ def test_solve_firsttime_puts_fair_phases_beside_safe_phases(tmp_path, cli) -> N
     assert result.code == 0, result.stderr
     header, surprise, fig9 = result.stdout.strip().splitlines()
     assert header.endswith(",safe_phases,fair_phases,unfair")
-    assert surprise.endswith("10/10,9/10,1") and fig9.endswith("10/10,10/10,0")
+    assert surprise.endswith("10/10,9/10,1") and fig9.endswith("10/10,9/10,0")
     assert "surprise: unfair: step 9" in result.stderr
     result = cli("solve", FIG9, "--firsttime", "--json")
     row = json.loads(result.stdout.splitlines()[0])
-    assert row["firsttime"]["fair_phases"]["fair"] == 10
+    assert row["firsttime"]["fair_phases"]["fair"] == 9
 
 
 def test_batch_checks_expect_fair_phases(tmp_path, cli) -> None:
