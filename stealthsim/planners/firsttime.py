@@ -53,7 +53,6 @@ from stealthsim.world.world import World
 
 _EPS = 1e-9  # the seeing rule's tolerance (stealthsim.world.visibility)
 _KEY = 1e6  # positions are told apart to a millionth of a cell, as enemy_view does
-_HEADING_KEY = 1e8  # headings to 1e-8 degrees: far inside the cone test's tolerance
 
 
 @dataclass(frozen=True)
