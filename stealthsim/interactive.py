@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from stealthsim.metrics import sample_points
+from stealthsim.render.kinds import KIND_DRAWINGS, kind_drawing
 from stealthsim.render.style import COLORS, method_style
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
@@ -126,7 +127,7 @@ def page_data(world: World, runs: Mapping[str, Sequence[Trajectory]]) -> dict[st
         "start": [int(v) for v in world.start],
         "goal_xy": [float(v) for v in world.goal_xy],
         "enemies": {
-            "kind": [int(k) for k in world.enemy_kind],
+            "kind": [kind_drawing(k).code for k in world.enemy_kind],
             "range": [float(r) for r in world.enemy_range],
             "fov": [float(f) for f in world.enemy_fov],
             "poses": _enemy_poses(world),
@@ -134,9 +135,10 @@ def page_data(world: World, runs: Mapping[str, Sequence[Trajectory]]) -> dict[st
         "scale": {"run": RUN_SCALE, "pose": POSE_SCALE, "heading": HEADING_SCALE},
         "methods": methods,
         "colors": {
-            k: COLORS[k]
-            for k in ("floor", "wall", "seen", "goal", "start", "camera", "guard", "caught", "grid")
+            k: COLORS[k] for k in ("floor", "wall", "seen", "goal", "start", "caught", "grid")
         },
+        # each enemy kind's look, by code (the same table the pictures draw from)
+        "kinds": {str(d.code): {"color": d.color, "marker": d.marker} for d in KIND_DRAWINGS},
     }
 
 
@@ -150,8 +152,9 @@ def viewer_html(world: World, runs: Mapping[str, Sequence[Trajectory]]) -> str:
     Put it inside ``<body>`` together with :data:`VIEWER_CSS`; one viewer per page.
     """
     data = json.dumps(page_data(world, runs), separators=(",", ":"), sort_keys=True)
-    # JSON inside <script> must not close the element: escape "</"
-    data = data.replace("</", "<\\/")
+    # JSON inside <script> must neither close the element ("</script>") nor open a comment
+    # ("<!--" would swallow the rest of the page): escape every <, > and & (still the same JSON)
+    data = data.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026")
     controls = (
         '<div class=ss-controls><button id=ss-play type=button aria-label="play">&#9654;</button>'
         '<input id=ss-slider type=range min=0 value=0 step=1 aria-label="time step">'

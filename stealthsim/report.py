@@ -25,10 +25,12 @@ from pathlib import Path
 from typing import Any
 
 import stealthsim
-from stealthsim.io import write_bytes, write_json, write_text
-from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, summarize, summarize_runs, summary_key
+from stealthsim.io import unique_stems, write_bytes, write_json, write_text
+from stealthsim.methods import REGISTRY
+from stealthsim.metrics import METRIC_HELP, METRIC_KEYS, run_metrics, summarize_runs, summary_key
 from stealthsim.trajectory import Trajectory, save_trajectories
-from stealthsim.world.world import CAMERA, World
+from stealthsim.world.enemies import KINDS
+from stealthsim.world.world import World
 
 #: Frames at most in the report's animation (the page embeds it; longer runs are cut).
 REPORT_FRAMES = 400
@@ -73,28 +75,17 @@ def _pick_for_animation(trajectories: Sequence[Trajectory]) -> list[Trajectory]:
 
 
 def agent_success(world: World, trajectories: Sequence[Trajectory]) -> dict[str, Any] | None:
-    """:func:`~stealthsim.intervals.success_summary` of QCON runs over seeds and entry phases.
+    """The success of QCON runs over seeds and entry phases, with its 95 % interval.
 
     Runs are grouped by their ``seed`` (runs without one form one seed). Every seed must have the
     same number of runs (else ``None``: no interval can be given). When every seed entered at the
     same ``phase`` values, the figures over safe phases use
-    :func:`~stealthsim.planners.search.entry_safety` at those phases.
+    :func:`~stealthsim.planners.search.entry_safety` at those phases
+    (:func:`stealthsim.methods.success_over_seeds`).
     """
-    from stealthsim.intervals import success_summary
+    from stealthsim.methods import success_over_seeds
 
-    by_seed: dict[Any, list[Trajectory]] = {}
-    for tr in trajectories:
-        by_seed.setdefault(tr.extra.get("seed"), []).append(tr)
-    groups = list(by_seed.values())
-    if not groups or len({len(g) for g in groups}) != 1:
-        return None
-    phases = [[tr.extra.get("phase") for tr in g] for g in groups]
-    safe = None
-    if all(isinstance(p, int) for p in phases[0]) and all(p == phases[0] for p in phases):
-        from stealthsim.planners.search import entry_safety
-
-        safe = [bool(x) for x in entry_safety(world, phases[0])]
-    return success_summary([[bool(tr.success) for tr in g] for g in groups], safe)
+    return success_over_seeds(world, trajectories)
 
 
 def write_report(
@@ -150,15 +141,7 @@ def write_report(
     rows = []
     for method, runs in methods.items():
         for i, tr in enumerate(runs):
-            rows.append(
-                {
-                    "method": method,
-                    "run": i,
-                    "success": bool(tr.success),
-                    "reason": tr.reason,
-                    **summarize(tr, world),
-                }
-            )
+            rows.append({"method": method, "run": i, **run_metrics(tr, world)})
     means = {  # over every run of the method: the table's mean row says so
         m: summarize_runs(
             [r["success"] for r in rows if r["method"] == m],
@@ -167,10 +150,10 @@ def write_report(
         )
         for m in methods
     }
-    if "qcon" in methods:
-        summary = agent_success(world, methods["qcon"])
-        if summary is not None:
-            means["qcon"]["success"] = summary
+    for m in methods:  # what the method's entry adds (QCON: its success over seeds and phases)
+        entry = REGISTRY.get(m)
+        if entry is not None and entry.report_row is not None:
+            means[m].update(entry.report_row(world, methods[m]))
 
     pictures: list[tuple[str, str, bytes]] = []  # (section id, caption, png)
     total = 1 + len(methods) + (1 if trajectories else 0)
@@ -185,7 +168,7 @@ def write_report(
     )
     done += 1
     step("pictures", done, total)
-    fairness = _fairness(world, methods.get("firsttime", []))
+    stems = unique_stems(methods)  # a method name from a file never chooses the path
     for method, runs in methods.items():
         fig = render.render_level(
             world,
@@ -193,13 +176,12 @@ def write_report(
             dpi=dpi,
             title=f"{world.name}: {method} ({len(runs)} run{'s' if len(runs) != 1 else ''})",
         )
-        if method == "firsttime" and fairness is not None:
-            from stealthsim.render.unfair import mark_unfair
-
-            mark_unfair(fig, world, fairness["unfair_moments"])
+        entry = REGISTRY.get(method)
+        if entry is not None and entry.draw_paths is not None:
+            entry.draw_paths(fig, world, means[method])
         pictures.append(
             (
-                f"paths-{method}",
+                f"paths-{stems[method]}",
                 f"{method}: paths coloured by time; circles where the player stood still.",
                 _png(fig, dpi),
             )
@@ -244,51 +226,19 @@ def write_report(
     if trajectories:
         save_trajectories(out / "trajectories.json", trajectories)
     name = title or world.name
-    if fairness is not None:
-        means["firsttime"]["fairness"] = fairness
-        write_json(out / "fairness.json", fairness)
     write_text(out / STATIC_PAGE, _page(world, name, notes, pictures, rows, means, gif))
     page = _interactive_page(world, name, notes, methods, rows, means)
     return write_text(out / "index.html", page)
 
 
-def _fairness(world: World, runs: Sequence[Trajectory]) -> dict[str, Any] | None:
-    """The first-time player's fair phases and unfair moments, when its runs are shown."""
-    if not runs:
-        return None
-    from stealthsim.planners.firsttime import facts_of_runs
-
-    return facts_of_runs(world, list(runs))
-
-
-def _fairness_html(means: dict[str, dict[str, Any]]) -> str:
-    """The first-time player's section: fair phases beside safe ones, each unfair moment."""
-    from stealthsim.metrics.fairness import describe_moment, fairness_lines
-
-    facts = means.get("firsttime", {}).get("fairness")
-    if facts is None:
-        return ""
-    esc = html.escape
-    moments = "".join(f"<li>{esc(describe_moment(m))}</li>" for m in facts["unfair_moments"])
-    return (
-        '<section id="fairness"><h2>First-time player</h2>'
-        f"<p>{esc(fairness_lines(facts)[0])}.</p>"
-        + (f"<ol class=unfair>{moments}</ol>" if moments else "")
-        + "<p class=note>An unfair moment is a capture by an enemy the player first saw only "
-        "a few steps before, or never (docs/planners.md); the numbers match the rings on the "
-        "first-time player's picture.</p></section>"
-    )
-
-
 def _head(world: World, title: str, notes: Sequence[str], css: str) -> list[str]:
     """The start of either page: document head, title, the level's facts and the notes."""
     esc = html.escape
-    n_cam = int((world.enemy_kind == CAMERA).sum())
-    n_guard = world.n_enemies - n_cam
+    counts = [(k.name, int((world.enemy_kind == k.code).sum())) for k in KINDS]
+    enemies = ", ".join(f"{n} {name}{'s' if n != 1 else ''}" for name, n in counts)
     facts = (
         f"{world.width} × {world.height} cells, horizon {world.horizon} steps, "
-        f"{n_cam} camera{'s' if n_cam != 1 else ''}, {n_guard} guard"
-        f"{'s' if n_guard != 1 else ''}; {100.0 * world.fov.mean():.1f}% of cell-steps seen"
+        f"{enemies}; {100.0 * world.fov.mean():.1f}% of cell-steps seen"
     )
     parts = [
         "<!DOCTYPE html>",
@@ -324,7 +274,7 @@ def _interactive_page(
         + "</section>"
     )
     parts.append(_table(rows, means))
-    parts.append(_fairness_html(means))
+    parts.append(_notes(means))
     parts.append(_help())
     parts.append(_footer(world))
     return "\n".join(parts) + "\n"
@@ -365,7 +315,7 @@ def _page(
             "<section><h2>Paths by method</h2>" + "".join(figure(*p) for p in paths) + "</section>"
         )
     parts.append(_table(rows, means))
-    parts.append(_fairness_html(means))
+    parts.append(_notes(means))
     if heat:
         parts.append(
             "<section><h2>Risk heatmap</h2>" + "".join(figure(*p) for p in heat) + "</section>"
@@ -399,6 +349,29 @@ def _footer(world: World) -> str:
     sha = str(world.meta.get("source_sha256") or "")
     footer = f"stealthsim {stealthsim.__version__}" + (f" · level sha256 {sha[:12]}" if sha else "")
     return f"</main><footer>{html.escape(footer)}</footer></body></html>"
+
+
+def _notes(means: dict[str, dict[str, Any]]) -> str:
+    """What each method says in words of its row (its entry's ``notes``), a section each.
+
+    The first line is a paragraph, the rest a numbered list (the first-time player: its fair
+    phases, then each unfair moment, numbered as on its picture).
+    """
+    esc = html.escape
+    parts = []
+    for method, row in means.items():
+        entry = REGISTRY.get(method)
+        lines = entry.notes(row) if entry is not None and entry.notes is not None else []
+        if not lines:
+            continue
+        items = "".join(f"<li>{esc(line.strip())}</li>" for line in lines[1:])
+        parts.append(
+            f"<section class=method-notes><h2>{esc(entry.doc[:1].upper() + entry.doc[1:])} "
+            f"({esc(method)})</h2><p>{esc(lines[0])}.</p>"
+            + (f"<ol>{items}</ol>" if items else "")
+            + "</section>"
+        )
+    return "".join(parts)
 
 
 def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:

@@ -19,11 +19,11 @@ import pytest
 from conftest import FIG6, FIG7, FIG9, LEVELS
 
 from stealthsim import load_level
+from stealthsim.agent import firsttime as ft
 from stealthsim.agent.dynamics import step_world
+from stealthsim.agent.firsttime import FirstTimeConfig, firsttime_runs, paint_cones, play
 from stealthsim.constants import CAUGHT, Action
 from stealthsim.errors import StealthsimError
-from stealthsim.planners import firsttime as ft
-from stealthsim.planners.firsttime import FirstTimeConfig, firsttime_runs, paint_cones, play
 from stealthsim.world.visibility import line_of_sight
 from stealthsim.world.world import World
 

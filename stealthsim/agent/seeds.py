@@ -16,8 +16,6 @@ The library never prints: progress goes to a callback.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import re
 import threading
@@ -59,7 +57,8 @@ def level_dirs(names: Sequence[str]) -> list[str]:
     seen: dict[str, int] = {}
     out = []
     for n in names:
-        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n) or "level"
+        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n)
+        name = name.lstrip(".") or "level"  # a level named ".." must not climb out of --out
         seen[name] = seen.get(name, 0) + 1
         out.append(name if seen[name] == 1 else f"{name}-{seen[name]}")
     return out
@@ -114,9 +113,10 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     from stealthsim import render
     from stealthsim.agent import simulate, train
     from stealthsim.agent.train import CSV_COLUMNS
-    from stealthsim.intervals import success_summary
+    from stealthsim.interrupts import check_interrupt
     from stealthsim.io import make_dirs, write_json, write_text
-    from stealthsim.metrics import summarize_runs
+    from stealthsim.metrics import success_over_seeds, summarize_runs
+    from stealthsim.tables import csv_text
 
     config = job.config
     out = Path(job.out)
@@ -126,6 +126,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     last = [0.0]
 
     def on_epoch(r: Any) -> None:
+        check_interrupt()  # an interrupt the worker swallowed (in numba's compiler) stops here
         steps[0] += int(r.agent_steps)
         now = time.perf_counter()
         if job.progress is not None and (now - last[0] >= _PROGRESS_EVERY or r.epoch == r.epochs):
@@ -154,11 +155,8 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     seconds = time.perf_counter() - t0
     config = model.config
     model.save(out / "model.npz")
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=CSV_COLUMNS, lineterminator="\n", extrasaction="ignore")
-    writer.writeheader()
-    writer.writerows(model.history)
-    write_text(out / "training.csv", buf.getvalue())
+    rows = ([row.get(c) for c in CSV_COLUMNS] for row in model.history)
+    write_text(out / "training.csv", csv_text(CSV_COLUMNS, rows))
     render.save_figure(render.render_learning_curve(model.history), out / "learning_curve.png")
 
     greedy = []
@@ -194,7 +192,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
                 "reasons": dict(sorted(reasons.items())),
                 "phases": [int(t.extra["phase"]) for t in trs],
                 "outcomes": outcomes,
-                "success": success_summary([outcomes], safe),
+                "success": success_over_seeds(trs, safe),
                 "phase0_reason": first.reason,
                 "phase0_steps": first.steps,
                 "trajectory": f"{sub}/trajectory.json",
@@ -281,7 +279,6 @@ def train_seeds(
         the phases where the exact search says the start is safe).
     """
     from stealthsim.agent.replay import entry_phases
-    from stealthsim.batch import InProcessExecutor
     from stealthsim.intervals import success_summary
     from stealthsim.io import make_dirs, write_json
     from stealthsim.planners.search import entry_safety
@@ -304,11 +301,14 @@ def train_seeds(
     drain: threading.Thread | None = None
     channel: Any = None
     if progress is not None:
-        if isinstance(executor, InProcessExecutor):
+        if getattr(executor, "in_process", False):  # its jobs can call the callback
             channel = _Direct(progress)
         else:
-            manager = _manager()
-            channel = manager.Queue()
+            from stealthsim.interrupts import deferred
+
+            with deferred():  # a manager interrupted while it starts prints a traceback
+                manager = _manager()
+                channel = manager.Queue()
             drain = threading.Thread(target=_drain, args=(channel, progress), daemon=True)
             drain.start()
     jobs = [
@@ -409,11 +409,9 @@ def _aggregate(
 
 def _manager() -> Any:
     """A multiprocessing manager (for a progress queue that worker processes can reach)."""
-    import multiprocessing
+    from stealthsim.batch.executors import worker_context
 
-    methods = multiprocessing.get_all_start_methods()
-    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    return ctx.Manager()
+    return worker_context().Manager()
 
 
 def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:
@@ -465,7 +463,7 @@ def _listed_models(folder: Path) -> list[Path]:
     try:
         summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
         names = summary["models"]
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, RecursionError):
         return []
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         return []

@@ -28,6 +28,7 @@ from stealthsim.agent.epoch import (  # noqa: F401  (the kernel's names, importa
     STAT_RESTARTS,
     STAT_REWARD,
     STAT_STEPS,
+    EpochState,
     PackedWorlds,
     _next_uniform,
     boltzmann,
@@ -89,7 +90,7 @@ class TrainState:
         try:
             state = json.loads(str(arrays["train_state"]))
             return cls(model, int(state["epoch"]), dict(state["rng"]), list(state["history"]))
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, RecursionError) as exc:
             raise StealthsimError(f"{path}: damaged training checkpoint ({exc})") from exc
 
 
@@ -195,30 +196,32 @@ def train(
                 seeds = rng.integers(0, 2**63, size=config.agents, dtype=np.int64)
                 parts.append(
                     run_epoch(
-                        *packed.kernel_args(),
-                        offsets,
-                        spec,
-                        w_in,
-                        b_hid,
-                        w_out,
-                        b_out,
-                        mask,
-                        level,
-                        phase.astype(np.int64),
-                        steps_per_level[level],
-                        seeds.astype(np.uint64),
-                        temp / q_span,
-                        config.alpha,
-                        config.gamma,
-                        lr_eff,
-                        q_lo,
-                        q_span,
-                        config.max_failures,
-                        config.reward == "shaped",
-                        config.step_cost,
-                        config.gap,
-                        config.replay,
-                        NO_TRACE,
+                        EpochState(
+                            packed.kernel_args(),
+                            offsets,
+                            spec,
+                            w_in,
+                            b_hid,
+                            w_out,
+                            b_out,
+                            mask,
+                            level,
+                            phase.astype(np.int64),
+                            steps_per_level[level],
+                            seeds.astype(np.uint64),
+                            temp / q_span,
+                            config.alpha,
+                            config.gamma,
+                            lr_eff,
+                            q_lo,
+                            q_span,
+                            config.max_failures,
+                            config.reward == "shaped",
+                            config.step_cost,
+                            config.gap,
+                            config.replay,
+                            NO_TRACE,
+                        )
                     )
                 )
                 levels.append(level)

@@ -305,9 +305,9 @@ def bench_firsttime(budget: BenchBudget = FULL, worlds: WorldCache | None = None
     phases spread over the enemies' cycle (each run from an empty sight-line cache), the note
     the slowest.
     """
+    from stealthsim.agent.firsttime import play
     from stealthsim.agent.replay import entry_phases
-    from stealthsim.level.generate import GenerateOptions, generate_level
-    from stealthsim.planners.firsttime import play
+    from stealthsim.generate import GenerateOptions, generate_level
     from stealthsim.world import compile_level
 
     options = GenerateOptions(seed=0, style="hall", size=FIRSTTIME_SIZE)
@@ -372,7 +372,8 @@ class BenchReport:
             "machine": self.machine,
             "quick": self.quick,
             "seconds": self.seconds,
-            "rows": [r.to_dict() for r in self.rows],
+            "rows": [r.to_dict() | {"verdict": r.verdict(self.quick)} for r in self.rows],
+            "missed": [r.case for r in self.rows if r.verdict(self.quick) == "missed"],
             "ratios": ratios(self.rows),
         }
 
@@ -383,8 +384,8 @@ def run_bench(quick: bool = False, progress: Callable[[str], None] | None = None
     Parameters
     ----------
     quick
-        One repeat and small budgets (:data:`~stealthsim.bench.timing.QUICK`): under a minute on
-        two cores.
+        One repeat and small budgets (:data:`~stealthsim.bench.timing.QUICK`): about a minute on
+        two cores (most of it process start-up and JIT compilation).
     progress
         Called with each case's one-line description before it runs.
 

@@ -46,7 +46,12 @@ def _root(
     state["debug"] = debug
 
 
-state: dict[str, bool] = {"debug": False}
+state: dict[str, Any] = {"debug": False}
+
+
+def note_interrupt(message: str) -> None:
+    """The one line printed instead of ``interrupted`` if the command is interrupted now."""
+    state["interrupted"] = message
 
 
 def print_table(table: Any) -> None:
@@ -63,8 +68,6 @@ def print_table(table: Any) -> None:
 
 def load_world(path: Path) -> Any:
     """A compiled world (``.npz``) or a level file (YAML, compiled now)."""
-    if path.suffix == ".npz":
-        from stealthsim.world.world import World
+    from stealthsim.api.levels import load_world as _load
 
-        return World.load(path)
-    return stealthsim.load_level(path)
+    return _load(path)

@@ -19,6 +19,7 @@ from stealthsim.cli.options import (
     output_option,
     resolve_format,
 )
+from stealthsim.cli.text import markup, plain
 from stealthsim.errors import StealthsimError
 
 
@@ -36,9 +37,9 @@ def _load_trajectories(paths: list[Path] | None, world: Any) -> list[Any]:
                 raise StealthsimError(f"{p}: trajectory {i}: {exc}") from exc
         others = sorted({r.level for r in runs if r.level != world.name})
         if others:
-            err.print(
-                f"[yellow]warning[/]: {p} has paths of level {', '.join(others)}, "
-                f"measured here on {world.name}"
+            err.print(  # names and paths from the user's files: plain text, never markup
+                f"[yellow]warning[/]: {markup(p)} has paths of level "
+                f"{', '.join(markup(o) for o in others)}, measured here on {markup(world.name)}"
             )
         found.extend(runs)
     return found
@@ -114,6 +115,7 @@ def render(
 ) -> None:
     """Draw a level (walls, seen cells, cameras, guard routes, start, goal) with paths on top."""
     from stealthsim import render as r
+    from stealthsim.io import refuse_inputs_as_outputs
 
     # checked here rather than by click, so a bad value is a one-line user error (exit 2)
     if fmt is not None:
@@ -124,6 +126,9 @@ def render(
         raise StealthsimError(f"--t must be a step >= 0, got {t}")
     if not 20 <= dpi <= 1200:
         raise StealthsimError(f"--dpi must be within 20..1200, got {dpi}")
+    refuse_inputs_as_outputs(
+        [("-o", output), ("--animate", animate)], [level, *(trajectory or []), *(heatmap or [])]
+    )
     world = _load_world(level)
     paths = _load_trajectories(trajectory, world)
     runs = _load_trajectories(heatmap, world)
@@ -147,7 +152,7 @@ def render(
             fig = r.render_heatmap(world, runs, overlay=paths, dpi=dpi)
         else:
             fig = r.render_level(world, t=t, trajectories=paths, dpi=dpi)
-        _mark_unfair(fig, world, paths)
+        _mark_methods(fig, world, paths)
         r.save_figure(fig, target, format=fmt, dpi=dpi)
         err.print(f"wrote {target}")
     if animate is not None:
@@ -162,15 +167,25 @@ def render(
         )
 
 
-def _mark_unfair(fig: Any, world: Any, paths: list[Any]) -> None:
-    """Draw the first-time player's unfair moments among ``paths`` on ``fig`` and list them."""
-    from stealthsim.metrics.fairness import describe_moment, unfair_moments
-    from stealthsim.render.unfair import mark_unfair
+def _mark_methods(fig: Any, world: Any, paths: list[Any]) -> None:
+    """Draw and say what each method among ``paths`` adds to its runs (its entry's hooks).
 
-    moments = unfair_moments(paths)
-    mark_unfair(fig, world, moments)
-    for i, moment in enumerate(moments, start=1):
-        err.print(f"unfair moment {i}: {describe_moment(moment)}", highlight=False, soft_wrap=True)
+    Its ``draw_paths`` and ``notes``: the first-time player's unfair moments.
+    """
+    from stealthsim.methods import REGISTRY
+
+    by_method: dict[str, list[Any]] = {}
+    for p in paths:
+        by_method.setdefault(p.method, []).append(p)
+    for name, runs in by_method.items():
+        entry = REGISTRY.get(name)
+        if entry is None or entry.report_row is None or not (entry.draw_paths or entry.notes):
+            continue
+        row = entry.report_row(world, runs)
+        if entry.draw_paths is not None:
+            entry.draw_paths(fig, world, row)
+        for line in entry.notes(row) if entry.notes is not None else []:
+            err.print(f"{name}: {line.strip()}", highlight=False, soft_wrap=True)
 
 
 @app.command()
@@ -190,7 +205,7 @@ def stats(
     """Risk metrics (danger, line of sight, near miss, ...) of trajectories of any method.
 
     The table shows each run, or with many runs each method's means over all its runs; CSV has
-    one row per run, JSON both (``rows`` and ``by_method``, with ``mean_<metric>_all``).
+    one row per run, JSON both (rows, and by_method with mean_<metric>_all).
     """
     from stealthsim.metrics import METRIC_KEYS, summarize, summarize_runs
 
@@ -252,11 +267,12 @@ def _print_stats_table(
         "" if per_run else " (means over all runs, per method)"
     )
     if per_run:
-        heads = [(f"{r['method']} #{r['index']}\n{r['reason']}", r, "") for r in rows]
+        heads = [(f"{plain(r['method'])} #{r['index']}\n{plain(r['reason'])}", r, "") for r in rows]
     else:
         heads = [
             (
-                f"{m}\n{_count(v['runs'], 'run')}, {100 * (v['success_rate'] or 0):.0f}% goal",
+                f"{plain(m)}\n{_count(v['runs'], 'run')}, "
+                f"{100 * (v['success_rate'] or 0):.0f}% goal",
                 v,
                 "all",
             )
@@ -305,7 +321,7 @@ def report(
     ),
 ) -> None:
     """Write a self-contained HTML report: level, paths and metrics per method, heatmap, film."""
-    from stealthsim.report import write_report
+    from stealthsim.api.reporting import report_level
 
     if rrt_runs < 0:
         raise StealthsimError(f"--rrt-runs must be >= 0, got {rrt_runs}")
@@ -314,48 +330,48 @@ def report(
     notes = []
     if paths:
         notes.append(f"{len(paths)} path(s) from {', '.join(str(p) for p in trajectory or [])}.")
-    if planners:
-        found, note = _plan(world, rrt_runs)
-        paths = found + paths
-        notes.extend(note)
-    if firsttime:
-        from stealthsim import methods
-
-        with err.status("first-time player..."):
-            paths += methods.run("firsttime", world, methods.FirstTimeOptions())
-    bar = _Progress("animating", min_total=50)
+    show = _ReportProgress()
     try:
-        page = write_report(
+        page, n_paths = report_level(
             world,
             out_dir,
             paths,
+            planners=planners,
+            rrt_runs=rrt_runs,
+            methods=["firsttime"] if firsttime else [],
             notes=notes,
             animation=animation,
-            progress=lambda stage, d, n: bar(d, n) if stage == "animation" else None,
+            progress=show,
         )
     finally:
-        bar.close()
-    err.print(f"wrote {page} ({page.stat().st_size / 1e6:.1f} MB, {len(paths)} paths)")
+        show.close()
+    err.print(f"wrote {markup(page)} ({page.stat().st_size / 1e6:.1f} MB, {n_paths} paths)")
 
 
-def _plan(world: Any, rrt_runs: int) -> tuple[list[Any], list[str]]:
-    """The exact search's optimal path and ``rrt_runs`` RRT paths, with a note on each."""
-    from stealthsim import methods
+class _ReportProgress:
+    """The report's progress: a status while a method runs, a bar while the film is drawn."""
 
-    found: list[Any] = []
-    notes: list[str] = []
-    with err.status("exact search..."):
-        result = methods.solve("optimal", world)
-    if result.facts["solvable"]:
-        found.extend(result.trajectories)
-        steps = result.facts["optimal_steps"]
-        notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
-    else:
-        notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
-    if rrt_runs > 0:
-        with err.status(f"RRT x {rrt_runs}..."):
-            runs = methods.run("rrt", world, methods.RrtOptions(runs=rrt_runs, seed=0))
-        wins = sum(r.success for r in runs)
-        found.extend(runs)
-        notes.append(f"RRT: {wins} of {rrt_runs} runs (seeds 0..{rrt_runs - 1}) reached the goal.")
-    return found, notes
+    def __init__(self) -> None:
+        self.status: Any = None
+        self.bar = _Progress("animating", min_total=50)
+
+    def __call__(self, message: dict[str, Any]) -> None:
+        if message["event"] == "method":
+            self._status(f"{message['method']} x {message['runs']}...")
+        elif message["event"] == "render":
+            self._status(None)
+            if message["stage"] == "animation":
+                self.bar(message["done"], message["total"])
+
+    def _status(self, text: str | None) -> None:
+        if self.status is not None:
+            self.status.stop()
+            self.status = None
+        if text is not None:
+            self.status = err.status(text)
+            self.status.start()
+
+    def close(self) -> None:
+        """Stop whatever shows."""
+        self._status(None)
+        self.bar.close()

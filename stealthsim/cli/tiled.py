@@ -22,10 +22,12 @@ def import_cmd(
     from stealthsim.io import write_text
     from stealthsim.level.loader import read_source
     from stealthsim.level.tiled import TiledSource, level_yaml
+    from stealthsim.world import check_source
 
     source = read_source(map_path)
     if not isinstance(source, TiledSource):
         raise StealthsimError(f"{map_path}: not a Tiled map (.tmj, .tmx, or Tiled .json)")
+    check_source(source)  # the whole-level checks too: a map that imports is a valid level
     target = output or Path(f"{source.data['name']}.yaml")
     if target.suffix not in (".yaml", ".yml"):
         raise StealthsimError(f"{target}: the level file must end in .yaml or .yml")
@@ -48,7 +50,7 @@ def export_cmd(
     ),
 ) -> None:
     """Convert a level to a Tiled JSON map: walls as shapes, enemies, start and goal as objects."""
-    from stealthsim.io import write_text
+    from stealthsim.io import refuse_inputs_as_outputs, write_text
     from stealthsim.level.loader import read_source, validate_source
     from stealthsim.level.tiled import map_json
 
@@ -57,6 +59,7 @@ def export_cmd(
     target = output or Path(f"{lvl.name}.tmj")
     if target.suffix not in (".tmj", ".json"):
         raise StealthsimError(f"{target}: a Tiled JSON map must end in .tmj or .json")
+    refuse_inputs_as_outputs([("-o", target)], [level])
     write_text(target, map_json(lvl, tile_px))
     err.print(
         f"wrote {target}: {lvl.width}x{lvl.height} tiles of {tile_px} px, {len(lvl.walls)} walls, "

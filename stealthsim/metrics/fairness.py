@@ -1,6 +1,6 @@
 """Fair phases and unfair moments: what the first-time player's runs say about a level's fairness.
 
-The first-time player (:mod:`stealthsim.planners.firsttime`) records in each trajectory's extra
+The first-time player (:mod:`stealthsim.agent.firsttime`) records in each trajectory's extra
 fields which enemy caught it (``caught_by``, ``caught_by_kind``: the world's verdict), the step
 it had first seen that enemy (``first_seen``, ``None`` if never) and whether that makes the
 capture *unfair* (``unfair``: first seen fewer than ``unfair_steps`` steps before, or never).

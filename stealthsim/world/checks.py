@@ -9,7 +9,6 @@ to (its horizon, or the enemies' common period when that is longer and fits the 
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,24 +17,14 @@ from shapely.validation import explain_validity
 
 from stealthsim.errors import Problem
 from stealthsim.level import Level, LevelSource
+from stealthsim.level.limits import DEFAULT_MAX_FOV_BYTES as DEFAULT_MAX_FOV_BYTES  # re-exported
+from stealthsim.level.limits import POSE_BYTES, max_fov_bytes, size_problem
+from stealthsim.level.limits import format_bytes as _size
 from stealthsim.level.schema import Guard
-from stealthsim.world.enemies import common_period, enemy_poses
+from stealthsim.world.distances import goal_distances
+from stealthsim.world.enemies import common_period, enemy_poses, level_enemies
 from stealthsim.world.geometry import goal_area, rasterize_walls
 from stealthsim.world.visibility import field_of_view
-
-#: Default ceiling on the compiled seen-cell grid (bytes): T * H * W booleans.
-DEFAULT_MAX_FOV_BYTES = 1 << 30
-
-
-def max_fov_bytes() -> int:
-    """The memory limit for ``fov``; ``STEALTHSIM_MAX_FOV_MB`` overrides the 1 GiB default."""
-    env = os.environ.get("STEALTHSIM_MAX_FOV_MB")
-    if env:
-        try:
-            return int(float(env) * (1 << 20))
-        except ValueError:
-            pass
-    return DEFAULT_MAX_FOV_BYTES
 
 
 def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.ndarray | None]:
@@ -43,7 +32,7 @@ def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.nd
     problems: list[Problem] = []
 
     def add(loc: tuple, message: str) -> None:
-        problems.append(Problem(source.path, source.line_of(loc), message))
+        problems.append(source.problem(loc, message))
 
     too_large = size_problem(level, source)
     if too_large is not None:
@@ -83,13 +72,10 @@ def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.nd
             add(("goal", "at"), f"goal {list(level.goal.at)} is inside a wall")
         if not goal_area(level, walls).any():
             add(("goal",), "the goal area has no free cell (move the goal or enlarge its radius)")
-    for i, cam in enumerate(level.cameras):
-        if not inside(cam.at):
-            add(("cameras", i, "at"), f"cameras[{i}] at {list(cam.at)} is {where}")
-    for i, guard in enumerate(level.guards):
-        for j, p in enumerate(guard.path):
+    for kind, i, item in level_enemies(level):
+        for loc, p, what in kind.places(item):
             if not inside(p):
-                add(("guards", i, "path", j), f"guards[{i}] waypoint {list(p)} is {where}")
+                add((kind.key, i, *loc), f"{kind.key}[{i}] {what} {list(p)} is {where}")
     if problems:
         return problems, walls
 
@@ -100,24 +86,6 @@ def check_level(level: Level, source: LevelSource) -> tuple[list[Problem], np.nd
     if fov0[cell(level.start.at)]:
         add(("start", "at"), f"start {list(level.start.at)} is seen by an enemy at t = 0")
     return problems, walls
-
-
-def size_problem(level: Level, source: LevelSource) -> Problem | None:
-    """The problem when ``fov`` (T x H x W booleans) would exceed :func:`max_fov_bytes`."""
-    w, h = level.size
-    need = level.horizon * w * h
-    limit = max_fov_bytes()
-    if need <= limit:
-        return None
-    fit = max(limit // (w * h), 0)
-    hint = f"use horizon <= {fit}" if fit >= 1 else "the map itself is too large"
-    return Problem(
-        source.path,
-        source.line_of(("horizon",)),
-        f"level too large to compile: the seen-cell grid needs "
-        f"{_size(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
-        f"{_size(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
-    )
 
 
 @dataclass(frozen=True)
@@ -157,11 +125,14 @@ def time_plan(level: Level) -> TimePlan:
     steps = max(horizon, period)
     w, h = level.size
     need, limit = steps * w * h, max_fov_bytes()
+    what = f"{period} steps x {w} x {h} cells"
+    n = len(level.cameras) + len(level.guards)
+    if steps * n * POSE_BYTES > need:  # the enemies' poses are the larger part
+        need, what = steps * n * POSE_BYTES, f"{period} steps x {n} enemies' poses"
     if need > limit:
         why = (
             f"the enemies' common period of {period} steps would need {_size(need)} "
-            f"({period} steps x {w} x {h} cells), over the limit of {_size(limit)} "
-            f"(raise STEALTHSIM_MAX_FOV_MB)"
+            f"({what}), over the limit of {_size(limit)} (raise STEALTHSIM_MAX_FOV_MB)"
         )
         return TimePlan(horizon, horizon, period, horizon, why)
     return TimePlan(horizon, steps, period, None)
@@ -272,10 +243,14 @@ def copied_enemies(level: Level) -> list[tuple[tuple[str, tuple, tuple[int, int]
         order; ``name`` is e.g. ``"guards[1]"`` and ``location`` its key path in the file.
     """
     poses = _start_poses(level)
+    by_cell: dict[tuple[int, int], list[int]] = {}  # only enemies sharing a cell are compared
+    for k, pose in enumerate(poses):
+        by_cell.setdefault(pose[2], []).append(k)
     pairs = []
     for a, (name_a, loc_a, cell_a, head_a) in enumerate(poses):
-        for name_b, loc_b, cell_b, head_b in poses[a + 1 :]:
-            if cell_a == cell_b and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
+        for b in by_cell[cell_a]:
+            name_b, loc_b, cell_b, head_b = poses[b]
+            if b > a and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
                 pairs.append(((name_a, loc_a, cell_a), (name_b, loc_b, cell_b)))
     return pairs
 
@@ -287,19 +262,10 @@ def _start_poses(level: Level) -> list[tuple[str, tuple, tuple[int, int], float]
     waypoint facing the next different one (a stationary guard: its ``heading``).
     """
     out = []
-    for i, cam in enumerate(level.cameras):
-        heading = cam.heading_deg if cam.sweep is None else cam.sweep.from_deg
-        cell = (int(np.floor(cam.at[0])), int(np.floor(cam.at[1])))
-        out.append((f"cameras[{i}]", ("cameras", i, "at"), cell, float(heading)))
-    for i, guard in enumerate(level.guards):
-        x0, y0 = guard.path[0]
-        ahead = next((p for p in guard.path[1:] if tuple(p) != tuple(guard.path[0])), None)
-        if ahead is None:
-            heading = float(guard.heading_deg or 0.0)
-        else:
-            heading = float(np.degrees(np.arctan2(ahead[1] - y0, ahead[0] - x0)))
+    for kind, i, item in level_enemies(level):
+        loc, (x0, y0), heading = kind.start(item)
         cell = (int(np.floor(x0)), int(np.floor(y0)))
-        out.append((f"guards[{i}]", ("guards", i, "path", 0), cell, heading))
+        out.append((f"{kind.key}[{i}]", (kind.key, i, *loc), cell, heading))
     return out
 
 
@@ -348,8 +314,6 @@ def _reachability_warning(level: Level, walls: np.ndarray) -> tuple[tuple, str] 
 
     Worded for the smaller side: a start walled in, or a goal area walled off.
     """
-    from stealthsim.agent.sensors import goal_distances  # world/ imports no agent at module level
-
     goal = goal_area(level, walls)
     sx, sy = (int(np.floor(v)) for v in level.start.at)
     to_goal = goal_distances(walls, goal)
@@ -376,15 +340,8 @@ def _cells(n: int) -> str:
 
 def enemy_params(level: Level) -> tuple[np.ndarray, np.ndarray]:
     """Range and fov of every enemy, cameras first then guards."""
-    enemies = list(level.cameras) + list(level.guards)
+    enemies = [item for _, _, item in level_enemies(level)]
     return (
         np.array([e.range_cells for e in enemies], dtype=float),
         np.array([e.fov_deg for e in enemies], dtype=float),
     )
-
-
-def _size(n: int) -> str:
-    for unit, scale in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
-        if n >= scale:
-            return f"{n / scale:.1f} {unit}"
-    return f"{n} bytes"

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -17,6 +18,7 @@ import numpy as np
 
 from stealthsim.constants import CAMERA as CAMERA  # re-exported: the kinds live in constants
 from stealthsim.constants import GUARD as GUARD
+from stealthsim.constants import EnemyKind
 from stealthsim.errors import StealthsimError
 from stealthsim.io import pack_polylines, read_npz, unpack_polylines, write_atomic
 
@@ -199,17 +201,22 @@ class World:
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> World:
         """Read a world written by :meth:`save`; any other or damaged file is a StealthsimError."""
-        arrays = read_npz(path, "a stealthsim world file")
+        # only the members save() writes are read: an extra one costs nothing, however large
+        arrays = read_npz(path, "a stealthsim world file", WORLD_MEMBERS)
         bad = f"{path}: not a stealthsim world file"
         missing = {"walls", "goal", "fov", "start", "enemies", "meta"} - set(arrays)
         if missing:
             raise StealthsimError(f"{bad} (missing {sorted(missing)})")
         try:
             meta = json.loads(str(arrays.pop("meta")))
-        except ValueError as exc:
+        except (ValueError, RecursionError) as exc:  # RecursionError: nested thousands deep
             raise StealthsimError(f"{bad} (unreadable metadata)") from exc
         if not isinstance(meta, dict):
             raise StealthsimError(f"{bad} (unreadable metadata)")
+        name = meta.get("name", "level")
+        # it names output files: a slug, as a level file's name must be
+        if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]{1,100}", name):
+            raise StealthsimError(f"{bad} (level name {str(name)[:60]!r} is not a slug)")
         fov = arrays["fov"]
         if fov.ndim != 3 or min(fov.shape) < 1:
             raise StealthsimError(f"{bad} (fov has shape {fov.shape}, expected [T, H, W])")
@@ -241,6 +248,9 @@ class World:
                     f"{bad} ({key} has shape {arrays[key].shape}, expected {shape} "
                     f"for a {w} x {h} map with horizon {t})"
                 )
+        unknown = sorted(set(arrays["enemy_kind"].tolist()) - {int(k) for k in EnemyKind})
+        if unknown:
+            raise StealthsimError(f"{bad} (unknown enemy kind {unknown[0]})")
         for key in ("walls", "goal", "fov"):
             arrays[key] = arrays[key].astype(bool, copy=False)
         x, y, heading = (int(v) for v in arrays["start"])
@@ -262,6 +272,16 @@ class World:
             arrays["route_xy"], arrays["route_len"] = pack_polylines(self.enemy_route)
             arrays["route_mode"] = np.array(self.enemy_route_mode, dtype=str)
         return arrays
+
+
+#: Every member :meth:`World.save` may write; :meth:`World.load` reads these and no other.
+WORLD_MEMBERS = frozenset(
+    {
+        *("walls", "goal", "fov", "start", "goal_xy", "enemies", "meta"),
+        *("enemy_kind", "enemy_range", "enemy_fov", "goal_radius", "enemy_sweep"),
+        *("wall_outline_xy", "wall_outline_len", "route_xy", "route_len", "route_mode"),
+    }
+)
 
 
 def _drawing_fields(arrays: dict[str, np.ndarray], n: int, bad: str) -> dict[str, Any]:

@@ -51,7 +51,7 @@ def test_solve_firsttime_puts_fair_phases_beside_safe_phases(tmp_path, cli) -> N
     assert surprise.endswith("10/10,9/10,1") and fig9.endswith("10/10,9/10,0")
     assert "surprise: unfair: step 9" in result.stderr
     result = cli("solve", FIG9, "--firsttime", "--json")
-    row = json.loads(result.stdout.splitlines()[0])
+    row = json.loads(result.stdout)[0]
     assert row["firsttime"]["fair_phases"]["fair"] == 9
 
 
@@ -79,11 +79,12 @@ def test_render_and_report_list_the_unfair_moments(tmp_path, cli) -> None:
     runs = out / "firsttime" / "trajectories.json"
     result = cli("render", level, "--trajectory", runs, "-o", tmp_path / "map.png")
     assert result.code == 0, result.stderr
-    assert "unfair moment 1: step 9 (run 0, 9 after entry) at (10.5, 1.5)" in result.stderr
+    assert "firsttime: fair phases 0/1 (exact search: 1/1 safe); 1 unfair moment" in result.stderr
+    assert "firsttime: unfair: step 9 (run 0, 9 after entry) at (10.5, 1.5)" in result.stderr
     result = cli("report", level, "--out", tmp_path / "rep", "--trajectory", runs,
                  "--rrt-runs", "0", "--no-animation")  # fmt: skip
     assert result.code == 0, result.stderr
     page = (tmp_path / "rep" / "index.html").read_text(encoding="utf-8")
-    assert '<section id="fairness">' in page and "never seen before" in page
-    facts = json.loads((tmp_path / "rep" / "fairness.json").read_text())
+    assert "<section class=method-notes>" in page and "never seen before" in page
+    facts = json.loads((tmp_path / "rep" / "stats.json").read_text())["means"]["firsttime"]
     assert facts["fair_phases"] == {"fair": 0, "safe": 1, "phases": 1, "rate": 0.0, "of_safe": 0.0}

@@ -734,7 +734,7 @@ def plan(walls, goal, dist, danger, x0, y0, h0):
 
 def goal_walk(walls: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """Walking distance from every cell to the goal area over the known walls (-1: unreachable)."""
-    from stealthsim.agent.sensors.tables import goal_distances  # lazy: agent sits above planners
+    from stealthsim.world.distances import goal_distances  # the one grid BFS
 
     return goal_distances(walls, goal)
 
@@ -779,7 +779,7 @@ def play(
     keep_observations
         Keep every :class:`Observation` in the result (for tests).
     """
-    from stealthsim.agent.dynamics import step  # lazy: agent sits above planners
+    from stealthsim.agent.dynamics import step  # lazy: numba compiles it on first use
 
     config = config or FirstTimeConfig()
     config.validate()
@@ -908,7 +908,7 @@ def firsttime_runs(
     ``max_steps`` (default: the level file's horizon) bounds both each run and the exact verdict
     per phase (:func:`~stealthsim.planners.search.entry_safety`) it is set beside.
     """
-    from stealthsim.agent.replay import entry_phases  # lazy: agent sits above planners
+    from stealthsim.agent.replay import entry_phases
     from stealthsim.planners.search import entry_safety
 
     if runs < 1:
@@ -955,7 +955,7 @@ __all__ = [
 
 
 def facts_of_runs(world: World, trajectories: list[Trajectory]) -> dict[str, Any] | None:
-    """The first-time facts of saved runs (e.g. a ``trajectories.json``), or ``None``.
+    """The first-time facts of saved runs of the player (e.g. a ``trajectories.json``), or ``None``.
 
     The runs' own ``phase`` values are judged again by the exact search
     (:func:`~stealthsim.planners.search.entry_safety`), so a report shows fair phases beside safe
@@ -963,7 +963,7 @@ def facts_of_runs(world: World, trajectories: list[Trajectory]) -> dict[str, Any
     """
     from stealthsim.planners.search import entry_safety
 
-    runs = [t for t in trajectories if t.method == "firsttime"]
+    runs = list(trajectories)
     phases = [t.extra.get("phase") for t in runs]
     if not runs or not all(isinstance(p, int) for p in phases):
         return None
