@@ -307,7 +307,7 @@ def train_seeds(
             from stealthsim.interrupts import deferred
 
             with deferred():  # a manager interrupted while it starts prints a traceback
-                manager = _manager()
+                manager = executor.manager()  # the executor's processes can reach it
                 channel = manager.Queue()
             drain = threading.Thread(target=_drain, args=(channel, progress), daemon=True)
             drain.start()
@@ -405,13 +405,6 @@ def _aggregate(
     }
     write_json(root / "summary.json", aggregate)
     return aggregate
-
-
-def _manager() -> Any:
-    """A multiprocessing manager (for a progress queue that worker processes can reach)."""
-    from stealthsim.batch.executors import worker_context
-
-    return worker_context().Manager()
 
 
 def _drain(channel: Any, callback: Callable[[dict[str, Any]], None]) -> None:

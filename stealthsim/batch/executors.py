@@ -61,6 +61,10 @@ class Executor(Protocol):
         """Release processes and connections."""
         ...
 
+    def manager(self) -> Any:
+        """A multiprocessing manager its jobs can reach (``agent.seeds``' progress queue)."""
+        ...
+
 
 _E = TypeVar("_E", bound="_ClosesOnExit")
 
@@ -70,6 +74,10 @@ class _ClosesOnExit:
 
     def close(self) -> None:
         """Release what the executor holds (each executor says what)."""
+
+    def manager(self) -> Any:
+        """A multiprocessing manager its jobs can reach (for a progress queue)."""
+        return worker_context().Manager()
 
     def __enter__(self: _E) -> _E:
         return self
