@@ -227,6 +227,8 @@ class Figure:
     """The table column's header; empty: not a table column (only in the JSON)."""
     kind: str = "number"
     """``flag`` (true / false), ``count``, ``share`` (0..1), ``interval`` or ``number``."""
+    column: str = ""
+    """Its column's key in the command line's tables and CSV files (default: :attr:`key`)."""
 
 
 @dataclass(frozen=True)
@@ -705,7 +707,7 @@ REGISTRY: dict[str, Method] = {
             seeded=True,
             report_row=_qcon_report_row,
             figures=(
-                Figure("agent_success", ("success_rate",), "QCON success", "share"),
+                Figure("agent_success", ("success_rate",), "QCON success", "share", "qcon_success"),
                 Figure("agent_interval", ("success", "interval"), kind="interval"),
             ),
             compared=(

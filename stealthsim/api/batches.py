@@ -34,13 +34,14 @@ def batch_methods(
         The method names in report order, their :class:`~stealthsim.batch.MethodOptions`, and
         every seed's model bytes (``None`` without a model).
     """
+    from stealthsim import methods as registry
     from stealthsim.agent.seeds import load_models
     from stealthsim.batch import MethodOptions, parse_methods
 
     chosen = parse_methods(methods, has_model=model is not None)
     blobs = None
     sha = ""
-    if model is not None and any(m in chosen for m in _MODEL_METHODS):
+    if model is not None and registry.needs_model(chosen):
         blobs = [path.read_bytes() for path, _ in load_models(model)]
         if len(blobs) == 1:
             sha = hashlib.sha256(blobs[0]).hexdigest()
@@ -50,10 +51,6 @@ def batch_methods(
     options = MethodOptions(runs=runs, model_sha256=sha, **budget)
     options.validate()
     return chosen, options, blobs
-
-
-#: The methods that replay a trained model (``--model``).
-_MODEL_METHODS = ("qcon",)
 
 
 def batch(

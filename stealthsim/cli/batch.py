@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import typer
 
+from stealthsim import methods as registry
 from stealthsim.cli.app import app, err, print_table
 from stealthsim.cli.options import (
     Column,
@@ -157,30 +159,49 @@ def _pct(v: float | None) -> str:
     return "–" if v is None else f"{v * 100:.0f}%"
 
 
-def _qcon_cell(level: dict[str, Any]) -> str:
-    """QCON success with its 95 % interval over seeds and phases ("1 seed" when single)."""
-    success = level["methods"].get("qcon", {}).get("success")
+def _success_cell(row: dict[str, Any] | None, value: float | None) -> str:
+    """A seeded method's success with its 95 % interval over seeds and phases ("1 seed")."""
+    success = (row or {}).get("success")
     if success is None:
-        return _pct(level["agent_success"])
+        return _pct(value)
     lo, hi = success["interval"]
     label = "1 seed" if success["single_seed"] else f"{success['seeds']} seeds"
     return f"{_pct(success['success_rate'])} [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
 
 
-#: The first-time player's columns, shown when it ran: fair phases beside the safe ones.
-_FAIRNESS_COLUMNS = (
-    Column("safe_phases", "safe phases"),
-    Column("fair_phases", "fair phases"),
-    Column("unfair", "unfair moments"),
-)
+def _yes_no(v: Any) -> str:
+    return "–" if v is None else ("yes" if v else "no")
 
 
-def _fairness_cells(level: dict[str, Any]) -> dict[str, Any]:
-    """``safe_phases``, ``fair_phases`` and ``unfair`` of a level whose first-time player ran."""
-    from stealthsim.metrics.fairness import fairness_row
+def _figure_column(method: Any, figure: Any, fmt: Format) -> Column:
+    """A method's level figure as a column: flags as yes / no, counts, shares as percentages.
 
-    found = level["methods"].get("firsttime")
-    return fairness_row(found) if found else {"safe_phases": "–", "fair_phases": "–", "unfair": "–"}
+    A seeded method's share, outside CSV, shows its interval (the cell keyed by its name).
+    """
+    key = figure.column or figure.key
+    if figure.kind == "flag":
+        rich = lambda v: "–" if v is None else ("yes" if v else "[red]no[/]")  # noqa: E731
+        return Column(key, figure.header, show=_yes_no, rich=rich, justify="left")
+    if figure.kind == "count":
+        return Column(key, figure.header, show=lambda v: "–" if v is None else str(v))
+    if method.seeded and fmt is not Format.csv:
+        return Column(method.name, figure.header)
+    return Column(key, figure.header, show=_pct)
+
+
+def _figure_cells(level: dict[str, Any], chosen: Sequence[str]) -> dict[str, Any]:
+    """A level's cells of every method's figures and of its own columns (when it ran)."""
+    cells: dict[str, Any] = {}
+    for method, figure in registry.table_figures():
+        cells[figure.column or figure.key] = level[figure.key]
+        if method.seeded:
+            cells[method.name] = _success_cell(level["methods"].get(method.name), level[figure.key])
+    for method in (registry.get_method(m) for m in chosen):
+        found = level["methods"].get(method.name)
+        if method.cells is not None:
+            dashes = {k: "–" for k, _ in method.columns}
+            cells.update(method.cells(found) if found else dashes)
+    return cells
 
 
 def _jobs_line(stats: Any, description: str) -> str:
@@ -413,12 +434,7 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
         rows.append(
             {
                 "file": level["file"],
-                "solvable": level["solvable"],
-                "optimal_steps": level["optimal_steps"],
-                "rrt_success": level["rrt_success"],
-                "qcon_success": level["agent_success"],
-                "qcon": _qcon_cell(level),
-                **_fairness_cells(level),
+                **_figure_cells(level, report.methods),
                 "expect": "\n".join(cells) or "(no expect)",
                 "failed": sum(v.status == "fail" for v in verdicts),
             }
@@ -431,22 +447,11 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
 
     columns = [
         Column("file", "level", justify="left"),
-        Column(
-            "solvable",
-            "solvable",
-            show=lambda v: "–" if v is None else ("yes" if v else "no"),
-            rich=lambda v: "–" if v is None else ("yes" if v else "[red]no[/]"),
-            justify="left",
-        ),
-        Column("optimal_steps", "optimal steps", show=lambda v: "–" if v is None else str(v)),
-        Column("rrt_success", "RRT success", show=_pct),
-        Column("qcon", "QCON success"),
-        *(_FAIRNESS_COLUMNS if "firsttime" in report.methods else ()),
+        *(_figure_column(m, f, fmt) for m, f in registry.table_figures()),
+        *(Column(k, h) for m in map(registry.get_method, report.methods) for k, h in m.columns),
         Column("expect", "expect", rich=expect_cell, justify="left"),
     ]
-    if fmt is Format.csv:  # numbers for machines, beside the text
-        columns = [c for c in columns if c.key not in ("qcon",)]
-        columns.insert(4, Column("qcon_success", "qcon_success"))
+    if fmt is Format.csv:  # numbers for machines
         columns.append(Column("failed", "failed"))
     emit(rows, columns, fmt, document=report.to_dict(), title="stealthsim batch")
 
@@ -505,16 +510,15 @@ def sweep(
 
 def _print_sweep_table(result: Any, fmt: Format) -> None:
     """One row per grid point: its values, solvable, success and danger per method."""
+    # every method's flags and counts (the exact search's), the success of those that ran
+    figures = [
+        (m, f) for m, f in registry.table_figures() if f.kind != "share" or m.name in result.methods
+    ]
     rows = []
     for row in result.rows:
         shown: dict[str, Any] = {"point": row["point"]}
         shown.update({s.path: row["params"][s.path] for s in result.sets})
-        shown.update(
-            solvable=row["solvable"],
-            optimal_steps=row["optimal_steps"],
-            rrt_success=row["rrt_success"],
-            qcon_success=row["agent_success"],
-        )
+        shown.update({f.column or f.key: row[f.key] for _, f in figures})
         for method in result.methods:
             danger = result.value(row, method, "mean_danger_success")
             shown[f"{method}_mean_danger_success"] = danger
@@ -523,18 +527,8 @@ def _print_sweep_table(result: Any, fmt: Format) -> None:
     columns = [
         Column("point", "point"),
         *(Column(s.path, s.path, show=_show) for s in result.sets),
-        Column(
-            "solvable",
-            "solvable",
-            show=lambda v: dash if v is None else ("yes" if v else "no"),
-            justify="left",
-        ),
-        Column("optimal_steps", "optimal steps", show=lambda v: dash if v is None else str(v)),
+        *(_figure_column(m, f, Format.csv) for m, f in figures),  # plain shares, no intervals
     ]
-    if "rrt" in result.methods:
-        columns.append(Column("rrt_success", "RRT success", show=_pct))
-    if "qcon" in result.methods:
-        columns.append(Column("qcon_success", "QCON success", show=_pct))
     for method in result.methods:
         columns.append(
             Column(

@@ -58,12 +58,7 @@ def test_no_cli_function_is_over_60_lines(path: Path) -> None:
     assert _long_functions(path.read_text(encoding="utf-8")) == []
 
 
-#: cli modules whose tables still name methods (the batch and sweep tables: their columns are
-#: to come from the registry, which declares them).
-NAMES_LEFT = {"batch.py"}
-
-
-@pytest.mark.parametrize("path", [p for p in CLI_FILES if p.name not in NAMES_LEFT], ids=str)
+@pytest.mark.parametrize("path", CLI_FILES, ids=lambda p: p.name)
 def test_no_cli_module_compares_method_names(path: Path) -> None:
     assert _name_comparisons(path.read_text(encoding="utf-8")) == []
 
