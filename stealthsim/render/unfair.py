@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from stealthsim.metrics.fairness import describe_moment
-from stealthsim.render.style import COLORS
+from stealthsim.render.kinds import kind_drawing
 from stealthsim.world.world import World
 
 __all__ = ["UNFAIR_COLOR", "draw_unfair_moments", "mark_unfair"]
@@ -37,7 +37,7 @@ def draw_unfair_moments(ax: Axes, world: World, moments: Sequence[dict[str, Any]
         if 0 <= e < world.n_enemies:
             ex, ey = (float(v) for v in world.enemies[world.time_index(int(m["t"])), e, :2])
             ax.plot([ex, x], [ey, y], color=UNFAIR_COLOR, lw=1.4, ls="--", zorder=9)
-            color = COLORS["camera"] if m["kind"] == "camera" else COLORS["guard"]
+            color = kind_drawing(int(world.enemy_kind[e])).color  # the kind's own colour
             ax.plot(
                 [ex], [ey], "o", ms=6, mfc=color, mec=UNFAIR_COLOR, mew=1.5, zorder=10
             )  # fmt: skip
