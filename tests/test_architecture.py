@@ -28,10 +28,10 @@ PACKAGE = REPO / "stealthsim"
 LAYERS: tuple[str, ...] = (
     # the floor: the one user error, integer codes, seeds, atomic files, intervals
     "errors",
+    "interrupts",
     "constants",
     "seeding",
     "io",
-    "interrupts",
     "intervals",
     "tables",
     # the pipeline: level file -> World -> trajectories -> metrics -> pictures
