@@ -14,7 +14,6 @@ from typing import TYPE_CHECKING, Any
 
 import typer
 
-from stealthsim import methods as registry
 from stealthsim.cli.app import app, err, print_table
 from stealthsim.cli.options import (
     Column,
@@ -191,6 +190,8 @@ def _figure_column(method: Any, figure: Any, fmt: Format) -> Column:
 
 def _figure_cells(level: dict[str, Any], chosen: Sequence[str]) -> dict[str, Any]:
     """A level's cells of every method's figures and of its own columns (when it ran)."""
+    from stealthsim import methods as registry
+
     cells: dict[str, Any] = {}
     for method, figure in registry.table_figures():
         cells[figure.column or figure.key] = level[figure.key]
@@ -422,6 +423,8 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
     """One row per level: solvable, optimal steps, success per method, the expectations."""
     from rich.markup import escape
 
+    from stealthsim import methods as registry
+
     rows = []
     for level in report.levels:
         verdicts = [v for v in report.verdicts if v.file == level["file"]]
@@ -510,6 +513,8 @@ def sweep(
 
 def _print_sweep_table(result: Any, fmt: Format) -> None:
     """One row per grid point: its values, solvable, success and danger per method."""
+    from stealthsim import methods as registry
+
     # every method's flags and counts (the exact search's), the success of those that ran
     figures = [
         (m, f) for m, f in registry.table_figures() if f.kind != "share" or m.name in result.methods
