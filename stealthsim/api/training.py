@@ -95,8 +95,13 @@ def train(
     checkpoint_every: int = 100,
     workers: int | None = None,
     progress: Progress | None = None,
+    start: str | os.PathLike[str] | None = None,
 ) -> dict[str, Any]:
     """Train the QCON agent on ``levels`` over seeds and replay it greedily on each level.
+
+    On one level with the player preset (and no ``resume``) this is *practice*
+    (:mod:`stealthsim.agent.practice`): a reverse curriculum along the exact search's optimal
+    path from a starting model, keeping the better of the starting and the practised model.
 
     Parameters
     ----------
@@ -129,6 +134,9 @@ def train(
         are checked (before any training), ``{"event": "epoch", "seed", "epoch", "epochs",
         "reached", "failures", ...}`` during training and ``{"event": "seed_done", "summary"}``
         as each seed finishes.
+    start
+        The model practice starts from: a ``model.npz``, ``"shipped"`` or ``"scratch"``
+        (default: the shipped first-time model when installed, else from scratch).
 
     Returns
     -------
@@ -142,6 +150,7 @@ def train(
         For options that contradict each other or the checkpoint, and for unreadable levels.
     """
     from stealthsim.agent import TrainState
+    from stealthsim.agent.practice import practice_epochs
     from stealthsim.agent.presets import DEFAULT_PRESET, DEFAULT_SEEDS, preset_config
     from stealthsim.agent.seeds import train_seeds
     from stealthsim.batch import default_workers, make_executor
@@ -167,6 +176,7 @@ def train(
             hidden=hidden,
         )
     else:
+        epochs = practice_epochs(worlds, preset, epochs, None)  # practice: fewer epochs
         configs = [
             preset_config(
                 preset or DEFAULT_PRESET,
@@ -202,6 +212,8 @@ def train(
             resume=state,
             progress=None if progress is None else lambda m: notify({"event": "epoch", **m}),
             done=None if progress is None else lambda s: notify(_seed_done(s)),
+            practice=None,  # one level with the player preset: practice
+            start=None if start is None else str(start),
         )
 
 
