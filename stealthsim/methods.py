@@ -13,6 +13,9 @@ goes through :func:`solve` or :func:`run` and reads what else it needs from the 
   alone or among others).
 * ``qcon``: greedy replays of trained QCON models (:func:`~stealthsim.agent.replay.simulate`),
   ``runs`` entry phases per model, each trajectory tagged with its model's training ``seed``.
+* ``firsttime``: the first-time player (:mod:`stealthsim.agent.firsttime`), who knows only
+  what it has seen, at ``runs`` entry phases; deterministic. Its fair phases and unfair moments
+  are :mod:`stealthsim.metrics.fairness`'s.
 
 A new method is its own module (the planner or player model) plus one entry here::
 
@@ -40,10 +43,14 @@ Everything but the first three fields has a default, so an entry says only what 
   :data:`~stealthsim.level.expectations.EXPECTATIONS` names its method, :attr:`Method.expects`);
 * what two batches are compared by (:attr:`Method.compared`, :attr:`Method.compared_metrics`,
   read by :data:`stealthsim.batch.baseline.FIGURES`);
-* what a report adds to its row of means (:attr:`Method.report_row`) and draws on its paths
-  picture (:attr:`Method.draw_paths`); whether ``stealthsim diff`` draws its successful paths
-  (:attr:`Method.diff_paths`). Every method gets its own paths picture in reports; its colour is
-  :func:`stealthsim.render.method_style`'s.
+* how ``stealthsim compare`` runs it (:attr:`Method.compare_options`, :attr:`Method.warm_up`,
+  :attr:`Method.compare_facts`, :attr:`Method.steps_are`; a :attr:`Method.needs_model` method
+  is trained first when no model is given);
+* what a report adds to its row of means (:attr:`Method.report_row`), draws on its paths
+  picture (:attr:`Method.draw_paths`) and says in words (:attr:`Method.notes`: under compare's
+  table, in reports, beside solve's and render's output); whether ``stealthsim diff`` draws
+  its successful paths (:attr:`Method.diff_paths`). Every method gets its own paths picture
+  in reports; its colour is :func:`stealthsim.render.method_style`'s.
 
 The defaults of :class:`RrtOptions` are the planner's own (:class:`~stealthsim.planners.rrt.
 RrtConfig`), read from it rather than restated; ``stealthsim batch`` runs a smaller budget of its
@@ -65,9 +72,11 @@ from stealthsim.world.world import World
 
 __all__ = [
     "DEFAULT_RUNS",
+    "EXACT",
     "JOBS",
     "NAMES",
     "REGISTRY",
+    "FirstTimeOptions",
     "Figure",
     "LevelFigure",
     "Method",
@@ -92,6 +101,9 @@ __all__ = [
 
 #: Runs per method when a command does not say: RRT seeds, QCON entry phases per model.
 DEFAULT_RUNS = 10
+#: The exact search: every comparison runs it (its facts head the result) and judges entry
+#: phases safe by it.
+EXACT = "optimal"
 
 Rng = np.random.Generator | int | None
 
@@ -165,6 +177,23 @@ class QconOptions:
         return tuple(shipped_model())
 
 
+@dataclass(frozen=True)
+class FirstTimeOptions:
+    """How the first-time player plays (defaults: the planner's own, ``FirstTimeConfig``)."""
+
+    runs: int = DEFAULT_RUNS
+    """Entry phases, spread over the enemies' cycle as QCON's replays enter."""
+    config: Any = None
+    """A :class:`~stealthsim.agent.firsttime.FirstTimeConfig` (``None``: its defaults)."""
+
+    def validate(self) -> None:
+        """Raise :class:`StealthsimError` for values a user could pass on the command line."""
+        if self.runs < 1:
+            raise StealthsimError(f"first-time runs must be at least 1, got {self.runs}")
+        if self.config is not None:
+            self.config.validate()
+
+
 @dataclass
 class MethodResult:
     """What one method found on one world.
@@ -205,6 +234,8 @@ class Figure:
     """The table column's header; empty: not a table column (only in the JSON)."""
     kind: str = "number"
     """``flag`` (true / false), ``count``, ``share`` (0..1), ``interval`` or ``number``."""
+    column: str = ""
+    """Its column's key in the command line's tables and CSV files (default: :attr:`key`)."""
 
 
 @dataclass(frozen=True)
@@ -234,6 +265,10 @@ def _no_facts(world: World, result: MethodResult) -> dict[str, Any]:
 
 def _row_as_is(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
     return row
+
+
+def _no_compare_facts(result: MethodResult, options: Any) -> dict[str, Any]:
+    return {}
 
 
 def _default_job_options(method: Method) -> Callable[[Any, int | None, Any], Any]:
@@ -312,6 +347,30 @@ class Method:
     """``(figure, world, its row of means)``: drawn over its paths picture in reports."""
     diff_paths: bool = False
     """``stealthsim diff`` draws its successful paths on both versions."""
+    notes: Callable[[dict[str, Any]], list[str]] | None = field(default=None, repr=False)
+    """``(its row) -> lines``: what it says in words of its compare entry, batch row or report
+    row of means (all hold its facts); printed under compare's table, beside solve's and
+    render's output, and a section of reports."""
+
+    columns: tuple[tuple[str, str], ...] = ()
+    """``(key, header)``: table columns of its own beside the figures' (solve's and batch's
+    tables, when it ran), filled by :attr:`cells`."""
+    cells: Callable[[dict[str, Any]], dict[str, Any]] | None = field(default=None, repr=False)
+    """``(its row) -> {key: cell}``: the :attr:`columns`' cells from its facts."""
+
+    # -- how `stealthsim compare` runs it
+    compare_options: Callable[[Any], Any] | None = field(default=None, repr=False)
+    """``(the compare call's request) -> options``: from its ``runs``, ``seed`` and ``rrt``
+    (:func:`stealthsim.api.compare`; default: ``options()``). Not used for a
+    :attr:`needs_model` method, whose models compare trains or loads first."""
+    warm_up: Callable[[], None] | None = field(default=None, repr=False)
+    """Compiles its kernels before it is timed (its ``seconds`` leave numba's warm-up out)."""
+    compare_facts: Callable[[MethodResult, Any], dict[str, Any]] = field(
+        default=_no_compare_facts, repr=False
+    )
+    """``(result, options) -> dict``: what its compare entry holds besides the runs' figures."""
+    steps_are: str = ""
+    """What its ``steps`` figure means, when that needs saying (in compare's table and JSON)."""
 
     def __post_init__(self) -> None:
         if self.jobs not in JOBS:
@@ -408,6 +467,18 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     )
 
 
+def _solve_firsttime(world: World, options: FirstTimeOptions, rng: Rng) -> MethodResult:
+    """The first-time player at each entry phase.
+
+    Facts: ``phases``, ``fair`` and ``entry_safe`` per phase, ``fair_phases`` (the counts,
+    :func:`~stealthsim.metrics.fairness.fair_share`) and ``unfair_moments``.
+    """
+    from stealthsim.agent.firsttime import firsttime_runs
+
+    result = firsttime_runs(world, options.runs, options.config)
+    return MethodResult("firsttime", result.trajectories, result.facts())
+
+
 def entry_safe(world: World, runs: int) -> list[bool]:
     """Whether the exact search reaches the goal unseen from each of ``runs`` entry phases.
 
@@ -489,6 +560,55 @@ def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, A
     return out
 
 
+#: What an RRT's ``steps`` is: said next to the number in compare's table and JSON.
+RRT_STEPS_NOTE = (
+    "arrival time: the RRT samples time up to the horizon, so a path may creep or wait long "
+    "before it arrives; path_length is the walk in cells and waits the steps it stands still"
+)
+
+
+def _rrt_warm_up() -> None:
+    from stealthsim.planners import rrt as rrt_planner
+
+    rrt_planner.warm_up()
+
+
+def _rrt_compare_facts(result: MethodResult, options: RrtOptions) -> dict[str, Any]:
+    from dataclasses import asdict
+
+    return {"seeds": result.facts["seeds"], "config": asdict(options.config())}
+
+
+def _firsttime_report_row(world: World, runs: list[Trajectory]) -> dict[str, Any]:
+    from stealthsim.agent.firsttime import facts_of_runs
+
+    return facts_of_runs(world, runs) or {}
+
+
+def _firsttime_notes(row: dict[str, Any]) -> list[str]:
+    from stealthsim.metrics.fairness import fairness_lines
+
+    return fairness_lines(row) if "fair" in row and "entry_safe" in row else []
+
+
+def _firsttime_cells(row: dict[str, Any]) -> dict[str, Any]:
+    from stealthsim.metrics.fairness import fairness_row
+
+    return fairness_row(row)
+
+
+def _firsttime_draw(fig: Any, world: World, row: dict[str, Any]) -> None:
+    from stealthsim.render.unfair import mark_unfair
+
+    mark_unfair(fig, world, row.get("unfair_moments", []))
+
+
+def _firsttime_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
+    from stealthsim.metrics.fairness import batch_summary
+
+    return {**row, **batch_summary(results[0])}
+
+
 #: The risk metrics two batches compare of the optimal path.
 _OPTIMAL_COMPARED = (
     ("danger", "danger (1/l^2)"),
@@ -563,6 +683,10 @@ REGISTRY: dict[str, Method] = {
                 "goal_bias": batch.rrt_goal_bias,
             },
             summary=_rrt_row,
+            compare_options=lambda ask: RrtOptions(runs=ask.runs, seed=ask.seed, **ask.rrt),
+            warm_up=_rrt_warm_up,
+            compare_facts=_rrt_compare_facts,
+            steps_are=RRT_STEPS_NOTE,
             figures=(Figure("rrt_success", ("success_rate",), "RRT success", "share"),),
             compared=(
                 LevelFigure(
@@ -591,7 +715,7 @@ REGISTRY: dict[str, Method] = {
             seeded=True,
             report_row=_qcon_report_row,
             figures=(
-                Figure("agent_success", ("success_rate",), "QCON success", "share"),
+                Figure("agent_success", ("success_rate",), "QCON success", "share", "qcon_success"),
                 Figure("agent_interval", ("success", "interval"), kind="interval"),
             ),
             compared=(
@@ -603,6 +727,37 @@ REGISTRY: dict[str, Method] = {
                     "share of QCON greedy replays reaching the goal",
                     kind="share",
                     interval=("agent_interval",),
+                ),
+            ),
+        ),
+        Method(
+            "firsttime",
+            FirstTimeOptions,
+            _solve_firsttime,
+            "a player who knows only what it has seen",
+            label="first-time",
+            job_facts=lambda world, result: dict(result.facts),  # plain data already
+            summary=_firsttime_row,
+            compare_options=lambda ask: FirstTimeOptions(runs=ask.runs),
+            compare_facts=lambda result, options: dict(result.facts),
+            report_row=_firsttime_report_row,
+            draw_paths=_firsttime_draw,
+            notes=_firsttime_notes,
+            columns=(
+                ("safe_phases", "safe phases"),
+                ("fair_phases", "fair phases"),
+                ("unfair", "unfair moments"),
+            ),
+            cells=_firsttime_cells,
+            figures=(Figure("fair_phase_share", ("fair_phase_share",), kind="share"),),
+            compared=(
+                LevelFigure(
+                    "fair_phases",
+                    "",
+                    ("fair_phase_share",),
+                    "exact",
+                    "share of entry phases the first-time player gets through",
+                    kind="share",
                 ),
             ),
         ),

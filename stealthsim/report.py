@@ -274,6 +274,7 @@ def _interactive_page(
         + "</section>"
     )
     parts.append(_table(rows, means))
+    parts.append(_notes(means))
     parts.append(_help())
     parts.append(_footer(world))
     return "\n".join(parts) + "\n"
@@ -314,6 +315,7 @@ def _page(
             "<section><h2>Paths by method</h2>" + "".join(figure(*p) for p in paths) + "</section>"
         )
     parts.append(_table(rows, means))
+    parts.append(_notes(means))
     if heat:
         parts.append(
             "<section><h2>Risk heatmap</h2>" + "".join(figure(*p) for p in heat) + "</section>"
@@ -347,6 +349,29 @@ def _footer(world: World) -> str:
     sha = str(world.meta.get("source_sha256") or "")
     footer = f"stealthsim {stealthsim.__version__}" + (f" · level sha256 {sha[:12]}" if sha else "")
     return f"</main><footer>{html.escape(footer)}</footer></body></html>"
+
+
+def _notes(means: dict[str, dict[str, Any]]) -> str:
+    """What each method says in words of its row (its entry's ``notes``), a section each.
+
+    The first line is a paragraph, the rest a numbered list (the first-time player: its fair
+    phases, then each unfair moment, numbered as on its picture).
+    """
+    esc = html.escape
+    parts = []
+    for method, row in means.items():
+        entry = REGISTRY.get(method)
+        lines = entry.notes(row) if entry is not None and entry.notes is not None else []
+        if not lines:
+            continue
+        items = "".join(f"<li>{esc(line.strip())}</li>" for line in lines[1:])
+        parts.append(
+            f"<section class=method-notes><h2>{esc(entry.doc[:1].upper() + entry.doc[1:])} "
+            f"({esc(method)})</h2><p>{esc(lines[0])}.</p>"
+            + (f"<ol>{items}</ol>" if items else "")
+            + "</section>"
+        )
+    return "".join(parts)
 
 
 def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:

@@ -194,9 +194,10 @@ def test_a_method_that_needs_a_model_is_refused_without_one(monkeypatch):
 def test_the_shipped_entries_declare_what_the_commands_read():
     assert methods.auto_methods(has_model=False) == ("optimal", "rrt")
     assert methods.auto_methods(has_model=True) == ("optimal", "rrt", "qcon")
-    assert [m.jobs for m in methods.REGISTRY.values()] == ["level", "seeds", "models"]
+    assert [m.jobs for m in methods.REGISTRY.values()] == ["level", "seeds", "models", "level"]
     assert methods.get_method("optimal").expects == ("solvable", "optimal_steps", "safe_phases")
     assert methods.get_method("qcon").expects == ("agent_success",)
+    assert methods.get_method("firsttime").expects == ("fair_phases",)
     # every expect key checks a figure its method puts in the level summary
     from stealthsim.level.expectations import EXPECTATIONS
 
@@ -204,15 +205,15 @@ def test_the_shipped_entries_declare_what_the_commands_read():
         assert e.measured in {f.key for f in methods.get_method(e.method).figures}, e.name
     from stealthsim.batch.baseline import FIGURES
 
-    assert [f.name for f in FIGURES[:5]] == [
-        "solvable", "optimal_steps", "safe_phases", "rrt_success", "agent_success"
+    assert [f.name for f in FIGURES[:6]] == [
+        "solvable", "optimal_steps", "safe_phases", "rrt_success", "agent_success", "fair_phases"
     ]  # fmt: skip
-    assert FIGURES[5].path == ("methods", "optimal", "mean_danger_success")
+    assert FIGURES[6].path == ("methods", "optimal", "mean_danger_success")
 
 
 #: The method names, and the modules that must never compare them (cli/ moves to the library
 #: API and asks the registry; methods.py is the registry).
-_NAMES = {"optimal", "rrt", "qcon"}
+_NAMES = set(methods.NAMES)
 
 
 def _name_comparisons(path: Path) -> list[str]:

@@ -35,6 +35,7 @@ def batch_methods(
         The method names in report order, their :class:`~stealthsim.batch.MethodOptions`, and
         every seed's model bytes (``None`` without a model).
     """
+    from stealthsim import methods as registry
     from stealthsim.agent.shipped import model_blobs_or_shipped
     from stealthsim.batch import MethodOptions, parse_methods
 
@@ -43,11 +44,11 @@ def batch_methods(
     named = {
         n.strip().lower() for n in (methods.split(",") if isinstance(methods, str) else methods)
     }
-    shipped = model is None and any(m in named for m in _MODEL_METHODS)
+    shipped = model is None and registry.needs_model(named)
     chosen = parse_methods(methods, has_model=model is not None or shipped)
     blobs = None
     sha = ""
-    if any(m in chosen for m in _MODEL_METHODS):
+    if registry.needs_model(chosen):
         # a wrong file or folder (or a damaged shipped model) fails here, in one line
         blobs = model_blobs_or_shipped(model)
         if len(blobs) == 1:
@@ -58,10 +59,6 @@ def batch_methods(
     options = MethodOptions(runs=runs, model_sha256=sha, **budget)
     options.validate()
     return chosen, options, blobs
-
-
-#: The methods that replay a trained model (``--model``).
-_MODEL_METHODS = ("qcon",)
 
 
 def batch(

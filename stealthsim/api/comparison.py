@@ -12,23 +12,18 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 from stealthsim.api.levels import level_paths, load_world
 from stealthsim.errors import StealthsimError
+from stealthsim.methods import RRT_STEPS_NOTE
 from stealthsim.trajectory import Trajectory
 
 __all__ = ["RRT_STEPS_NOTE", "Comparison", "compare", "method_entry"]
 
 Progress = Callable[[dict[str, Any]], None]
-
-#: What an RRT's ``steps`` is: said next to the number in compare's table and JSON.
-RRT_STEPS_NOTE = (
-    "arrival time: the RRT samples time up to the horizon, so a path may creep or wait long "
-    "before it arrives; path_length is the walk in cells and waits the steps it stands still"
-)
 
 
 @dataclass
@@ -182,26 +177,22 @@ def _timed(fn: Callable[..., Any], *args: Any) -> tuple[Any, float]:
     return fn(*args), time.perf_counter() - t0
 
 
-def _run_optimal(ask: _Ask, registry: Any) -> dict[str, Any]:
-    ask.search, seconds = _timed(registry.solve, "optimal", ask.world)
-    return {**method_entry(ask.world, ask.search.trajectories), "seconds": seconds}
-
-
-def _run_rrt(ask: _Ask, registry: Any) -> dict[str, Any]:
-    options = registry.RrtOptions(runs=ask.runs, seed=ask.seed, **ask.rrt)
+def _run_method(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
+    """Run one method as its registry entry says (options, warm-up, what its entry adds)."""
+    method = registry.get_method(name)
+    options = method.options() if method.compare_options is None else method.compare_options(ask)
     options.validate()
-    from stealthsim.planners import rrt as rrt_planner
-
-    rrt_planner.warm_up()  # numba compiles here, outside the RRT's time column
-    found, seconds = _timed(registry.solve, "rrt", ask.world, options)
-    entry = method_entry(ask.world, found.trajectories)
-    entry["seconds"] = seconds
-    entry["seeds"] = found.facts["seeds"]
-    entry["config"] = asdict(options.config())
+    if method.warm_up is not None:
+        method.warm_up()  # numba compiles here, outside the method's time column
+    found, seconds = _timed(registry.solve, name, ask.world, options)
+    if name == registry.EXACT:
+        ask.search = found
+    entry = {**method_entry(ask.world, found.trajectories), "seconds": seconds}
+    entry.update(method.compare_facts(found, options))
     return entry
 
 
-def _run_qcon(ask: _Ask, registry: Any) -> dict[str, Any]:
+def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
     """Replay the QCON agent: a given model, one trained first, else the shipped model.
 
     It trains first with ``train``, or with ``seeds``, ``preset`` or ``epochs`` alone (then on
@@ -240,24 +231,13 @@ def _run_qcon(ask: _Ask, registry: Any) -> dict[str, Any]:
             source["cached"] = True
     models = models_or_shipped(source_path)
     options = registry.QconOptions(models=tuple(m for _, m in models), runs=ask.runs)
-    replays = registry.solve("qcon", ask.world, options)
+    replays = registry.solve(name, ask.world, options)
     entry = method_entry(ask.world, replays.trajectories)
     entry["success"] = success_summary(replays.facts["outcomes"], replays.facts["entry_safe"])
     entry["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
     entry.update(source)
     entry["seconds"] = time.perf_counter() - t0
     return entry
-
-
-#: How compare runs each method of the registry and what it adds to the method's entry (with
-#: ``seconds``, the method's own time: the search, the RRT runs, QCON's training and replays).
-_RUNNERS: dict[str, Callable[[_Ask, Any], dict[str, Any]]] = {
-    "optimal": _run_optimal,
-    "rrt": _run_rrt,
-    "qcon": _run_qcon,
-}
-#: Notes a method's entry carries on what its figures mean (said in the table too).
-_STEPS_ARE = {"rrt": RRT_STEPS_NOTE}
 
 
 def compare(
@@ -357,14 +337,16 @@ def compare(
                 "runs": runs if has_runs else 1,
             }
         )
-        entries[name] = _RUNNERS[name](ask, registry)  # each says how long its method took
+        # each says how long its method took (a trained method: its training too)
+        run = _run_trained if registry.get_method(name).needs_model else _run_method
+        entries[name] = run(ask, registry, name)
     if ask.search is None:
-        _run_optimal(ask, registry)
+        _run_method(ask, registry, registry.EXACT)
     for entry in entries.values():  # after every method's own facts, as compare.json has it
         entry["seconds"] = round(entry.pop("seconds"), 4)
-    for name, note in _STEPS_ARE.items():
-        if name in entries:
-            entries[name]["steps_are"] = note
+    for name, entry in entries.items():  # what its figures mean (said in the table too)
+        if registry.get_method(name).steps_are:
+            entry["steps_are"] = registry.get_method(name).steps_are
     return Comparison(ask.world, None if file is None else str(file), ask.search.facts, entries)
 
 
@@ -376,6 +358,7 @@ def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[
     ``compare-<method>.png``; none when no method has a run.
     """
     from stealthsim import render
+    from stealthsim.methods import REGISTRY
 
     runs = {method: trajectories for method, trajectories in runs.items() if trajectories}
     files: dict[str, str] = {}
@@ -385,5 +368,9 @@ def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[
     files["all"] = render.save_figure(fig, out_dir / "compare.png").name
     for method, trajectories in runs.items():
         fig = render.render_method_runs(world, method, trajectories)
+        entry = REGISTRY.get(method)
+        if entry is not None and entry.draw_paths is not None:  # e.g. the unfair moments
+            row = {} if entry.report_row is None else entry.report_row(world, trajectories)
+            entry.draw_paths(fig, world, row)
         files[method] = render.save_figure(fig, out_dir / f"compare-{method}.png").name
     return files

@@ -12,6 +12,10 @@ __all__ = ["planner_runs", "report_level"]
 Progress = Callable[[dict[str, Any]], None]
 
 
+#: The sampling planner a report runs beside the exact search (``rrt_runs`` runs).
+_RRT = "rrt"
+
+
 def planner_runs(
     world: Any,
     rrt_runs: int = 5,
@@ -45,20 +49,21 @@ def planner_runs(
     notify = progress or (lambda message: None)
     found: list[Any] = []
     notes: list[str] = []
-    for name in sorted({"optimal", "rrt"} & set(skip)):
+    exact, rrt = methods.EXACT, _RRT  # the report's two planners, named once
+    for name in sorted({exact, rrt} & set(skip)):
         notes.append(f"{name}: the runs of the given files (not run again).")
-    if "optimal" not in skip:
-        notify({"event": "method", "method": "optimal", "level": world.name, "runs": 1})
-        result = methods.solve("optimal", world)
+    if exact not in skip:
+        notify({"event": "method", "method": exact, "level": world.name, "runs": 1})
+        result = methods.solve(exact, world)
         if result.facts["solvable"]:
             found.extend(result.trajectories)
             steps = result.facts["optimal_steps"]
             notes.append(f"Exact search: solvable, earliest arrival at step {steps}.")
         else:
             notes.append(f"Exact search: no path reaches the goal within {world.horizon} steps.")
-    if rrt_runs > 0 and "rrt" not in skip:
-        notify({"event": "method", "method": "rrt", "level": world.name, "runs": rrt_runs})
-        runs = methods.run("rrt", world, methods.RrtOptions(runs=rrt_runs, seed=0))
+    if rrt_runs > 0 and rrt not in skip:
+        notify({"event": "method", "method": rrt, "level": world.name, "runs": rrt_runs})
+        runs = methods.run(rrt, world, methods.RrtOptions(runs=rrt_runs, seed=0))
         wins = sum(r.success for r in runs)
         found.extend(runs)
         notes.append(f"RRT: {wins} of {rrt_runs} runs (seeds 0..{rrt_runs - 1}) reached the goal.")
@@ -72,6 +77,7 @@ def report_level(
     *,
     planners: bool = True,
     rrt_runs: int = 5,
+    methods: Sequence[str] = (),
     notes: Sequence[str] = (),
     animation: bool = True,
     progress: Progress | None = None,
@@ -90,6 +96,9 @@ def report_level(
         Also run the exact search and ``rrt_runs`` RRT runs (:func:`planner_runs`).
     rrt_runs
         RRT runs with ``planners``.
+    methods
+        More methods to play with their default options (e.g. ``firsttime``, at 10 entry
+        phases); one that needs a trained model is refused (give its paths instead).
     notes
         Lines for the header, before the planners' notes.
     animation
@@ -118,6 +127,21 @@ def report_level(
         paths = found + paths
         notes.extend(note)
     notify = progress or (lambda message: None)
+    for name in methods:
+        from stealthsim import methods as registry
+
+        if registry.get_method(name).needs_model:
+            raise StealthsimError(f"the report cannot play {name}: give its trajectories instead")
+        options = registry.get_method(name).options()
+        notify(
+            {
+                "event": "method",
+                "method": name,
+                "level": world.name,
+                "runs": getattr(options, "runs", 1),
+            }
+        )
+        paths += registry.run(name, world, options)
     page = write_report(
         world,
         out_dir,

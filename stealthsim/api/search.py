@@ -8,7 +8,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from stealthsim import methods as registry
 from stealthsim.api.levels import level_paths, load_world
+from stealthsim.errors import StealthsimError
 
 __all__ = ["solve", "solve_levels"]
 
@@ -35,7 +37,9 @@ def solve(world: Any) -> Any:
 
 
 def solve_levels(
-    levels: Sequence[str | os.PathLike[str]], out: str | os.PathLike[str] | None = None
+    levels: Sequence[str | os.PathLike[str]],
+    out: str | os.PathLike[str] | None = None,
+    methods: Sequence[str] = (),
 ) -> tuple[list[dict[str, Any]], list[dict[str, Any]]]:
     """Solve every level of ``levels`` (files or folders): the JSON rows and the table rows.
 
@@ -46,6 +50,10 @@ def solve_levels(
     out
         Also write ``NAME.optimal.json`` and the safe-region mask ``NAME.safe.npz`` per level
         here.
+    methods
+        Methods to play beside the exact search, at the entry phases of its ``safe_phases``
+        (e.g. ``firsttime``: fair phases beside safe phases): each one's facts go under its name
+        in the JSON row, its :attr:`~stealthsim.methods.Method.cells` into the table row.
 
     Returns
     -------
@@ -58,6 +66,7 @@ def solve_levels(
     from stealthsim.io import write_atomic
     from stealthsim.planners.search import plan_optimal, safe_region
 
+    played = [_played_beside(name) for name in methods]
     rows, table = [], []
     for path in level_paths(levels):
         world = load_world(path)
@@ -98,7 +107,24 @@ def solve_levels(
                 "ms": round(seconds * 1000, 1),
             }
         )
+        for method, options in played:
+            facts = dict(registry.solve(method.name, world, options).facts)
+            row[method.name] = facts
+            table[-1].update(method.cells(facts) if method.cells is not None else {})
     return rows, table
+
+
+def _played_beside(name: str) -> tuple[Any, Any]:
+    """A method solve plays beside the exact search, and its options (the safe phases' runs)."""
+    from dataclasses import fields
+
+    from stealthsim.level.expectations import SAFE_PHASE_RUNS
+
+    method = registry.get_method(name)
+    if method.needs_model:
+        raise StealthsimError(f"solve cannot play {name}: it needs a trained model (use compare)")
+    has_runs = "runs" in {f.name for f in fields(method.options)}
+    return method, method.options(runs=SAFE_PHASE_RUNS) if has_runs else method.options()
 
 
 def _save_safe(fh: Any, safe: Any) -> None:

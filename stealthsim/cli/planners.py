@@ -48,6 +48,12 @@ def solve(
     out_dir: Path = out_dir_option(
         "Also write NAME.optimal.json and the safe-region mask NAME.safe.npz per level here."
     ),
+    firsttime: bool = typer.Option(
+        False,
+        "--firsttime",
+        help="Also play the first-time player at 10 entry phases: its fair phases beside the "
+        "exact search's safe phases, and its unfair moments.",
+    ),
 ) -> None:
     """Exact space-time search: is each level solvable, in how few steps, and by which path.
 
@@ -55,12 +61,17 @@ def solve(
     objects one per line. The table has one row per level.
     """
     from stealthsim.api import solve_levels
+    from stealthsim.methods import REGISTRY
 
     fmt = resolve_format(fmt, as_json or json_lines)
-    rows, table = solve_levels(levels, out_dir)
+    played = [REGISTRY[name] for name in (["firsttime"] if firsttime else [])]
+    rows, table = solve_levels(levels, out_dir, methods=[m.name for m in played])
+    for row, method in ((row, m) for row in rows for m in played if m.notes is not None):
+        for line in method.notes(row[method.name])[1:]:  # the first is the table's
+            err.print(f"{row['level']}: {line.strip()}", highlight=False, soft_wrap=True)
     emit(
         table,
-        SOLVE_COLUMNS,
+        SOLVE_COLUMNS + tuple(Column(k, h) for m in played for k, h in m.columns),
         fmt,
         document=rows,
         json_lines=json_lines,
@@ -98,6 +109,12 @@ def compare(
     ),
     rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),
     qcon: bool = typer.Option(True, "--qcon/--no-qcon", help="Include the QCON agent."),
+    firsttime: bool = typer.Option(
+        False,
+        "--firsttime",
+        help="Include the first-time player (knows only what it has seen): fair phases and "
+        "unfair moments.",
+    ),
     model: Path = typer.Option(
         None,
         "--model",
@@ -174,13 +191,18 @@ def compare(
     from stealthsim.api import compare as run_compare
 
     fmt = resolve_format(fmt, as_json)
-    if not (rrt or qcon):
-        raise StealthsimError("nothing to compare with: pass --rrt, or keep --qcon")
+    if not (rrt or qcon or firsttime):
+        raise StealthsimError("nothing to compare with: pass --rrt or --firsttime, or keep --qcon")
     chosen = {"iterations": iterations, "goal_bias": goal_bias, "max_speed": max_speed}
     with _Status() as status:
         result = run_compare(
             level,
-            ["optimal", *(["rrt"] if rrt else []), *(["qcon"] if qcon else [])],
+            [
+                "optimal",
+                *(["rrt"] if rrt else []),
+                *(["qcon"] if qcon else []),
+                *(["firsttime"] if firsttime else []),
+            ],
             runs=runs,
             seed=seed,
             model=model,
@@ -316,7 +338,12 @@ def _print_compare_table(
         columns.insert(3, Column("success_rate", "success_rate"))
     emit(rows, columns, fmt, document=report, title=title, caption=caption)
     from stealthsim.intervals import format_success
+    from stealthsim.methods import REGISTRY
 
+    for method, entry in methods.items():  # what a method says in words (fair phases, ...)
+        notes = REGISTRY[method].notes if fmt is Format.table else None
+        for line in notes(entry) if notes is not None else []:
+            out.print(f"{method}: {line}", soft_wrap=True, markup=False, highlight=False)
     for method, entry in methods.items():  # success over seeds, for the methods that have seeds
         if fmt is Format.table and "success" in entry:
             out.print(

@@ -152,6 +152,7 @@ def render(
             fig = r.render_heatmap(world, runs, overlay=paths, dpi=dpi)
         else:
             fig = r.render_level(world, t=t, trajectories=paths, dpi=dpi)
+        _mark_methods(fig, world, paths)
         r.save_figure(fig, target, format=fmt, dpi=dpi)
         err.print(f"wrote {target}")
     if animate is not None:
@@ -164,6 +165,27 @@ def render(
             f"wrote {animate}: a {result.duration:.1f} s film, {result.frames} frames at "
             f"{result.fps:g} fps, {result.size[0]}x{result.size[1]} px"
         )
+
+
+def _mark_methods(fig: Any, world: Any, paths: list[Any]) -> None:
+    """Draw and say what each method among ``paths`` adds to its runs (its entry's hooks).
+
+    Its ``draw_paths`` and ``notes``: the first-time player's unfair moments.
+    """
+    from stealthsim.methods import REGISTRY
+
+    by_method: dict[str, list[Any]] = {}
+    for p in paths:
+        by_method.setdefault(p.method, []).append(p)
+    for name, runs in by_method.items():
+        entry = REGISTRY.get(name)
+        if entry is None or entry.report_row is None or not (entry.draw_paths or entry.notes):
+            continue
+        row = entry.report_row(world, runs)
+        if entry.draw_paths is not None:
+            entry.draw_paths(fig, world, row)
+        for line in entry.notes(row) if entry.notes is not None else []:
+            err.print(f"{name}: {line.strip()}", highlight=False, soft_wrap=True)
 
 
 @app.command()
@@ -289,6 +311,11 @@ def report(
         True, "--planners/--no-planners", help="Run the exact search and a few RRT runs too."
     ),
     rrt_runs: int = typer.Option(5, "--rrt-runs", help="RRT runs (seeds 0..N-1)."),
+    firsttime: bool = typer.Option(
+        False,
+        "--firsttime",
+        help="Play the first-time player at 10 entry phases too: fair phases, unfair moments.",
+    ),
     animation: bool = typer.Option(
         True, "--animation/--no-animation", help="Embed an animation of one run per method."
     ),
@@ -311,6 +338,7 @@ def report(
             paths,
             planners=planners,
             rrt_runs=rrt_runs,
+            methods=["firsttime"] if firsttime else [],
             notes=notes,
             animation=animation,
             progress=show,
