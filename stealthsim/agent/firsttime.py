@@ -48,6 +48,7 @@ from stealthsim.constants import (
 from stealthsim.errors import StealthsimError
 from stealthsim.metrics.fairness import UNFAIR_STEPS, fair_share, unfair_moments
 from stealthsim.trajectory import Trajectory
+from stealthsim.world.distances import walking_distances
 from stealthsim.world.visibility import stencil
 from stealthsim.world.world import World
 
@@ -609,28 +610,17 @@ def predict_reachable(
 
 
 def _walk_distances(walls: np.ndarray, x: int, y: int) -> np.ndarray:
-    """4-connected walking distance from cell (x, y) over free cells (int32 [H, W], -1: none)."""
+    """4-connected walking distance from cell (x, y) over free cells (int32 [H, W], -1: none).
+
+    The world's one BFS (:func:`~stealthsim.world.distances.walking_distances`); a cell off the
+    map or in a wall reaches nothing.
+    """
     h, w = walls.shape
-    dist = np.full((h, w), -1, np.int32)
     if not (0 <= x < w and 0 <= y < h) or walls[y, x]:
-        return dist
+        return np.full((h, w), -1, np.int32)
     front = np.zeros((h, w), bool)
     front[y, x] = True
-    dist[front] = 0
-    open_ = ~walls & ~front
-    d = 0
-    while front.any():
-        d += 1
-        nxt = np.zeros((h, w), bool)
-        nxt[1:, :] |= front[:-1, :]
-        nxt[:-1, :] |= front[1:, :]
-        nxt[:, 1:] |= front[:, :-1]
-        nxt[:, :-1] |= front[:, 1:]
-        nxt &= open_
-        dist[nxt] = d
-        open_ &= ~nxt
-        front = nxt
-    return dist
+    return walking_distances(walls, front)
 
 
 #: Prediction models by name: ``(belief, observation, views, config) -> danger [K + 1, H, W]``.

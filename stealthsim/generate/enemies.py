@@ -14,6 +14,7 @@ import numpy as np
 
 from stealthsim.generate.draft import _Camera, _Draft, _Guard, _Route
 from stealthsim.generate.options import MAX_PERIOD
+from stealthsim.world.distances import walking_distances
 
 _GUARD_SPEEDS = (0.5, 0.5, 1.0)
 _CAMERA_FOVS = (45, 60, 75, 90)
@@ -92,17 +93,13 @@ def _dilate(mask: np.ndarray, steps: int) -> np.ndarray:
 
 
 def _distances(walls: np.ndarray, cell: tuple[int, int]) -> np.ndarray:
-    """Walking distance (4-neighbourhood, free cells) from ``cell`` to every cell; -1 unreached."""
-    free = ~walls
-    dist = np.full(walls.shape, -1, np.int64)
+    """Walking distance (4-neighbourhood, free cells) from ``cell`` to every cell; -1 unreached.
+
+    The world's one BFS (:func:`~stealthsim.world.distances.walking_distances`).
+    """
     front = np.zeros(walls.shape, bool)
     front[cell[1], cell[0]] = True
-    d = 0
-    while front.any():
-        dist[front] = d
-        d += 1
-        front = _dilate(front, 1) & free & (dist < 0)
-    return dist
+    return walking_distances(walls, front)
 
 
 def _near_path(
