@@ -403,13 +403,11 @@ def _print_rows(headers: list[str], rows: list[list[str]], fmt: str, document: A
     if fmt == "json":
         sys.stdout.write(json.dumps(document, indent=2) + "\n")
     elif fmt == "csv":
-        import csv
+        from stealthsim.tables import csv_text
 
-        writer = csv.writer(sys.stdout, lineterminator="\n")
-        writer.writerow(headers)
-        writer.writerows(rows)
+        sys.stdout.write(csv_text(headers, rows))
     else:
-        from stealthsim.batch.baseline import markdown_table
+        from stealthsim.tables import markdown_table
 
         sys.stdout.write(markdown_table(headers, rows))
 

@@ -12,8 +12,6 @@ Results go to stdout; progress and notes go to stderr (:data:`stealthsim.cli.app
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -162,12 +160,11 @@ def emit(
             text = json.dumps(doc, indent=2, allow_nan=False) + "\n"
         _write(text)
     elif fmt is Format.csv:
-        buf = io.StringIO()
-        writer = csv.writer(buf, lineterminator="\n")
-        writer.writerow([c.key for c in columns])
-        for row in rows:
-            writer.writerow([_csv_value(row.get(c.key)) for c in columns])
-        _write(buf.getvalue())
+        from stealthsim.tables import csv_text
+
+        _write(
+            csv_text([c.key for c in columns], ([row.get(c.key) for c in columns] for row in rows))
+        )
     elif fmt is Format.markdown:
         _write(markdown(rows, columns, title=title, caption=caption))
     else:
@@ -192,31 +189,20 @@ def markdown(
     title: str | None = None,
     caption: str | None = None,
 ) -> str:
-    """A GitHub table of ``rows`` (``|`` escaped, line breaks as ``<br>``)."""
+    """A GitHub table of ``rows`` through the one markdown writer (:mod:`stealthsim.tables`)."""
+    from stealthsim.tables import markdown_escape, markdown_table
 
-    def md(text: str) -> str:
-        return plain(text.replace("|", "\\|").replace("\n", "<br>"))
+    def visible(text: str) -> str:  # control characters shown, line breaks kept (as <br>)
+        return "\n".join(plain(part) for part in text.splitlines() or [""])
 
-    lines = [f"**{md(title)}**", ""] if title else []
-    lines.append("| " + " | ".join(md(c.header) for c in columns) + " |")
-    lines.append("|" + "|".join("---:" if c.justify == "right" else "---" for c in columns) + "|")
-    for row in rows:
-        lines.append("| " + " | ".join(md(c.text(row)) for c in columns) + " |")
-    if caption:
-        lines += ["", f"_{md(caption)}_"]
-    return "\n".join(lines) + "\n"
-
-
-def _csv_value(value: Any) -> Any:
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (list, tuple)):
-        return "; ".join(str(v) for v in value)
-    if isinstance(value, dict):
-        return json.dumps(value, allow_nan=False)
-    return value
+    table = markdown_table(
+        [visible(c.header) for c in columns],
+        ([visible(c.text(row)) for c in columns] for row in rows),
+        ["right" if c.justify == "right" else "left" for c in columns],
+    )
+    head = f"**{markdown_escape(visible(title))}**\n\n" if title else ""
+    tail = f"\n_{markdown_escape(visible(caption))}_\n" if caption else ""
+    return head + table + tail
 
 
 def _write(text: str) -> None:

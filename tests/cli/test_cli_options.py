@@ -139,7 +139,7 @@ def test_emit_markdown_is_a_github_table(capsys):
         "**T**",
         "",
         "| name | count | x (all) | ok | note |",
-        "|---|---:|---:|---:|---|",
+        "| --- | ---: | ---: | ---: | --- |",  # the one markdown writer, stealthsim.tables
     ]
     assert lines[4] == "| a\\|b | 1 | 0.123 | yes | - |"
     assert lines[5] == "| c | 2 | - | no | two<br>lines |"
