@@ -36,62 +36,77 @@ def _pct(v: float | None) -> str:
     return "–" if v is None else f"{v * 100:.0f}%"
 
 
+_TRAIN_LEVELS = typer.Argument(
+    ...,
+    metavar="LEVEL|FOLDER",
+    help="Training level files (.yaml), compiled worlds (.npz) or folders of levels, "
+    "cycled through.",
+)
+_OUT = out_dir_option("Output folder.", required=True)
+_PRESET = typer.Option(
+    None, "--preset", help="Training preset: player (the default) or paper.", show_default=False
+)
+_SEEDS = typer.Option(
+    None,
+    "--seeds",
+    min=1,
+    max=1000,
+    help="Train this many seeds, S .. S+K-1, in parallel (default 2; 1 with --resume). "
+    "Results are reported over seeds.",
+    show_default=False,
+)
+_SEED = typer.Option(0, "--seed", min=0, help="First random seed (same seed, same model).")
+_WORKERS = typer.Option(
+    None,
+    "--workers",
+    "-j",
+    min=1,
+    help="Processes training seeds at once (default: one per seed, at most the CPU count).",
+    show_default=False,
+)
+_EPOCHS = typer.Option(
+    None, "--epochs", min=1, help="Epochs (default: the preset's, player 3000, paper 1000)."
+)
+_TIME_SAMPLES = typer.Option(
+    None, "--time-samples", min=1, help="Steps per epoch (default scales with the map)."
+)
+_HIDDEN = typer.Option(None, "--hidden", min=1, max=4096, help="Hidden units (59).")
+_TRAIN_RUNS = typer.Option(
+    10, "--runs", min=1, max=100000, help="Greedy replays per level after training."
+)
+_RESUME = typer.Option(
+    None,
+    "--resume",
+    help="Continue one seed from its checkpoint.npz with its settings (a larger --epochs "
+    "extends it).",
+)
+_CHECKPOINT_EVERY = typer.Option(
+    100, "--checkpoint-every", min=1, help="Epochs between checkpoints."
+)
+_START = typer.Option(
+    None,
+    "--start",
+    help="Model to start from: a model.npz, 'shipped' or 'scratch' (default: practice on one "
+    "level starts from the shipped model if installed, else from scratch).",
+    show_default=False,
+)
+
+
 @app.command("train")
 def train_command(
-    levels: list[Path] = typer.Argument(
-        ...,
-        metavar="LEVEL|FOLDER",
-        help="Training level files (.yaml), compiled worlds (.npz) or folders of levels, "
-        "cycled through.",
-    ),
-    out: Path = out_dir_option("Output folder.", required=True),
-    preset: str = typer.Option(
-        None, "--preset", help="Training preset: player (the default) or paper.", show_default=False
-    ),
-    seeds: int = typer.Option(
-        None,
-        "--seeds",
-        min=1,
-        max=1000,
-        help="Train this many seeds, S .. S+K-1, in parallel (default 2; 1 with --resume). "
-        "Results are reported over seeds.",
-        show_default=False,
-    ),
-    seed: int = typer.Option(0, "--seed", min=0, help="First random seed (same seed, same model)."),
-    workers: int = typer.Option(
-        None,
-        "--workers",
-        "-j",
-        min=1,
-        help="Processes training seeds at once (default: one per seed, at most the CPU count).",
-        show_default=False,
-    ),
-    epochs: int = typer.Option(
-        None, "--epochs", min=1, help="Epochs (default: the preset's, player 3000, paper 1000)."
-    ),
-    time_samples: int = typer.Option(
-        None, "--time-samples", min=1, help="Steps per epoch (default scales with the map)."
-    ),
-    hidden: int = typer.Option(None, "--hidden", min=1, max=4096, help="Hidden units (59)."),
-    runs: int = typer.Option(
-        10, "--runs", min=1, max=100000, help="Greedy replays per level after training."
-    ),
-    resume: Path = typer.Option(
-        None,
-        "--resume",
-        help="Continue one seed from its checkpoint.npz with its settings (a larger --epochs "
-        "extends it).",
-    ),
-    checkpoint_every: int = typer.Option(
-        100, "--checkpoint-every", min=1, help="Epochs between checkpoints."
-    ),
-    start: str = typer.Option(
-        None,
-        "--start",
-        help="Model to start from: a model.npz, 'shipped' or 'scratch' (default: practice on one "
-        "level starts from the shipped model if installed, else from scratch).",
-        show_default=False,
-    ),
+    levels: list[Path] = _TRAIN_LEVELS,
+    out: Path = _OUT,
+    preset: str = _PRESET,
+    seeds: int = _SEEDS,
+    seed: int = _SEED,
+    workers: int = _WORKERS,
+    epochs: int = _EPOCHS,
+    time_samples: int = _TIME_SAMPLES,
+    hidden: int = _HIDDEN,
+    runs: int = _TRAIN_RUNS,
+    resume: Path = _RESUME,
+    checkpoint_every: int = _CHECKPOINT_EVERY,
+    start: str = _START,
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
@@ -250,32 +265,38 @@ def _print_train_summary(
     )
 
 
+_MODEL = typer.Argument(
+    ...,
+    metavar="MODEL",
+    help="A trained model.npz, or a training folder (every seed's model is replayed).",
+)
+_SIM_LEVELS = typer.Argument(
+    ...,
+    metavar="LEVEL",
+    help="Level files (.yaml), compiled worlds (.npz) or folders of levels to replay on.",
+)
+_SIM_RUNS = typer.Option(
+    10,
+    "--runs",
+    min=1,
+    max=100000,
+    help="Runs per level and seed, entering at phases spread over the enemies' cycle.",
+)
+_MAX_STEPS = typer.Option(
+    None,
+    "--max-steps",
+    min=1,
+    help="Steps before a run times out (default: the level file's horizon).",
+)
+
+
 @app.command("simulate")
 def simulate_command(
-    model_path: Path = typer.Argument(
-        ...,
-        metavar="MODEL",
-        help="A trained model.npz, or a training folder (every seed's model is replayed).",
-    ),
-    levels: list[Path] = typer.Argument(
-        ...,
-        metavar="LEVEL",
-        help="Level files (.yaml), compiled worlds (.npz) or folders of levels to replay on.",
-    ),
-    out: Path = out_dir_option("Output folder.", required=True),
-    runs: int = typer.Option(
-        10,
-        "--runs",
-        min=1,
-        max=100000,
-        help="Runs per level and seed, entering at phases spread over the enemies' cycle.",
-    ),
-    max_steps: int = typer.Option(
-        None,
-        "--max-steps",
-        min=1,
-        help="Steps before a run times out (default: the level file's horizon).",
-    ),
+    model_path: Path = _MODEL,
+    levels: list[Path] = _SIM_LEVELS,
+    out: Path = _OUT,
+    runs: int = _SIM_RUNS,
+    max_steps: int = _MAX_STEPS,
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
