@@ -218,45 +218,51 @@ def _jobs_line(stats: Any, description: str) -> str:
 
 
 # -- batch ----------------------------------------------------------------------------------------
+_FOLDERS = typer.Argument(
+    ..., help="Level folders (searched recursively) or files.", show_default=False
+)
+_OUT_DIR = out_dir_option("Keep per-level trajectories, summaries and path pictures here.")
+_JUNIT = typer.Option(
+    None,
+    "--junit",
+    dir_okay=False,
+    help="Write JUnit XML (one testcase per level x expectation) for CI.",
+)
+_OUTPUT = output_option("Write the full results as JSON to this file.")
+_BASELINE = typer.Option(
+    None,
+    "--baseline",
+    help="Compare every level's figures with an earlier batch's JSON (e.g. the pull "
+    "request's base); prints what changed, by how much, and whether beyond noise.",
+)
+_FAIL_ON = typer.Option(
+    None,
+    "--fail-on",
+    help="With --baseline: exit 1 when this change happens. NAME (any change beyond noise), "
+    "NAME>X% (by more than X % of the old value) or NAME>X (by more than X); repeat or "
+    "comma-separate, e.g. --fail-on solvable --fail-on 'optimal_steps>10%'.",
+    show_default=False,
+)
+
+
 @app.command()
 def batch(
-    folders: list[Path] = typer.Argument(
-        ..., help="Level folders (searched recursively) or files.", show_default=False
-    ),
+    folders: list[Path] = _FOLDERS,
     methods: str = _METHODS,
     model: Path = _MODEL,
     runs: int = _RUNS,
     rrt_iterations: int = _RRT_ITERATIONS,
-    out_dir: Path = out_dir_option(
-        "Keep per-level trajectories, summaries and path pictures here."
-    ),
-    junit: Path = typer.Option(
-        None,
-        "--junit",
-        dir_okay=False,
-        help="Write JUnit XML (one testcase per level x expectation) for CI.",
-    ),
-    output: Path = output_option("Write the full results as JSON to this file."),
+    out_dir: Path = _OUT_DIR,
+    junit: Path = _JUNIT,
+    output: Path = _OUTPUT,
     fmt: Format = format_option(),
     as_json: bool = json_option(),
     workers: int = _WORKERS,
     scheduler: str = _SCHEDULER,
     no_cache: bool = _NO_CACHE,
     cache_dir: Path = _CACHE_DIR,
-    baseline: Path = typer.Option(
-        None,
-        "--baseline",
-        help="Compare every level's figures with an earlier batch's JSON (e.g. the pull "
-        "request's base); prints what changed, by how much, and whether beyond noise.",
-    ),
-    fail_on: list[str] = typer.Option(
-        None,
-        "--fail-on",
-        help="With --baseline: exit 1 when this change happens. NAME (any change beyond noise), "
-        "NAME>X% (by more than X % of the old value) or NAME>X (by more than X); repeat or "
-        "comma-separate, e.g. --fail-on solvable --fail-on 'optimal_steps>10%'.",
-        show_default=False,
-    ),
+    baseline: Path = _BASELINE,
+    fail_on: list[str] = _FAIL_ON,
 ) -> None:
     """Check every level under FOLDERS: solvable, difficulty band, simulated success (expect).
 
@@ -265,7 +271,6 @@ def batch(
     FILE:LINE: message and nothing runs).
     """
     from stealthsim.api import batch as run_batch
-    from stealthsim.batch import write_junit
 
     fmt = resolve_format(fmt, as_json)
     old_doc, rules = _baseline_inputs(baseline, fail_on or [], fmt.value)
@@ -289,7 +294,35 @@ def batch(
         _print_batch_table(report, fmt)
     for v in report.failures:  # FILE:LINE: lines, for CI logs and problem matchers
         err.print(str(v), style="red", highlight=False, soft_wrap=True)
-    for file, e in report.errors:  # bugs: the level is an error case, the others still ran
+    _print_internal_errors(report)
+    err.print(_jobs_line(report.stats, bar.description), highlight=False)
+    _write_outputs(report, out_dir, junit, output)
+    err.print(_verdict(report), highlight=False)
+    if old_doc is not None and _report_baseline(old_doc, report.to_dict(), rules, fmt.value):
+        raise SystemExit(max(report.exit_code, 1))
+    if report.exit_code:
+        # SystemExit, not typer.Exit: it keeps its code however the app is invoked (click in
+        # standalone_mode=False returns an Exit's code instead of exiting with it).
+        raise SystemExit(report.exit_code)
+
+
+def _write_outputs(
+    report: Any, out_dir: Path | None, junit: Path | None, output: Path | None
+) -> None:
+    """The files asked for: per-level results, JUnit XML and the JSON document."""
+    from stealthsim.batch import write_junit, write_level_outputs
+
+    if out_dir:
+        write_level_outputs(report, out_dir)
+        err.print(f"wrote per-level results to {out_dir}/", highlight=False)
+    if junit:
+        write_junit(junit, report)
+    write_output(output, report.to_dict())
+
+
+def _print_internal_errors(report: Any) -> None:
+    """Bugs, one red line each: the level is an error case, the others still ran."""
+    for file, e in report.errors:
         what = f"{e['method']}" + ("" if e["seed"] is None else f" seed {e['seed']}")
         err.print(
             f"{file}: internal error in {what}: {e['type']}: {e['message']}",
@@ -297,15 +330,10 @@ def batch(
             highlight=False,
             soft_wrap=True,
         )
-    err.print(_jobs_line(report.stats, bar.description), highlight=False)
-    if out_dir:
-        from stealthsim.batch import write_level_outputs
 
-        write_level_outputs(report, out_dir)
-        err.print(f"wrote per-level results to {out_dir}/", highlight=False)
-    if junit:
-        write_junit(junit, report)
-    write_output(output, report.to_dict())
+
+def _verdict(report: Any) -> str:
+    """The closing line: how many expectations failed or hold, and which were not measured."""
     failed, skipped = report.failures, report.skipped
     verdict = (
         f"[red]{len(failed)} of {len(report.verdicts)} expectations failed[/]"
@@ -314,13 +342,7 @@ def batch(
     )
     if skipped:
         verdict += f" ({len(skipped)} not measured: {_skip_reasons(skipped)})"
-    err.print(verdict, highlight=False)
-    if old_doc is not None and _report_baseline(old_doc, report.to_dict(), rules, fmt.value):
-        raise SystemExit(max(report.exit_code, 1))
-    if report.exit_code:
-        # SystemExit, not typer.Exit: it keeps its code however the app is invoked (click in
-        # standalone_mode=False returns an Exit's code instead of exiting with it).
-        raise SystemExit(report.exit_code)
+    return verdict
 
 
 def _refuse_invalid(report: Any, junit: Path | None, output: Path | None, fmt: Format) -> None:

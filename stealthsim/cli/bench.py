@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import typer
 
@@ -33,16 +34,39 @@ def _shown_target(target: str, verdict: str) -> str:
     return f"{target} ({verdict})" if verdict else target
 
 
+_OUTPUT = output_option("Write every row and the ratios as JSON to this file.")
+_QUICK = typer.Option(
+    False,
+    "--quick",
+    help="Small budgets, one repeat: about a minute on two cores, more under load.",
+)
+
+
+def _bench_rows(report: Any, quick: bool) -> list[dict[str, Any]]:
+    """One display row per measured case: the figures as shown beside the raw ones."""
+    rows = []
+    for r in report.rows:
+        base = f"{_number(r.baseline)} " if r.baseline is not None else ""
+        base += f"({r.baseline_name})" if r.baseline_name else ""
+        rows.append(
+            {
+                **r.to_dict(),
+                "shown_value": "n/a" if r.value is None else f"{_number(r.value)} {r.unit}",
+                "shown_baseline": base,
+                "shown_ratio": "" if r.ratio is None else f"{r.ratio:,.1f}x",
+                "verdict": r.verdict(quick),
+                "shown_target": _shown_target(r.target, r.verdict(quick)),
+            }
+        )
+    return rows
+
+
 @app.command()
 def bench(
-    output: Path = output_option("Write every row and the ratios as JSON to this file."),
+    output: Path = _OUTPUT,
     fmt: Format = format_option(),
     as_json: bool = json_option(),
-    quick: bool = typer.Option(
-        False,
-        "--quick",
-        help="Small budgets, one repeat: about a minute on two cores, more under load.",
-    ),
+    quick: bool = _QUICK,
 ) -> None:
     """Measure compile, search, training, RRT and rendering speed beside their baselines.
 
@@ -60,20 +84,7 @@ def bench(
     fmt = resolve_format(fmt, as_json)
     with err.status("benchmarking...") as status:
         report = b.run_bench(quick, progress=lambda text: status.update(f"benchmarking: {text}"))
-    rows = []
-    for r in report.rows:
-        base = f"{_number(r.baseline)} " if r.baseline is not None else ""
-        base += f"({r.baseline_name})" if r.baseline_name else ""
-        rows.append(
-            {
-                **r.to_dict(),
-                "shown_value": "n/a" if r.value is None else f"{_number(r.value)} {r.unit}",
-                "shown_baseline": base,
-                "shown_ratio": "" if r.ratio is None else f"{r.ratio:,.1f}x",
-                "verdict": r.verdict(quick),
-                "shown_target": _shown_target(r.target, r.verdict(quick)),
-            }
-        )
+    rows = _bench_rows(report, quick)
     if fmt is Format.csv:
         keys = ("case", "value", "unit", "baseline", "baseline_name", "ratio", "target", "verdict")
         columns = [Column(k, k) for k in keys]
