@@ -99,51 +99,61 @@ def schema(
         out.print(text, end="", markup=False, highlight=False)
 
 
+_GEN_FOLDER = out_dir_option(
+    "Output folder (created when missing). Files of the same names are replaced; "
+    "other files in it are left alone.",
+    required=True,
+)
+_GEN_COUNT = typer.Option(10, "--count", "-n", min=1, max=100_000, help="Levels to write.")
+_GEN_SEED = typer.Option(
+    0, "--seed", min=0, help="Random seed: the same seed (and version) writes the same files."
+)
+_GEN_SIZE = typer.Option(
+    None,
+    "--size",
+    help="Width and height in cells, 12..200 (default: drawn per level, 30..40 x 20..30).",
+    show_default=False,
+)
+_GEN_CAMERAS = typer.Option(
+    None,
+    "--cameras",
+    help="Cameras per level, A:B inclusive or N (default: rooms 1:3, hall 0:1, maze 2:4, "
+    "duct 0:1, gallery 1:2, swept 2:4, office 1:2).",
+    show_default=False,
+)
+_GEN_GUARDS = typer.Option(
+    None,
+    "--guards",
+    help="Guards per level, A:B inclusive or N (default: rooms 2:3, hall 1:3, maze 0:1, "
+    "duct 1:2, gallery 1:3, swept 0:1, office 2:4).",
+    show_default=False,
+)
+_GEN_STYLE = typer.Option(
+    "mix",
+    "--style",
+    help="rooms, hall, maze, or mix (rooms, hall, maze in turn); a motif: duct, gallery, "
+    "swept, office; or broad (all seven in turn).",
+)
+_GEN_MIN_SAFE = typer.Option(
+    0.5,
+    "--min-safe",
+    min=0.0,
+    max=1.0,
+    help="Least share of 10 entry phases from which the exact search must reach the goal "
+    "unseen; drafts below it are drawn again.",
+)
+
+
 @app.command()
 def generate(
-    folder: Path = out_dir_option(
-        "Output folder (created when missing). Files of the same names are replaced; "
-        "other files in it are left alone.",
-        required=True,
-    ),
-    count: int = typer.Option(10, "--count", "-n", min=1, max=100_000, help="Levels to write."),
-    seed: int = typer.Option(
-        0, "--seed", min=0, help="Random seed: the same seed (and version) writes the same files."
-    ),
-    size: tuple[int, int] = typer.Option(
-        None,
-        "--size",
-        help="Width and height in cells, 12..200 (default: drawn per level, 30..40 x 20..30).",
-        show_default=False,
-    ),
-    cameras: str = typer.Option(
-        None,
-        "--cameras",
-        help="Cameras per level, A:B inclusive or N (default: rooms 1:3, hall 0:1, maze 2:4, "
-        "duct 0:1, gallery 1:2, swept 2:4, office 1:2).",
-        show_default=False,
-    ),
-    guards: str = typer.Option(
-        None,
-        "--guards",
-        help="Guards per level, A:B inclusive or N (default: rooms 2:3, hall 1:3, maze 0:1, "
-        "duct 1:2, gallery 1:3, swept 0:1, office 2:4).",
-        show_default=False,
-    ),
-    style: str = typer.Option(
-        "mix",
-        "--style",
-        help="rooms, hall, maze, or mix (rooms, hall, maze in turn); a motif: duct, gallery, "
-        "swept, office; or broad (all seven in turn).",
-    ),
-    min_safe: float = typer.Option(
-        0.5,
-        "--min-safe",
-        min=0.0,
-        max=1.0,
-        help="Least share of 10 entry phases from which the exact search must reach the goal "
-        "unseen; drafts below it are drawn again.",
-    ),
+    folder: Path = _GEN_FOLDER,
+    count: int = _GEN_COUNT,
+    seed: int = _GEN_SEED,
+    size: tuple[int, int] = _GEN_SIZE,
+    cameras: str = _GEN_CAMERAS,
+    guards: str = _GEN_GUARDS,
+    style: str = _GEN_STYLE,
+    min_safe: float = _GEN_MIN_SAFE,
 ) -> None:
     """Write random levels (rooms, halls, mazes) that pass check and are solvable: training sets."""
     import time
