@@ -21,7 +21,24 @@ from stealthsim.errors import StealthsimError
 from stealthsim.methods import RRT_STEPS_NOTE
 from stealthsim.trajectory import Trajectory
 
-__all__ = ["RRT_STEPS_NOTE", "Comparison", "compare", "method_entry"]
+__all__ = [
+    "RRT_STEPS_NOTE",
+    "TABLE_STATS",
+    "Comparison",
+    "compare",
+    "method_entry",
+    "steps_are",
+    "table_rows",
+]
+
+#: The statistics ``compare`` shows in its table, and their headers (compare.json has them all).
+TABLE_STATS = {
+    "steps": "steps",
+    "path_length": "length, cells",
+    "turns": "turns",
+    "waits": "waits",
+    "danger": "danger",
+}
 
 Progress = Callable[[dict[str, Any]], None]
 
@@ -374,3 +391,65 @@ def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[
             entry.draw_paths(fig, world, row)
         files[method] = render.save_figure(fig, out_dir / f"compare-{method}.png").name
     return files
+
+
+def steps_are(entry: Mapping[str, Any]) -> str:
+    """What a method's steps are: its entry says so when they are not the steps walked.
+
+    Parameters
+    ----------
+    entry
+        One method's entry of :attr:`Comparison.methods`.
+
+    Returns
+    -------
+    str
+        ``"steps walked"``, or the first part of the entry's ``steps_are`` (RRT: arrival time).
+    """
+    return entry["steps_are"].split(":")[0] if "steps_are" in entry else "steps walked"
+
+
+def _success_cell(entry: Mapping[str, Any]) -> str:
+    """The success rate; for a method with seeds with its 95 % interval (or "1 seed")."""
+    rate = f"{entry['success_rate'] * 100:.0f}%"
+    summary = entry.get("success")
+    if summary is None:
+        return rate
+    lo, hi = summary["interval"]
+    label = "1 seed" if summary["single_seed"] else f"{summary['seeds']} seeds"
+    return f"{summary['success_rate'] * 100:.0f}% [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
+
+
+def table_rows(methods: Mapping[str, Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """One table row per method of a comparison: runs, success and means over its successes.
+
+    Parameters
+    ----------
+    methods
+        The per-method entries, :attr:`Comparison.methods` (or ``compare.json``'s ``methods``).
+
+    Returns
+    -------
+    list of dict
+        Per method, in order: ``method``, ``runs``, ``success_rate``, ``success`` (the rate as
+        text, with its 95 % interval over seeds when the method has seeds), the means over its
+        successful runs of :data:`TABLE_STATS` (keyed as :func:`stealthsim.metrics.summary_key`
+        names them, ``None`` when it has none), ``steps_are`` (:func:`steps_are`) and
+        ``seconds``.
+    """
+    from stealthsim.metrics import summary_key
+
+    rows = []
+    for method, entry in methods.items():
+        row: dict[str, Any] = {
+            "method": method,
+            "runs": entry["runs"],
+            "success_rate": entry["success_rate"],
+            "success": _success_cell(entry),
+        }
+        for k in TABLE_STATS:
+            row[summary_key(k, "success")] = entry.get(summary_key(k, "success"))
+        row["steps_are"] = steps_are(entry)
+        row["seconds"] = entry.get("seconds", 0.0)
+        rows.append(row)
+    return rows

@@ -12,6 +12,7 @@ from typing import Any
 
 import typer
 
+from stealthsim.api.comparison import TABLE_STATS, steps_are, table_rows
 from stealthsim.cli.app import app, err, out
 from stealthsim.cli.options import (
     Column,
@@ -24,15 +25,6 @@ from stealthsim.cli.options import (
     resolve_format,
 )
 from stealthsim.errors import StealthsimError
-
-#: The statistics ``compare`` shows in its table, and their headers (compare.json has them all).
-TABLE_STATS = {
-    "steps": "steps",
-    "path_length": "length, cells",
-    "turns": "turns",
-    "waits": "waits",
-    "danger": "danger",
-}
 
 # -- solve --------------------------------------------------------------------------------------
 
@@ -98,92 +90,109 @@ SOLVE_COLUMNS = (
 # -- compare ------------------------------------------------------------------------------------
 
 
+_CMP_LEVEL = typer.Argument(..., help="Level file or compiled .npz world.", show_default=False)
+_CMP_OUT_DIR = out_dir_option(
+    "Folder for compare.json, the pictures and each method's runs (a folder per method).",
+    required=True,
+)
+_CMP_RRT = typer.Option(False, "--rrt", help="Include the space-time RRT baseline.")
+_CMP_QCON = typer.Option(True, "--qcon/--no-qcon", help="Include the QCON agent.")
+_CMP_FIRSTTIME = typer.Option(
+    False,
+    "--firsttime",
+    help="Include the first-time player (knows only what it has seen): fair phases and "
+    "unfair moments.",
+)
+_CMP_MODEL = typer.Option(
+    None,
+    "--model",
+    help="A trained QCON model.npz, or a training folder (every seed's model), to replay: "
+    "e.g. DIR/agent of an earlier compare, or the --out of `stealthsim train`.",
+)
+_CMP_TRAIN_LEVELS = typer.Option(
+    None,
+    "--train",
+    help="Train QCON on these levels or folders first (default: no training, the shipped "
+    "first-time model; --seeds, --preset or --epochs alone train on the compared level). The "
+    "trained models are cached by the levels' content and the training options, so the "
+    "same call trains once; they are also copied to DIR/agent, to replay with --model.",
+)
+_CMP_SEEDS = typer.Option(
+    None,
+    "--seeds",
+    min=1,
+    max=1000,
+    help="QCON training seeds S .. S+K-1 when training (default 2).",
+    show_default=False,
+)
+_CMP_PRESET = typer.Option(
+    None,
+    "--preset",
+    help="QCON training preset: player (default) or paper.",
+    show_default=False,
+)
+_CMP_RUNS = typer.Option(10, "--runs", min=1, help="Runs per method (RRT seeds, QCON replays).")
+_CMP_SEED = typer.Option(
+    0, "--seed", min=0, help="RRT runs use seeds S .. S+N-1; QCON trains seeds S .. S+K-1."
+)
+_CMP_ITERATIONS = typer.Option(
+    None,
+    "--iterations",
+    help="RRT samples per run (default: the planner's own, 100,000).",
+    show_default=False,
+)
+_CMP_GOAL_BIAS = typer.Option(
+    None,
+    "--goal-bias",
+    help="RRT goal-sample probability (default: the planner's own, 0.05).",
+    show_default=False,
+)
+_CMP_MAX_SPEED = typer.Option(
+    None,
+    "--max-speed",
+    help="RRT maximum speed, cells per step (default: the planner's own, 1).",
+    show_default=False,
+)
+_CMP_EXTEND = typer.Option(
+    None, "--extend", help="RRT: extend at most this many steps instead of connecting."
+)
+_CMP_EPOCHS = typer.Option(None, "--epochs", help="QCON training epochs (when training).")
+_CMP_PLOT = typer.Option(
+    True, "--plot/--no-plot", help="Write compare.png and one compare-METHOD.png per method."
+)
+_CMP_NO_CACHE = typer.Option(
+    False, "--no-cache", help="Train QCON again even when a cached model fits; store nothing."
+)
+_CMP_CACHE_DIR = typer.Option(
+    Path(".stealthsim-cache"),
+    "--cache-dir",
+    envvar="STEALTHSIM_CACHE_DIR",
+    file_okay=False,
+    help="The cache batch uses; trained models go to its models/ folder.",
+)
+
+
 @app.command()
 def compare(
-    level: Path = typer.Argument(
-        ..., help="Level file or compiled .npz world.", show_default=False
-    ),
-    out_dir: Path = out_dir_option(
-        "Folder for compare.json, the pictures and each method's runs (a folder per method).",
-        required=True,
-    ),
-    rrt: bool = typer.Option(False, "--rrt", help="Include the space-time RRT baseline."),
-    qcon: bool = typer.Option(True, "--qcon/--no-qcon", help="Include the QCON agent."),
-    firsttime: bool = typer.Option(
-        False,
-        "--firsttime",
-        help="Include the first-time player (knows only what it has seen): fair phases and "
-        "unfair moments.",
-    ),
-    model: Path = typer.Option(
-        None,
-        "--model",
-        help="A trained QCON model.npz, or a training folder (every seed's model), to replay: "
-        "e.g. DIR/agent of an earlier compare, or the --out of `stealthsim train`.",
-    ),
-    train_levels: list[Path] = typer.Option(
-        None,
-        "--train",
-        help="Train QCON on these levels or folders first (default: no training, the shipped "
-        "first-time model; --seeds, --preset or --epochs alone train on the compared level). The "
-        "trained models are cached by the levels' content and the training options, so the "
-        "same call trains once; they are also copied to DIR/agent, to replay with --model.",
-    ),
-    seeds: int = typer.Option(
-        None,
-        "--seeds",
-        min=1,
-        max=1000,
-        help="QCON training seeds S .. S+K-1 when training (default 2).",
-        show_default=False,
-    ),
-    preset: str = typer.Option(
-        None,
-        "--preset",
-        help="QCON training preset: player (default) or paper.",
-        show_default=False,
-    ),
-    runs: int = typer.Option(
-        10, "--runs", min=1, help="Runs per method (RRT seeds, QCON replays)."
-    ),
-    seed: int = typer.Option(
-        0, "--seed", min=0, help="RRT runs use seeds S .. S+N-1; QCON trains seeds S .. S+K-1."
-    ),
-    iterations: int = typer.Option(
-        None,
-        "--iterations",
-        help="RRT samples per run (default: the planner's own, 100,000).",
-        show_default=False,
-    ),
-    goal_bias: float = typer.Option(
-        None,
-        "--goal-bias",
-        help="RRT goal-sample probability (default: the planner's own, 0.05).",
-        show_default=False,
-    ),
-    max_speed: float = typer.Option(
-        None,
-        "--max-speed",
-        help="RRT maximum speed, cells per step (default: the planner's own, 1).",
-        show_default=False,
-    ),
-    extend: float = typer.Option(
-        None, "--extend", help="RRT: extend at most this many steps instead of connecting."
-    ),
-    epochs: int = typer.Option(None, "--epochs", help="QCON training epochs (when training)."),
-    plot: bool = typer.Option(
-        True, "--plot/--no-plot", help="Write compare.png and one compare-METHOD.png per method."
-    ),
-    no_cache: bool = typer.Option(
-        False, "--no-cache", help="Train QCON again even when a cached model fits; store nothing."
-    ),
-    cache_dir: Path = typer.Option(
-        Path(".stealthsim-cache"),
-        "--cache-dir",
-        envvar="STEALTHSIM_CACHE_DIR",
-        file_okay=False,
-        help="The cache batch uses; trained models go to its models/ folder.",
-    ),
+    level: Path = _CMP_LEVEL,
+    out_dir: Path = _CMP_OUT_DIR,
+    rrt: bool = _CMP_RRT,
+    qcon: bool = _CMP_QCON,
+    firsttime: bool = _CMP_FIRSTTIME,
+    model: Path = _CMP_MODEL,
+    train_levels: list[Path] = _CMP_TRAIN_LEVELS,
+    seeds: int = _CMP_SEEDS,
+    preset: str = _CMP_PRESET,
+    runs: int = _CMP_RUNS,
+    seed: int = _CMP_SEED,
+    iterations: int = _CMP_ITERATIONS,
+    goal_bias: float = _CMP_GOAL_BIAS,
+    max_speed: float = _CMP_MAX_SPEED,
+    extend: float = _CMP_EXTEND,
+    epochs: int = _CMP_EPOCHS,
+    plot: bool = _CMP_PLOT,
+    no_cache: bool = _CMP_NO_CACHE,
+    cache_dir: Path = _CMP_CACHE_DIR,
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
@@ -193,16 +202,12 @@ def compare(
     fmt = resolve_format(fmt, as_json)
     if not (rrt or qcon or firsttime):
         raise StealthsimError("nothing to compare with: pass --rrt or --firsttime, or keep --qcon")
+    picked = [("rrt", rrt), ("qcon", qcon), ("firsttime", firsttime)]
     chosen = {"iterations": iterations, "goal_bias": goal_bias, "max_speed": max_speed}
     with _Status() as status:
         result = run_compare(
             level,
-            [
-                "optimal",
-                *(["rrt"] if rrt else []),
-                *(["qcon"] if qcon else []),
-                *(["firsttime"] if firsttime else []),
-            ],
+            ["optimal", *(m for m, on in picked if on)],
             runs=runs,
             seed=seed,
             model=model,
@@ -297,22 +302,7 @@ def _print_compare_table(
     title = f"{name}: " + (
         f"solvable in {search['optimal_steps']} steps" if search["solvable"] else "not solvable"
     )
-    rows = []
-    for method, entry in methods.items():
-        row: dict[str, Any] = {
-            "method": method,
-            "runs": entry["runs"],
-            "success_rate": entry["success_rate"],
-            "success": _success_cell(entry),
-        }
-        for k in TABLE_STATS:
-            row[summary_key(k, "success")] = entry.get(summary_key(k, "success"))
-        # a method whose steps are not the steps walked says so in its entry (RRT: arrival time)
-        row["steps_are"] = (
-            entry["steps_are"].split(":")[0] if "steps_are" in entry else "steps walked"
-        )
-        row["seconds"] = entry.get("seconds", 0.0)
-        rows.append(row)
+    rows = table_rows(methods)
     columns = [
         Column("method", "method", justify="left"),
         Column("runs", "runs"),
@@ -333,7 +323,7 @@ def _print_compare_table(
     caption = "means over each method's successful runs"
     for method, entry in methods.items():
         if "steps_are" in entry:
-            caption += f"; {method}'s steps are its {_steps_are(entry)} (compare.json: steps_are)"
+            caption += f"; {method}'s steps are its {steps_are(entry)} (compare.json: steps_are)"
     if fmt is Format.csv:  # the success rate as a number, beside the text with its interval
         columns.insert(3, Column("success_rate", "success_rate"))
     emit(rows, columns, fmt, document=report, title=title, caption=caption)
@@ -352,19 +342,3 @@ def _print_compare_table(
                 markup=False,
                 highlight=False,
             )
-
-
-def _steps_are(entry: dict[str, Any]) -> str:
-    """What a method's steps are: its entry says so when they are not the steps walked (RRT)."""
-    return entry["steps_are"].split(":")[0] if "steps_are" in entry else "steps walked"
-
-
-def _success_cell(entry: dict[str, Any]) -> str:
-    """The success rate; for QCON with its 95 % interval over seeds (or "1 seed")."""
-    rate = f"{entry['success_rate'] * 100:.0f}%"
-    summary = entry.get("success")
-    if summary is None:
-        return rate
-    lo, hi = summary["interval"]
-    label = "1 seed" if summary["single_seed"] else f"{summary['seeds']} seeds"
-    return f"{summary['success_rate'] * 100:.0f}% [{lo * 100:.0f}–{hi * 100:.0f}%] {label}"
