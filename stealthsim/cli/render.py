@@ -77,55 +77,59 @@ class _Progress:
             self._bar.stop()
 
 
+_RENDER_LEVEL = typer.Argument(
+    ..., help="Level file (.yaml) or compiled world (.npz).", show_default=False
+)
+_RENDER_OUTPUT = output_option("Picture to write (default NAME.png; none with only --animate).")
+_RENDER_T = typer.Option(
+    None,
+    "--t",
+    help="Show the seen cells and enemies at this step "
+    "(default: how often each cell is seen over the horizon).",
+)
+_RENDER_TRAJECTORY = typer.Option(
+    None,
+    "--trajectory",
+    help="Trajectory file to overlay: a trajectory JSON, trajectories.json or compare.json "
+    "(repeatable).",
+)
+_RENDER_HEATMAP = typer.Option(
+    None,
+    "--heatmap",
+    help="Trajectory JSON of many runs: draw where they went "
+    "and where they were caught, one panel per method (repeatable).",
+)
+_RENDER_ANIMATE = typer.Option(
+    None,
+    "--animate",
+    help="Also write an animation (.gif, or .mp4 with ffmpeg) of the level and the trajectories.",
+)
+_RENDER_FMT = typer.Option(
+    None, "--format", help="png, svg or pdf (default: from the file name, else png)."
+)
+_RENDER_DPI = typer.Option(150, "--dpi", help="Resolution of the picture (20..1200).")
+_RENDER_FPS = typer.Option(10.0, "--fps", help="Animation frames per second.")
+
+
 @app.command()
 def render(
-    level: Path = typer.Argument(
-        ..., help="Level file (.yaml) or compiled world (.npz).", show_default=False
-    ),
-    output: Path = output_option("Picture to write (default NAME.png; none with only --animate)."),
-    t: int = typer.Option(
-        None,
-        "--t",
-        help="Show the seen cells and enemies at this step "
-        "(default: how often each cell is seen over the horizon).",
-    ),
-    trajectory: list[Path] = typer.Option(
-        None,
-        "--trajectory",
-        help="Trajectory file to overlay: a trajectory JSON, trajectories.json or compare.json "
-        "(repeatable).",
-    ),
-    heatmap: list[Path] = typer.Option(
-        None,
-        "--heatmap",
-        help="Trajectory JSON of many runs: draw where they went "
-        "and where they were caught, one panel per method (repeatable).",
-    ),
-    animate: Path = typer.Option(
-        None,
-        "--animate",
-        help="Also write an animation (.gif, or "
-        ".mp4 with ffmpeg) of the level and the trajectories.",
-    ),
-    fmt: str = typer.Option(
-        None, "--format", help="png, svg or pdf (default: from the file name, else png)."
-    ),
-    dpi: int = typer.Option(150, "--dpi", help="Resolution of the picture (20..1200)."),
-    fps: float = typer.Option(10.0, "--fps", help="Animation frames per second."),
+    level: Path = _RENDER_LEVEL,
+    output: Path = _RENDER_OUTPUT,
+    t: int = _RENDER_T,
+    trajectory: list[Path] = _RENDER_TRAJECTORY,
+    heatmap: list[Path] = _RENDER_HEATMAP,
+    animate: Path = _RENDER_ANIMATE,
+    fmt: str = _RENDER_FMT,
+    dpi: int = _RENDER_DPI,
+    fps: float = _RENDER_FPS,
 ) -> None:
     """Draw a level (walls, seen cells, cameras, guard routes, start, goal) with paths on top."""
     from stealthsim import render as r
+    from stealthsim.api.pictures import check_picture_options, picture_target
     from stealthsim.io import refuse_inputs_as_outputs
 
     # checked here rather than by click, so a bad value is a one-line user error (exit 2)
-    if fmt is not None:
-        fmt = fmt.lower().lstrip(".")
-        if fmt not in r.FORMATS:
-            raise StealthsimError(f"--format must be png, svg or pdf, not {fmt!r}")
-    if t is not None and t < 0:
-        raise StealthsimError(f"--t must be a step >= 0, got {t}")
-    if not 20 <= dpi <= 1200:
-        raise StealthsimError(f"--dpi must be within 20..1200, got {dpi}")
+    fmt = check_picture_options(fmt, t, dpi)
     refuse_inputs_as_outputs(
         [("-o", output), ("--animate", animate)], [level, *(trajectory or []), *(heatmap or [])]
     )
@@ -137,17 +141,8 @@ def render(
             f"[yellow]note[/]: t = {t} is beyond the horizon ({world.horizon}); the "
             "enemies' cycle repeats"
         )
-    target = output
-    if target is None and animate is None:
-        target = Path(f"{world.name}.{fmt or 'png'}")
+    target = picture_target(output, animate, world.name, fmt)
     if target is not None:
-        suffix = target.suffix.lstrip(".").lower()
-        if fmt and suffix and suffix != fmt:
-            raise StealthsimError(f"{target}: the name says .{suffix} but --format is {fmt}")
-        if not suffix:
-            target = target.with_suffix(f".{fmt or 'png'}")
-        elif suffix not in r.FORMATS:
-            raise StealthsimError(f"{target}: pictures are .png, .svg or .pdf")
         if runs:
             fig = r.render_heatmap(world, runs, overlay=paths, dpi=dpi)
         else:
