@@ -9,7 +9,8 @@ import threading
 import time
 from pathlib import Path
 
-from stealthsim.cli.watch import BuildResult, rebuild, watch_level
+from stealthsim.api.watching import BuildResult, rebuild
+from stealthsim.cli.watch import watch_level
 
 GOOD = """\
 version: 1
