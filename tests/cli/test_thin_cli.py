@@ -1,10 +1,10 @@
 """The command line stays thin: parse, one library call, print (issue 19).
 
-Read with ``ast`` (nothing is imported): no function of ``stealthsim/cli/`` has a body over
-:data:`MAX_BODY` lines, and no cli module compares a method's name (it asks
-:mod:`stealthsim.methods` instead). A function's body is counted from its first statement after
-the docstring to its last line: a command's typer signature is its option list (parsing), not
-work, and a long one is no reason to move logic out.
+Read with ``ast`` (nothing is imported): no function of ``stealthsim/cli/`` is over
+:data:`MAX_LINES` lines, and no cli module compares a method's name (it asks
+:mod:`stealthsim.methods` instead). A function is counted whole, from its ``def`` line to its last
+line, as a reviewer counts it: the signature with its typer options and the docstring too (the
+options live in module constants, so a long option list is no excuse).
 """
 
 from __future__ import annotations
@@ -18,22 +18,20 @@ from conftest import REPO
 from stealthsim.methods import NAMES
 
 CLI = REPO / "stealthsim" / "cli"
-MAX_BODY = 60
+MAX_LINES = 60
 
 
-def _body_lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
-    body = node.body[1:] if ast.get_docstring(node) is not None else node.body
-    if not body:
-        return 0
-    return body[-1].end_lineno - body[0].lineno + 1  # type: ignore[operator]
+def _lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
+    """The whole function: signature, docstring and body (its decorators aside)."""
+    return node.end_lineno - node.lineno + 1  # type: ignore[operator]
 
 
-def _long_functions(source: str, limit: int = MAX_BODY) -> list[tuple[str, int]]:
+def _long_functions(source: str, limit: int = MAX_LINES) -> list[tuple[str, int]]:
     tree = ast.parse(source)
     return [
-        (node.name, _body_lines(node))
+        (node.name, _lines(node))
         for node in ast.walk(tree)
-        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and _body_lines(node) > limit
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and _lines(node) > limit
     ]
 
 
@@ -64,9 +62,13 @@ def test_no_cli_module_compares_method_names(path: Path) -> None:
 
 
 def test_the_checks_can_fail() -> None:
-    body = "\n".join(f"    x{i} = {i}" for i in range(61))
-    assert _long_functions(f'def f():\n    """Doc."""\n{body}\n') == [("f", 61)]
-    assert _long_functions(f"def f():\n{body[: body.rindex(chr(10))]}\n") == []
+    body = "\n".join(f"    x{i} = {i}" for i in range(57))
+    assert _long_functions(f'def f():\n    """Doc."""\n{body}\n') == []  # 59 lines
+    long_signature = "def f(\n" + "".join(f"    a{i}: int = 0,\n" for i in range(3)) + "):\n"
+    assert _long_functions(f'{long_signature}    """Doc."""\n{body}\n') == [("f", 63)]
+    assert _long_functions(f'def f():\n    """Doc."""\n{body}\n    y = 1\n    z = 2\n') == [
+        ("f", 61)
+    ]
     assert _name_comparisons('if method == "rrt":\n    pass\n') == [1]
     assert _name_comparisons('if "qcon" in methods:\n    pass\n') == [1]
     assert _name_comparisons('solve("optimal", world)\n') == []
