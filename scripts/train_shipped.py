@@ -5,7 +5,9 @@
 trains the ``player`` preset, one model per seed, on ``--levels`` generated levels of
 ``stealthsim generate --seed GEN_SEED --style broad`` (every style and motif) plus
 the six hand-written training levels, and writes ``OUT/firsttime-<seed>.npz`` with their
-sha256. The same arguments give the same bytes on any x86-64 machine. The validation set
+sha256. ``--level-replay`` draws each epoch's levels by prioritised level replay
+(:mod:`stealthsim.agent.level_replay`) instead of playing every level once. The same
+arguments give the same bytes on any x86-64 machine. The validation set
 (``stealthsim generate --seed 500``) and the generated held-out set (``--seed 1000``) are
 never trained on: those generator seeds are refused.
 
@@ -67,6 +69,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--hand-weight", type=int, default=1, help="play each of levels/train K times per epoch"
     )
+    ap.add_argument(
+        "--level-replay",
+        action="store_true",
+        help="prioritised level replay (TrainConfig.level_replay; tune with --set level_*=V)",
+    )
     ap.add_argument("--set", action="append", default=[], help="TrainConfig FIELD=VALUE")
     args = ap.parse_args(argv)
     if args.gen_seed in (500, 1000):
@@ -80,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
         worlds += list(pool.map(_generated, jobs))
     print(f"{len(worlds)} training levels in {time.perf_counter() - t0:.0f} s", flush=True)
 
-    overrides = {}
+    overrides: dict[str, object] = {"level_replay": True} if args.level_replay else {}
     for spec in args.set:
         key, _, text = spec.partition("=")
         try:

@@ -95,6 +95,16 @@ class TrainConfig:
     """Add patience: steps since the agent last got closer to the goal, 4 bins up to P (0: off)."""
     soon_position: bool = False
     """Each enemy slot also shows where its enemy will be ``ahead`` steps later (how it closes)."""
+    level_replay: bool = False
+    """Prioritised level replay: each epoch draws its levels by how the agent fails them."""
+    level_episodes: int = 0
+    """With level replay: episodes per epoch (0: as many as there are training levels)."""
+    level_beta: float = 0.3
+    """With level replay: rank temperature, ``P_score ~ (1 / rank) ** (1 / beta)``."""
+    level_rho: float = 0.3
+    """With level replay: share of staleness in each draw, ``(1 - rho) P_score + rho P_stale``."""
+    level_score_every: int = 50
+    """With level replay: epochs between greedy re-scorings of every level."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""
@@ -134,6 +144,11 @@ class TrainConfig:
         need(0 <= self.anticipate <= 100, "anticipate must be in 0..100 steps")
         need(0 <= self.memory <= 100_000, "memory must be in 0..100000 steps")
         need(0 <= self.patience <= 100_000, "patience must be in 0..100000 steps")
+        need(isinstance(self.level_replay, bool), "level replay must be true or false")
+        need(0 <= self.level_episodes <= 1_000_000, "level episodes must be in 0..1000000")
+        need(0 < self.level_beta <= 100, "level beta must be in (0, 100]")
+        need(0 <= self.level_rho <= 1, "level rho must be in [0, 1]")
+        need(1 <= self.level_score_every <= 1_000_000, "level score every must be >= 1")
 
     def spec(self) -> np.ndarray:
         """The sensor ``spec`` the kernels take (:func:`stealthsim.agent.sensors.make_spec`)."""

@@ -197,7 +197,15 @@ def padded_hidden(hidden: int) -> int:
 
 #: Fields added after the golden hashes were pinned: left out of ``meta`` while at their
 #: default (off), so models that do not use them keep their bytes; loading fills the default.
-_OMIT_AT_DEFAULT = {"patience": 0, "soon_position": False}
+_OMIT_AT_DEFAULT = {
+    "patience": 0,
+    "soon_position": False,
+    "level_replay": False,
+    "level_episodes": 0,
+    "level_beta": 0.3,
+    "level_rho": 0.3,
+    "level_score_every": 50,
+}
 
 
 def _stored_config(config: Any) -> dict[str, Any]:

@@ -11,7 +11,7 @@ progress callback (:class:`EpochReport`) and a resumable checkpoint (:class:`Tra
 from __future__ import annotations
 
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -35,6 +35,7 @@ from stealthsim.agent.epoch import (  # noqa: F401  (the kernel's names, importa
     replay_lesson,
     run_epoch,
 )
+from stealthsim.agent.level_replay import LevelSampler
 from stealthsim.agent.qcon import QconModel, read_npz, write_npz
 from stealthsim.agent.sensors import window_offsets
 from stealthsim.errors import StealthsimError
@@ -68,6 +69,8 @@ class TrainState:
     epoch: int
     rng_state: dict[str, Any]
     history: list[dict[str, Any]] = field(default_factory=list)
+    level_replay: dict[str, Any] | None = None
+    """The level sampler's state (:meth:`LevelSampler.state`) when level replay is on."""
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the checkpoint atomically (a model file plus the training state)."""
@@ -75,6 +78,8 @@ class TrainState:
 
         arrays = self.model.arrays()
         state = {"epoch": self.epoch, "rng": self.rng_state, "history": self.history}
+        if self.level_replay is not None:
+            state["level_replay"] = self.level_replay
         arrays["train_state"] = np.array(json.dumps(state, sort_keys=True))
         write_npz(path, arrays)
 
@@ -89,7 +94,14 @@ class TrainState:
             raise StealthsimError(f"{path}: a model, not a training checkpoint (nothing to resume)")
         try:
             state = json.loads(str(arrays["train_state"]))
-            return cls(model, int(state["epoch"]), dict(state["rng"]), list(state["history"]))
+            replay = state.get("level_replay")
+            return cls(
+                model,
+                int(state["epoch"]),
+                dict(state["rng"]),
+                list(state["history"]),
+                None if replay is None else dict(replay),
+            )
         except (ValueError, KeyError, TypeError, RecursionError) as exc:
             raise StealthsimError(f"{path}: damaged training checkpoint ({exc})") from exc
 
@@ -116,6 +128,7 @@ def train(
     resume: TrainState | None = None,
     curriculum: Any = None,
     initial: QconModel | None = None,
+    safe_phases: Sequence[Sequence[int]] | None = None,
 ) -> QconModel:
     """Train QCON networks on ``worlds`` (cycled through) and return the model.
 
@@ -139,6 +152,10 @@ def train(
     initial
         Networks to start from instead of fresh ones (their inputs and hidden units must be
         ``config``'s); ignored with ``resume``.
+    safe_phases
+        With ``config.level_replay``: per level, the entry phases the exact search gets through
+        (:func:`~stealthsim.agent.level_replay.safe_entry_phases`), when the caller has them;
+        None: the search runs here.
 
     Returns
     -------
@@ -182,6 +199,13 @@ def train(
         model = QconModel.initial(config, rng)
         history = []
         first = 0
+    # prioritised level replay draws each epoch's levels from a stream of its own
+    sampler = None
+    if config.level_replay:
+        sampler = LevelSampler.for_worlds(worlds, config, safe_phases)
+        if resume is not None and resume.level_replay is not None:
+            sampler.restore(resume.level_replay)
+    sensors = None
     # the curriculum draws its start states from a stream of its own
     path_rng = seeding.rng(config.seed, 1) if curriculum is not None else None
     w_in, b_hid, w_out, b_out, mask = model.packed()
@@ -201,14 +225,24 @@ def train(
         rng.bit_generator.state,
         len(history),
         [a.copy() for a in (w_in, b_hid, w_out, b_out)],
+        None if sampler is None else sampler.state(),
     )
 
     def snapshot(
-        epoch: int, rng_state: dict[str, Any], n_rows: int, weights: list[np.ndarray]
+        epoch: int,
+        rng_state: dict[str, Any],
+        n_rows: int,
+        weights: list[np.ndarray],
+        replay_state: dict[str, Any] | None,
     ) -> TrainState:
         model.unpack(*weights)
         model.info = _info(packed, epoch, config)
-        return TrainState(model, epoch, rng_state, list(history[:n_rows]))
+        if replay_state is not None:  # how often each level was played, and its last score
+            model.info["level_replay"] = {
+                "scores": [round(v, 4) for v in replay_state["scores"]],
+                "plays": replay_state["plays"],
+            }
+        return TrainState(model, epoch, rng_state, list(history[:n_rows]), replay_state)
 
     try:
         for epoch in range(first, config.epochs):
@@ -221,14 +255,18 @@ def train(
                 on_path = curriculum.start(epoch, config.epochs, path_rng)
                 if on_path is not None:  # this epoch starts on the optimal path
                     args = args._replace(start=np.array([on_path[1:4]], dtype=np.int64))
-            for level in epoch_rounds(config.agents, len(worlds)):
+            if sampler is None:
+                schedule = epoch_rounds(config.agents, len(worlds))
+            else:
+                schedule = sampler.rounds(config.agents)
+            for level in schedule:
                 if on_path is not None:
-                    phase = np.full(config.agents, on_path[0], dtype=np.int64)
+                    phase = np.full(len(level), on_path[0], dtype=np.int64)
                 elif config.start_phase == "random":
                     phase = rng.integers(0, packed.period[level])
                 else:
-                    phase = np.zeros(config.agents, dtype=np.int64)
-                seeds = rng.integers(0, 2**63, size=config.agents, dtype=np.int64)
+                    phase = np.zeros(len(level), dtype=np.int64)
+                seeds = rng.integers(0, 2**63, size=len(level), dtype=np.int64)
                 parts.append(
                     run_epoch(
                         EpochState(
@@ -269,11 +307,14 @@ def train(
                     row["start"] = "real" if on_path is None else "path"
             history += rows
             recent = (recent + [float(np.mean([row["reached"] for row in rows]))])[-20:]
+            if sampler is not None and (epoch + 1) % sampler.score_every == 0:
+                sensors = sampler.rescore((w_in, b_hid, w_out, b_out), config, worlds, sensors)
             committed = (
                 epoch + 1,
                 rng.bit_generator.state,
                 len(history),
                 [a.copy() for a in (w_in, b_hid, w_out, b_out)],
+                None if sampler is None else sampler.state(),
             )
             if checkpoint is not None and (epoch + 1) % checkpoint_every == 0:
                 snapshot(*committed).save(checkpoint)
