@@ -9,7 +9,12 @@ import pytest
 from conftest import grid_world
 
 from stealthsim.agent import QconModel, TrainConfig, TrainState, train
-from stealthsim.agent.level_replay import LevelSampler, rank_weights, safe_entry_phases
+from stealthsim.agent.level_replay import (
+    LevelSampler,
+    level_score,
+    rank_weights,
+    safe_entry_phases,
+)
 from stealthsim.agent.qcon import read_npz
 from stealthsim.errors import StealthsimError
 
@@ -150,3 +155,22 @@ def test_resume_continues_the_schedule_exactly(tmp_path):
     resumed.save(tmp_path / "resumed.npz")
     assert (tmp_path / "resumed.npz").read_bytes() == (tmp_path / "full.npz").read_bytes()
     assert resumed.history == full.history
+
+
+def test_fixed_levels_play_every_epoch_and_learnability_skips_the_solved():
+    worlds = [easy(), hard(), easy(), seen()]
+    worlds[2].meta["name"] = "easy-2"
+    model = train(worlds, replay_config(epochs=60, level_fixed=1, level_episodes=3))
+    plays = model.info["level_replay"]["plays"]
+    assert plays[0] == 0 and sum(plays) == 60 * 3  # the fixed level is never drawn ...
+    assert sum(r["level"] == "easy" for r in model.history) == 60  # ... but played every epoch
+    sampler = LevelSampler.for_worlds(
+        worlds, replay_config(level_score="learnability"), safe_phases=[[0], [0], [0], []]
+    )
+    # learnability ranks the half-solved above both the solved and the never-solved
+    assert level_score(0.5, "learnability") > level_score(1.0, "learnability") == 0.0
+    assert level_score(0.0, "learnability") == 0.0 and level_score(0.0) == 1.0
+    sampler.scores[:] = [0.0, level_score(0.5, "learnability"), 0.0, 0.0]
+    assert sampler.probabilities()[1] > 0.5
+    with pytest.raises(StealthsimError, match="leave none"):
+        LevelSampler.for_worlds(worlds, replay_config(level_fixed=4), safe_phases=[[0]] * 4)

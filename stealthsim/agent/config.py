@@ -23,6 +23,7 @@ from stealthsim.errors import StealthsimError
 START_PHASES = ("zero", "random")
 TARGET_MAPS = ("scale", "clip")
 REWARDS = ("paper", "shaped")
+LEVEL_SCORES = ("failure", "learnability")
 
 
 @dataclass
@@ -105,6 +106,10 @@ class TrainConfig:
     """With level replay: share of staleness in each draw, ``(1 - rho) P_score + rho P_stale``."""
     level_score_every: int = 50
     """With level replay: epochs between greedy re-scorings of every level."""
+    level_score: str = "failure"
+    """With level replay: "failure" (1 - greedy success) or "learnability" (p (1 - p))."""
+    level_fixed: int = 0
+    """With level replay: the first N training levels are played every epoch, never drawn."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""
@@ -149,6 +154,8 @@ class TrainConfig:
         need(0 < self.level_beta <= 100, "level beta must be in (0, 100]")
         need(0 <= self.level_rho <= 1, "level rho must be in [0, 1]")
         need(1 <= self.level_score_every <= 1_000_000, "level score every must be >= 1")
+        need(self.level_score in LEVEL_SCORES, f"level score must be one of {LEVEL_SCORES}")
+        need(0 <= self.level_fixed <= 1_000_000, "level fixed must be >= 0")
 
     def spec(self) -> np.ndarray:
         """The sensor ``spec`` the kernels take (:func:`stealthsim.agent.sensors.make_spec`)."""

@@ -1,17 +1,21 @@
 """Prioritised level replay (Jiang, Grefenstette & Rocktäschel 2021): train on what still fails.
 
 Without it an epoch plays every training level once, in order (:func:`~stealthsim.agent.train.
-epoch_rounds`). With ``TrainConfig.level_replay`` an epoch plays ``level_episodes`` episodes
-(default: as many as there are levels) on levels drawn by a :class:`LevelSampler`; the epoch
-kernel is unchanged, it plays the schedule it is given.
+epoch_rounds`). With ``TrainConfig.level_replay`` an epoch plays the ``level_fixed`` first
+levels, then ``level_episodes`` episodes (default: one per other level) on levels drawn by a
+:class:`LevelSampler`; the epoch kernel is unchanged, it plays the schedule it is given.
 
 * **Solvable levels only.** The exact search (:func:`~stealthsim.planners.search.entry_safety`)
   judges each level at :data:`SCORE_PHASES` entry phases once, before training. A level with no
   safe phase is never drawn: nobody can get through it, so failing it says nothing of the agent.
-* **Score** ``S_i``: the share of a level's safe entry phases at which the greedy policy (the
-  replay of ``simulate``) fails, re-measured every ``level_score_every`` epochs with the current
-  weights. Before the first scoring every level counts as failed (``S = 1``), as an untrained
-  agent's would.
+* **Score** ``S_i``, from ``p``, the share of a level's safe entry phases at which the greedy
+  policy (the replay of ``simulate``) gets through, re-measured every ``level_score_every``
+  epochs with the current weights: ``"failure"``, ``S = 1 - p`` (what the agent still fails);
+  or ``"learnability"``, ``S = p (1 - p)`` (what it gets through sometimes: neither solved nor
+  out of reach; Tzannetos et al. 2023, Rutherford et al. 2024). Before the first scoring every
+  level scores 1, above any measured score, so it is tried early.
+* **Fixed levels.** The first ``level_fixed`` levels are played every epoch, in order, as
+  without level replay; the draws come from the others.
 * **Draw** each episode's level from ``P = (1 - rho) P_score + rho P_stale``:
   ``P_score ~ (1 / rank(S_i)) ** (1 / beta)`` (rank 1 the highest score; equal scores share the
   better rank, so levels failed alike are drawn alike), and ``P_stale ~ c - C_i``, episodes since
@@ -53,6 +57,11 @@ def safe_entry_phases(world: World, runs: int = SCORE_PHASES) -> np.ndarray:
     return phases[np.asarray(entry_safety(world, phases), dtype=bool)].astype(np.int64)
 
 
+def level_score(success: float, kind: str = "failure") -> float:
+    """A level's score from its greedy success share ``p``: ``1 - p``, or ``p (1 - p)``."""
+    return success * (1.0 - success) if kind == "learnability" else 1.0 - success
+
+
 def rank_weights(scores: np.ndarray, beta: float) -> np.ndarray:
     """``(1 / rank) ** (1 / beta)``, normalised; rank 1 is the highest score, ties share a rank."""
     scores = np.asarray(scores, dtype=np.float64)
@@ -81,6 +90,10 @@ class LevelSampler:
     """Episodes per epoch."""
     score_every: int
     """Epochs between greedy re-scorings."""
+    score: str
+    """How a greedy success share ``p`` becomes a score: "failure" or "learnability"."""
+    fixed: int
+    """The first ``fixed`` levels are played every epoch and never drawn."""
     rng: np.random.Generator
     """The sampler's own random stream."""
     scores: np.ndarray
@@ -119,18 +132,25 @@ class LevelSampler:
                     f"{len(worlds)} levels"
                 )
             safe = [np.asarray(p, dtype=np.int64).reshape(-1) for p in safe_phases]
-        if not any(len(p) for p in safe):
+        n = len(worlds)
+        fixed = int(config.level_fixed)
+        if fixed >= n:
+            raise StealthsimError(
+                f"level replay: {fixed} fixed levels leave none of the {n} levels to draw"
+            )
+        if not any(len(p) for p in safe[fixed:]):
             raise StealthsimError(
                 "level replay: no training level has an entry phase the exact search gets "
                 "through, so none can be prioritised"
             )
-        n = len(worlds)
         return cls(
             safe_phases=safe,
             beta=float(config.level_beta),
             rho=float(config.level_rho),
-            episodes=int(config.level_episodes) or n,
+            episodes=int(config.level_episodes) or n - fixed,
             score_every=int(config.level_score_every),
+            score=str(config.level_score),
+            fixed=fixed,
             rng=seeding.rng(config.seed, LEVEL_REPLAY_STREAM),
             # unknown counts as failed; an unsolvable level scores 0 and is never drawn
             scores=np.array([1.0 if len(p) else 0.0 for p in safe], dtype=np.float64),
@@ -140,12 +160,19 @@ class LevelSampler:
 
     @property
     def solvable(self) -> np.ndarray:
-        """Levels (bool [L]) with at least one safe entry phase (the only ones ever drawn)."""
+        """Levels (bool [L]) with at least one safe entry phase."""
         return np.array([len(p) > 0 for p in self.safe_phases], dtype=bool)
+
+    @property
+    def drawable(self) -> np.ndarray:
+        """Levels (bool [L]) that may be drawn: solvable and not fixed."""
+        ok = self.solvable
+        ok[: self.fixed] = False
+        return ok
 
     def probabilities(self) -> np.ndarray:
         """float64 [L]: the chance of each level at the next draw (0 for unsolvable ones)."""
-        ok = self.solvable
+        ok = self.drawable
         p = np.zeros(len(self.safe_phases), dtype=np.float64)
         p_score = rank_weights(self.scores[ok], self.beta)
         stale = (self.count - self.last[ok]).astype(np.float64)
@@ -172,7 +199,7 @@ class LevelSampler:
 
     def rounds(self, n_agents: int) -> list[np.ndarray]:
         """Draw the next epoch: ``episodes`` levels in lock-step rounds of at most ``n_agents``."""
-        levels = self.draw(self.episodes)
+        levels = np.concatenate([np.arange(self.fixed, dtype=np.int64), self.draw(self.episodes)])
         return [levels[i : i + n_agents] for i in range(0, len(levels), n_agents)]
 
     def rescore(
@@ -214,7 +241,7 @@ class LevelSampler:
                     int(world.horizon_requested),
                 )
             )
-            self.scores[i] = float(np.mean(outcome != GOAL))
+            self.scores[i] = level_score(float(np.mean(outcome == GOAL)), self.score)
         return sensors
 
     # -- checkpoints ---------------------------------------------------------------------------

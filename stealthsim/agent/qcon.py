@@ -205,6 +205,8 @@ _OMIT_AT_DEFAULT = {
     "level_beta": 0.3,
     "level_rho": 0.3,
     "level_score_every": 50,
+    "level_score": "failure",
+    "level_fixed": 0,
 }
 
 
