@@ -1,0 +1,100 @@
+"""The verdict on an agent's number: every kind, its counts and its sentence."""
+
+from __future__ import annotations
+
+import pytest
+
+from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE, agent_verdict
+
+ALL = [True] * 10
+NONE = [False] * 10
+
+
+def _first(k: int) -> list[bool]:
+    return [i < k for i in range(10)]
+
+
+def test_impossible_when_the_exact_search_never_gets_through():
+    v = agent_verdict(NONE, NONE, [NONE, NONE], [False, False])
+    assert v.kind == "impossible"
+    assert (v.phases, v.exact, v.fair, v.agent, v.seeds) == (10, 0, 0, 0, 2)
+    assert v.sentence.startswith("impossible: the exact search gets through at 0/10 phases")
+    assert "seeds 0 and 1 did not converge" in v.sentence
+
+
+def test_unfair_when_only_foreknowledge_gets_through():
+    v = agent_verdict(ALL, NONE, [_first(3)], [True])
+    assert v.kind == "unfair"
+    assert "a careful first-time player at 0/10" in v.sentence
+    assert "the agent at 3/10" in v.sentence
+    assert "foreknowledge" in v.sentence
+    assert v.agent_fair_share is None
+
+
+def test_agent_limited_when_the_agent_fails_where_a_first_time_player_gets_through():
+    v = agent_verdict(ALL, _first(8), [_first(4)], [True], seeds=[3])
+    assert v.kind == "agent-limited"
+    assert v.sentence == (
+        "agent-limited: the exact search gets through at 10/10 phases, a careful first-time "
+        "player at 8/10, the agent at 4/10, so the agent, not the level, fails here"
+    )
+    assert (v.agent, v.agent_fair) == (4, 4)
+    assert v.per_seed[0].seed == 3
+
+
+def test_a_seed_that_did_not_converge_is_named():
+    v = agent_verdict(ALL, ALL, [ALL, NONE], [True, False], seeds=[0, 1])
+    assert v.kind == "agent-limited"  # 10 of 20 fair runs: below 80 %
+    assert "the agent at 10/10 and 0/10 (seeds 0 and 1)" in v.sentence
+    assert v.sentence.endswith("(seed 1 did not converge)")
+    assert [s.converged for s in v.per_seed] == [True, False]
+
+
+def test_hard_for_players_when_the_first_time_player_and_the_agent_both_struggle():
+    v = agent_verdict(ALL, _first(5), [_first(5)], [True])
+    assert v.kind == "hard-for-players"
+    assert v.sentence.startswith("hard for players too: the exact search gets through at 10/10")
+    assert "a careful first-time player at 5/10, the agent at 5/10" in v.sentence
+    assert v.agent_fair_share == 1.0
+
+
+def test_agrees_when_agent_player_and_exact_search_agree():
+    v = agent_verdict(_first(9), _first(9), [_first(9), _first(8)], [True, True])
+    assert v.kind == "agrees"
+    assert v.sentence.endswith("the number measures the level")  # nothing to say of training
+    assert (v.agent, v.agent_fair) == (17, 17)
+
+
+def test_the_boundaries_are_the_documented_shares():
+    # 8 of 10 fair phases is 80 %: not below, so not agent-limited
+    assert agent_verdict(ALL, ALL, [_first(8)]).kind == "agrees"
+    assert agent_verdict(ALL, ALL, [_first(7)]).kind == "agent-limited"
+    # the first-time player at 8 of 10 exact phases is not "well below" the exact search
+    assert agent_verdict(ALL, _first(8), [_first(8)]).kind == "agrees"
+    assert agent_verdict(ALL, _first(7), [_first(7)]).kind == "hard-for-players"
+
+
+def test_a_model_not_trained_on_the_level_says_so_rather_than_a_convergence():
+    v = agent_verdict(ALL, ALL, [NONE, NONE], trained_here=[False, False])
+    assert v.sentence.endswith(f"({NOT_TRAINED_HERE})")
+    assert [s.converged for s in v.per_seed] == [None, None]
+    unknown = agent_verdict(ALL, ALL, [ALL])
+    assert unknown.sentence.endswith("(convergence unknown)")
+
+
+def test_to_dict_has_the_counts_and_every_seed():
+    d = agent_verdict(ALL, _first(8), [_first(4), _first(6)], [True, None]).to_dict()
+    assert d["kind"] in KINDS
+    assert {k: d[k] for k in ("phases", "exact", "fair", "seeds", "agent", "agent_runs")} == {
+        "phases": 10, "exact": 10, "fair": 8, "seeds": 2, "agent": 10, "agent_runs": 20
+    }  # fmt: skip
+    assert (d["agent_fair"], d["agent_fair_runs"]) == (10, 16)
+    assert [s["successes"] for s in d["per_seed"]] == [4, 6]
+    assert [s["converged"] for s in d["per_seed"]] == [True, None]
+
+
+def test_mismatched_facts_are_refused():
+    with pytest.raises(ValueError, match="one value per phase"):
+        agent_verdict(ALL, ALL[:9], [ALL])
+    with pytest.raises(ValueError, match="at least one"):
+        agent_verdict([], [], [[]])
