@@ -12,7 +12,8 @@ goes through :func:`solve` or :func:`run` and reads what else it needs from the 
   seeds ``seed .. seed + runs - 1``, one generator each (so a run is the same whether it is run
   alone or among others).
 * ``qcon``: greedy replays of trained QCON models (:func:`~stealthsim.agent.replay.simulate`),
-  ``runs`` entry phases per model, each trajectory tagged with its model's training ``seed``.
+  ``runs`` entry phases per model, each trajectory tagged with its model's training ``seed``;
+  the first-time player plays the same phases, for the verdict (:func:`qcon_verdict`).
 * ``firsttime``: the first-time player (:mod:`stealthsim.agent.firsttime`), who knows only
   what it has seen, at ``runs`` entry phases; deterministic. Its fair phases and unfair moments
   are :mod:`stealthsim.metrics.fairness`'s.
@@ -50,7 +51,10 @@ Everything but the first three fields has a default, so an entry says only what 
   picture (:attr:`Method.draw_paths`) and says in words (:attr:`Method.notes`: under compare's
   table, in reports, beside solve's and render's output); whether ``stealthsim diff`` draws
   its successful paths (:attr:`Method.diff_paths`). Every method gets its own paths picture
-  in reports; its colour is :func:`stealthsim.render.method_style`'s.
+  in reports; its colour is :func:`stealthsim.render.method_style`'s;
+* whether its number measures the level or the method itself (:attr:`Method.verdict`: QCON's
+  verdict against the exact search and the first-time player at the same entry phases,
+  :mod:`stealthsim.metrics.verdict`), shown wherever its result is.
 
 The defaults of :class:`RrtOptions` are the planner's own (:class:`~stealthsim.planners.rrt.
 RrtConfig`), read from it rather than restated; ``stealthsim batch`` runs a smaller budget of its
@@ -93,6 +97,7 @@ __all__ = [
     "names",
     "needs_model",
     "order_of",
+    "qcon_verdict",
     "run",
     "solve",
     "success_over_seeds",
@@ -162,11 +167,17 @@ class QconOptions:
     """Greedy replays per model, entering at ``runs`` phases spread over the enemies' cycle."""
     max_steps: int | None = None
     """Steps before a replay times out (``None``: the level file's horizon)."""
+    converged: tuple[bool | None, ...] = ()
+    """Per model, whether its training converged, as its training summary says (``None`` or
+    empty: unknown; :func:`~stealthsim.agent.seeds.training_converged`). Only counts on a level
+    the model was trained on: elsewhere the verdict says "not trained on this level"."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` when there is no run."""
         if self.runs < 1:
             raise StealthsimError(f"QCON runs must be at least 1, got {self.runs}")
+        if self.converged and len(self.converged) != len(self.models):
+            raise StealthsimError("QCON converged needs one value per model")
 
     def resolved(self) -> tuple[Any, ...]:
         """The models that replay: :attr:`models`, or the shipped first-time models."""
@@ -208,8 +219,10 @@ class MethodResult:
         What the method knows beyond its paths, as plain data. ``optimal``: ``solvable``,
         ``optimal_steps``, ``explored_steps``. ``rrt``: ``seeds`` (``None`` for runs drawn from
         one given generator). ``qcon``: ``model_seeds``, ``outcomes`` (``[model][phase]``
-        successes) and ``entry_safe`` (whether the exact search reaches the goal unseen from each
-        entry phase the replays used).
+        successes), ``entry_safe`` (whether the exact search reaches the goal unseen from each
+        entry phase the replays used), ``fair`` (whether the first-time player gets through at
+        each), ``converged`` and ``trained_here`` per model, and ``verdict``
+        (:func:`qcon_verdict`).
     """
 
     method: str
@@ -357,6 +370,12 @@ class Method:
     tables, when it ran), filled by :attr:`cells`."""
     cells: Callable[[dict[str, Any]], dict[str, Any]] | None = field(default=None, repr=False)
     """``(its row) -> {key: cell}``: the :attr:`columns`' cells from its facts."""
+    verdict: Callable[[dict[str, Any]], dict[str, Any] | None] | None = field(
+        default=None, repr=False
+    )
+    """``(its row) -> verdict or None``: whether its number measures the level or itself
+    (QCON's :func:`qcon_verdict`: ``kind``, ``sentence``, counts), for a method whose number
+    needs one; its kind is a table column and its sentence is said under tables and in reports."""
 
     # -- how `stealthsim compare` runs it
     compare_options: Callable[[Any], Any] | None = field(default=None, repr=False)
@@ -443,8 +462,8 @@ def _solve_rrt(world: World, options: RrtOptions, rng: Rng) -> MethodResult:
 
 
 def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
-    from stealthsim.agent.replay import entry_phases, simulate
-    from stealthsim.planners.search import entry_safety
+    from stealthsim.agent.firsttime import firsttime_runs
+    from stealthsim.agent.replay import simulate
 
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
@@ -455,16 +474,40 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
             t.extra["seed"] = int(model.config.seed)
         trajectories.extend(replays)
         outcomes.append([bool(t.success) for t in replays])
-    safe = entry_safety(world, entry_phases(world, options.runs), options.max_steps)
-    return MethodResult(
-        "qcon",
-        trajectories,
-        {
-            "model_seeds": [int(m.config.seed) for m in models],
-            "outcomes": outcomes,
-            "entry_safe": [bool(s) for s in safe],
-        },
-    )
+    # the first-time player at the same entry phases; its exact verdict per phase is the one
+    # the replays are judged by (entry_safety at those phases, with the same step limit)
+    players = firsttime_runs(world, options.runs, max_steps=options.max_steps)
+    trained = [world.name in (m.info.get("levels") or ()) for m in models]
+    converged = list(options.converged) or [None] * len(models)
+    facts = {
+        "model_seeds": [int(m.config.seed) for m in models],
+        "outcomes": outcomes,
+        "entry_safe": list(players.entry_safe),
+        "fair": list(players.fair),
+        "converged": [c if here else None for c, here in zip(converged, trained, strict=True)],
+        "trained_here": trained,
+    }
+    facts["verdict"] = qcon_verdict(facts)
+    return MethodResult("qcon", trajectories, facts)
+
+
+def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
+    """The verdict (:func:`~stealthsim.metrics.verdict.agent_verdict`) of QCON's facts, as JSON.
+
+    ``facts`` holds ``entry_safe`` and ``fair`` per phase, ``outcomes[seed][phase]``,
+    ``model_seeds`` and, per seed, ``converged`` and ``trained_here`` (``None`` when unknown).
+    """
+    from stealthsim.metrics.verdict import agent_verdict
+
+    k = len(facts["outcomes"])
+    return agent_verdict(
+        facts["entry_safe"],
+        facts["fair"],
+        facts["outcomes"],
+        facts.get("converged") or [None] * k,
+        seeds=facts.get("model_seeds"),
+        trained_here=facts.get("trained_here") or [None] * k,
+    ).to_dict()
 
 
 def _solve_firsttime(world: World, options: FirstTimeOptions, rng: Rng) -> MethodResult:
@@ -540,13 +583,56 @@ def _rrt_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, An
     return {**row, "seeds": [r["seed"] for r in results]}
 
 
+#: What a QCON job, compare entry and summary row keep of the verdict's facts.
+_VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here")
+
+
 def _qcon_facts(world: World, result: MethodResult) -> dict[str, Any]:
-    return {"model_seed": result.facts["model_seeds"][0], "entry_safe": result.facts["entry_safe"]}
+    facts = result.facts
+    return {"model_seed": facts["model_seeds"][0], **{k: facts[k] for k in _VERDICT_FACTS}}
+
+
+def _qcon_compare_facts(result: MethodResult, options: QconOptions) -> dict[str, Any]:
+    keep = ("model_seeds", "outcomes", *_VERDICT_FACTS, "verdict")
+    return {k: result.facts[k] for k in keep}
 
 
 def _qcon_report_row(world: World, runs: list[Trajectory]) -> dict[str, Any]:
     success = success_over_seeds(world, runs)
-    return {} if success is None else {"success": success}
+    if success is None:
+        return {}
+    return {"success": success, **_runs_verdict(world, runs)}
+
+
+def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:
+    """The verdict of saved QCON runs, when every seed entered at the replays' own phases.
+
+    Their training is not in the runs: each seed's convergence is unknown, unless the runs
+    say (``converged`` and ``trained_here`` in their extra fields).
+    """
+    from stealthsim.agent.firsttime import firsttime_runs
+    from stealthsim.agent.replay import entry_phases
+
+    by_seed: dict[Any, list[Trajectory]] = {}
+    for tr in runs:
+        by_seed.setdefault(tr.extra.get("seed"), []).append(tr)
+    groups = list(by_seed.values())
+    n = len(groups[0])
+    phases = [int(p) for p in entry_phases(world, n)]
+    if any([tr.extra.get("phase") for tr in g] != phases for g in groups):
+        return {}
+    players = firsttime_runs(world, n)
+    facts = {
+        "model_seeds": [g[0].extra.get("seed") for g in groups],
+        "outcomes": [[bool(tr.success) for tr in g] for g in groups],
+        "entry_safe": list(players.entry_safe),
+        "fair": list(players.fair),
+        "converged": [g[0].extra.get("converged") for g in groups],
+        "trained_here": [g[0].extra.get("trained_here") for g in groups],
+    }
+    if any(not isinstance(s, int) for s in facts["model_seeds"]):
+        facts["model_seeds"] = list(range(len(groups)))
+    return {**facts, "verdict": qcon_verdict(facts)}
 
 
 def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, Any]:
@@ -557,7 +643,28 @@ def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, A
     out["success"] = over_seeds(trajectories, results[0].get("entry_safe"))
     # the mean over seeds and phases (every model has the same entry phases)
     out["success_rate"] = out["success"]["success_rate"]
+    if all("fair" in r for r in results):
+        facts = {
+            "model_seeds": out["model_seeds"],
+            "outcomes": [[bool(t["success"]) for t in r["trajectories"]] for r in results],
+            "entry_safe": list(results[0]["entry_safe"]),
+            "fair": list(results[0]["fair"]),
+            "converged": [r["converged"][0] for r in results],
+            "trained_here": [r["trained_here"][0] for r in results],
+        }
+        out.update(facts)
+        out["verdict"] = qcon_verdict(facts)
     return out
+
+
+def _qcon_notes(row: dict[str, Any]) -> list[str]:
+    verdict = row.get("verdict")
+    return [] if verdict is None else [verdict["sentence"]]
+
+
+def _qcon_cells(row: dict[str, Any]) -> dict[str, Any]:
+    verdict = row.get("verdict")
+    return {"verdict": "–" if verdict is None else verdict["kind"]}
 
 
 #: What an RRT's ``steps`` is: said next to the number in compare's table and JSON.
@@ -713,7 +820,12 @@ REGISTRY: dict[str, Method] = {
             job_facts=_qcon_facts,
             summary=_qcon_row,
             seeded=True,
+            compare_facts=_qcon_compare_facts,
             report_row=_qcon_report_row,
+            notes=_qcon_notes,
+            columns=(("verdict", "verdict"),),
+            cells=_qcon_cells,
+            verdict=lambda row: row.get("verdict"),
             figures=(
                 Figure("agent_success", ("success_rate",), "QCON success", "share", "qcon_success"),
                 Figure("agent_interval", ("success", "interval"), kind="interval"),

@@ -37,6 +37,7 @@ __all__ = [
     "seed_dir",
     "train_seed",
     "train_seeds",
+    "training_converged",
 ]
 
 #: Greedy replays per training level after training (entry phases spread over the cycle).
@@ -552,3 +553,21 @@ def load_models(path: str | Path) -> list[tuple[Path, Any]]:
                 "results over seeds need one training repeated with other seeds"
             )
     return models
+
+
+def training_converged(files: Sequence[str | Path]) -> tuple[bool | None, ...]:
+    """Per model file, whether its training converged, as its training summary says.
+
+    Each seed's ``summary.json`` lies beside its ``model.npz`` (``stealthsim train`` writes
+    both); ``None`` for a model without one, or whose summary does not say (the shipped
+    first-time models, a model file copied elsewhere).
+    """
+    out: list[bool | None] = []
+    for f in map(Path, files):
+        try:
+            summary = json.loads((f.parent / "summary.json").read_text(encoding="utf-8"))
+        except (OSError, ValueError, RecursionError):
+            summary = None
+        value = summary.get("converged") if isinstance(summary, dict) else None
+        out.append(value if isinstance(value, bool) else None)
+    return tuple(out)

@@ -29,6 +29,7 @@ __all__ = [
     "method_entry",
     "steps_are",
     "table_rows",
+    "verdict_of",
 ]
 
 #: The statistics ``compare`` shows in its table, and their headers (compare.json has them all).
@@ -114,7 +115,11 @@ class Comparison:
             )
         document = self.to_dict()
         if pictures:
-            document["plots"] = _plot(self.world, self.trajectories, out)
+            from stealthsim.methods import REGISTRY
+
+            verdicts = [(REGISTRY[m].title, verdict_of(m, e)) for m, e in self.methods.items()]
+            said = "\n".join(f"{m} verdict: {v['sentence']}" for m, v in verdicts if v is not None)
+            document["plots"] = _plot(self.world, self.trajectories, out, said or None)
         write_json(out / "compare.json", document)
         return document
 
@@ -218,6 +223,7 @@ def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
     The entry holds every seed's runs (``seed`` in each trajectory) and ``success``, the success
     over seeds and entry phases with its interval and over the phases where the start is safe.
     """
+    from stealthsim.agent.seeds import training_converged
     from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.api.training import train, train_cached
     from stealthsim.intervals import success_summary
@@ -247,11 +253,16 @@ def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
         if cached:
             source["cached"] = True
     models = models_or_shipped(source_path)
-    options = registry.QconOptions(models=tuple(m for _, m in models), runs=ask.runs)
+    options = registry.QconOptions(
+        models=tuple(m for _, m in models),
+        runs=ask.runs,
+        converged=training_converged([f for f, _ in models]),
+    )
     replays = registry.solve(name, ask.world, options)
     entry = method_entry(ask.world, replays.trajectories)
     entry["success"] = success_summary(replays.facts["outcomes"], replays.facts["entry_safe"])
     entry["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
+    entry.update(registry.get_method(name).compare_facts(replays, options))
     entry.update(source)
     entry["seconds"] = time.perf_counter() - t0
     return entry
@@ -367,12 +378,14 @@ def compare(
     return Comparison(ask.world, None if file is None else str(file), ask.search.facts, entries)
 
 
-def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[str, str]:
+def _plot(
+    world: Any, runs: dict[str, list[Trajectory]], out_dir: Path, subtitle: str | None = None
+) -> dict[str, str]:
     """Save the paths of the methods, like the paper's Fig. 9; return the files by method.
 
     One picture with one run of each (its median-length success, else its median-length
-    failure), ``compare.png`` under ``"all"``, and one per method with every run,
-    ``compare-<method>.png``; none when no method has a run.
+    failure), ``compare.png`` under ``"all"``, with ``subtitle`` (the verdicts) under its title,
+    and one per method with every run, ``compare-<method>.png``; none when no method has a run.
     """
     from stealthsim import render
     from stealthsim.methods import REGISTRY
@@ -381,7 +394,7 @@ def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[
     files: dict[str, str] = {}
     if not runs:
         return files
-    fig = render.render_comparison(world, runs)
+    fig = render.render_comparison(world, runs, subtitle=subtitle)
     files["all"] = render.save_figure(fig, out_dir / "compare.png").name
     for method, trajectories in runs.items():
         fig = render.render_method_runs(world, method, trajectories)
@@ -434,8 +447,9 @@ def table_rows(methods: Mapping[str, Mapping[str, Any]]) -> list[dict[str, Any]]
         Per method, in order: ``method``, ``runs``, ``success_rate``, ``success`` (the rate as
         text, with its 95 % interval over seeds when the method has seeds), the means over its
         successful runs of :data:`TABLE_STATS` (keyed as :func:`stealthsim.metrics.summary_key`
-        names them, ``None`` when it has none), ``steps_are`` (:func:`steps_are`) and
-        ``seconds``.
+        names them, ``None`` when it has none), ``steps_are`` (:func:`steps_are`),
+        ``seconds`` and ``verdict`` (the kind of its :attr:`~stealthsim.methods.Method.verdict`,
+        QCON's; ``None`` for a method without one).
     """
     from stealthsim.metrics import summary_key
 
@@ -451,5 +465,30 @@ def table_rows(methods: Mapping[str, Mapping[str, Any]]) -> list[dict[str, Any]]
             row[summary_key(k, "success")] = entry.get(summary_key(k, "success"))
         row["steps_are"] = steps_are(entry)
         row["seconds"] = entry.get("seconds", 0.0)
+        row["verdict"] = (verdict_of(method, entry) or {}).get("kind")
         rows.append(row)
     return rows
+
+
+def verdict_of(method: str, entry: Mapping[str, Any]) -> dict[str, Any] | None:
+    """The verdict of one method's compare entry (its registry entry's ``verdict``).
+
+    Parameters
+    ----------
+    method
+        The method's name.
+    entry
+        Its entry of :attr:`Comparison.methods` (or ``compare.json``'s ``methods``).
+
+    Returns
+    -------
+    dict or None
+        ``kind``, ``sentence`` and the counts (QCON: :func:`stealthsim.methods.qcon_verdict`);
+        ``None`` for a method without a verdict.
+    """
+    from stealthsim.methods import REGISTRY
+
+    found = REGISTRY.get(method)
+    if found is None or found.verdict is None:
+        return None
+    return found.verdict(dict(entry))

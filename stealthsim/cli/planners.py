@@ -12,7 +12,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.api.comparison import TABLE_STATS, steps_are, table_rows
+from stealthsim.api.comparison import TABLE_STATS, steps_are, table_rows, verdict_of
 from stealthsim.cli.app import app, err, out
 from stealthsim.cli.options import (
     Column,
@@ -320,10 +320,16 @@ def _print_compare_table(
         ),
         Column("seconds", "time", show=lambda v: f"{v:.2f}s"),
     ]
+    if any(row["verdict"] is not None for row in rows):  # whose number measures what
+        columns.append(Column("verdict", "verdict", justify="left"))
     caption = "means over each method's successful runs"
     for method, entry in methods.items():
         if "steps_are" in entry:
             caption += f"; {method}'s steps are its {steps_are(entry)} (compare.json: steps_are)"
+    for method, entry in methods.items():
+        verdict = verdict_of(method, entry)
+        if verdict is not None and fmt is Format.markdown:  # the table's notes are not printed
+            caption += f". {method}: {verdict['sentence']}"
     if fmt is Format.csv:  # the success rate as a number, beside the text with its interval
         columns.insert(3, Column("success_rate", "success_rate"))
     emit(rows, columns, fmt, document=report, title=title, caption=caption)

@@ -245,8 +245,8 @@ def agent_verdict(
     elif n_fair < PLAYER_SHARE * exact:
         kind = "hard-for-players"
         sentence = (
-            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: the agent does "
-            "about as well as a first-time player, so the level, not the agent, is hard"
+            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: the agent gets "
+            "through where a first-time player does, so the level, not the agent, is hard"
         )
     else:
         kind = "agrees"

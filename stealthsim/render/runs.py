@@ -96,6 +96,7 @@ def render_comparison(
     runs: Mapping[str, Sequence[Trajectory]],
     *,
     title: str | None = None,
+    subtitle: str | None = None,
     legend: bool = True,
     figsize: tuple[float, float] | None = None,
     dpi: float = 100,
@@ -103,7 +104,9 @@ def render_comparison(
     """One run of each method on one map (like the paper's Fig. 9), each in its own style.
 
     Each method shows the run :func:`pick_run` chooses (its median-length success, else its
-    median-length failure); the legend names the rule and the method's success rate.
+    median-length failure); the legend names the rule and the method's success rate. A
+    ``subtitle`` (e.g. QCON's verdict) goes under the title in smaller type, wrapped to the
+    figure's width.
 
     Returns
     -------
@@ -120,7 +123,7 @@ def render_comparison(
         raise StealthsimError("no runs to compare")
     if title is None:
         title = f"{world.name}: " + " vs ".join(tr.method for tr in chosen) + ", one run each"
-    return _map_with_paths(
+    fig = _map_with_paths(
         world,
         None,
         "heat",
@@ -131,3 +134,18 @@ def render_comparison(
         dpi,
         legend_below=True,
     )
+    if subtitle:
+        _subtitle(fig, title, subtitle)
+    return fig
+
+
+def _subtitle(fig: Figure, title: str, subtitle: str) -> None:
+    """The title above the figure and ``subtitle`` under it, wrapped, where the title was."""
+    import textwrap
+
+    ax = fig.axes[0]
+    width = max(40, int(fig.get_figwidth() * 15))  # characters of 8-point type per line
+    lines = [textwrap.fill(part, width) for part in subtitle.splitlines() if part.strip()]
+    fig.suptitle(title, fontsize=10)
+    ax.set_title("", loc="center")
+    ax.set_title("\n".join(lines), fontsize=8, color="#333333", loc="left")

@@ -1,0 +1,105 @@
+"""The verdict on every QCON number, end to end: compare, batch and simulate say it."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE
+
+TINY_HALL = """
+version: 1
+name: tiny-hall
+size: [12, 5]
+horizon: 80
+start: {at: [1.5, 2.5], heading: east}
+goal: {at: [10.5, 2.5], radius: 0.5}
+walls:
+  - rect: [0, 0, 12, 1]
+  - rect: [0, 4, 12, 1]
+guards:
+  - path: [[5.5, 3.5], [5.5, 1.5]]
+    speed: 0.25
+    mode: pingpong
+    range: 2
+    fov: 90
+"""
+
+
+@pytest.fixture(autouse=True)
+def _own_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("STEALTHSIM_CACHE_DIR", str(tmp_path / "cache"))
+
+
+@pytest.fixture
+def hall(write_level) -> Path:
+    return write_level(TINY_HALL, "tiny-hall.yaml")
+
+
+def assert_agrees(verdict: dict, entry_safe: list, fair: list, outcomes: list) -> None:
+    """The verdict's counts are the per-phase facts beside it, counted."""
+    assert verdict["kind"] in KINDS
+    assert verdict["phases"] == len(entry_safe) == len(fair)
+    assert verdict["exact"] == sum(entry_safe)
+    assert verdict["fair"] == sum(fair)
+    assert verdict["seeds"] == len(outcomes)
+    assert [s["successes"] for s in verdict["per_seed"]] == [sum(o) for o in outcomes]
+    assert verdict["agent"] == sum(map(sum, outcomes))
+    fair_successes = [sum(1 for x, f in zip(o, fair, strict=True) if x and f) for o in outcomes]
+    assert verdict["agent_fair"] == sum(fair_successes)
+    assert verdict["sentence"].startswith(verdict["kind"].replace("-for-", " for "))
+    assert f"{verdict['exact']}/{verdict['phases']} phases" in verdict["sentence"]
+
+
+def test_compare_says_the_verdict_in_its_json_table_markdown_and_picture(hall, tmp_path, cli):
+    out = tmp_path / "cmp"
+    code, stdout, stderr = cli("compare", hall, "--firsttime", "--runs", "4", "--out", out)
+    assert code == 0, stderr
+    doc = json.loads((out / "compare.json").read_text())
+    qcon = doc["methods"]["qcon"]
+    verdict = qcon["verdict"]
+    assert_agrees(verdict, qcon["entry_safe"], qcon["fair"], qcon["outcomes"])
+    # the outcomes are the runs in the same file, and the phases the first-time player's own
+    runs = [t["success"] for t in qcon["trajectories"]]
+    assert runs == [x for o in qcon["outcomes"] for x in o]
+    assert qcon["fair"] == doc["methods"]["firsttime"]["fair"]
+    assert qcon["entry_safe"] == doc["methods"]["firsttime"]["entry_safe"]
+    # the shipped model never trained on this level: it says so, and invents no convergence
+    assert qcon["trained_here"] == [False, False] and qcon["converged"] == [None, None]
+    assert verdict["sentence"].endswith(f"({NOT_TRAINED_HERE})")
+    assert f"qcon: {verdict['sentence']}" in stdout.replace("\n", " ").replace("  ", " ")
+    assert "verdict" in stdout and verdict["kind"] in stdout
+    assert (out / "compare.png").stat().st_size > 1000
+    # markdown: the verdict column and the sentence in the caption
+    code, md, stderr = cli(
+        "compare", hall, "--runs", "4", "--no-plot", "--format", "markdown", "--out", out
+    )
+    assert code == 0, stderr
+    lines = md.splitlines()
+    assert lines[2].endswith("| verdict |")
+    assert [line for line in lines if line.startswith("| qcon |")][0].endswith(
+        f"| {verdict['kind']} |"
+    )
+    assert [line for line in lines if line.startswith("| optimal |")][0].endswith("| - |")
+    assert f"qcon: {verdict['sentence']}" in md
+    # the library call returns it too
+    import stealthsim
+
+    result = stealthsim.compare(hall, ["optimal", "qcon"], runs=4)
+    assert result.summary["qcon"]["verdict"] == verdict
+
+
+def test_a_model_trained_on_the_level_reports_its_convergence(hall, tmp_path, cli):
+    out = tmp_path / "cmp"
+    argv = ["compare", hall, "--runs", "2", "--epochs", "10", "--seeds", "1", "--no-plot"]
+    code, stdout, stderr = cli(*argv, "--out", out)
+    assert code == 0, stderr
+    qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
+    summary = json.loads((out / "agent" / "summary.json").read_text())
+    assert qcon["trained_here"] == [True]
+    assert qcon["converged"] == [summary["converged"]]
+    assert qcon["verdict"]["per_seed"][0]["converged"] is summary["converged"]
+    if summary["converged"] is False:  # 10 epochs rarely converge: the seed is named
+        assert "seed 0 did not converge" in qcon["verdict"]["sentence"]
