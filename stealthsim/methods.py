@@ -587,6 +587,19 @@ def _rrt_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, An
 _VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here")
 
 
+def _qcon_job_options(batch: Any, seed: int | None, model: Any) -> QconOptions:
+    converged = tuple(batch.converged)
+    i = int(seed or 0)
+    return QconOptions(
+        models=(model,), runs=batch.runs, converged=converged[i : i + 1] if converged else ()
+    )
+
+
+def _qcon_cache_options(batch: Any) -> dict[str, Any]:
+    converged = list(batch.converged)
+    return {"runs": batch.runs, **({"converged": converged} if converged else {})}
+
+
 def _qcon_facts(world: World, result: MethodResult) -> dict[str, Any]:
     facts = result.facts
     return {"model_seed": facts["model_seeds"][0], **{k: facts[k] for k in _VERDICT_FACTS}}
@@ -815,8 +828,8 @@ REGISTRY: dict[str, Method] = {
             jobs="models",
             auto=True,
             needs_model=True,
-            batch_options=lambda batch, seed, model: QconOptions(models=(model,), runs=batch.runs),
-            cache_options=lambda batch: {"runs": batch.runs},  # and the job's own model
+            batch_options=_qcon_job_options,
+            cache_options=_qcon_cache_options,  # and the job's own model
             job_facts=_qcon_facts,
             summary=_qcon_row,
             seeded=True,

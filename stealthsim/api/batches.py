@@ -32,11 +32,13 @@ def batch_methods(
     Returns
     -------
     methods, options, models
-        The method names in report order, their :class:`~stealthsim.batch.MethodOptions`, and
-        every seed's model bytes (``None`` without a model).
+        The method names in report order, their :class:`~stealthsim.batch.MethodOptions` (with
+        each model's ``converged`` from its training summary), and every seed's model bytes
+        (``None`` without a model).
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.shipped import model_blobs_or_shipped
+    from stealthsim.agent.seeds import training_converged
+    from stealthsim.agent.shipped import model_blobs_or_shipped, models_or_shipped
     from stealthsim.batch import MethodOptions, parse_methods
 
     # a method that replays a model, named without --model, replays the shipped first-time
@@ -48,6 +50,7 @@ def batch_methods(
     chosen = parse_methods(methods, has_model=model is not None or shipped)
     blobs = None
     sha = ""
+    converged: tuple[bool | None, ...] = ()
     if registry.needs_model(chosen):
         # a wrong file or folder (or a damaged shipped model) fails here, in one line
         blobs = model_blobs_or_shipped(model)
@@ -55,8 +58,11 @@ def batch_methods(
             sha = hashlib.sha256(blobs[0]).hexdigest()
         else:  # a training folder: the hash of its models' hashes, in seed order
             sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
+        if model is not None:  # what each seed's training summary says (the shipped: nothing)
+            converged = training_converged([f for f, _ in models_or_shipped(model)])
+            converged = () if all(c is None for c in converged) else converged
     budget = {} if rrt_iterations is None else {"rrt_iterations": rrt_iterations}
-    options = MethodOptions(runs=runs, model_sha256=sha, **budget)
+    options = MethodOptions(runs=runs, model_sha256=sha, converged=converged, **budget)
     options.validate()
     return chosen, options, blobs
 

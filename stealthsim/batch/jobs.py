@@ -82,6 +82,9 @@ class MethodOptions:
     model_sha256: str = ""
     """SHA-256 of the QCON model file, or of the models' hashes for a training folder of several
     seeds (each model's bytes travel with its QCON jobs and key them)."""
+    converged: tuple[bool | None, ...] = ()
+    """Per QCON model, whether its training converged, as its training summary says (empty:
+    unknown; :func:`~stealthsim.agent.seeds.training_converged`); said in QCON's verdict."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""

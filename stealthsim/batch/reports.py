@@ -160,6 +160,10 @@ class BatchReport:
         opts = asdict(self.options)
         if not registry.needs_model(self.methods):
             opts.pop("model_sha256")
+        if not opts.get("converged"):
+            opts.pop("converged", None)
+        else:
+            opts["converged"] = list(opts["converged"])
         return {
             "stealthsim_version": stealthsim.__version__,
             "ok": self.exit_code == 0,

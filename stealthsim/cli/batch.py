@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 import typer
 
-from stealthsim.cli.app import app, err, print_table
+from stealthsim.cli.app import app, err, out, print_table
 from stealthsim.cli.options import (
     Column,
     Format,
@@ -477,6 +477,31 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
     if fmt is Format.csv:  # numbers for machines
         columns.append(Column("failed", "failed"))
     emit(rows, columns, fmt, document=report.to_dict(), title="stealthsim batch")
+    _print_verdicts(report.levels, report.methods, fmt)
+
+
+def _print_verdicts(levels: list[dict[str, Any]], chosen: Sequence[str], fmt: Format) -> None:
+    """Under the table (and the markdown), each level's verdicts in words (QCON's)."""
+    from stealthsim import methods as registry
+    from stealthsim.tables import markdown_escape
+
+    if fmt not in (Format.table, Format.markdown):
+        return
+    lines = [
+        (level["file"], method.name, verdict["sentence"])
+        for level in levels
+        for method in map(registry.get_method, chosen)
+        if method.verdict is not None and level["methods"].get(method.name)
+        for verdict in [method.verdict(level["methods"][method.name])]
+        if verdict is not None
+    ]
+    if fmt is Format.markdown and lines:
+        text = "".join(f"- {markdown_escape(f'{f}: {m}: {v}')}\n" for f, m, v in lines)
+        out.file.write("\n" + text)
+        out.file.flush()
+        return
+    for f, m, v in lines:
+        out.print(f"{f}: {m}: {v}", soft_wrap=True, markup=False, highlight=False)
 
 
 # -- sweep ----------------------------------------------------------------------------------------

@@ -103,3 +103,46 @@ def test_a_model_trained_on_the_level_reports_its_convergence(hall, tmp_path, cl
     assert qcon["verdict"]["per_seed"][0]["converged"] is summary["converged"]
     if summary["converged"] is False:  # 10 epochs rarely converge: the seed is named
         assert "seed 0 did not converge" in qcon["verdict"]["sentence"]
+
+
+def test_batch_json_markdown_and_level_files_carry_the_verdict(hall, tmp_path, cli):
+    out = tmp_path / "levels"
+    argv = ["batch", hall, "--methods", "optimal,qcon", "--runs", "4", "--no-cache"]
+    code, stdout, stderr = cli(*argv, "--json", "--out", out)
+    assert code == 0, stderr
+    doc = json.loads(stdout)
+    assert "converged" not in doc["options"]  # the shipped model: no training summary
+    row = doc["levels"][0]["methods"]["qcon"]
+    assert_agrees(row["verdict"], row["entry_safe"], row["fair"], row["outcomes"])
+    runs = [t["success"] for t in json.loads((out / "tiny-hall" / "qcon.json").read_text())]
+    assert runs == [x for o in row["outcomes"] for x in o]
+    saved = json.loads((out / "tiny-hall" / "summary.json").read_text())
+    assert saved["methods"]["qcon"]["verdict"] == row["verdict"]
+    code, md, stderr = cli(*argv, "--format", "markdown")
+    assert code == 0, stderr
+    assert md.splitlines()[2].split("|")[-3].strip() == "verdict"
+    assert f"- tiny-hall.yaml: qcon: {row['verdict']['sentence']}" in md
+    # a batch without QCON has no verdict column and says nothing more
+    code, md, _ = cli("batch", hall, "--methods", "optimal", "--format", "markdown", "--no-cache")
+    assert "verdict" not in md and "\n- " not in md
+
+
+def test_batch_with_a_training_folder_says_each_seeds_convergence(hall, tmp_path, cli):
+    agent = tmp_path / "agent"
+    code, _, stderr = cli("train", hall, "--epochs", "10", "--seeds", "2", "--out", agent)
+    assert code == 0, stderr
+    summary = json.loads((agent / "summary.json").read_text())
+    expected = [s["converged"] for s in summary["per_seed"]]
+    argv = ["batch", hall, "--methods", "optimal,qcon", "--model", agent, "--runs", "4"]
+    code, stdout, stderr = cli(*argv, "--json", "--no-cache")
+    assert code == 0, stderr
+    doc = json.loads(stdout)
+    assert doc["options"]["converged"] == expected
+    row = doc["levels"][0]["methods"]["qcon"]
+    assert row["trained_here"] == [True, True] and row["converged"] == expected
+    assert [s["converged"] for s in row["verdict"]["per_seed"]] == expected
+    stalled = [str(s) for s, ok in zip(summary["seeds"], expected, strict=True) if ok is False]
+    said = {0: "", 1: f"seed {' '.join(stalled)} did not converge"}.get(len(stalled))
+    said = said if said is not None else f"seeds {' and '.join(stalled)} did not converge"
+    assert said in row["verdict"]["sentence"]
+    assert ("did not converge" in row["verdict"]["sentence"]) is bool(stalled)
