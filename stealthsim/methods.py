@@ -468,23 +468,24 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
     models = options.resolved()
-    for model in models:
+    trained = [world.name in (m.info.get("levels") or ()) for m in models]
+    given = list(options.converged) or [None] * len(models)
+    converged = [c if here else None for c, here in zip(given, trained, strict=True)]
+    for model, here, ok in zip(models, trained, converged, strict=True):
         replays = simulate(model, world, runs=options.runs, max_steps=options.max_steps)
-        for t in replays:
-            t.extra["seed"] = int(model.config.seed)
+        for t in replays:  # each run says whose it is, so saved runs still give the verdict
+            t.extra.update(seed=int(model.config.seed), trained_here=here, converged=ok)
         trajectories.extend(replays)
         outcomes.append([bool(t.success) for t in replays])
     # the first-time player at the same entry phases; its exact verdict per phase is the one
     # the replays are judged by (entry_safety at those phases, with the same step limit)
     players = firsttime_runs(world, options.runs, max_steps=options.max_steps)
-    trained = [world.name in (m.info.get("levels") or ()) for m in models]
-    converged = list(options.converged) or [None] * len(models)
     facts = {
         "model_seeds": [int(m.config.seed) for m in models],
         "outcomes": outcomes,
         "entry_safe": list(players.entry_safe),
         "fair": list(players.fair),
-        "converged": [c if here else None for c, here in zip(converged, trained, strict=True)],
+        "converged": converged,
         "trained_here": trained,
     }
     facts["verdict"] = qcon_verdict(facts)

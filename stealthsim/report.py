@@ -406,6 +406,11 @@ def _table(rows: list[dict[str, Any]], means: dict[str, dict[str, Any]]) -> str:
                 else "Wilson interval over the runs of one seed"
             )
             notes.append(f"{method}: {format_success(summary)} (95 % interval: {how}).")
+        entry = REGISTRY.get(method)
+        verdict = entry.verdict(m) if entry is not None and entry.verdict is not None else None
+        if verdict is not None:  # whether the number measures the level or the method
+            shown += f" · {verdict['kind']}"
+            notes.append(f"{method} verdict: {verdict['sentence']}.")
         out.append(
             f"<tr class=mean><td>{esc(method)}</td><td>mean of {m['runs']}</td>"
             f"<td>{esc(shown)}</td><td></td>"

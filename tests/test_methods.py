@@ -74,7 +74,7 @@ def test_qcon_replays_are_the_agent_replays(hall):
     expected = []
     for m in models:
         for t in simulate(m, hall, runs=4):
-            t.extra["seed"] = m.config.seed
+            t.extra.update(seed=m.config.seed, trained_here=False, converged=None)
             expected.append(t)
     _same(result.trajectories, expected)
     assert [t.extra["seed"] for t in result.trajectories] == [3] * 4 + [4] * 4
@@ -83,6 +83,13 @@ def test_qcon_replays_are_the_agent_replays(hall):
                                         for i in range(2)]  # fmt: skip
     safe = entry_safety(hall, entry_phases(hall, 4))
     assert result.facts["entry_safe"] == [bool(s) for s in safe]
+    # the first-time player at the same phases, and the verdict of them all
+    from stealthsim.agent.firsttime import firsttime_runs
+
+    assert result.facts["fair"] == firsttime_runs(hall, 4).fair
+    assert result.facts["trained_here"] == [False, False]  # fresh networks, trained on nothing
+    assert result.facts["verdict"] == methods.qcon_verdict(result.facts)
+    assert result.facts["verdict"]["agent"] == sum(map(sum, result.facts["outcomes"]))
     # no model: the shipped first-time models replay, every seed of them
     from stealthsim.agent.shipped import shipped_model
 

@@ -146,3 +146,22 @@ def test_batch_with_a_training_folder_says_each_seeds_convergence(hall, tmp_path
     said = said if said is not None else f"seeds {' and '.join(stalled)} did not converge"
     assert said in row["verdict"]["sentence"]
     assert ("did not converge" in row["verdict"]["sentence"]) is bool(stalled)
+
+
+def test_the_report_shows_the_verdict_of_saved_qcon_runs(hall, tmp_path, cli):
+    import html
+
+    cmp = tmp_path / "cmp"
+    code, _, stderr = cli("compare", hall, "--runs", "4", "--no-plot", "--out", cmp)
+    assert code == 0, stderr
+    verdict = json.loads((cmp / "compare.json").read_text())["methods"]["qcon"]["verdict"]
+    out = tmp_path / "report"
+    argv = ["report", hall, "--trajectory", cmp / "qcon" / "trajectories.json", "--out", out]
+    code, _, stderr = cli(*argv, "--no-animation", "--rrt-runs", "0")
+    assert code == 0, stderr
+    means = json.loads((out / "stats.json").read_text())["means"]["qcon"]
+    assert means["verdict"] == verdict  # the runs carry whose they are: the same verdict
+    for page in ("index.html", "static.html"):
+        text = html.unescape((out / page).read_text())
+        assert f"2 seeds · {verdict['kind']}" in text  # the level's row of QCON means
+        assert f"qcon verdict: {verdict['sentence']}." in text
