@@ -313,7 +313,10 @@ def train_seeds(
         (each seed's folder, model, ``training_reached_rate`` and ``greedy_success_rate``), their
         means, and ``greedy``: per level, ``greedy_success_rate`` and ``success``
         (:func:`~stealthsim.intervals.success_summary` over seeds and entry phases, and over
-        the phases where the exact search says the start is safe).
+        the phases where the exact search says the start is safe). Either way each level of
+        ``greedy`` also has ``entry_safe`` and ``fair`` per phase (the exact search and the
+        first-time player at the replays' phases) and ``verdict``
+        (:func:`~stealthsim.metrics.verdict.agent_verdict`, with each seed's convergence).
     """
     from stealthsim.agent.replay import entry_phases
     from stealthsim.intervals import success_summary
@@ -389,19 +392,57 @@ def train_seeds(
             manager.shutdown()
     seconds = time.perf_counter() - t0
     summaries = [r for r in results if r is not None]
+    fair = _fair_phases(worlds, runs)
     if single:
-        return {**summaries[0], "seeds": seeds}
-    return _aggregate(root, seeds, summaries, safe, seconds, success_summary, write_json)
+        summary = {**summaries[0]}
+        _judge(summary["greedy"], summaries, safe, fair)
+        write_json(root / "summary.json", summary)
+        return {**summary, "seeds": seeds}
+    aggregate = _aggregate(seeds, summaries, safe, seconds, success_summary)
+    _judge(aggregate["greedy"], summaries, safe, fair)
+    write_json(root / "summary.json", aggregate)
+    return aggregate
+
+
+def _fair_phases(worlds: Sequence[Any], runs: int) -> list[list[bool]]:
+    """Per level, whether the first-time player gets through at each of the replays' phases."""
+    from stealthsim.agent.firsttime import firsttime_runs
+
+    return [list(firsttime_runs(w, runs).fair) for w in worlds]
+
+
+def _judge(
+    greedy: list[dict[str, Any]],
+    summaries: list[dict[str, Any]],
+    safe: tuple[tuple[bool, ...], ...],
+    fair: list[list[bool]],
+) -> None:
+    """Add each level's per-phase facts and verdict (:mod:`stealthsim.metrics.verdict`).
+
+    Every seed trained on every level; its convergence is its training summary's (over all
+    its levels when it trained on several).
+    """
+    from stealthsim.metrics.verdict import agent_verdict
+
+    for i, row in enumerate(greedy):
+        outcomes = [s["greedy"][i]["outcomes"] for s in summaries]
+        verdict = agent_verdict(
+            safe[i],
+            fair[i],
+            outcomes,
+            [s.get("converged") for s in summaries],
+            seeds=[s["seed"] for s in summaries],
+            trained_here=[True] * len(summaries),
+        )
+        row.update(entry_safe=list(safe[i]), fair=list(fair[i]), verdict=verdict.to_dict())
 
 
 def _aggregate(
-    root: Path,
     seeds: list[int],
     summaries: list[dict[str, Any]],
     safe: tuple[tuple[bool, ...], ...],
     seconds: float,
     success_summary: Callable[..., dict[str, Any]],
-    write_json: Callable[..., Any],
 ) -> dict[str, Any]:
     first = summaries[0]
     greedy = []
@@ -455,7 +496,6 @@ def _aggregate(
         ],
         "models": [f"{seed_dir(s)}/model.npz" for s in seeds],
     }
-    write_json(root / "summary.json", aggregate)
     return aggregate
 
 

@@ -15,6 +15,10 @@ from stealthsim.api.levels import load_worlds
 
 __all__ = ["level_summary", "simulate"]
 
+#: What a level's summary keeps of the replays' facts: the per-phase facts and the verdict
+#: (:func:`stealthsim.methods.qcon_verdict`) they give.
+_VERDICT_FACTS = ("outcomes", "entry_safe", "fair", "converged", "trained_here", "verdict")
+
 
 def level_summary(
     trajectories: Sequence[Any], level: str, model_path: str | None, safe: Any = None
@@ -101,18 +105,24 @@ def simulate(
     Returns
     -------
     list of dict
-        Per level, :func:`level_summary` with ``models`` (each seed's file) and, with ``out``,
-        ``folder`` (added after ``summary.json`` is written).
+        Per level, :func:`level_summary` with ``models`` (each seed's file), the per-phase facts
+        (``outcomes[seed][phase]``, ``entry_safe``, ``fair``: the first-time player at the same
+        phases), per seed ``converged`` (from its training summary) and ``trained_here``, and
+        ``verdict`` (:func:`stealthsim.methods.qcon_verdict`); with ``out``, ``folder`` (added
+        after ``summary.json`` is written).
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.seeds import level_dirs, load_models
+    from stealthsim.agent.seeds import level_dirs, load_models, training_converged
     from stealthsim.io import write_json
     from stealthsim.trajectory import save_trajectories
 
     models = load_models(model)
     worlds = load_worlds(levels)
     options = registry.QconOptions(
-        models=tuple(m for _, m in models), runs=runs, max_steps=max_steps
+        models=tuple(m for _, m in models),
+        runs=runs,
+        max_steps=max_steps,
+        converged=training_converged([f for f, _ in models]),
     )
     summaries = []
     for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):
@@ -120,6 +130,7 @@ def simulate(
         trs = result.trajectories
         summary = level_summary(trs, world.name, str(model), result.facts["entry_safe"])
         summary["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
+        summary.update({k: result.facts[k] for k in _VERDICT_FACTS})
         if out is not None:
             folder = Path(out) / sub
             trs[0].save(folder / "trajectory.json")

@@ -21,6 +21,7 @@ from typing import Any
 import typer
 
 from stealthsim.cli.app import app, err, note_interrupt
+from stealthsim.cli.app import out as results
 from stealthsim.cli.options import (
     Column,
     Format,
@@ -237,6 +238,7 @@ def _print_train_summary(
         if k == 1:
             row["phase0"] = f"{g['phase0_reason']} in {g['phase0_steps']} steps"
             row["mean_steps_success"] = g["mean_steps_success"]
+        row["verdict"] = g["verdict"]["kind"] if "verdict" in g else None
         rows.append(row)
     columns = [
         Column("level", "level", justify="left"),
@@ -248,7 +250,11 @@ def _print_train_summary(
             Column("mean_steps_success", "steps (successes)"),
             Column("phase0", "phase 0", justify="left"),
         ]
-    emit(rows, columns, fmt, document=summary, title="greedy replay after training")
+    columns.append(Column("verdict", "verdict", justify="left"))
+    said = [(g["level"], g.get("verdict")) for g in summary["greedy"]]
+    title = "greedy replay after training"
+    emit(rows, columns, fmt, document=summary, title=title, caption=_said(said, fmt))
+    _say_verdicts(said, fmt)
     what = f"{out}/model.npz" if k == 1 else f"{k} models to {out}/seed-*/"
     err.print(
         f"wrote {what} ({summary['agent_steps']:,} agent-steps in {seconds:.1f} s)",
@@ -323,6 +329,7 @@ def simulate_command(
             "success_rate": m["success_rate"],
             "success": format_success(m["success"]),
             "mean_steps_success": m["mean_steps_success"],
+            "verdict": m["verdict"]["kind"],
             "folder": m["folder"],
         }
         for m in summaries
@@ -332,6 +339,24 @@ def simulate_command(
         Column("success_rate", "success", show=_pct),
         Column("success", "over seeds and entry phases", justify="left"),
         Column("mean_steps_success", "steps (successes)"),
+        Column("verdict", "verdict", justify="left"),
         Column("folder", "folder", justify="left"),
     ]
-    emit(rows, columns, fmt, document=summaries, title="greedy replay")
+    said = [(m["level"], m["verdict"]) for m in summaries]
+    emit(rows, columns, fmt, document=summaries, title="greedy replay", caption=_said(said, fmt))
+    _say_verdicts(said, fmt)
+
+
+def _said(verdicts: list[tuple[str, dict[str, Any] | None]], fmt: Format) -> str | None:
+    """The verdicts in words, as a markdown table's caption (other formats: none)."""
+    lines = [f"{level}: {v['sentence']}" for level, v in verdicts if v is not None]
+    return "; ".join(lines) if fmt is Format.markdown and lines else None
+
+
+def _say_verdicts(verdicts: list[tuple[str, dict[str, Any] | None]], fmt: Format) -> None:
+    """The verdicts in words, one line per level under the table."""
+    for level, v in verdicts:
+        if fmt is Format.table and v is not None:
+            results.print(
+                f"{level}: {v['sentence']}", soft_wrap=True, markup=False, highlight=False
+            )

@@ -127,12 +127,36 @@ def test_batch_json_markdown_and_level_files_carry_the_verdict(hall, tmp_path, c
     assert "verdict" not in md and "\n- " not in md
 
 
-def test_batch_with_a_training_folder_says_each_seeds_convergence(hall, tmp_path, cli):
+def test_train_simulate_and_batch_say_each_seeds_convergence(hall, tmp_path, cli):
     agent = tmp_path / "agent"
-    code, _, stderr = cli("train", hall, "--epochs", "10", "--seeds", "2", "--out", agent)
+    code, stdout, stderr = cli("train", hall, "--epochs", "10", "--seeds", "2", "--out", agent)
     assert code == 0, stderr
     summary = json.loads((agent / "summary.json").read_text())
     expected = [s["converged"] for s in summary["per_seed"]]
+    # train: each level's verdict beside its per-phase facts, and the sentence under the table
+    greedy = summary["greedy"][0]
+    outcomes = [
+        json.loads((agent / f"seed-{s}" / "summary.json").read_text())["greedy"][0]["outcomes"]
+        for s in summary["seeds"]
+    ]
+    assert_agrees(greedy["verdict"], greedy["entry_safe"], greedy["fair"], outcomes)
+    assert [s["converged"] for s in greedy["verdict"]["per_seed"]] == expected
+    assert f"tiny-hall: {greedy['verdict']['sentence']}" in " ".join(stdout.split())
+    # simulate: the same facts, the same verdict, in its JSON and its summary.json
+    code, stdout, stderr = cli("simulate", agent, hall, "--out", tmp_path / "sim", "--json")
+    assert code == 0, stderr
+    (level,) = json.loads(stdout)
+    assert level["outcomes"] == outcomes and level["converged"] == expected
+    assert_agrees(level["verdict"], level["entry_safe"], level["fair"], level["outcomes"])
+    assert level["verdict"] == greedy["verdict"]
+    saved = json.loads((tmp_path / "sim" / "tiny-hall" / "summary.json").read_text())
+    assert saved["verdict"] == level["verdict"]
+    code, md, stderr = cli(
+        "simulate", agent, hall, "--out", tmp_path / "sim", "--format", "markdown"
+    )
+    assert code == 0, stderr
+    assert f"| {level['verdict']['kind']} |" in md and level["verdict"]["sentence"] in md
+    # batch with the training folder: each seed's convergence from its summary
     argv = ["batch", hall, "--methods", "optimal,qcon", "--model", agent, "--runs", "4"]
     code, stdout, stderr = cli(*argv, "--json", "--no-cache")
     assert code == 0, stderr
