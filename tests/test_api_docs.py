@@ -20,7 +20,10 @@ def test_the_first_example_of_docs_api_runs(monkeypatch, capsys) -> None:
     printed = capsys.readouterr().out.splitlines()
     assert printed[0] == "True 51"
     assert [line.split()[0] for line in printed[1:4]] == ["optimal", "rrt", "qcon"]
-    assert printed[4].startswith("0 [")
+    from stealthsim.metrics.verdict import KINDS
+
+    assert printed[4] in KINDS  # QCON's verdict on its own number
+    assert printed[5].startswith("0 [")
 
 
 def test_the_block_finder_takes_the_first_block() -> None:
