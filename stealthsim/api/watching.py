@@ -92,11 +92,20 @@ def rebuild(
     paths = [result.to_trajectory(world.name)] if result.solvable else []
     agent = ""
     if models:
-        from stealthsim.agent import simulate
+        from stealthsim import methods as registry
+        from stealthsim.agent.seeds import training_converged
 
-        runs_done = [t for _, m in models for t in simulate(m, world, runs=runs)]
+        options = registry.QconOptions(
+            models=tuple(m for _, m in models),
+            runs=runs,
+            converged=training_converged([f for f, _ in models]),
+        )
+        replays = registry.solve("qcon", world, options)  # with its verdict on its number
+        runs_done = replays.trajectories
         wins = sum(t.success for t in runs_done)
-        agent = f"; agent {wins}/{len(runs_done)} runs reach the goal"
+        judged = replays.facts["verdict"]
+        agent = f"; agent {wins}/{len(runs_done)} runs reach the goal ({judged['kind']})"
+        lines.append(f"agent verdict: {judged['sentence']}")
         paths += runs_done
     out = BuildResult(True, lines, result.solvable, result.optimal_steps)
     try:

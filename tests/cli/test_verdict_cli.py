@@ -189,3 +189,15 @@ def test_the_report_shows_the_verdict_of_saved_qcon_runs(hall, tmp_path, cli):
         text = html.unescape((out / page).read_text())
         assert f"2 seeds · {verdict['kind']}" in text  # the level's row of QCON means
         assert f"qcon verdict: {verdict['sentence']}." in text
+
+
+def test_watch_says_the_agents_verdict_on_every_save(hall):
+    from stealthsim.agent.shipped import models_or_shipped
+    from stealthsim.api.watching import rebuild
+
+    result = rebuild(hall, models=models_or_shipped(None), runs=2)
+    said = [line for line in result.lines if line.startswith("agent verdict: ")]
+    assert len(said) == 1 and said[0].endswith(f"({NOT_TRAINED_HERE})")
+    kind = said[0].removeprefix("agent verdict: ").split(":")[0].replace(" too", "")
+    assert f"reach the goal ({kind.replace(' for ', '-for-')})" in result.lines[-1]
+    assert ": solvable, optimal " in result.lines[-1]  # the exact search's verdict, as before
