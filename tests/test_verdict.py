@@ -36,10 +36,23 @@ def test_agent_limited_when_the_agent_fails_where_a_first_time_player_gets_throu
     assert v.kind == "agent-limited"
     assert v.sentence == (
         "agent-limited: the exact search gets through at 10/10 phases, a careful first-time "
-        "player at 8/10, the agent at 4/10, so the agent, not the level, fails here"
+        "player at 8/10, the agent at 4/10 (4/8 of the first-time player's phases), so the "
+        "agent, not the level, fails here"
     )
     assert (v.agent, v.agent_fair) == (4, 4)
     assert v.per_seed[0].seed == 3
+
+
+def test_agent_limited_counts_the_agent_at_the_players_own_phases():
+    # as many successes as the player in all, but at other phases: it misses the fair ones
+    players = _first(4)
+    agent = [i >= 4 and i < 8 for i in range(10)]
+    v = agent_verdict(ALL, players, [agent, ALL])
+    assert v.kind == "agent-limited"  # 0 + 4 of the 8 fair runs
+    assert "the agent at 4/10 and 10/10 (seeds 0 and 1; 0/4 and 4/4 of the first-time " in (
+        v.sentence
+    )
+    assert [s.fair_successes for s in v.per_seed] == [0, 4]
 
 
 def test_a_seed_that_did_not_converge_is_named():

@@ -136,11 +136,14 @@ def _and(items: Sequence[str]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
-def _agent_text(per_seed: Sequence[SeedVerdict], phases: int) -> str:
+def _agent_text(per_seed: Sequence[SeedVerdict], phases: int, fair: int | None = None) -> str:
+    """``the agent at 4/10 and 6/10 (seeds 0 and 1)``; with ``fair``, its part of those too."""
     counts = _and([_count(s.successes, phases) for s in per_seed])
-    if len(per_seed) == 1:
-        return f"the agent at {counts}"
-    return f"the agent at {counts} (seeds {_and([str(s.seed) for s in per_seed])})"
+    notes = [] if len(per_seed) == 1 else [f"seeds {_and([str(s.seed) for s in per_seed])}"]
+    if fair is not None:
+        at_fair = _and([_count(s.fair_successes, fair) for s in per_seed])
+        notes.append(f"{at_fair} of the first-time player's phases")
+    return f"the agent at {counts}" + (f" ({'; '.join(notes)})" if notes else "")
 
 
 def _training_text(per_seed: Sequence[SeedVerdict]) -> str:
@@ -238,6 +241,8 @@ def agent_verdict(
         )
     elif share is not None and share < AGENT_SHARE:
         kind = "agent-limited"
+        # which phases it misses: those the first-time player gets through
+        agent_text = _agent_text(per_seed, n, n_fair if n_fair < n else None)
         sentence = (
             f"agent-limited: {exact_text}, {fair_text}, {agent_text}, so the agent, not the "
             "level, fails here"
