@@ -168,9 +168,9 @@ class QconOptions:
     max_steps: int | None = None
     """Steps before a replay times out (``None``: the level file's horizon)."""
     converged: tuple[bool | None, ...] = ()
-    """Per model, whether its training converged, as its training summary says (``None`` or
-    empty: unknown; :func:`~stealthsim.agent.seeds.training_converged`). Only counts on a level
-    the model was trained on: elsewhere the verdict says "not trained on this level"."""
+    """Per model, whether its training converged (on its training levels), as its training
+    summary says (``None`` or empty: unknown; :func:`~stealthsim.agent.seeds.training_converged`).
+    On a level the model was not trained on, the verdict says so first."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` when there is no run."""
@@ -469,8 +469,7 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     outcomes: list[list[bool]] = []
     models = options.resolved()
     trained = [world.name in (m.info.get("levels") or ()) for m in models]
-    given = list(options.converged) or [None] * len(models)
-    converged = [c if here else None for c, here in zip(given, trained, strict=True)]
+    converged = list(options.converged) or [None] * len(models)  # on its training levels
     for model, here, ok in zip(models, trained, converged, strict=True):
         replays = simulate(model, world, runs=options.runs, max_steps=options.max_steps)
         for t in replays:  # each run says whose it is, so saved runs still give the verdict

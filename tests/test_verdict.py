@@ -91,6 +91,10 @@ def test_a_model_not_trained_on_the_level_says_so_rather_than_a_convergence():
     v = agent_verdict(ALL, ALL, [NONE, NONE], trained_here=[False, False])
     assert v.sentence.endswith(f"({NOT_TRAINED_HERE})")
     assert [s.converged for s in v.per_seed] == [None, None]
+    trained_elsewhere = agent_verdict(ALL, ALL, [ALL, ALL], [True, False], trained_here=[0, 0])
+    assert trained_elsewhere.sentence.endswith(
+        f"({NOT_TRAINED_HERE}; seed 1 did not converge on its training levels)"
+    )
     unknown = agent_verdict(ALL, ALL, [ALL])
     assert unknown.sentence.endswith("(convergence unknown)")
 

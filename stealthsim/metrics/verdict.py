@@ -24,7 +24,8 @@ the agent's success over the fair phases, the mean over its seeds):
 
 Each seed also says whether its training converged (``True`` / ``False`` / ``None`` unknown);
 a seed that did not converge is named in the sentence, and a model replayed on a level it was
-never trained on says so (``trained_here``) instead of inventing a convergence.
+never trained on says so (``trained_here``) instead of a convergence on this level (a seed whose
+own training did not converge is still named).
 """
 
 from __future__ import annotations
@@ -64,7 +65,7 @@ class SeedVerdict:
     fair_successes: int
     """Of those, the phases the first-time player also got through."""
     converged: bool | None
-    """Whether its training converged (``None``: unknown, or not trained on this level)."""
+    """Whether its training converged on its training levels (``None``: unknown)."""
     trained_here: bool | None = None
     """Whether it was trained on this level (``None``: unknown)."""
 
@@ -147,13 +148,21 @@ def _agent_text(per_seed: Sequence[SeedVerdict], phases: int, fair: int | None =
 
 
 def _training_text(per_seed: Sequence[SeedVerdict]) -> str:
-    """What the sentence says of the seeds' trainings ("" when every seed converged)."""
-    if per_seed and all(s.trained_here is False for s in per_seed):
-        return NOT_TRAINED_HERE
-    parts = []
+    """What the sentence says of the seeds' trainings ("" when every seed converged).
+
+    A model never trained on this level says so; its own training's convergence (on its
+    training levels), when known and not reached, is still named.
+    """
     stalled = [str(s.seed) for s in per_seed if s.converged is False]
+    many = "s" if len(stalled) > 1 else ""
+    if per_seed and all(s.trained_here is False for s in per_seed):
+        if not stalled:
+            return NOT_TRAINED_HERE
+        said = f"seed{many} {_and(stalled)} did not converge on its training levels"
+        return f"{NOT_TRAINED_HERE}; {said}"
+    parts = []
     if stalled:
-        parts.append(f"seed{'s' if len(stalled) > 1 else ''} {_and(stalled)} did not converge")
+        parts.append(f"seed{many} {_and(stalled)} did not converge")
     unknown = [str(s.seed) for s in per_seed if s.converged is None]
     if unknown and len(unknown) == len(per_seed):
         parts.append("convergence unknown")
@@ -184,7 +193,8 @@ def agent_verdict(
     outcomes
         Per seed, per entry phase, whether the agent got through.
     converged
-        Per seed, whether its training converged (``None`` each: unknown; default all unknown).
+        Per seed, whether its training converged on its own training levels, as its training
+        summary says (``None``: unknown; default all unknown).
     seeds
         The seeds' numbers, for the sentence (default ``0 .. K-1``).
     trained_here

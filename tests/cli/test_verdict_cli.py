@@ -156,6 +156,18 @@ def test_train_simulate_and_batch_say_each_seeds_convergence(hall, tmp_path, cli
     )
     assert code == 0, stderr
     assert f"| {level['verdict']['kind']} |" in md and level["verdict"]["sentence"] in md
+    # on a level it never trained on: it says so, and names a seed whose own training stalled
+    other = tmp_path / "other.yaml"
+    other.write_text(TINY_HALL.replace("name: tiny-hall", "name: other-hall"))
+    code, stdout, stderr = cli("simulate", agent, other, "--out", tmp_path / "sim2", "--json")
+    assert code == 0, stderr
+    (elsewhere,) = json.loads(stdout)
+    assert elsewhere["trained_here"] == [False, False] and elsewhere["converged"] == expected
+    assert f"({NOT_TRAINED_HERE}" in elsewhere["verdict"]["sentence"]
+    stalled_elsewhere = (
+        "did not converge on its training levels" in elsewhere["verdict"]["sentence"]
+    )
+    assert stalled_elsewhere is (False in expected)
     # batch with the training folder: each seed's convergence from its summary
     argv = ["batch", hall, "--methods", "optimal,qcon", "--model", agent, "--runs", "4"]
     code, stdout, stderr = cli(*argv, "--json", "--no-cache")
