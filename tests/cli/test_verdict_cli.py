@@ -213,3 +213,19 @@ def test_watch_says_the_agents_verdict_on_every_save(hall):
     kind = said[0].removeprefix("agent verdict: ").split(":")[0].replace(" too", "")
     assert f"reach the goal ({kind.replace(' for ', '-for-')})" in result.lines[-1]
     assert ": solvable, optimal " in result.lines[-1]  # the exact search's verdict, as before
+
+
+def test_compare_train_on_other_levels_uses_the_training_summary(hall, tmp_path, cli):
+    other = tmp_path / "other.yaml"
+    other.write_text(TINY_HALL.replace("name: tiny-hall", "name: other-hall"))
+    out = tmp_path / "cmp"
+    argv = ["compare", hall, "--train", other, "--epochs", "10", "--seeds", "1", "--runs", "2"]
+    code, stdout, stderr = cli(*argv, "--no-plot", "--format", "csv", "--out", out)
+    assert code == 0, stderr
+    qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
+    summary = json.loads((out / "agent" / "summary.json").read_text())
+    assert qcon["trained_here"] == [False] and qcon["converged"] == [summary["converged"]]
+    assert qcon["verdict"]["sentence"].find(NOT_TRAINED_HERE) > 0
+    header, *rows = stdout.splitlines()
+    assert header.split(",")[-1] == "verdict"
+    assert [r.split(",")[-1] for r in rows] == ["", qcon["verdict"]["kind"]]
