@@ -217,3 +217,71 @@ def test_practice_config_keeps_the_starting_networks_and_cools_a_trained_model()
     fresh = practice_config(run, None)
     assert fresh.temp_start == run.temp_start and fresh.hidden == run.hidden
     assert practice_config(run, start, practice=False).replay == run.replay
+
+
+def test_practice_stops_once_every_safe_phase_succeeds_and_keeps_the_best_weights():
+    from stealthsim.agent.practice import CHECK_EVERY, GreedyWatch, practise
+
+    world = grid_world(["S...G"], horizon=20)
+    cfg = preset_config("player", epochs=200, time_samples=20, seed=1)
+    walker = _biased(cfg, Action.FORWARD)
+    model, info = practise(world, cfg, [(walker, "walker")])
+    # the walker gets through at a check long before the 200 epochs: stopped, no restart
+    done = model.info["epochs_done"]
+    assert done < 200 and done % CHECK_EVERY == 0 and len(info["attempts"]) == 1
+    assert info["attempts"][0]["check"] == {
+        "check_runs": 20,
+        "check_every": CHECK_EVERY,
+        "best_check_rate": 1.0,
+        "best_epoch": done,
+        "stopped_early_at": done,
+    }
+    # a later, worse model does not replace the best one seen
+    watch = GreedyWatch(world, (True,) * 4, runs=4, every=1)
+    assert watch(1, lambda: _biased(cfg, Action.FORWARD)) is True
+    idler = _biased(cfg, Action.STAY)
+    watch.settle(idler, 2)
+    assert watch.checks == [(1, 1.0), (2, 0.0)] and watch.best_epoch == 1
+    assert np.array_equal(idler.b_out, walker.b_out)
+
+
+def test_a_seed_that_does_not_converge_is_restarted_reproducibly():
+    from stealthsim.agent.practice import ATTEMPTS, practise
+
+    world = corridor_world()
+    cfg = preset_config("player", epochs=3, time_samples=8, seed=2)
+
+    def run():
+        return practise(world, cfg, [(_biased(cfg, Action.STAY), "idler"), (None, "scratch")])
+
+    model, info = run()
+    tried = info["attempts"]
+    assert len(tried) == ATTEMPTS >= 2  # 3 epochs of an idler get nowhere: restarted
+    assert [t["start_model"] for t in tried] == ["idler", "scratch"]
+    assert all(t["check"]["best_check_rate"] < 1.0 for t in tried)
+    again, info2 = run()
+    assert info2 == info and np.array_equal(model.w_in, again.w_in)  # the same seed, the same model
+    assert model.arrays()["w_in"].tobytes() == again.arrays()["w_in"].tobytes()
+
+
+def test_train_command_restarts_a_seed_that_did_not_converge_and_says_so(
+    tmp_path, write_level, cli
+):
+    level = write_level(TINY, "tiny.yaml")
+    out = tmp_path / "restarted"
+    args = ["train", str(level), "--out", str(out), "--epochs", "2", "--time-samples", "6"]
+    code, _, err = cli(*args, "--start", "scratch", "--seeds", "1")
+    assert code == 0, err
+    summary = json.loads((out / "summary.json").read_text())
+    p = summary["practice"]
+    assert p["restarts"] == 1 and len(p["attempts"]) == 2 and summary["converged"] is False
+    assert "did NOT converge" in err and "restarted 1x" in err
+    # never worse than the first-time model: what is kept is the better of the two
+    code, _, err = cli(*args, "--seeds", "1", "--out", str(tmp_path / "shipped"))
+    assert code == 0, err
+    s = json.loads((tmp_path / "shipped" / "summary.json").read_text())
+    rate = s["greedy"][0]["success"]["safe_success_rate"]
+    p = s["practice"]
+    assert rate == max(p["practised_rate"], p["first_time_rate"])
+    better = "first-time" if p["first_time_rate"] > p["practised_rate"] else "practised"
+    assert s["kept"] == better

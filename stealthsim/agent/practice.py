@@ -41,16 +41,23 @@ from stealthsim.errors import StealthsimError
 __all__ = [
     "BANDS",
     "CONVERGE_WINDOW",
+    "ATTEMPTS",
+    "CHECK_EVERY",
+    "CHECK_RUNS",
+    "CONVERGED_RATE",
     "FINETUNE_TEMP",
     "SHARE",
     "THRESHOLD",
     "WINDOW",
+    "GreedyWatch",
     "ReverseCurriculum",
     "converged",
     "keep_better",
     "practice_config",
     "practice_epochs",
     "practice_enabled",
+    "practise",
+    "restart_starts",
     "starting_model",
 ]
 
@@ -72,6 +79,17 @@ PRACTICE_REPLAY = 2
 #: Boltzmann temperature at the first epoch when practice starts from a trained model (fresh
 #: networks keep the preset's 1.0): a trained model explored at 1.0 forgets what it knew.
 FINETUNE_TEMP = 0.3
+#: Epochs between practice's greedy checks (:class:`GreedyWatch`; a check is a few ms).
+CHECK_EVERY = 10
+#: Entry phases of a greedy check: twice the report's 10, so that the check (which stops
+#: practice and picks the weights kept) is not the report's own 10 phases alone.
+CHECK_RUNS = 20
+#: Attempts per seed: the first from the starting model, the others restarts of a seed that has
+#: not converged (:func:`restart_starts`), each with the run's epochs.
+ATTEMPTS = 2
+#: A practised seed has converged when the kept model's greedy success over the exact-safe entry
+#: phases is at least this (the issue's per-seed target).
+CONVERGED_RATE = 0.8
 
 
 @dataclass
@@ -167,6 +185,150 @@ class ReverseCurriculum:
             "threshold": self.threshold,
             "share": self.share,
         }
+
+
+@dataclass
+class GreedyWatch:
+    """Practice's convergence check: the greedy replay every :data:`CHECK_EVERY` epochs.
+
+    Called by :func:`~stealthsim.agent.train.train` after every epoch (its ``stop``). Every
+    ``every`` epochs the current model is replayed greedily from the real start at ``runs``
+    entry phases; its success over the phases where the exact search gets through (``safe``)
+    is the check's rate. The best weights seen are kept (a tie keeps the later ones), and the
+    training stops once every safe phase succeeds: the time saved pays for restarts.
+    """
+
+    world: Any
+    safe: tuple[bool, ...] | None
+    runs: int = CHECK_RUNS
+    every: int = CHECK_EVERY
+    best_rate: float = -1.0
+    best_epoch: int | None = None
+    stopped_at: int | None = None
+    checks: list[tuple[int, float]] = field(default_factory=list)
+    _best: tuple[np.ndarray, ...] | None = None
+
+    def rate(self, model: Any) -> float:
+        """The greedy success of ``model`` over the safe check phases."""
+        from stealthsim.agent.replay import simulate
+
+        return _rate([t.success for t in simulate(model, self.world, runs=self.runs)], self.safe)
+
+    def _note(self, epoch: int, model: Any) -> float:
+        rate = self.rate(model)
+        self.checks.append((epoch, rate))
+        if rate >= self.best_rate:
+            self.best_rate, self.best_epoch = rate, epoch
+            self._best = tuple(
+                a.copy() for a in (model.w_in, model.b_hidden, model.w_out, model.b_out)
+            )
+        return rate
+
+    def __call__(self, epoch: int, model_at: Any) -> bool:
+        """After epoch ``epoch``: check every ``every`` epochs; True stops the training."""
+        if epoch % self.every:
+            return False
+        if self._note(epoch, model_at()) >= 1.0:
+            self.stopped_at = epoch
+            return True
+        return False
+
+    def settle(self, model: Any, epochs_done: int) -> None:
+        """Check the final model too, and put the best weights seen into ``model``."""
+        if not self.checks or self.checks[-1][0] != epochs_done:
+            self._note(epochs_done, model)
+        if self._best is not None and self.best_epoch != epochs_done:
+            model.w_in, model.b_hidden, model.w_out, model.b_out = (a.copy() for a in self._best)
+
+    def summary(self) -> dict[str, Any]:
+        """What the checks saw, for the training summary."""
+        return {
+            "check_runs": self.runs,
+            "check_every": self.every,
+            "best_check_rate": self.best_rate,
+            "best_epoch": self.best_epoch,
+            "stopped_early_at": self.stopped_at,
+        }
+
+
+def practise(
+    world: Any,
+    config: Any,
+    starts: list[tuple[Any, str]],
+    attempts: int = ATTEMPTS,
+    **train_options: Any,
+) -> tuple[Any, dict[str, Any]]:
+    """Practise one level: an attempt from ``starts[0]``, then restarts while it has not converged.
+
+    Each attempt trains ``config.epochs`` epochs at most with the reverse curriculum and a
+    :class:`GreedyWatch` (early stop, best weights). An attempt whose check has not reached every
+    safe phase is followed by a restart from the next starting model of ``starts`` (the last
+    one repeats) on another random stream of the seed (``stream=(1, attempt)``), up to
+    ``attempts`` attempts. The attempt with the best check rate is returned (a tie keeps the
+    earlier); ``train_options`` go to :func:`~stealthsim.agent.train.train`.
+
+    Returns
+    -------
+    tuple
+        The practised model (its ``history`` is its own attempt's) and ``{"attempt", "attempts":
+        [per attempt: start_model, epochs_done, curriculum, check]}``.
+    """
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.agent.train import train
+    from stealthsim.planners.search import entry_safety
+
+    safe = tuple(bool(s) for s in entry_safety(world, entry_phases(world, CHECK_RUNS)))
+    best, best_rate, best_attempt = None, -1.0, 0
+    tried = []
+    for attempt in range(max(1, attempts)):
+        start_model, start_name = starts[min(attempt, len(starts) - 1)]
+        curriculum = ReverseCurriculum.for_world(world)
+        watch = GreedyWatch(world, safe)
+        model = train(
+            [world],
+            config,
+            curriculum=curriculum,
+            initial=start_model,
+            stop=watch,
+            stream=() if attempt == 0 else (1, attempt),
+            **train_options,
+        )
+        done = int(model.info.get("epochs_done", config.epochs))
+        watch.settle(model, done)
+        tried.append(
+            {
+                "start_model": start_name,
+                "epochs_done": done,
+                "curriculum": curriculum.summary() if curriculum is not None else None,
+                "check": watch.summary(),
+            }
+        )
+        if watch.best_rate > best_rate:
+            best, best_rate, best_attempt = model, watch.best_rate, attempt
+        if watch.best_rate >= 1.0:
+            break
+    assert best is not None
+    return best, {"attempt": best_attempt, "attempts": tried}
+
+
+def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, str]]:
+    """The starting models of a seed's attempts: ``start_model``, then what a restart uses.
+
+    From the shipped model (seed 0) a restart starts from the other shipped seed
+    (``firsttime-1``); from any other start it starts again from the same model (or fresh
+    networks) on another random stream.
+    """
+    starts = [(start_model, start_name or "scratch")]
+    if start_name == "shipped":
+        from stealthsim.agent.shipped import shipped_model
+
+        try:
+            models = shipped_model()
+        except StealthsimError:  # pragma: no cover - the first one loaded a moment ago
+            models = []
+        if len(models) > 1:
+            starts.append((models[1], "shipped-1"))
+    return starts
 
 
 def practice_enabled(worlds: Any, config: Any, resume: Any = None) -> bool:
@@ -297,13 +459,20 @@ def seed_lines(summary: dict[str, Any]) -> list[str]:
     for s in seeds:
         if "converged" not in s:
             continue
-        line = f"seed {s['seed']}: " + (
-            "converged"
-            if s["converged"]
-            else "did NOT converge (never reliably reached the goal "
-            f"from the start in its last {CONVERGE_WINDOW} epochs)"
-        )
         p = s.get("practice")
+        if s["converged"]:
+            verdict = "converged"
+        elif p is not None:
+            verdict = (
+                f"did NOT converge (the kept model gets through less than {CONVERGED_RATE:.0%} "
+                "of the exact-safe phases)"
+            )
+        else:
+            verdict = (
+                "did NOT converge (never reliably reached the goal "
+                f"from the start in its last {CONVERGE_WINDOW} epochs)"
+            )
+        line = f"seed {s['seed']}: {verdict}"
         if p is not None:
             mine = f"{p['practised_rate']:.0%}"
             if p["first_time_rate"] is None:
@@ -312,6 +481,13 @@ def seed_lines(summary: dict[str, Any]) -> list[str]:
                 line += (
                     f"; kept the {p['kept']} model (practised {mine}, first time "
                     f"{p['first_time_rate']:.0%} over exact-safe phases)"
+                )
+            restarts = p.get("restarts", 0)
+            if restarts:
+                tried = p["attempts"][p["attempt"]]
+                line += (
+                    f"; restarted {restarts}x, the practised model is attempt "
+                    f"{p['attempt'] + 1} (from {tried['start_model']})"
                 )
         lines.append(line)
     return lines

@@ -152,18 +152,18 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
 
     from stealthsim.agent import practice
 
-    curriculum = practice.ReverseCurriculum.for_world(worlds[0]) if job.practice else None
     t0 = time.perf_counter()
-    model = train(
-        worlds,
-        config,
-        progress=on_epoch,
-        checkpoint=out / "checkpoint.npz",
-        checkpoint_every=job.checkpoint_every,
-        resume=job.resume,
-        curriculum=curriculum,
-        initial=job.start_model,
-    )
+    options = {
+        "progress": on_epoch,
+        "checkpoint": out / "checkpoint.npz",
+        "checkpoint_every": job.checkpoint_every,
+    }
+    attempts = None
+    if job.practice:
+        starts = practice.restart_starts(job.start_model, job.start_name)
+        model, attempts = practice.practise(worlds[0], config, starts, **options)
+    else:
+        model = train(worlds, config, resume=job.resume, initial=job.start_model, **options)
     seconds = time.perf_counter() - t0
     config = model.config
     practised = None
@@ -171,7 +171,15 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         safe0 = job.safe[0] if job.safe is not None else None
         practised = practice.keep_better(model, job.start_model, worlds[0], job.runs, safe0)
         practised["start_model"] = job.start_name
-        practised["curriculum"] = curriculum.summary() if curriculum is not None else None
+        kept_attempt = attempts["attempts"][attempts["attempt"]]
+        practised["curriculum"] = kept_attempt["curriculum"]
+        practised["attempt"] = attempts["attempt"]
+        practised["restarts"] = len(attempts["attempts"]) - 1
+        practised["attempts"] = attempts["attempts"]
+        practised["converged"] = (
+            max(practised["practised_rate"], practised["first_time_rate"] or 0.0)
+            >= practice.CONVERGED_RATE
+        )
     model.save(out / "model.npz")
     rows = ([row.get(c) for c in CSV_COLUMNS] for row in model.history)
     write_text(out / "training.csv", csv_text(CSV_COLUMNS, rows))
@@ -236,8 +244,12 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "greedy": greedy,
         "model": "model.npz",
         "models": ["model.npz"],
-        "converged": practice.converged(
-            model.history, sum(g["greedy_success_rate"] for g in greedy) / len(greedy)
+        "converged": (
+            practised["converged"]
+            if practised is not None
+            else practice.converged(
+                model.history, sum(g["greedy_success_rate"] for g in greedy) / len(greedy)
+            )
         ),
         "converged_window": practice.CONVERGE_WINDOW,
     }

@@ -116,6 +116,8 @@ def train(
     resume: TrainState | None = None,
     curriculum: Any = None,
     initial: QconModel | None = None,
+    stop: Callable[[int, Callable[[], QconModel]], bool] | None = None,
+    stream: tuple[int, ...] = (),
 ) -> QconModel:
     """Train QCON networks on ``worlds`` (cycled through) and return the model.
 
@@ -139,6 +141,12 @@ def train(
     initial
         Networks to start from instead of fresh ones (their inputs and hidden units must be
         ``config``'s); ignored with ``resume``.
+    stop
+        Called after every epoch with the epochs done and a function returning the model at
+        that epoch; True ends the training there (practice's early stop).
+    stream
+        A sub-stream of the seed's random generator (:func:`stealthsim.seeding.rng`): practice
+        restarts a seed on another stream; ``()`` is the seed's own.
 
     Returns
     -------
@@ -156,7 +164,7 @@ def train(
     if curriculum is not None and len(worlds) != 1:
         raise StealthsimError("a reverse curriculum trains on one level")
     packed = PackedWorlds.from_worlds(worlds, config)
-    rng = seeding.rng(config.seed)
+    rng = seeding.rng(config.seed, *stream)
     if resume is not None:
         rng.bit_generator.state = resume.rng_state
         model = resume.model
@@ -183,7 +191,7 @@ def train(
         history = []
         first = 0
     # the curriculum draws its start states from a stream of its own
-    path_rng = seeding.rng(config.seed, 1) if curriculum is not None else None
+    path_rng = seeding.rng(config.seed, 1, *stream) if curriculum is not None else None
     w_in, b_hid, w_out, b_out, mask = model.packed()
     offsets = window_offsets(config.view, config.world_aligned)
     spec = config.spec()
@@ -289,6 +297,8 @@ def train(
                         agent_steps=int(stats[:, STAT_STEPS].sum()),
                     )
                 )
+            if stop is not None and stop(epoch + 1, lambda at=committed: snapshot(*at).model):
+                break
     except KeyboardInterrupt:
         if checkpoint is not None:
             snapshot(*committed).save(checkpoint)
