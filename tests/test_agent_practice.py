@@ -285,3 +285,36 @@ def test_train_command_restarts_a_seed_that_did_not_converge_and_says_so(
     assert rate == max(p["practised_rate"], p["first_time_rate"])
     better = "first-time" if p["first_time_rate"] > p["practised_rate"] else "practised"
     assert s["kept"] == better
+
+
+def test_the_demonstration_walks_the_exact_path_to_the_goal_and_teaches_it():
+    from stealthsim.agent.dynamics import step_world
+    from stealthsim.agent.epoch import PackedWorlds
+    from stealthsim.agent.practice import Demonstration
+    from stealthsim.agent.replay import simulate
+    from stealthsim.constants import GOAL, OK
+
+    world = corridor_world()
+    cfg = preset_config("player", epochs=1, seed=0)
+    cur = ReverseCurriculum.for_world(world)
+    demo = Demonstration(world, cur.path, cfg, PackedWorlds.from_worlds([world], cfg))
+    states, counts, actions, rewards, terminal = demo.lesson(0)
+    assert len(actions) == len(cur.path) and terminal[-1] and not terminal[:-1].any()
+    t, x, y, h = (int(v) for v in cur.path[0])
+    for k, a in enumerate(actions):  # the lesson's actions walk the exact path, unseen
+        r = step_world(world, t, x, y, h, int(a))
+        assert r.outcome == (GOAL if k + 1 == len(actions) else OK)
+        t, x, y, h = r.t, r.x, r.y, r.heading
+    assert (counts > 0).sum() == len(actions)  # every state but the goal has its inputs
+    # a model that stands still, taught by the demonstration alone, walks to the goal (it
+    # shows only what works, so it is a lesson beside the episodes, not instead of them)
+    open_world = grid_world(["S......G"], horizon=30)
+    path = ReverseCurriculum.for_world(open_world).path
+    demo = Demonstration(open_world, path, cfg, PackedWorlds.from_worlds([open_world], cfg))
+    model = _biased(cfg, Action.STAY)
+    assert not simulate(model, open_world, runs=1)[0].success
+    weights = model.packed()
+    for _ in range(50):
+        demo.replay(0, weights, 0.05, 1)
+    model.unpack(*weights[:4])
+    assert simulate(model, open_world, runs=1)[0].success

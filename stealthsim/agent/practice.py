@@ -1,7 +1,7 @@
 """Practice on one level: a reverse curriculum along the exact path, a starting model, a verdict.
 
 ``stealthsim train LEVEL`` on a single level with the player preset is *practice*
-(:func:`practice_enabled`). Three things make it converge where plain training stalls:
+(:func:`practice_enabled`). These things make it converge where plain training stalls:
 
 1. **A reverse curriculum** (Florensa et al. 2017; Salimans & Chen 2018, who learned Montezuma's
    Revenge from one demonstration this way). :class:`ReverseCurriculum` cuts the exact search's
@@ -20,12 +20,19 @@
 3. **Never worse than first time** (:func:`keep_better`): after practice both the starting model
    and the practised one are replayed greedily at the entry phases; the better one over the
    phases the exact search gets through is kept (a tie keeps the practised one).
+4. **The exact path as a demonstration** (:class:`Demonstration`): after every epoch its
+   transitions from the epoch's start row (from the real start once the curriculum is over) are
+   replayed backwards as a lesson, :data:`DEMO_PASSES` times.
+5. **Greedy checks, early stop and restarts** (:class:`GreedyWatch`, :func:`practise`): every
+   :data:`CHECK_EVERY` epochs the model is replayed greedily from the real start at
+   :data:`CHECK_RUNS` entry phases; the best weights seen are kept, practice stops once every
+   exact-safe phase succeeds, and a seed that has not got there within its epochs is restarted
+   (from the other shipped model, or on another random stream), :data:`ATTEMPTS` attempts in all.
 
-Each seed also says whether it *converged* (:func:`converged`): whether its training episodes
-from the real start reached the goal in at least half of the last :data:`CONVERGE_WINDOW` epochs.
-A seed that did not is reported (``converged: false`` in the summary and the table), not
-restarted: a restart would double the time of practice, and the better-of-two rule already keeps
-the first-time model when practice did not help.
+Each practised seed says whether it *converged*: whether the model it keeps gets through at
+least :data:`CONVERGED_RATE` of the exact-safe entry phases (plain training keeps
+:func:`converged`, over its training episodes). A seed that did not converge after its restarts
+is reported (``converged: false`` in the summary and a line from ``train``).
 """
 
 from __future__ import annotations
@@ -87,6 +94,10 @@ CHECK_RUNS = 20
 #: Attempts per seed: the first from the starting model, the others restarts of a seed that has
 #: not converged (:func:`restart_starts`), each with the run's epochs.
 ATTEMPTS = 2
+#: Lesson-replay passes of the exact path (the demonstration, :class:`Demonstration`) after each
+#: epoch of practice: from the epoch's start row while the curriculum runs, from the real start
+#: after it. 0 turns the demonstration off.
+DEMO_PASSES = 1
 #: A practised seed has converged when the kept model's greedy success over the exact-safe entry
 #: phases is at least this (the issue's per-seed target).
 CONVERGED_RATE = 0.8
@@ -115,8 +126,14 @@ class ReverseCurriculum:
     """Per path row, the steps in ``[0, period)`` at which its cell is in the safe region; an
     episode from a row enters at one of them drawn at random half of the time (else at the
     path's own step), so the curriculum also teaches other timings than the path's."""
+    world: Any = None
+    """The level (for the demonstration); None: no demonstration."""
+    demo_passes: int = DEMO_PASSES
+    """Passes of the exact path's lesson after each epoch (:class:`Demonstration`)."""
     _recent: list[float] = field(default_factory=list)
     _on_path: bool = False
+    _row: int = 0
+    _demo: Any = None
 
     @classmethod
     def for_world(cls, world: Any, **options: Any) -> ReverseCurriculum | None:
@@ -135,7 +152,7 @@ class ReverseCurriculum:
             return None
         period = max(1, min(int(world.period), safe.shape[0]))
         times = [np.flatnonzero(safe[:period, y, x]) for _, x, y, _ in path]
-        return cls(path=path, safe_times=times, **options)
+        return cls(path=path, safe_times=times, world=world, **options)
 
     def band_rows(self, band: int) -> range:
         """Rows of ``path`` in ``band`` (band 0 next to the goal)."""
@@ -155,11 +172,24 @@ class ReverseCurriculum:
         rows = self.band_rows(self.band)
         self._on_path = True
         k = rows.start + int(rng.integers(0, len(rows)))
+        self._row = k
         row = self.path[k].copy()
         times = self.safe_times[k] if self.safe_times is not None else None
         if times is not None and len(times) and rng.random() < 0.5:
             row[0] = times[int(rng.integers(0, len(times)))]
         return row
+
+    def teach(self, packed: Any, config: Any, weights: tuple[np.ndarray, ...], lr: float) -> None:
+        """After an epoch: replay the exact path as a lesson into the kernel's ``weights``.
+
+        From the epoch's start row while the curriculum runs, from the real start after it
+        (:class:`Demonstration`, :attr:`demo_passes` passes at step size ``lr``).
+        """
+        if self.demo_passes <= 0 or self.world is None:
+            return
+        if self._demo is None:
+            self._demo = Demonstration(self.world, self.path, config, packed)
+        self._demo.replay(self._row if self._on_path else 0, weights, lr, self.demo_passes)
 
     def record(self, epoch: int, reached: float) -> None:
         """The epoch's success; moves the band back when the agent succeeds from it."""
@@ -184,6 +214,7 @@ class ReverseCurriculum:
             "window": self.window,
             "threshold": self.threshold,
             "share": self.share,
+            "demo_passes": self.demo_passes if self.world is not None else 0,
         }
 
 
@@ -329,6 +360,94 @@ def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, 
         if len(models) > 1:
             starts.append((models[1], "shipped-1"))
     return starts
+
+
+class Demonstration:
+    """The exact search's optimal path as a lesson: its transitions replayed like an episode.
+
+    Salimans & Chen (2018) learn from one demonstration by starting episodes on it; this also
+    replays it. The path from row ``k`` to the goal is turned into the transitions the agent
+    would have made walking it (the kernel's sensors, with a sighting memory that starts empty
+    at row ``k``, the kernel's rewards), and :func:`~stealthsim.agent.epoch.replay_lesson`
+    replays them backwards, last first, with the current networks, as it does after an episode
+    that reached the goal. Lessons are built once per row and cached.
+    """
+
+    def __init__(self, world: Any, path: np.ndarray, config: Any, packed: Any) -> None:
+        from stealthsim.agent.sensors.encode import level_sensors
+
+        self.world, self.path, self.config, self.packed = world, path, config, packed
+        self.sensors = level_sensors(world, config)
+        self._lessons: dict[int, tuple[np.ndarray, ...] | None] = {}
+
+    def lesson(self, row: int) -> tuple[np.ndarray, ...] | None:
+        """``(states, counts, actions, rewards, terminal)`` from path row ``row`` to the goal."""
+        if row not in self._lessons:
+            self._lessons[row] = self._build(row)
+        return self._lessons[row]
+
+    def _build(self, row: int) -> tuple[np.ndarray, ...] | None:
+        from stealthsim.agent.lockstep import advance
+        from stealthsim.agent.sensors.encode import encode_state
+        from stealthsim.agent.sensors.spec import new_memory
+        from stealthsim.constants import GOAL, OK
+
+        pk, cfg = self.packed, self.config
+        rows = self.path[row:]
+        n = len(rows)
+        n_in = cfg.inputs
+        states = np.zeros((n + 1, n_in), np.int32)
+        counts = np.zeros(n + 1, np.int64)
+        actions = np.zeros(n, np.int64)
+        rewards = np.zeros(n, np.float64)
+        terminal = np.zeros(n, np.bool_)
+        mem = new_memory(self.world.n_enemies)
+        t0, x0, y0, h0 = (int(v) for v in rows[0])
+        counts[0] = encode_state(self.sensors, t0, x0, y0, h0, mem, states[0])
+        for k in range(n):
+            t, x, y, h = (int(v) for v in rows[k])
+            want = None if k + 1 == n else tuple(int(v) for v in rows[k + 1][1:])
+            found = None
+            for a in range(4):
+                nx, ny, nh, _, outcome, r, _ = advance(
+                    pk.walls[0], pk.goal[0], pk.fov[0], pk.horizon[0], pk.period[0],
+                    pk.start[0], pk.goal_xy[0], t, x, y, h, 0, a, cfg.max_failures,
+                    pk.phi[0], cfg.reward == "shaped", cfg.step_cost, cfg.gamma,
+                )  # fmt: skip
+                if (want is None and outcome == GOAL) or (
+                    want is not None and outcome == OK and (nx, ny, nh) == want
+                ):
+                    found = (a, r, outcome, nx, ny, nh)
+                    break
+            if found is None:  # pragma: no cover - the search's moves are the agent's
+                return None
+            a, r, outcome, nx, ny, nh = found
+            actions[k], rewards[k], terminal[k] = a, r, outcome != OK
+            if outcome == OK:
+                counts[k + 1] = encode_state(self.sensors, t + 1, nx, ny, nh, mem, states[k + 1])
+        return states, counts, actions, rewards, terminal
+
+    def replay(self, row: int, weights: tuple[np.ndarray, ...], lr: float, passes: int) -> None:
+        """Replay the lesson from ``row`` ``passes`` times into the kernel's ``weights``."""
+        from stealthsim.agent.epoch import replay_lesson
+
+        lesson = self.lesson(row)
+        if lesson is None or passes <= 0:
+            return
+        w_in, b_hid, w_out, b_out, mask = weights
+        cfg = self.config
+        q_lo, q_span = cfg.q_range()
+        width = b_hid.shape[0]
+        hid4 = np.empty(width, np.float32)
+        hid = np.empty(width // 4, np.float32)
+        w_out_old = np.empty(width, np.float32)
+        states, counts, actions, rewards, terminal = lesson
+        for _ in range(passes):
+            replay_lesson(
+                w_in, b_hid, w_out, b_out, mask, states, counts, actions, rewards, terminal,
+                len(actions), hid4, hid, w_out_old, cfg.alpha, cfg.gamma, lr, q_lo, q_span,
+                cfg.gap,
+            )  # fmt: skip
 
 
 def practice_enabled(worlds: Any, config: Any, resume: Any = None) -> bool:

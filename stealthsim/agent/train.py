@@ -268,6 +268,8 @@ def train(
                     )
                 )
                 levels.append(level)
+            if curriculum is not None:  # practice: the exact path as a lesson
+                curriculum.teach(packed, config, (w_in, b_hid, w_out, b_out, mask), lr_eff)
             level = np.concatenate(levels)
             stats = np.concatenate(parts)
             rows = _rows(epoch, level, stats, packed.names, temp)
