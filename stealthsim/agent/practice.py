@@ -98,6 +98,9 @@ ATTEMPTS = 2
 #: epoch of practice: from the epoch's start row while the curriculum runs, from the real start
 #: after it. 0 turns the demonstration off.
 DEMO_PASSES = 1
+#: A band is also passed as soon as the greedy replay from its farthest row (at the path's step)
+#: reaches the goal unseen, without waiting for :data:`WINDOW` episodes.
+GREEDY_PASS = True
 #: A practised seed has converged when the kept model's greedy success over the exact-safe entry
 #: phases is at least this (the issue's per-seed target).
 CONVERGED_RATE = 0.8
@@ -130,10 +133,13 @@ class ReverseCurriculum:
     """The level (for the demonstration); None: no demonstration."""
     demo_passes: int = DEMO_PASSES
     """Passes of the exact path's lesson after each epoch (:class:`Demonstration`)."""
+    greedy_pass: bool = GREEDY_PASS
+    """Pass a band once the greedy replay from its farthest row gets through (:meth:`teach`)."""
     _recent: list[float] = field(default_factory=list)
     _on_path: bool = False
     _row: int = 0
     _demo: Any = None
+    _greedy_ok: bool = False
 
     @classmethod
     def for_world(cls, world: Any, **options: Any) -> ReverseCurriculum | None:
@@ -185,18 +191,41 @@ class ReverseCurriculum:
         From the epoch's start row while the curriculum runs, from the real start after it
         (:class:`Demonstration`, :attr:`demo_passes` passes at step size ``lr``).
         """
-        if self.demo_passes <= 0 or self.world is None:
+        self._greedy_ok = False
+        if self.world is None:
             return
         if self._demo is None:
             self._demo = Demonstration(self.world, self.path, config, packed)
-        self._demo.replay(self._row if self._on_path else 0, weights, lr, self.demo_passes)
+        if self.demo_passes > 0:
+            self._demo.replay(self._row if self._on_path else 0, weights, lr, self.demo_passes)
+        if self.greedy_pass and self._on_path:
+            self._greedy_ok = self.greedy_from(self.band_rows(self.band).start, weights)
+
+    def greedy_from(self, row: int, weights: tuple[np.ndarray, ...]) -> bool:
+        """Whether the greedy replay from path row ``row``, at the path's step, gets through."""
+        from stealthsim.agent.replay import ReplayState, replay_greedy
+        from stealthsim.constants import GOAL
+
+        t, x, y, h = (int(v) for v in self.path[row])
+        _, _, _, outcome = replay_greedy(
+            ReplayState(
+                self._demo.sensors,
+                self.world.fov,
+                np.array([x, y, h], dtype=np.int64),
+                *weights[:4],
+                np.array([t], dtype=np.int64),
+                int(self.world.horizon_requested),
+            )
+        )
+        return bool(outcome[0] == GOAL)
 
     def record(self, epoch: int, reached: float) -> None:
         """The epoch's success; moves the band back when the agent succeeds from it."""
         if not self._on_path:
             return
         self._recent = (self._recent + [reached])[-self.window :]
-        if len(self._recent) >= self.window and np.mean(self._recent) >= self.threshold:
+        episodes = len(self._recent) >= self.window and np.mean(self._recent) >= self.threshold
+        if episodes or self._greedy_ok:
             self.passed += 1
             self._recent = []
             if self.band + 1 >= self.bands:
@@ -215,6 +244,7 @@ class ReverseCurriculum:
             "threshold": self.threshold,
             "share": self.share,
             "demo_passes": self.demo_passes if self.world is not None else 0,
+            "greedy_pass": self.greedy_pass and self.world is not None,
         }
 
 
