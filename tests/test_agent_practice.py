@@ -318,3 +318,27 @@ def test_the_demonstration_walks_the_exact_path_to_the_goal_and_teaches_it():
         demo.replay(0, weights, 0.05, 1)
     model.unpack(*weights[:4])
     assert simulate(model, open_world, runs=1)[0].success
+
+
+def test_a_band_is_passed_once_the_greedy_replay_from_it_gets_through():
+    from stealthsim.agent.epoch import PackedWorlds
+
+    world = grid_world(["S......G"], horizon=30)
+    cfg = preset_config("player", epochs=10)
+    packed = PackedWorlds.from_worlds([world], cfg)
+    walker, idler = _biased(cfg, Action.FORWARD), _biased(cfg, Action.STAY)
+    rng = np.random.default_rng(0)
+
+    def epoch(cur, model, e):
+        cur.start(e, 100, rng)
+        cur.teach(packed, cfg, model.packed(), 0.0)
+        cur.record(e, 0.0)  # the exploring episode failed every time
+
+    cur = ReverseCurriculum.for_world(world, bands=3, demo_passes=0)
+    epoch(cur, idler, 0)
+    assert (cur.band, cur.passed) == (0, 0)  # the idler's greedy replay stays put
+    epoch(cur, walker, 1)
+    assert (cur.band, cur.passed) == (1, 1)  # the walker's gets through: passed at once
+    plain = ReverseCurriculum.for_world(world, bands=3, demo_passes=0, greedy_pass=False)
+    epoch(plain, walker, 0)
+    assert plain.passed == 0 and plain.summary()["greedy_pass"] is False

@@ -97,7 +97,7 @@ ATTEMPTS = 2
 #: Lesson-replay passes of the exact path (the demonstration, :class:`Demonstration`) after each
 #: epoch of practice: from the epoch's start row while the curriculum runs, from the real start
 #: after it. 0 turns the demonstration off.
-DEMO_PASSES = 1
+DEMO_PASSES = 2
 #: A band is also passed as soon as the greedy replay from its farthest row (at the path's step)
 #: reaches the goal unseen, without waiting for :data:`WINDOW` episodes.
 GREEDY_PASS = True
