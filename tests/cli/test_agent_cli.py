@@ -74,9 +74,11 @@ def test_train_then_simulate(tmp_path, write_level, cli):
         assert (out / name).is_file(), name
     assert not list(out.glob("seed-*"))  # one seed: the layout of a single training
     rows = list(csv.DictReader((out / "training.csv").open()))
-    assert len(rows) == 60 and rows[0]["level"] == "tiny"
-    assert {"epoch", "level", "steps", "reward", "collisions", "reached"} <= set(rows[0])
     summary = json.loads((out / "summary.json").read_text())
+    # practice stops once every exact-safe phase gets through: the kept attempt's epochs
+    kept = summary["practice"]["attempts"][summary["practice"]["attempt"]]
+    assert len(rows) == kept["epochs_done"] <= 60 and rows[0]["level"] == "tiny"
+    assert {"epoch", "level", "steps", "reward", "collisions", "reached"} <= set(rows[0])
     assert summary["config"]["epochs"] == 60 and summary["config"]["seed"] == 2
     assert summary["config"]["preset"] == summary["preset"] == "player"
     assert summary["greedy"][0]["level"] == "tiny"
