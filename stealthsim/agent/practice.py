@@ -1,7 +1,7 @@
 """Practice on one level: a reverse curriculum along the exact path, a starting model, a verdict.
 
 ``stealthsim train LEVEL`` on a single level with the player preset is *practice*
-(:func:`practice_enabled`). Three things make it converge where plain training stalls:
+(:func:`practice_enabled`). These things make it converge where plain training stalls:
 
 1. **A reverse curriculum** (Florensa et al. 2017; Salimans & Chen 2018, who learned Montezuma's
    Revenge from one demonstration this way). :class:`ReverseCurriculum` cuts the exact search's
@@ -20,12 +20,19 @@
 3. **Never worse than first time** (:func:`keep_better`): after practice both the starting model
    and the practised one are replayed greedily at the entry phases; the better one over the
    phases the exact search gets through is kept (a tie keeps the practised one).
+4. **The exact path as a demonstration** (:class:`Demonstration`): after every epoch its
+   transitions from the epoch's start row (from the real start once the curriculum is over) are
+   replayed backwards as a lesson, :data:`DEMO_PASSES` times.
+5. **Greedy checks, early stop and restarts** (:class:`GreedyWatch`, :func:`practise`): every
+   :data:`CHECK_EVERY` epochs the model is replayed greedily from the real start at
+   :data:`CHECK_RUNS` entry phases; the best weights seen are kept, practice stops once every
+   exact-safe phase succeeds, and a seed that has not got there within its epochs is restarted
+   (from the other shipped model, or on another random stream), :data:`ATTEMPTS` attempts in all.
 
-Each seed also says whether it *converged* (:func:`converged`): whether its training episodes
-from the real start reached the goal in at least half of the last :data:`CONVERGE_WINDOW` epochs.
-A seed that did not is reported (``converged: false`` in the summary and the table), not
-restarted: a restart would double the time of practice, and the better-of-two rule already keeps
-the first-time model when practice did not help.
+Each practised seed says whether it *converged*: whether the model it keeps gets through at
+least :data:`CONVERGED_RATE` of the exact-safe entry phases (plain training keeps
+:func:`converged`, over its training episodes). A seed that did not converge after its restarts
+is reported (``converged: false`` in the summary and a line from ``train``).
 """
 
 from __future__ import annotations
@@ -41,16 +48,23 @@ from stealthsim.errors import StealthsimError
 __all__ = [
     "BANDS",
     "CONVERGE_WINDOW",
+    "ATTEMPTS",
+    "CHECK_EVERY",
+    "CHECK_RUNS",
+    "CONVERGED_RATE",
     "FINETUNE_TEMP",
     "SHARE",
     "THRESHOLD",
     "WINDOW",
+    "GreedyWatch",
     "ReverseCurriculum",
     "converged",
     "keep_better",
     "practice_config",
     "practice_epochs",
     "practice_enabled",
+    "practise",
+    "restart_starts",
     "starting_model",
 ]
 
@@ -72,6 +86,24 @@ PRACTICE_REPLAY = 2
 #: Boltzmann temperature at the first epoch when practice starts from a trained model (fresh
 #: networks keep the preset's 1.0): a trained model explored at 1.0 forgets what it knew.
 FINETUNE_TEMP = 0.3
+#: Epochs between practice's greedy checks (:class:`GreedyWatch`; a check is a few ms).
+CHECK_EVERY = 10
+#: Entry phases of a greedy check: twice the report's 10, so that the check (which stops
+#: practice and picks the weights kept) is not the report's own 10 phases alone.
+CHECK_RUNS = 20
+#: Attempts per seed: the first from the starting model, the others restarts of a seed that has
+#: not converged (:func:`restart_starts`), each with the run's epochs.
+ATTEMPTS = 2
+#: Lesson-replay passes of the exact path (the demonstration, :class:`Demonstration`) after each
+#: epoch of practice: from the epoch's start row while the curriculum runs, from the real start
+#: after it. 0 turns the demonstration off.
+DEMO_PASSES = 2
+#: A band is also passed as soon as the greedy replay from its farthest row (at the path's step)
+#: reaches the goal unseen, without waiting for :data:`WINDOW` episodes.
+GREEDY_PASS = True
+#: A practised seed has converged when the kept model's greedy success over the exact-safe entry
+#: phases is at least this (the issue's per-seed target).
+CONVERGED_RATE = 0.8
 
 
 @dataclass
@@ -97,8 +129,17 @@ class ReverseCurriculum:
     """Per path row, the steps in ``[0, period)`` at which its cell is in the safe region; an
     episode from a row enters at one of them drawn at random half of the time (else at the
     path's own step), so the curriculum also teaches other timings than the path's."""
+    world: Any = None
+    """The level (for the demonstration); None: no demonstration."""
+    demo_passes: int = DEMO_PASSES
+    """Passes of the exact path's lesson after each epoch (:class:`Demonstration`)."""
+    greedy_pass: bool = GREEDY_PASS
+    """Pass a band once the greedy replay from its farthest row gets through (:meth:`teach`)."""
     _recent: list[float] = field(default_factory=list)
     _on_path: bool = False
+    _row: int = 0
+    _demo: Any = None
+    _greedy_ok: bool = False
 
     @classmethod
     def for_world(cls, world: Any, **options: Any) -> ReverseCurriculum | None:
@@ -117,7 +158,7 @@ class ReverseCurriculum:
             return None
         period = max(1, min(int(world.period), safe.shape[0]))
         times = [np.flatnonzero(safe[:period, y, x]) for _, x, y, _ in path]
-        return cls(path=path, safe_times=times, **options)
+        return cls(path=path, safe_times=times, world=world, **options)
 
     def band_rows(self, band: int) -> range:
         """Rows of ``path`` in ``band`` (band 0 next to the goal)."""
@@ -137,18 +178,54 @@ class ReverseCurriculum:
         rows = self.band_rows(self.band)
         self._on_path = True
         k = rows.start + int(rng.integers(0, len(rows)))
+        self._row = k
         row = self.path[k].copy()
         times = self.safe_times[k] if self.safe_times is not None else None
         if times is not None and len(times) and rng.random() < 0.5:
             row[0] = times[int(rng.integers(0, len(times)))]
         return row
 
+    def teach(self, packed: Any, config: Any, weights: tuple[np.ndarray, ...], lr: float) -> None:
+        """After an epoch: replay the exact path as a lesson into the kernel's ``weights``.
+
+        From the epoch's start row while the curriculum runs, from the real start after it
+        (:class:`Demonstration`, :attr:`demo_passes` passes at step size ``lr``).
+        """
+        self._greedy_ok = False
+        if self.world is None:
+            return
+        if self._demo is None:
+            self._demo = Demonstration(self.world, self.path, config, packed)
+        if self.demo_passes > 0:
+            self._demo.replay(self._row if self._on_path else 0, weights, lr, self.demo_passes)
+        if self.greedy_pass and self._on_path:
+            self._greedy_ok = self.greedy_from(self.band_rows(self.band).start, weights)
+
+    def greedy_from(self, row: int, weights: tuple[np.ndarray, ...]) -> bool:
+        """Whether the greedy replay from path row ``row``, at the path's step, gets through."""
+        from stealthsim.agent.replay import ReplayState, replay_greedy
+        from stealthsim.constants import GOAL
+
+        t, x, y, h = (int(v) for v in self.path[row])
+        _, _, _, outcome = replay_greedy(
+            ReplayState(
+                self._demo.sensors,
+                self.world.fov,
+                np.array([x, y, h], dtype=np.int64),
+                *weights[:4],
+                np.array([t], dtype=np.int64),
+                int(self.world.horizon_requested),
+            )
+        )
+        return bool(outcome[0] == GOAL)
+
     def record(self, epoch: int, reached: float) -> None:
         """The epoch's success; moves the band back when the agent succeeds from it."""
         if not self._on_path:
             return
         self._recent = (self._recent + [reached])[-self.window :]
-        if len(self._recent) >= self.window and np.mean(self._recent) >= self.threshold:
+        episodes = len(self._recent) >= self.window and np.mean(self._recent) >= self.threshold
+        if episodes or self._greedy_ok:
             self.passed += 1
             self._recent = []
             if self.band + 1 >= self.bands:
@@ -166,7 +243,241 @@ class ReverseCurriculum:
             "window": self.window,
             "threshold": self.threshold,
             "share": self.share,
+            "demo_passes": self.demo_passes if self.world is not None else 0,
+            "greedy_pass": self.greedy_pass and self.world is not None,
         }
+
+
+@dataclass
+class GreedyWatch:
+    """Practice's convergence check: the greedy replay every :data:`CHECK_EVERY` epochs.
+
+    Called by :func:`~stealthsim.agent.train.train` after every epoch (its ``stop``). Every
+    ``every`` epochs the current model is replayed greedily from the real start at ``runs``
+    entry phases; its success over the phases where the exact search gets through (``safe``)
+    is the check's rate. The best weights seen are kept (a tie keeps the later ones), and the
+    training stops once every safe phase succeeds: the time saved pays for restarts.
+    """
+
+    world: Any
+    safe: tuple[bool, ...] | None
+    runs: int = CHECK_RUNS
+    every: int = CHECK_EVERY
+    best_rate: float = -1.0
+    best_epoch: int | None = None
+    stopped_at: int | None = None
+    checks: list[tuple[int, float]] = field(default_factory=list)
+    _best: tuple[np.ndarray, ...] | None = None
+
+    def rate(self, model: Any) -> float:
+        """The greedy success of ``model`` over the safe check phases."""
+        from stealthsim.agent.replay import simulate
+
+        return _rate([t.success for t in simulate(model, self.world, runs=self.runs)], self.safe)
+
+    def _note(self, epoch: int, model: Any) -> float:
+        rate = self.rate(model)
+        self.checks.append((epoch, rate))
+        if rate >= self.best_rate:
+            self.best_rate, self.best_epoch = rate, epoch
+            self._best = tuple(
+                a.copy() for a in (model.w_in, model.b_hidden, model.w_out, model.b_out)
+            )
+        return rate
+
+    def __call__(self, epoch: int, model_at: Any) -> bool:
+        """After epoch ``epoch``: check every ``every`` epochs; True stops the training."""
+        if epoch % self.every:
+            return False
+        if self._note(epoch, model_at()) >= 1.0:
+            self.stopped_at = epoch
+            return True
+        return False
+
+    def settle(self, model: Any, epochs_done: int) -> None:
+        """Check the final model too, and put the best weights seen into ``model``."""
+        if not self.checks or self.checks[-1][0] != epochs_done:
+            self._note(epochs_done, model)
+        if self._best is not None and self.best_epoch != epochs_done:
+            model.w_in, model.b_hidden, model.w_out, model.b_out = (a.copy() for a in self._best)
+
+    def summary(self) -> dict[str, Any]:
+        """What the checks saw, for the training summary."""
+        return {
+            "check_runs": self.runs,
+            "check_every": self.every,
+            "best_check_rate": self.best_rate,
+            "best_epoch": self.best_epoch,
+            "stopped_early_at": self.stopped_at,
+        }
+
+
+def practise(
+    world: Any,
+    config: Any,
+    starts: list[tuple[Any, str]],
+    attempts: int = ATTEMPTS,
+    **train_options: Any,
+) -> tuple[Any, dict[str, Any]]:
+    """Practise one level: an attempt from ``starts[0]``, then restarts while it has not converged.
+
+    Each attempt trains ``config.epochs`` epochs at most with the reverse curriculum and a
+    :class:`GreedyWatch` (early stop, best weights). An attempt whose check has not reached every
+    safe phase is followed by a restart from the next starting model of ``starts`` (the last
+    one repeats) on another random stream of the seed (``stream=(1, attempt)``), up to
+    ``attempts`` attempts. The attempt with the best check rate is returned (a tie keeps the
+    earlier); ``train_options`` go to :func:`~stealthsim.agent.train.train`.
+
+    Returns
+    -------
+    tuple
+        The practised model (its ``history`` is its own attempt's) and ``{"attempt", "attempts":
+        [per attempt: start_model, epochs_done, curriculum, check]}``.
+    """
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.agent.train import train
+    from stealthsim.planners.search import entry_safety
+
+    safe = tuple(bool(s) for s in entry_safety(world, entry_phases(world, CHECK_RUNS)))
+    best, best_rate, best_attempt = None, -1.0, 0
+    tried = []
+    for attempt in range(max(1, attempts)):
+        start_model, start_name = starts[min(attempt, len(starts) - 1)]
+        curriculum = ReverseCurriculum.for_world(world)
+        watch = GreedyWatch(world, safe)
+        model = train(
+            [world],
+            config,
+            curriculum=curriculum,
+            initial=start_model,
+            stop=watch,
+            stream=() if attempt == 0 else (1, attempt),
+            **train_options,
+        )
+        done = int(model.info.get("epochs_done", config.epochs))
+        watch.settle(model, done)
+        tried.append(
+            {
+                "start_model": start_name,
+                "epochs_done": done,
+                "curriculum": curriculum.summary() if curriculum is not None else None,
+                "check": watch.summary(),
+            }
+        )
+        if watch.best_rate > best_rate:
+            best, best_rate, best_attempt = model, watch.best_rate, attempt
+        if watch.best_rate >= 1.0:
+            break
+    assert best is not None
+    return best, {"attempt": best_attempt, "attempts": tried}
+
+
+def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, str]]:
+    """The starting models of a seed's attempts: ``start_model``, then what a restart uses.
+
+    From the shipped model (seed 0) a restart starts from the other shipped seed
+    (``firsttime-1``); from any other start it starts again from the same model (or fresh
+    networks) on another random stream.
+    """
+    starts = [(start_model, start_name or "scratch")]
+    if start_name == "shipped":
+        from stealthsim.agent.shipped import shipped_model
+
+        try:
+            models = shipped_model()
+        except StealthsimError:  # pragma: no cover - the first one loaded a moment ago
+            models = []
+        if len(models) > 1:
+            starts.append((models[1], "shipped-1"))
+    return starts
+
+
+class Demonstration:
+    """The exact search's optimal path as a lesson: its transitions replayed like an episode.
+
+    Salimans & Chen (2018) learn from one demonstration by starting episodes on it; this also
+    replays it. The path from row ``k`` to the goal is turned into the transitions the agent
+    would have made walking it (the kernel's sensors, with a sighting memory that starts empty
+    at row ``k``, the kernel's rewards), and :func:`~stealthsim.agent.epoch.replay_lesson`
+    replays them backwards, last first, with the current networks, as it does after an episode
+    that reached the goal. Lessons are built once per row and cached.
+    """
+
+    def __init__(self, world: Any, path: np.ndarray, config: Any, packed: Any) -> None:
+        from stealthsim.agent.sensors.encode import level_sensors
+
+        self.world, self.path, self.config, self.packed = world, path, config, packed
+        self.sensors = level_sensors(world, config)
+        self._lessons: dict[int, tuple[np.ndarray, ...] | None] = {}
+
+    def lesson(self, row: int) -> tuple[np.ndarray, ...] | None:
+        """``(states, counts, actions, rewards, terminal)`` from path row ``row`` to the goal."""
+        if row not in self._lessons:
+            self._lessons[row] = self._build(row)
+        return self._lessons[row]
+
+    def _build(self, row: int) -> tuple[np.ndarray, ...] | None:
+        from stealthsim.agent.lockstep import advance
+        from stealthsim.agent.sensors.encode import encode_state
+        from stealthsim.agent.sensors.spec import new_memory
+        from stealthsim.constants import GOAL, OK
+
+        pk, cfg = self.packed, self.config
+        rows = self.path[row:]
+        n = len(rows)
+        n_in = cfg.inputs
+        states = np.zeros((n + 1, n_in), np.int32)
+        counts = np.zeros(n + 1, np.int64)
+        actions = np.zeros(n, np.int64)
+        rewards = np.zeros(n, np.float64)
+        terminal = np.zeros(n, np.bool_)
+        mem = new_memory(self.world.n_enemies)
+        t0, x0, y0, h0 = (int(v) for v in rows[0])
+        counts[0] = encode_state(self.sensors, t0, x0, y0, h0, mem, states[0])
+        for k in range(n):
+            t, x, y, h = (int(v) for v in rows[k])
+            want = None if k + 1 == n else tuple(int(v) for v in rows[k + 1][1:])
+            found = None
+            for a in range(4):
+                nx, ny, nh, _, outcome, r, _ = advance(
+                    pk.walls[0], pk.goal[0], pk.fov[0], pk.horizon[0], pk.period[0],
+                    pk.start[0], pk.goal_xy[0], t, x, y, h, 0, a, cfg.max_failures,
+                    pk.phi[0], cfg.reward == "shaped", cfg.step_cost, cfg.gamma,
+                )  # fmt: skip
+                if (want is None and outcome == GOAL) or (
+                    want is not None and outcome == OK and (nx, ny, nh) == want
+                ):
+                    found = (a, r, outcome, nx, ny, nh)
+                    break
+            if found is None:  # pragma: no cover - the search's moves are the agent's
+                return None
+            a, r, outcome, nx, ny, nh = found
+            actions[k], rewards[k], terminal[k] = a, r, outcome != OK
+            if outcome == OK:
+                counts[k + 1] = encode_state(self.sensors, t + 1, nx, ny, nh, mem, states[k + 1])
+        return states, counts, actions, rewards, terminal
+
+    def replay(self, row: int, weights: tuple[np.ndarray, ...], lr: float, passes: int) -> None:
+        """Replay the lesson from ``row`` ``passes`` times into the kernel's ``weights``."""
+        from stealthsim.agent.epoch import replay_lesson
+
+        lesson = self.lesson(row)
+        if lesson is None or passes <= 0:
+            return
+        w_in, b_hid, w_out, b_out, mask = weights
+        cfg = self.config
+        q_lo, q_span = cfg.q_range()
+        width = b_hid.shape[0]
+        hid4 = np.empty(width, np.float32)
+        hid = np.empty(width // 4, np.float32)
+        w_out_old = np.empty(width, np.float32)
+        states, counts, actions, rewards, terminal = lesson
+        for _ in range(passes):
+            replay_lesson(
+                w_in, b_hid, w_out, b_out, mask, states, counts, actions, rewards, terminal,
+                len(actions), hid4, hid, w_out_old, cfg.alpha, cfg.gamma, lr, q_lo, q_span,
+                cfg.gap,
+            )  # fmt: skip
 
 
 def practice_enabled(worlds: Any, config: Any, resume: Any = None) -> bool:
@@ -297,13 +608,20 @@ def seed_lines(summary: dict[str, Any]) -> list[str]:
     for s in seeds:
         if "converged" not in s:
             continue
-        line = f"seed {s['seed']}: " + (
-            "converged"
-            if s["converged"]
-            else "did NOT converge (never reliably reached the goal "
-            f"from the start in its last {CONVERGE_WINDOW} epochs)"
-        )
         p = s.get("practice")
+        if s["converged"]:
+            verdict = "converged"
+        elif p is not None:
+            verdict = (
+                f"did NOT converge (the kept model gets through less than {CONVERGED_RATE:.0%} "
+                "of the exact-safe phases)"
+            )
+        else:
+            verdict = (
+                "did NOT converge (never reliably reached the goal "
+                f"from the start in its last {CONVERGE_WINDOW} epochs)"
+            )
+        line = f"seed {s['seed']}: {verdict}"
         if p is not None:
             mine = f"{p['practised_rate']:.0%}"
             if p["first_time_rate"] is None:
@@ -312,6 +630,13 @@ def seed_lines(summary: dict[str, Any]) -> list[str]:
                 line += (
                     f"; kept the {p['kept']} model (practised {mine}, first time "
                     f"{p['first_time_rate']:.0%} over exact-safe phases)"
+                )
+            restarts = p.get("restarts", 0)
+            if restarts:
+                tried = p["attempts"][p["attempt"]]
+                line += (
+                    f"; restarted {restarts}x, the practised model is attempt "
+                    f"{p['attempt'] + 1} (from {tried['start_model']})"
                 )
         lines.append(line)
     return lines

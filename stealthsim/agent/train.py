@@ -129,6 +129,8 @@ def train(
     curriculum: Any = None,
     initial: QconModel | None = None,
     safe_phases: Sequence[Sequence[int]] | None = None,
+    stop: Callable[[int, Callable[[], QconModel]], bool] | None = None,
+    stream: tuple[int, ...] = (),
 ) -> QconModel:
     """Train QCON networks on ``worlds`` (cycled through) and return the model.
 
@@ -156,6 +158,12 @@ def train(
         With ``config.level_replay``: per level, the entry phases the exact search gets through
         (:func:`~stealthsim.agent.level_replay.safe_entry_phases`), when the caller has them;
         None: the search runs here.
+    stop
+        Called after every epoch with the epochs done and a function returning the model at
+        that epoch; True ends the training there (practice's early stop).
+    stream
+        A sub-stream of the seed's random generator (:func:`stealthsim.seeding.rng`): practice
+        restarts a seed on another stream; ``()`` is the seed's own.
 
     Returns
     -------
@@ -173,7 +181,7 @@ def train(
     if curriculum is not None and len(worlds) != 1:
         raise StealthsimError("a reverse curriculum trains on one level")
     packed = PackedWorlds.from_worlds(worlds, config)
-    rng = seeding.rng(config.seed)
+    rng = seeding.rng(config.seed, *stream)
     if resume is not None:
         rng.bit_generator.state = resume.rng_state
         model = resume.model
@@ -207,7 +215,7 @@ def train(
             sampler.restore(resume.level_replay)
     sensors = None
     # the curriculum draws its start states from a stream of its own
-    path_rng = seeding.rng(config.seed, 1) if curriculum is not None else None
+    path_rng = seeding.rng(config.seed, 1, *stream) if curriculum is not None else None
     w_in, b_hid, w_out, b_out, mask = model.packed()
     offsets = window_offsets(config.view, config.world_aligned)
     spec = config.spec()
@@ -298,6 +306,8 @@ def train(
                     )
                 )
                 levels.append(level)
+            if curriculum is not None:  # practice: the exact path as a lesson
+                curriculum.teach(packed, config, (w_in, b_hid, w_out, b_out, mask), lr_eff)
             level = np.concatenate(levels)
             stats = np.concatenate(parts)
             rows = _rows(epoch, level, stats, packed.names, temp)
@@ -330,6 +340,8 @@ def train(
                         agent_steps=int(stats[:, STAT_STEPS].sum()),
                     )
                 )
+            if stop is not None and stop(epoch + 1, lambda at=committed: snapshot(*at).model):
+                break
     except KeyboardInterrupt:
         if checkpoint is not None:
             snapshot(*committed).save(checkpoint)
