@@ -127,6 +127,25 @@ def test_train_checks_a_resume_before_training(hall: Path, tmp_path: Path) -> No
     assert (Path(summaries[0]["folder"]) / "summary.json").is_file()
 
 
+def test_simulate_without_a_model_replays_the_shipped_model(hall: Path, tmp_path: Path) -> None:
+    from stealthsim.agent.shipped import shipped_files
+    from stealthsim.api.simulation import split_model_and_levels
+
+    messages: list[dict] = []
+    (summary,) = stealthsim.simulate(levels=[hall], runs=2, progress=messages.append)
+    assert summary["model"] == "shipped" and summary["success"]["seeds"] == 2
+    assert messages[0] == {"event": "models", "model": None, "models": shipped_files()}
+    per_file = [stealthsim.simulate(f, [hall], runs=2)[0] for f in shipped_files()]
+    assert summary["success"]["per_seed"] == [s["success_rate"] for s in per_file]
+    with pytest.raises(stealthsim.StealthsimError, match="at least one level"):
+        stealthsim.simulate(None, [])
+    # the command line's [MODEL] LEVEL...: a level first means no model
+    assert split_model_and_levels([hall, hall]) == (None, [hall, hall])
+    first = shipped_files()[0]
+    assert split_model_and_levels([first, hall]) == (first, [hall])
+    assert split_model_and_levels([hall], model=first) == (first, [hall])
+
+
 def test_every_public_call_has_a_numpydoc_docstring() -> None:
     import inspect
 

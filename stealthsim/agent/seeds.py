@@ -32,6 +32,7 @@ __all__ = [
     "REACHED_WINDOW",
     "SeedJob",
     "find_models",
+    "is_training_folder",
     "level_dirs",
     "load_models",
     "seed_dir",
@@ -508,6 +509,20 @@ def find_models(path: str | Path) -> list[Path]:
     if not found:
         raise StealthsimError(f"{p}: no model.npz and no seed-*/model.npz in this folder")
     return [f for _, f in sorted(found)]
+
+
+def is_training_folder(path: str | Path) -> bool:
+    """Whether ``path`` is a folder of trained models (what :func:`find_models` reads).
+
+    A folder whose ``summary.json`` names its models, or with a ``model.npz`` or a
+    ``seed-<s>/model.npz``; a folder of levels is none of these.
+    """
+    p = Path(path)
+    if not p.is_dir():
+        return False
+    if (p / "model.npz").is_file() or _listed_models(p):
+        return True
+    return any(_SEED_DIR.match(s.name) and (s / "model.npz").is_file() for s in p.iterdir())
 
 
 def _listed_models(folder: Path) -> list[Path]:

@@ -111,7 +111,7 @@ def models_or_shipped(path: str | Path | None) -> list[tuple[Path, Any]]:
     """``(file, QconModel)`` of every model at ``path``, or the shipped ones when it is None.
 
     The one place a command's "no ``--model``" becomes the shipped first-time model: compare,
-    batch and watch call it (``simulate`` takes its MODEL argument as given).
+    batch, simulate and watch call it.
     """
     if path is not None:
         from stealthsim.agent.seeds import load_models

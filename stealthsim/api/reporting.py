@@ -98,7 +98,8 @@ def report_level(
         RRT runs with ``planners``.
     methods
         More methods to play with their default options (e.g. ``firsttime``, at 10 entry
-        phases); one that needs a trained model is refused (give its paths instead).
+        phases); ``qcon`` replays the shipped first-time model (for another model, give its
+        paths instead, e.g. a ``compare.json``).
     notes
         Lines for the header, before the planners' notes.
     animation
@@ -130,8 +131,7 @@ def report_level(
     for name in methods:
         from stealthsim import methods as registry
 
-        if registry.get_method(name).needs_model:
-            raise StealthsimError(f"the report cannot play {name}: give its trajectories instead")
+        # default options: a method that replays a model replays the shipped first-time model
         options = registry.get_method(name).options()
         notify(
             {

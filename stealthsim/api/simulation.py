@@ -1,7 +1,9 @@
 """Greedy replays of trained QCON models on levels: what ``stealthsim simulate`` computes.
 
 Every replay goes through :mod:`stealthsim.methods` (the ``qcon`` method), as ``compare`` and
-``batch`` do, so a level's runs are the same wherever they are replayed.
+``batch`` do, so a level's runs are the same wherever they are replayed. Without a model, the
+shipped first-time model replays (:mod:`stealthsim.agent.shipped`), as in compare, batch and
+watch; :func:`split_model_and_levels` reads the command line's ``[MODEL] LEVEL...``.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from typing import Any
 
 from stealthsim.api.levels import load_worlds
 
-__all__ = ["level_summary", "simulate"]
+__all__ = ["level_summary", "simulate", "split_model_and_levels"]
 
 
 def level_summary(
@@ -70,9 +72,70 @@ def level_summary(
     return out
 
 
+def split_model_and_levels(
+    paths: Sequence[str | os.PathLike[str]], model: str | os.PathLike[str] | None = None
+) -> tuple[Path | None, list[Path]]:
+    """Split ``stealthsim simulate [MODEL] LEVEL...`` into the model and the levels.
+
+    The first path is the model when it names one: a folder of trained models
+    (:func:`~stealthsim.agent.seeds.is_training_folder`) or an ``.npz`` that is not a compiled
+    world. Otherwise every path is a level and the model is ``None`` (the shipped first-time
+    model replays).
+
+    Parameters
+    ----------
+    paths
+        The positional arguments, in order.
+    model
+        The ``--model`` option: then every path is a level.
+
+    Returns
+    -------
+    model, levels
+        The model path (``None``: the shipped one) and the level paths.
+
+    Raises
+    ------
+    StealthsimError
+        When a model is named twice (``--model`` and a first model path), or no level is left.
+    """
+    from stealthsim.errors import StealthsimError
+
+    found = [Path(p) for p in paths]
+    first = found[0] if found else None
+    if first is not None and _names_models(first):
+        if model is not None:
+            raise StealthsimError(
+                f"{first} is a model, and --model {model} names another: give one model"
+            )
+        model, found = first, found[1:]
+    if not found:
+        said = f" after the model {model}" if model is not None else ""
+        raise StealthsimError(f"simulate needs at least one LEVEL{said}")
+    return (Path(model) if model is not None else None), found
+
+
+def _names_models(path: Path) -> bool:
+    """Whether ``path`` is a training folder or an ``.npz`` other than a compiled world."""
+    import zipfile
+
+    from stealthsim.agent.seeds import is_training_folder
+
+    if path.is_dir():
+        return is_training_folder(path)
+    if path.suffix != ".npz":
+        return False
+    try:  # a compiled world has its seen cells and walls; anything else is read as a model
+        with zipfile.ZipFile(path) as archive:
+            names = set(archive.namelist())
+    except (OSError, zipfile.BadZipFile):
+        return True  # the model reader says what is wrong with it, in one line
+    return not {"fov.npy", "walls.npy"} <= names
+
+
 def simulate(
-    model: str | os.PathLike[str],
-    levels: Sequence[Any],
+    model: str | os.PathLike[str] | None = None,
+    levels: Sequence[Any] = (),
     out: str | os.PathLike[str] | None = None,
     *,
     runs: int = 10,
@@ -84,7 +147,9 @@ def simulate(
     Parameters
     ----------
     model
-        A trained ``model.npz``, or a training folder (every seed's model is replayed).
+        A trained ``model.npz``, or a training folder (every seed's model is replayed);
+        ``None``: the shipped first-time model, one model per seed
+        (:func:`~stealthsim.agent.shipped.shipped_model`).
     levels
         Level files, compiled worlds, folders of levels, or ``World`` objects.
     out
@@ -95,22 +160,37 @@ def simulate(
     max_steps
         Steps before a run times out (default: the level file's horizon).
     progress
-        Called with ``{"event": "level_done", "level", "folder"}`` as each level's files are
-        written.
+        Called with ``{"event": "models", "model", "models"}`` once the models are read
+        (``model`` is the path given, or ``None`` for the shipped model; ``models`` each seed's
+        file), then with
+        ``{"event": "level_done", "level", "folder"}`` as each level's files are written.
 
     Returns
     -------
     list of dict
         Per level, :func:`level_summary` with ``models`` (each seed's file) and, with ``out``,
-        ``folder`` (added after ``summary.json`` is written).
+        ``folder`` (added after ``summary.json`` is written). ``model`` is the path given, or
+        ``"shipped"`` with ``shipped`` naming the files.
+
+    Raises
+    ------
+    StealthsimError
+        When no level is given, or a model or level cannot be read (the shipped model too).
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.seeds import level_dirs, load_models
+    from stealthsim.agent.seeds import level_dirs
+    from stealthsim.agent.shipped import models_or_shipped, shipped_source
+    from stealthsim.errors import StealthsimError
     from stealthsim.io import write_json
     from stealthsim.trajectory import save_trajectories
 
-    models = load_models(model)
+    if not isinstance(levels, (str, os.PathLike)) and len(levels) == 0:
+        raise StealthsimError("simulate needs at least one level")
+    models = models_or_shipped(model)
+    source = {"model": str(model)} if model is not None else shipped_source()
     worlds = load_worlds(levels)
+    notify = progress or (lambda message: None)
+    notify({"event": "models", "model": model, "models": [f for f, _ in models]})
     options = registry.QconOptions(
         models=tuple(m for _, m in models), runs=runs, max_steps=max_steps
     )
@@ -118,7 +198,8 @@ def simulate(
     for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):
         result = registry.solve("qcon", world, options)
         trs = result.trajectories
-        summary = level_summary(trs, world.name, str(model), result.facts["entry_safe"])
+        summary = level_summary(trs, world.name, None, result.facts["entry_safe"])
+        summary.update(source)
         summary["models"] = [{"seed": int(m.config.seed), "model": str(f)} for f, m in models]
         if out is not None:
             folder = Path(out) / sub
@@ -127,8 +208,7 @@ def simulate(
             write_json(folder / "summary.json", summary)
             _picture(world, trs, summary, runs, folder / "trajectories.png")
             summary["folder"] = str(folder)
-            if progress is not None:
-                progress({"event": "level_done", "level": world.name, "folder": folder})
+            notify({"event": "level_done", "level": world.name, "folder": folder})
         summaries.append(summary)
     return summaries
 

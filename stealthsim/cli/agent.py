@@ -265,15 +265,20 @@ def _print_train_summary(
     )
 
 
-_MODEL = typer.Argument(
+_SIM_PATHS = typer.Argument(
     ...,
-    metavar="MODEL",
-    help="A trained model.npz, or a training folder (every seed's model is replayed).",
+    metavar="[MODEL] LEVEL...",
+    help="The model to replay, then the levels. MODEL: a trained model.npz, or a training "
+    "folder (every seed's model is replayed); without one (nor --model), the shipped "
+    "first-time model replays. LEVEL: level files (.yaml), compiled worlds (.npz) or folders "
+    "of levels.",
+    show_default=False,
 )
-_SIM_LEVELS = typer.Argument(
-    ...,
-    metavar="LEVEL",
-    help="Level files (.yaml), compiled worlds (.npz) or folders of levels to replay on.",
+_SIM_MODEL = typer.Option(
+    None,
+    "--model",
+    help="The model to replay, instead of naming it first (default: the shipped first-time model).",
+    show_default=False,
 )
 _SIM_RUNS = typer.Option(
     10,
@@ -292,8 +297,8 @@ _MAX_STEPS = typer.Option(
 
 @app.command("simulate")
 def simulate_command(
-    model_path: Path = _MODEL,
-    levels: list[Path] = _SIM_LEVELS,
+    paths: list[Path] = _SIM_PATHS,
+    model: Path = _SIM_MODEL,
     out: Path = _OUT,
     runs: int = _SIM_RUNS,
     max_steps: int = _MAX_STEPS,
@@ -301,21 +306,14 @@ def simulate_command(
     as_json: bool = json_option(),
 ) -> None:
     """Replay trained models greedily on LEVEL... (runs differ by entry phase and seed)."""
-    from rich.markup import escape
-
     from stealthsim.api import simulate
+    from stealthsim.api.simulation import split_model_and_levels
     from stealthsim.intervals import format_success
 
     fmt = resolve_format(fmt, as_json)
+    model, levels = split_model_and_levels(paths, model)
     summaries = simulate(
-        model_path,
-        levels,
-        out,
-        runs=runs,
-        max_steps=max_steps,
-        progress=lambda m: err.print(
-            f"wrote {escape(str(m['folder']))}/", highlight=False, soft_wrap=True
-        ),
+        model, levels, out, runs=runs, max_steps=max_steps, progress=_simulate_progress
     )
     rows = [
         {
@@ -334,4 +332,18 @@ def simulate_command(
         Column("mean_steps_success", "steps (successes)"),
         Column("folder", "folder", justify="left"),
     ]
-    emit(rows, columns, fmt, document=summaries, title="greedy replay")
+    emit(rows, columns, fmt, document=summaries, title=f"greedy replay of {_replayed(model)}")
+
+
+def _replayed(model: Path | None) -> str:
+    return "the shipped first-time model" if model is None else str(model)
+
+
+def _simulate_progress(message: dict[str, Any]) -> None:
+    """Which model replays (the shipped one, or the path given), then each level's folder."""
+    if message["event"] == "models":
+        files = ", ".join(Path(f).name for f in message["models"])
+        text = f"replaying {_replayed(message['model'])} ({files})"
+    else:
+        text = f"wrote {message['folder']}/"
+    err.print(text, highlight=False, soft_wrap=True, markup=False)

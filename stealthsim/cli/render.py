@@ -311,6 +311,9 @@ def report(
         "--firsttime",
         help="Play the first-time player at 10 entry phases too: fair phases, unfair moments.",
     ),
+    qcon: bool = typer.Option(
+        False, "--qcon", help="Replay the shipped first-time QCON model at 10 entry phases too."
+    ),
     animation: bool = typer.Option(
         True, "--animation/--no-animation", help="Embed an animation of one run per method."
     ),
@@ -333,7 +336,7 @@ def report(
             paths,
             planners=planners,
             rrt_runs=rrt_runs,
-            methods=["firsttime"] if firsttime else [],
+            methods=[m for m, on in (("firsttime", firsttime), ("qcon", qcon)) if on],
             notes=notes,
             animation=animation,
             progress=show,

@@ -215,16 +215,23 @@ def test_train_takes_a_folder_and_refuses_agents(tmp_path, cli):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["simulate", "{level}", "{level}", "--out", "{tmp}/s"], "not a stealthsim QCON model"),
+        (["simulate", "{tmp}/junk.npz", "{level}", "--out", "{tmp}/s"], "not a stealthsim QCON"),
         (["simulate", "{tmp}/missing.npz", "{level}", "--out", "{tmp}/s"], "no such file"),
+        (["simulate", "{shipped}", "--out", "{tmp}/s"], "needs at least one LEVEL after"),
+        (
+            ["simulate", "{shipped}", "{level}", "--model", "{shipped}", "--out", "{tmp}/s"],
+            "give one model",
+        ),  # fmt: skip
+        (["simulate", "--out", "{tmp}/s"], "Missing argument '[MODEL] LEVEL...'"),
+        (["simulate", "{tmp}/nothing", "--out", "{tmp}/s"], "no level files"),
         (["train", "{tmp}/missing.yaml", "--out", "{tmp}/t"], "missing.yaml"),
         (["train", "{level}", "--out", "{tmp}/t", "--epochs", "0"], "epochs"),
         (["train", "{level}", "--out", "{tmp}/t", "--resume", "{level}"], "QCON model"),
         (["train", "{level}", "--out", "{tmp}/file", "--epochs", "1"], "file' is a file"),
         (["train", "{level}", "--out", "{tmp}/file/sub", "--epochs", "1"], "file is a file"),
         (["train", "{level}", "--out", "{tmp}/t", "--epochs", "-3"], "'--epochs'"),
-        (["simulate", "{tmp}/file", "{level}", "--out", "{tmp}/s"], "not an .npz archive"),
-        (["simulate", "{tmp}", "{level}", "--out", "{tmp}/s"], "no model.npz and no seed-*"),
+        (["simulate", "{tmp}/file.npz", "{level}", "--out", "{tmp}/s"], "not an .npz archive"),
+        (["simulate", "{tmp}/sums", "{level}", "--out", "{tmp}/s"], "which is missing"),
         (["train", "{level}", "--out", "{tmp}/t", "--preset", "fast"], "unknown preset 'fast'"),
         (
             ["train", "{level}", "--out", "{tmp}/t", "--seeds", "2", "--resume", "{tmp}/c.npz"],
@@ -233,14 +240,65 @@ def test_train_takes_a_folder_and_refuses_agents(tmp_path, cli):
     ],
 )
 def test_bad_input_exits_2_without_traceback(tmp_path, write_level, cli, argv, message):
+    import numpy as np
+
+    from stealthsim.agent.shipped import shipped_files
+
     level = write_level(TINY, "tiny.yaml")
     (tmp_path / "file").write_text("not a folder")
-    argv = [a.format(level=level, tmp=tmp_path) for a in argv]
+    (tmp_path / "file.npz").write_text("not an archive")
+    np.savez(tmp_path / "junk.npz", weights=np.zeros(3))
+    (tmp_path / "nothing").mkdir()  # neither levels nor models
+    (tmp_path / "sums").mkdir()  # a training folder whose summary lists a model that is gone
+    (tmp_path / "sums" / "summary.json").write_text('{"models": ["seed-0/model.npz"]}')
+    shipped = shipped_files()[0]
+    argv = [a.format(level=level, tmp=tmp_path, shipped=shipped) for a in argv]
     code, out, err = cli(*argv)
     assert code == 2
     assert message in err
     assert "Traceback" not in err + out
     assert len(err.strip().splitlines()) == 1  # one line, a usage error too
+
+
+def _runs(folder):
+    return json.loads((folder / "tiny" / "trajectories.json").read_text())
+
+
+def test_simulate_without_a_model_replays_the_shipped_model(tmp_path, write_level, cli):
+    from stealthsim.agent.shipped import shipped_files
+
+    level = write_level(TINY, "tiny.yaml")
+    world = tmp_path / "tiny.npz"
+    assert cli("compile", str(level), "-o", str(world))[0] == 0
+    code, stdout, err = cli("simulate", level, "--out", tmp_path / "a", "--runs", "3")
+    assert code == 0, err
+    assert "replaying the shipped first-time model (firsttime-0.npz, firsttime-1.npz)" in err
+    assert "greedy replay of the shipped first-time model" in stdout
+    summary = json.loads((tmp_path / "a/tiny/summary.json").read_text())
+    assert summary["model"] == "shipped" and summary["success"]["seeds"] == 2
+    assert summary["shipped"] == ["firsttime-0.npz", "firsttime-1.npz"]
+    # the same runs as naming the shipped files one by one, or with --model
+    named = []
+    for k, path in enumerate(shipped_files()):
+        code, _, err = cli("simulate", path, level, "--out", tmp_path / f"f{k}", "--runs", "3")
+        assert code == 0 and f"replaying {path} " in err
+        named += _runs(tmp_path / f"f{k}")
+    assert _runs(tmp_path / "a") == named and len(named) == 6
+    assert {r["seed"] for r in named} == {0, 1}
+    argv = ["simulate", "--model", shipped_files()[1], level, "--out", tmp_path / "m"]
+    assert cli(*argv, "--runs", "3")[0] == 0
+    assert _runs(tmp_path / "m") == named[3:]
+    # a compiled world first is a level, not a model
+    code, _, err = cli("simulate", world, "--out", tmp_path / "w", "--runs", "3")
+    assert code == 0 and "the shipped first-time model" in err, err
+    assert _runs(tmp_path / "w") == named
+
+
+def test_simulate_help_says_the_model_is_optional(cli):
+    code, out, _ = cli("simulate", "--help")
+    text = " ".join(out.replace("│", " ").split())
+    assert code == 0 and "[MODEL] LEVEL..." in text and "--model" in text
+    assert "without one (nor --model), the shipped first-time model replays" in text
 
 
 def test_train_and_simulate_take_compiled_worlds(tmp_path, write_level, cli):

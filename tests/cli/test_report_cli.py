@@ -55,3 +55,21 @@ def test_report_of_a_compare_json_counts_every_run_once(tmp_path, cli):
     rrt = [json.dumps(r["points"]) for r in json.loads((out / "trajectories.json").read_text())]
     assert len(rrt) == len(set(rrt))  # no run twice
     assert "RRT: 3 of 3" not in (out / "static.html").read_text(encoding="utf-8")
+
+
+def test_report_qcon_replays_the_shipped_first_time_model(tmp_path, cli):
+    """``report --qcon`` with no model replays the shipped model, as compare does."""
+    from stealthsim import methods as registry
+    from stealthsim.world import load_world
+
+    level = tmp_path / "hall.yaml"
+    level.write_text(LEVEL.lstrip())
+    out = tmp_path / "report"
+    argv = ("report", level, "--out", out, "--qcon", "--no-planners", "--no-animation")
+    result = cli(*argv)
+    assert result.code == 0, result.stderr
+    runs = json.loads((out / "trajectories.json").read_text())
+    shipped = registry.solve("qcon", load_world(level), registry.QconOptions())
+    assert [r["method"] for r in runs] == ["qcon"] * len(shipped.trajectories) == ["qcon"] * 20
+    assert [r["points"] for r in runs] == [t.to_dict()["points"] for t in shipped.trajectories]
+    assert {r["seed"] for r in runs} == {0, 1}
