@@ -43,35 +43,60 @@ ReplayState = namedtuple(
     ],
 )
 
+#: What :func:`replay_greedy` writes: the runs (``cells``, ``actions``, ``length``, ``outcome``)
+#: and its scratch space, allocated by :func:`replay_buffers`. Allocating here, not in the
+#: kernel, spares a fresh install compiling numba's ``np.zeros``/``np.full`` for each array.
+ReplayBuffers = namedtuple(
+    "ReplayBuffers",
+    [
+        "cells",  # int64 [R, max_steps + 1, 3]: visited (x, y, heading)
+        "actions",  # int64 [R, max_steps]
+        "length",  # int64 [R]: steps taken
+        "outcome",  # int64 [R]: the final outcome (NO_OUTCOME: a timeout)
+        "idx",  # int32 [inputs]: the active inputs of a state
+        "hid",  # float32 [4 * Hp]: the hidden activations
+        "q",  # float32 [4]
+        "mem",  # float64 [max(1, E) + 1, 4]: the sighting memory (sensors.new_memory)
+    ],
+)
+
+
+def replay_buffers(state: ReplayState) -> ReplayBuffers:
+    """The zeroed arrays :func:`replay_greedy` fills for ``state``."""
+    runs, steps = state.phases.shape[0], int(state.max_steps)
+    return ReplayBuffers(
+        np.zeros((runs, steps + 1, 3), np.int64),
+        np.zeros((runs, steps), np.int64),
+        np.zeros(runs, np.int64),
+        np.full(runs, NO_OUTCOME, np.int64),
+        np.empty(state.w_in.shape[0], np.int32),
+        np.empty(state.b_hid.shape[0], np.float32),
+        np.empty(4, np.float32),
+        np.zeros((max(1, state.sensors.enemies.shape[1]) + 1, 4)),
+    )
+
 
 @nb.njit(cache=True, error_model="numpy")
-def replay_greedy(state):
+def replay_greedy(state, buffers):
     """Greedy runs from ``state.start`` at each of ``state.phases`` (a :data:`ReplayState`).
 
-    Returns ``(cells int64 [R, max_steps + 1, 3], actions int64 [R, max_steps], length int64 [R],
-    outcome int64 [R])``: visited (x, y, heading), actions taken, steps taken and the final outcome
+    Writes into ``buffers`` (:func:`replay_buffers`): ``cells`` the visited (x, y, heading),
+    ``actions`` the actions taken, ``length`` the steps taken and ``outcome`` the final outcome
     (:data:`~stealthsim.constants.GOAL`, ``COLLISION``, ``CAUGHT`` or
     :data:`~stealthsim.constants.NO_OUTCOME` for a timeout).
     """
     sensors, fov, start = state.sensors, state.fov, state.start
     w_in, b_hid, w_out, b_out = state.w_in, state.b_hid, state.w_out, state.b_out
     phases, max_steps = state.phases, state.max_steps
-    walls, goal, horizon, period, enemies = (
-        sensors.walls,
-        sensors.goal,
-        sensors.horizon,
-        sensors.period,
-        sensors.enemies,
+    walls, goal, horizon, period = sensors.walls, sensors.goal, sensors.horizon, sensors.period
+    cells, actions, length, outcome = (
+        buffers.cells,
+        buffers.actions,
+        buffers.length,
+        buffers.outcome,
     )
+    idx, hid, q, mem = buffers.idx, buffers.hid, buffers.q, buffers.mem
     runs = phases.shape[0]
-    cells = np.zeros((runs, max_steps + 1, 3), np.int64)
-    actions = np.zeros((runs, max_steps), np.int64)
-    length = np.zeros(runs, np.int64)
-    outcome = np.full(runs, NO_OUTCOME, np.int64)
-    idx = np.empty(w_in.shape[0], np.int32)
-    hid = np.empty(b_hid.shape[0], np.float32)
-    q = np.empty(4, np.float32)
-    mem = np.zeros((max(1, enemies.shape[1]) + 1, 4))  # sensors.new_memory
     for r in range(runs):
         mem[:, :3] = 0.0
         mem[:, 3] = NEVER_SEEN  # every run enters with an empty memory
@@ -89,7 +114,6 @@ def replay_greedy(state):
             if oc != 0:
                 outcome[r] = oc
                 break
-    return cells, actions, length, outcome
 
 
 def entry_phases(world: World, runs: int) -> np.ndarray:
@@ -125,19 +149,20 @@ def simulate(
     cfg = model.config
     w_in, b_hid, w_out, b_out, _ = model.packed()
     phases = entry_phases(world, runs)
-    cells, actions, length, outcome = replay_greedy(
-        ReplayState(
-            level_sensors(world, cfg),
-            world.fov,
-            np.asarray(world.start, dtype=np.int64)[:3],
-            w_in,
-            b_hid,
-            w_out,
-            b_out,
-            phases,
-            steps,
-        )
+    state = ReplayState(
+        level_sensors(world, cfg),
+        world.fov,
+        np.asarray(world.start, dtype=np.int64)[:3],
+        w_in,
+        b_hid,
+        w_out,
+        b_out,
+        phases,
+        steps,
     )
+    runs_out = replay_buffers(state)
+    replay_greedy(state, runs_out)
+    cells, actions, length, outcome = runs_out[:4]
     out = []
     for r in range(runs):
         n = int(length[r])

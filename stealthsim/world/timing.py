@@ -41,10 +41,14 @@ def frame_index(t, horizon, period):
     return horizon - period + (t - horizon) % period
 
 
-@nb.njit(cache=True)
-def frame_indices(t, horizon, period):
+def frame_indices(t: np.ndarray, horizon: int, period: int) -> np.ndarray:
     """:func:`frame_index` of every step of the int64 array ``t`` (1-D), as an int64 array."""
-    out = np.empty(t.shape[0], np.int64)
+    out = np.empty(t.shape[0], np.int64)  # allocated here: the kernel compiles no np.empty
+    _frame_indices(t, horizon, period, out)
+    return out
+
+
+@nb.njit(cache=True)
+def _frame_indices(t, horizon, period, out):
     for i in range(t.shape[0]):
         out[i] = frame_index(t[i], horizon, period)
-    return out

@@ -164,7 +164,7 @@ def encode_state(sensors, t, x, y, heading, mem, out):
     hgt, wid = walls.shape
     base = 3 * (n + 1) + 10
     if spec[0] != 0:
-        m = _window_group(soon[ti], False, x, y, heading, offsets, base, out, m)
+        m = _window_group(soon[ti], np.bool_(False), x, y, heading, offsets, base, out, m)
         base += n + 1
     if spec[1] != 0:
         here = dist[y, x]
@@ -289,27 +289,22 @@ def _encode_enemies(
     sight2 = float(sight) * float(sight)
     # Selection without allocation (this runs every step): each slot takes the nearest enemy not
     # taken or rejected yet (ties: file order), testing the line of sight only for that one.
-    # ``used`` is a bit mask; levels with more than 64 enemies keep a boolean array instead.
-    used = np.int64(0)
-    many = n_enemies > 64
-    used_many = np.zeros(n_enemies if many else 1, np.bool_)
+    # Enemies are taken in increasing (squared distance, index) order, so the ones taken so far
+    # are exactly those up to the last taken, ``(last_d2, last)``: no mask, however many enemies.
+    last, last_d2 = -1, 0.0
     for _slot in range(slots):
         e = -1
         while True:
             best, best_d2 = -1, sight2
             for c in range(n_enemies):
-                taken = used_many[c] if many else (used >> c) & 1
-                if taken:
-                    continue
                 d2 = (poses[c, 0] - px) ** 2 + (poses[c, 1] - py) ** 2
+                if last >= 0 and (d2 < last_d2 or (d2 == last_d2 and c <= last)):
+                    continue  # taken or rejected already
                 if d2 < best_d2 or (d2 == best_d2 and best < 0):
                     best, best_d2 = c, d2
             if best < 0:
                 break
-            if many:
-                used_many[best] = True
-            else:
-                used |= np.int64(1) << best
+            last, last_d2 = best, best_d2
             if line_of_sight(walls, px, py, poses[best, 0], poses[best, 1]):
                 e = best
                 break

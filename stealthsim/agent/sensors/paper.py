@@ -138,9 +138,12 @@ def encode_active(walls, goal, seen, x, y, heading, goal_cx, goal_cy, offsets, o
         How many indices were written.
     """
     n = offsets.shape[1]
-    m = _window_group(walls, True, x, y, heading, offsets, 0, out, 0)  # walls; outside is wall
-    m = _window_group(seen, False, x, y, heading, offsets, n + 1, out, m)  # enemies
-    m = _window_group(goal, False, x, y, heading, offsets, 2 * (n + 1), out, m)  # target area
+    # typed values, not literals: numba compiles one _window_group for every call, not one per
+    # constant (a fresh install compiles each version once)
+    no, yes, zero = np.bool_(False), np.bool_(True), np.int64(0)
+    m = _window_group(walls, yes, x, y, heading, offsets, zero, out, zero)  # walls; outside: wall
+    m = _window_group(seen, no, x, y, heading, offsets, n + 1, out, m)  # enemies
+    m = _window_group(goal, no, x, y, heading, offsets, 2 * (n + 1), out, m)  # target area
     base = 3 * (n + 1)
     if x > goal_cx:
         out[m] = base
