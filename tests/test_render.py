@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
+from functools import partial
 
 import numpy as np
 import pytest
@@ -533,3 +535,54 @@ def test_the_reached_marker_is_neither_the_goal_star_nor_the_closest_diamond():
     from stealthsim.render.style import _end_marker
 
     assert _end_marker("goal")[0] not in ("*", "D")
+
+
+def _drawn_by(folder, name: str, draw):
+    """``draw`` that first notes which process runs it."""
+
+    def job():
+        (folder / f"{name}.pid").write_text(str(os.getpid()))
+        return draw()
+
+    return job
+
+
+def test_save_figures_draws_the_same_bytes_in_two_processes(yard, tmp_path):
+    import sys
+
+    steps = (0, 3, 7)
+    jobs = [
+        (
+            tmp_path / f"two/t{t}.png",
+            _drawn_by(tmp_path, f"t{t}", partial(render.render_level, yard, t)),
+        )
+        for t in steps
+    ]
+    assert render.save_figures(jobs) == [tmp_path / f"two/t{t}.png" for t in steps]
+    for t in steps:  # drawn one after another, in this process
+        render.save_figure(render.render_level(yard, t), tmp_path / f"one/t{t}.png")
+        assert (tmp_path / f"two/t{t}.png").read_bytes() == (
+            tmp_path / f"one/t{t}.png"
+        ).read_bytes()
+    pids = [int((tmp_path / f"t{t}.pid").read_text()) for t in steps]
+    assert pids[0] == os.getpid()
+    if sys.platform.startswith("linux") and len(os.sched_getaffinity(0)) >= 2:
+        assert pids[1] == pids[2] != os.getpid()  # the second half: one forked process
+    assert not list((tmp_path / "two").glob(".*"))  # no temporary file left
+
+
+def test_save_figures_reports_the_other_process_failing(yard, tmp_path):
+    def broken(exc):
+        def draw():
+            raise exc
+
+        return draw
+
+    first = (tmp_path / "a.png", partial(render.render_level, yard))
+    with pytest.raises(StealthsimError, match="cannot write here"):
+        render.save_figures(
+            [first, (tmp_path / "b.png", broken(StealthsimError("cannot write here")))]
+        )
+    with pytest.raises(RuntimeError, match="b.png: ValueError: a bug"):
+        render.save_figures([first, (tmp_path / "b.png", broken(ValueError("a bug")))])
+    assert (tmp_path / "a.png").is_file() and not (tmp_path / "b.png").exists()

@@ -13,6 +13,7 @@ import os
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, fields
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -378,19 +379,22 @@ def _plot(world: Any, runs: dict[str, list[Trajectory]], out_dir: Path) -> dict[
     from stealthsim.methods import REGISTRY
 
     runs = {method: trajectories for method, trajectories in runs.items() if trajectories}
-    files: dict[str, str] = {}
     if not runs:
-        return files
-    fig = render.render_comparison(world, runs)
-    files["all"] = render.save_figure(fig, out_dir / "compare.png").name
-    for method, trajectories in runs.items():
-        fig = render.render_method_runs(world, method, trajectories)
+        return {}
+
+    def method_picture(method: str) -> Any:
+        fig = render.render_method_runs(world, method, runs[method])
         entry = REGISTRY.get(method)
         if entry is not None and entry.draw_paths is not None:  # e.g. the unfair moments
-            row = {} if entry.report_row is None else entry.report_row(world, trajectories)
+            row = {} if entry.report_row is None else entry.report_row(world, runs[method])
             entry.draw_paths(fig, world, row)
-        files[method] = render.save_figure(fig, out_dir / f"compare-{method}.png").name
-    return files
+        return fig
+
+    jobs = {"all": (out_dir / "compare.png", lambda: render.render_comparison(world, runs))}
+    for method in runs:
+        jobs[method] = (out_dir / f"compare-{method}.png", partial(method_picture, method))
+    written = render.save_figures(list(jobs.values()))  # on two CPUs, two at a time
+    return {key: path.name for key, path in zip(jobs, written, strict=True)}
 
 
 def steps_are(entry: Mapping[str, Any]) -> str:

@@ -52,6 +52,7 @@ from stealthsim.render.files import (
     figure_bytes,
     figure_rgb,
     save_figure,
+    save_figures,
 )
 from stealthsim.render.paths import no_path_reason, render_level
 from stealthsim.render.runs import pick_run, render_comparison, render_method_runs
@@ -83,4 +84,5 @@ __all__ = [
     "render_sweep_heatmap",
     "render_sweep_lines",
     "save_figure",
+    "save_figures",
 ]

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import os
+import sys
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -94,3 +96,59 @@ def save_figure(
         except OSError as exc:  # a full disk, a quota: the old picture stays as it was
             raise StealthsimError(f"cannot write {target}: {exc.strerror or exc}") from exc
     return target
+
+
+def save_figures(
+    jobs: Sequence[tuple[str | os.PathLike[str], Callable[[], Figure]]],
+) -> list[Path]:
+    """Draw and write several pictures: ``(path, draw)`` pairs, ``draw()`` making the figure.
+
+    Drawing (the layout and the rendering, in matplotlib's Python) is most of a picture's time.
+    On Linux with two or more CPUs a forked process draws the second half of the jobs while this
+    one draws the first half: the same code on the same data, so the same bytes, in about half
+    the time (``compare`` draws three pictures or more). With one job or one CPU, or where
+    processes cannot fork safely, they are drawn here one after another.
+
+    Returns
+    -------
+    list of Path
+        The paths, in the order of ``jobs``.
+
+    Raises
+    ------
+    StealthsimError
+        When a picture cannot be written (in either process).
+    """
+    jobs = list(jobs)
+    half = len(jobs) // 2
+    if half == 0 or not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2:
+        return [save_figure(draw(), path) for path, draw in jobs]
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: draw its half, say what went wrong, and never return
+        os.close(read)
+        code = 0
+        try:
+            for path, draw in jobs[half:]:
+                save_figure(draw(), path)
+        except BaseException as exc:  # an interrupt too: the parent reports it
+            os.write(write, f"{type(exc).__name__}\0{exc}".encode()[:60000])
+            code = 1
+        os._exit(code)
+    os.close(write)
+    try:
+        for path, draw in jobs[:half]:
+            save_figure(draw(), path)
+    finally:
+        with os.fdopen(read, "rb") as fh:
+            failed = fh.read().decode(errors="replace")
+        _, status = os.waitpid(pid, 0)
+    if not failed and status != 0:  # killed before it could say why
+        failed = f"exit status {status}\0"
+    if failed:
+        kind, _, message = failed.partition("\0")
+        if kind == StealthsimError.__name__:
+            raise StealthsimError(message)
+        names = ", ".join(str(p) for p, _ in jobs[half:])
+        raise RuntimeError(f"drawing {names}: {kind}: {message}")
+    return [Path(path) for path, _ in jobs]
