@@ -106,8 +106,10 @@ def save_figures(
     Drawing (the layout and the rendering, in matplotlib's Python) is most of a picture's time.
     On Linux with two or more CPUs a forked process draws the second half of the jobs while this
     one draws the first half: the same code on the same data, so the same bytes, in about half
-    the time (``compare`` draws three pictures or more). With one job or one CPU, or where
-    processes cannot fork safely, they are drawn here one after another.
+    the time (``compare`` draws three pictures or more). The child only draws and writes its
+    files, then leaves with ``os._exit`` (no buffers flushed twice, no handlers run), so another
+    thread of this process (a progress spinner) is never in its way. With one job or one CPU, or
+    where processes cannot fork safely, they are drawn here one after another.
 
     Returns
     -------
