@@ -216,7 +216,7 @@ class LevelSampler:
         :func:`~stealthsim.agent.sensors.level_sensors` per level (filled on the first call;
         pass the returned list back).
         """
-        from stealthsim.agent.replay import ReplayState, replay_greedy
+        from stealthsim.agent.replay import ReplayState, run_greedy
         from stealthsim.agent.sensors import level_sensors
 
         if sensors is None:
@@ -228,7 +228,7 @@ class LevelSampler:
                 continue
             if sensors[i] is None:
                 sensors[i] = level_sensors(world, config)
-            _, _, _, outcome = replay_greedy(
+            outcome = run_greedy(
                 ReplayState(
                     sensors[i],
                     world.fov,
@@ -240,7 +240,7 @@ class LevelSampler:
                     phases,
                     int(world.horizon_requested),
                 )
-            )
+            ).outcome
             self.scores[i] = level_score(float(np.mean(outcome == GOAL)), self.score)
         return sensors
 

@@ -203,11 +203,11 @@ class ReverseCurriculum:
 
     def greedy_from(self, row: int, weights: tuple[np.ndarray, ...]) -> bool:
         """Whether the greedy replay from path row ``row``, at the path's step, gets through."""
-        from stealthsim.agent.replay import ReplayState, replay_greedy
+        from stealthsim.agent.replay import ReplayState, run_greedy
         from stealthsim.constants import GOAL
 
         t, x, y, h = (int(v) for v in self.path[row])
-        _, _, _, outcome = replay_greedy(
+        outcome = run_greedy(
             ReplayState(
                 self._demo.sensors,
                 self.world.fov,
@@ -216,7 +216,7 @@ class ReverseCurriculum:
                 np.array([t], dtype=np.int64),
                 int(self.world.horizon_requested),
             )
-        )
+        ).outcome
         return bool(outcome[0] == GOAL)
 
     def record(self, epoch: int, reached: float) -> None:

@@ -76,6 +76,13 @@ def replay_buffers(state: ReplayState) -> ReplayBuffers:
     )
 
 
+def run_greedy(state: ReplayState) -> ReplayBuffers:
+    """Greedy runs of ``state`` (:func:`replay_greedy` into fresh :func:`replay_buffers`)."""
+    buffers = replay_buffers(state)
+    replay_greedy(state, buffers)
+    return buffers
+
+
 @nb.njit(cache=True, error_model="numpy")
 def replay_greedy(state, buffers):
     """Greedy runs from ``state.start`` at each of ``state.phases`` (a :data:`ReplayState`).
@@ -160,9 +167,7 @@ def simulate(
         phases,
         steps,
     )
-    runs_out = replay_buffers(state)
-    replay_greedy(state, runs_out)
-    cells, actions, length, outcome = runs_out[:4]
+    cells, actions, length, outcome = run_greedy(state)[:4]
     out = []
     for r in range(runs):
         n = int(length[r])
