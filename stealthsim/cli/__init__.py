@@ -12,16 +12,37 @@ note (:func:`stealthsim.cli.app.note_interrupt`).
 
 from __future__ import annotations
 
-import inspect
+import os
 import signal
 import sys
 import threading
-from collections.abc import Iterator
-from contextlib import contextmanager
 
-import typer
 
-from stealthsim.cli import (  # noqa: F401 (registers the commands)
+def _quit_while_loading(signum: int, frame: object) -> None:
+    """Ctrl-C or SIGTERM while the commands are still being imported: one line, no traceback.
+
+    Nothing has started yet, so there is nothing to clean up; the exit code is the usual one.
+    """
+    os.write(2, b"interrupted\n" if signum == signal.SIGINT else b"terminated\n")
+    os._exit(130 if signum == signal.SIGINT else 143)
+
+
+def _while_loading() -> dict[int, object]:
+    """Install :func:`_quit_while_loading` for the import of the commands (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    return {s: signal.signal(s, _quit_while_loading) for s in (signal.SIGINT, signal.SIGTERM)}
+
+
+_LOADING = _while_loading()
+
+import inspect  # noqa: E402 (after the start-up handler)
+from collections.abc import Iterator  # noqa: E402
+from contextlib import contextmanager  # noqa: E402
+
+import typer  # noqa: E402
+
+from stealthsim.cli import (  # noqa: F401, E402 (registers the commands)
     agent,
     batch,
     bench,
@@ -33,8 +54,11 @@ from stealthsim.cli import (  # noqa: F401 (registers the commands)
     tiled,
     watch,
 )
-from stealthsim.cli.app import app, state
-from stealthsim.errors import LevelError, StealthsimError
+from stealthsim.cli.app import app, state  # noqa: E402
+from stealthsim.errors import LevelError, StealthsimError  # noqa: E402
+
+for _signum, _handler in _LOADING.items():  # the commands are loaded: main() takes over
+    signal.signal(_signum, _handler)  # type: ignore[arg-type]
 
 _EXIT_CODE = {signal.SIGINT: 130, signal.SIGTERM: 143}
 

@@ -85,7 +85,10 @@ def _finish(proc: subprocess.Popen, children: list) -> tuple[int, float]:
     return code, seconds
 
 
-@pytest.mark.parametrize(("delay", "group"), [(1.0, True), (2.5, True), (1.5, False)])
+#: 0.3 s lands while the commands are still being imported (about 0.9 s on an idle machine).
+@pytest.mark.parametrize(
+    ("delay", "group"), [(0.3, True), (0.3, False), (1.0, True), (2.5, True), (1.5, False)]
+)
 def test_ctrl_c_during_worker_start_up_exits_130_quietly(
     tmp_path: Path, delay: float, group: bool
 ) -> None:
