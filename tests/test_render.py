@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
+import sys
+import time
 from functools import partial
 
 import numpy as np
@@ -585,4 +588,58 @@ def test_save_figures_reports_the_other_process_failing(yard, tmp_path):
         )
     with pytest.raises(RuntimeError, match="b.png: ValueError: a bug"):
         render.save_figures([first, (tmp_path / "b.png", broken(ValueError("a bug")))])
+    assert (tmp_path / "a.png").is_file() and not (tmp_path / "b.png").exists()
+
+
+def _slow(tmp_path, name):
+    """A draw that records its process and then sleeps (a picture still being drawn)."""
+
+    def draw():
+        (tmp_path / f"{name}.pid").write_text(str(os.getpid()))
+        time.sleep(60)
+
+    return draw
+
+
+def _gone(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    return False
+
+
+@pytest.mark.skipif(
+    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
+    reason="two processes draw only on Linux with two CPUs",
+)
+def test_save_figures_stops_the_other_process_when_interrupted(yard, tmp_path):
+    def interrupted():
+        deadline = time.monotonic() + 30
+        while not (tmp_path / "child.pid").exists() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        raise KeyboardInterrupt  # Ctrl-C while this process draws its half
+
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        render.save_figures(
+            [(tmp_path / "a.png", interrupted), (tmp_path / "b.png", _slow(tmp_path, "child"))]
+        )
+    assert time.monotonic() - t0 < 30  # it did not wait for the child's 60 s
+    assert _gone(int((tmp_path / "child.pid").read_text()))  # killed and reaped: nothing left
+
+
+@pytest.mark.skipif(
+    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
+    reason="two processes draw only on Linux with two CPUs",
+)
+def test_save_figures_says_in_one_line_when_the_other_process_is_killed(yard, tmp_path):
+    def killed():
+        os.kill(os.getpid(), signal.SIGKILL)  # what the OOM killer or `kill -9` does
+
+    first = (tmp_path / "a.png", partial(render.render_level, yard))
+    with pytest.raises(
+        StealthsimError, match=r"b\.png: the process drawing them was killed by signal 9"
+    ):
+        render.save_figures([first, (tmp_path / "b.png", killed)])
     assert (tmp_path / "a.png").is_file() and not (tmp_path / "b.png").exists()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -98,6 +99,26 @@ def save_figure(
     return target
 
 
+def _reap(pid: int) -> int:
+    """Wait for child ``pid`` and return its wait status (0 if it was reaped already)."""
+    while True:
+        try:
+            return os.waitpid(pid, 0)[1]
+        except ChildProcessError:
+            return 0
+        except InterruptedError:  # pragma: no cover - Python retries these itself (PEP 475)
+            continue
+
+
+def _stop(pid: int) -> None:
+    """Kill child ``pid`` and reap it, so that no process is left behind."""
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    _reap(pid)
+
+
 def save_figures(
     jobs: Sequence[tuple[str | os.PathLike[str], Callable[[], Figure]]],
 ) -> list[Path]:
@@ -108,8 +129,12 @@ def save_figures(
     one draws the first half: the same code on the same data, so the same bytes, in about half
     the time (``compare`` draws three pictures or more). The child only draws and writes its
     files, then leaves with ``os._exit`` (no buffers flushed twice, no handlers run), so another
-    thread of this process (a progress spinner) is never in its way. With one job or one CPU, or
-    where processes cannot fork safely, they are drawn here one after another.
+    thread of this process (a progress spinner) is never in its way. The child ignores Ctrl-C
+    (the parent hears it too); when the parent is interrupted or its own half fails, it kills
+    and reaps the child before the exception goes on, so no process is left behind. A child
+    that dies without a word (``kill -9``, the OOM killer) is a :class:`StealthsimError`. With
+    one job or one CPU, or where processes cannot fork safely, they are drawn here one after
+    another.
 
     Returns
     -------
@@ -129,11 +154,14 @@ def save_figures(
     pid = os.fork()
     if pid == 0:  # the child: draw its half, say what went wrong, and never return
         os.close(read)
+        # Ctrl-C reaches the whole process group: the parent hears it and stops this process
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
         code = 0
         try:
             for path, draw in jobs[half:]:
                 save_figure(draw(), path)
-        except BaseException as exc:  # an interrupt too: the parent reports it
+        except BaseException as exc:
             os.write(write, f"{type(exc).__name__}\0{exc}".encode()[:60000])
             code = 1
         os._exit(code)
@@ -141,16 +169,23 @@ def save_figures(
     try:
         for path, draw in jobs[:half]:
             save_figure(draw(), path)
-    finally:
         with os.fdopen(read, "rb") as fh:
+            read = -1
             failed = fh.read().decode(errors="replace")
-        _, status = os.waitpid(pid, 0)
-    if not failed and status != 0:  # killed before it could say why
-        failed = f"exit status {status}\0"
+    except BaseException:  # an interrupt, or this half failed: the other half is not wanted
+        _stop(pid)
+        raise
+    finally:
+        if read != -1:
+            os.close(read)
+    code = os.waitstatus_to_exitcode(_reap(pid))
+    names = ", ".join(str(p) for p, _ in jobs[half:])
     if failed:
         kind, _, message = failed.partition("\0")
         if kind == StealthsimError.__name__:
             raise StealthsimError(message)
-        names = ", ".join(str(p) for p, _ in jobs[half:])
-        raise RuntimeError(f"drawing {names}: {kind}: {message}")
+        raise RuntimeError(f"drawing {names}: {kind}: {message}")  # a bug: keep it loud
+    if code != 0:  # killed before it could say why (the OOM killer, `kill -9`)
+        how = f"was killed by signal {-code}" if code < 0 else f"exited with code {code}"
+        raise StealthsimError(f"drawing {names}: the process drawing them {how}")
     return [Path(path) for path, _ in jobs]
