@@ -216,31 +216,19 @@ class LevelSampler:
         :func:`~stealthsim.agent.sensors.level_sensors` per level (filled on the first call;
         pass the returned list back).
         """
-        from stealthsim.agent.replay import ReplayState, run_greedy
+        from stealthsim.agent.replay import level_state, run_greedy
         from stealthsim.agent.sensors import level_sensors
 
         if sensors is None:
             sensors = [None] * len(worlds)
-        w_in, b_hid, w_out, b_out = weights
         for i, world in enumerate(worlds):
             phases = self.safe_phases[i]
             if len(phases) == 0:
                 continue
             if sensors[i] is None:
                 sensors[i] = level_sensors(world, config)
-            outcome = run_greedy(
-                ReplayState(
-                    sensors[i],
-                    world.fov,
-                    np.asarray(world.start, dtype=np.int64)[:3],
-                    w_in,
-                    b_hid,
-                    w_out,
-                    b_out,
-                    phases,
-                    int(world.horizon_requested),
-                )
-            ).outcome
+            state = level_state(world, sensors[i], weights, phases, world.horizon_requested)
+            outcome = run_greedy(state).outcome
             self.scores[i] = level_score(float(np.mean(outcome == GOAL)), self.score)
         return sensors
 

@@ -203,20 +203,13 @@ class ReverseCurriculum:
 
     def greedy_from(self, row: int, weights: tuple[np.ndarray, ...]) -> bool:
         """Whether the greedy replay from path row ``row``, at the path's step, gets through."""
-        from stealthsim.agent.replay import ReplayState, run_greedy
+        from stealthsim.agent.replay import level_state, run_greedy
         from stealthsim.constants import GOAL
 
         t, x, y, h = (int(v) for v in self.path[row])
-        outcome = run_greedy(
-            ReplayState(
-                self._demo.sensors,
-                self.world.fov,
-                np.array([x, y, h], dtype=np.int64),
-                *weights[:4],
-                np.array([t], dtype=np.int64),
-                int(self.world.horizon_requested),
-            )
-        ).outcome
+        steps = self.world.horizon_requested
+        state = level_state(self.world, self._demo.sensors, weights, [t], steps, (x, y, h))
+        outcome = run_greedy(state).outcome
         return bool(outcome[0] == GOAL)
 
     def record(self, epoch: int, reached: float) -> None:

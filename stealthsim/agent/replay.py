@@ -15,6 +15,8 @@ when the compiler found one, else the compiled horizon). Run 0 enters at step 0.
 from __future__ import annotations
 
 from collections import namedtuple
+from collections.abc import Sequence
+from typing import Any
 
 import numba as nb
 import numpy as np
@@ -73,6 +75,29 @@ def replay_buffers(state: ReplayState) -> ReplayBuffers:
         np.empty(state.b_hid.shape[0], np.float32),
         np.empty(4, np.float32),
         np.zeros((max(1, state.sensors.enemies.shape[1]) + 1, 4)),
+    )
+
+
+def level_state(
+    world: Any,
+    sensors: Any,
+    weights: Sequence[np.ndarray],
+    phases: np.ndarray,
+    max_steps: int,
+    start: Sequence[int] | None = None,
+) -> ReplayState:
+    """The :data:`ReplayState` of greedy runs on ``world`` at entry ``phases``.
+
+    ``weights`` are the packed ``w_in, b_hid, w_out, b_out``; ``start`` is (x, y, heading),
+    default the level's.
+    """
+    return ReplayState(
+        sensors,
+        world.fov,
+        np.asarray(world.start if start is None else start, dtype=np.int64)[:3],
+        *weights[:4],
+        np.asarray(phases, dtype=np.int64),
+        int(max_steps),
     )
 
 
@@ -154,19 +179,8 @@ def simulate(
     if steps < 1:
         raise StealthsimError(f"max steps must be >= 1, got {steps}")
     cfg = model.config
-    w_in, b_hid, w_out, b_out, _ = model.packed()
     phases = entry_phases(world, runs)
-    state = ReplayState(
-        level_sensors(world, cfg),
-        world.fov,
-        np.asarray(world.start, dtype=np.int64)[:3],
-        w_in,
-        b_hid,
-        w_out,
-        b_out,
-        phases,
-        steps,
-    )
+    state = level_state(world, level_sensors(world, cfg), model.packed(), phases, steps)
     cells, actions, length, outcome = run_greedy(state)[:4]
     out = []
     for r in range(runs):
