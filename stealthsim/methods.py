@@ -486,6 +486,7 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
         "fair": list(players.fair),
         "converged": converged,
         "trained_here": trained,
+        "player_unfair": len(players.unfair),
     }
     facts["verdict"] = qcon_verdict(facts)
     return MethodResult("qcon", trajectories, facts)
@@ -495,7 +496,10 @@ def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
     """The verdict (:func:`~stealthsim.metrics.verdict.agent_verdict`) of QCON's facts, as JSON.
 
     ``facts`` holds ``entry_safe`` and ``fair`` per phase, ``outcomes[seed][phase]``,
-    ``model_seeds`` and, per seed, ``converged`` and ``trained_here`` (``None`` when unknown).
+    ``model_seeds`` and, per seed, ``converged`` and ``trained_here`` (``None`` when unknown),
+    and ``player_unfair``, the count of the first-time player's unfair captures at those
+    phases (absent or ``None``: unknown; a level it never gets through is ``unfair`` only with
+    at least one).
     """
     from stealthsim.metrics.verdict import agent_verdict
 
@@ -507,6 +511,7 @@ def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
         facts.get("converged") or [None] * k,
         seeds=facts.get("model_seeds"),
         trained_here=facts.get("trained_here") or [None] * k,
+        unfair_moments=facts.get("player_unfair"),
     ).to_dict()
 
 
@@ -584,7 +589,7 @@ def _rrt_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, An
 
 
 #: What a QCON job, compare entry and summary row keep of the verdict's facts.
-_VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here")
+_VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here", "player_unfair")
 
 
 def _qcon_job_options(batch: Any, seed: int | None, model: Any) -> QconOptions:
@@ -642,6 +647,7 @@ def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:
         "fair": list(players.fair),
         "converged": [g[0].extra.get("converged") for g in groups],
         "trained_here": [g[0].extra.get("trained_here") for g in groups],
+        "player_unfair": len(players.unfair),
     }
     if any(not isinstance(s, int) for s in facts["model_seeds"]):
         facts["model_seeds"] = list(range(len(groups)))
@@ -664,6 +670,7 @@ def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, A
             "fair": list(results[0]["fair"]),
             "converged": [r["converged"][0] for r in results],
             "trained_here": [r["trained_here"][0] for r in results],
+            "player_unfair": results[0].get("player_unfair"),
         }
         out.update(facts)
         out["verdict"] = qcon_verdict(facts)

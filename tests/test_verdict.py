@@ -23,12 +23,28 @@ def test_impossible_when_the_exact_search_never_gets_through():
 
 
 def test_unfair_when_only_foreknowledge_gets_through():
-    v = agent_verdict(ALL, NONE, [_first(3)], [True])
+    v = agent_verdict(ALL, NONE, [_first(3)], [True], unfair_moments=2)
     assert v.kind == "unfair"
     assert "a careful first-time player at 0/10" in v.sentence
     assert "the agent at 3/10" in v.sentence
     assert "foreknowledge" in v.sentence
     assert v.agent_fair_share is None
+
+
+def test_no_unfair_capture_is_not_unfair_but_hard_for_players():
+    # the first-time player gets through at no phase, yet every capture of it was fair
+    v = agent_verdict(ALL, NONE, [NONE, NONE], [True, True], unfair_moments=0)
+    assert v.kind == "hard-for-players"
+    assert v.sentence.startswith(
+        "hard for players too: the exact search gets through at 10/10 phases, a careful "
+        "first-time player at 0/10, the agent at 0/10 and 0/10 (seeds 0 and 1): none of the "
+        "first-time player's captures was unfair"
+    )
+    assert "foreknowledge" not in v.sentence
+    # an unknown count claims no unfairness either
+    unknown = agent_verdict(ALL, NONE, [NONE])
+    assert unknown.kind == "hard-for-players"
+    assert "captures" not in unknown.sentence
 
 
 def test_agent_limited_when_the_agent_fails_where_a_first_time_player_gets_through():

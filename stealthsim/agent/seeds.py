@@ -417,18 +417,19 @@ def train_seeds(
     return aggregate
 
 
-def _fair_phases(worlds: Sequence[Any], runs: int) -> list[list[bool]]:
-    """Per level, whether the first-time player gets through at each of the replays' phases."""
+def _fair_phases(worlds: Sequence[Any], runs: int) -> list[tuple[list[bool], int]]:
+    """Per level, the first-time player's success at each replay phase and its unfair moments."""
     from stealthsim.agent.firsttime import firsttime_runs
 
-    return [list(firsttime_runs(w, runs).fair) for w in worlds]
+    players = [firsttime_runs(w, runs) for w in worlds]
+    return [(list(p.fair), len(p.unfair)) for p in players]
 
 
 def _judge(
     greedy: list[dict[str, Any]],
     summaries: list[dict[str, Any]],
     safe: tuple[tuple[bool, ...], ...],
-    fair: list[list[bool]],
+    fair: list[tuple[list[bool], int]],
 ) -> None:
     """Add each level's per-phase facts and verdict (:mod:`stealthsim.metrics.verdict`).
 
@@ -439,15 +440,22 @@ def _judge(
 
     for i, row in enumerate(greedy):
         outcomes = [s["greedy"][i]["outcomes"] for s in summaries]
+        players, unfair = fair[i]
         verdict = agent_verdict(
             safe[i],
-            fair[i],
+            players,
             outcomes,
             [s.get("converged") for s in summaries],
             seeds=[s["seed"] for s in summaries],
             trained_here=[True] * len(summaries),
+            unfair_moments=unfair,
         )
-        row.update(entry_safe=list(safe[i]), fair=list(fair[i]), verdict=verdict.to_dict())
+        row.update(
+            entry_safe=list(safe[i]),
+            fair=list(players),
+            player_unfair=unfair,
+            verdict=verdict.to_dict(),
+        )
 
 
 def _aggregate(

@@ -19,7 +19,15 @@ __all__ = ["level_summary", "simulate", "split_model_and_levels"]
 
 #: What a level's summary keeps of the replays' facts: the per-phase facts and the verdict
 #: (:func:`stealthsim.methods.qcon_verdict`) they give.
-_VERDICT_FACTS = ("outcomes", "entry_safe", "fair", "converged", "trained_here", "verdict")
+_VERDICT_FACTS = (
+    "outcomes",
+    "entry_safe",
+    "fair",
+    "converged",
+    "trained_here",
+    "player_unfair",
+    "verdict",
+)
 
 
 def level_summary(

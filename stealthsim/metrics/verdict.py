@@ -13,8 +13,11 @@ The kinds, checked in this order (``phases`` is the number of entry phases, ``ex
 the agent's success over the fair phases, the mean over its seeds):
 
 * ``impossible`` -- ``exact == 0``: no player gets through; the agent's 0 is the level's.
-* ``unfair`` -- ``exact > 0`` and ``fair == 0``: only foreknowledge gets through; a first-time
-  player cannot, so neither number measures the agent.
+* ``unfair`` -- ``exact > 0``, ``fair == 0`` and the first-time player's failures include
+  unfair moments (a capture by an enemy first seen fewer than 4 steps before, or never;
+  :func:`stealthsim.metrics.fairness.unfair_moments`): only foreknowledge gets through; a
+  first-time player cannot, so neither number measures the agent. When ``fair == 0`` but every
+  capture was fair (or the count is unknown), the level is ``hard-for-players`` instead.
 * ``agent-limited`` -- ``agent over fair`` < :data:`AGENT_SHARE` (80 %): the agent fails where a
   careful first-time player gets through; the agent, not the level, is what the number measures.
 * ``hard-for-players`` -- ``fair`` < :data:`PLAYER_SHARE` (80 %) of ``exact``, the agent about
@@ -181,6 +184,7 @@ def agent_verdict(
     *,
     seeds: Sequence[int] | None = None,
     trained_here: Sequence[bool | None] | None = None,
+    unfair_moments: int | None = None,
 ) -> Verdict:
     """The verdict of one level from its per-phase facts (see the module docstring).
 
@@ -200,6 +204,10 @@ def agent_verdict(
     trained_here
         Per seed, whether it was trained on this level (``None``: unknown); when no seed was,
         the sentence says :data:`NOT_TRAINED_HERE`.
+    unfair_moments
+        How many of the first-time player's captures were unfair moments
+        (:func:`~stealthsim.metrics.fairness.unfair_moments`; ``None``: unknown). Only with at
+        least one is a level the player never gets through ``unfair``.
 
     Returns
     -------
@@ -243,7 +251,7 @@ def agent_verdict(
         kind = "impossible"
         why = "no player gets through, so the agent's number is the level's"
         sentence = f"impossible: the exact search gets through at 0/{n} phases, {agent_text}: {why}"
-    elif n_fair == 0:
+    elif n_fair == 0 and unfair_moments:
         kind = "unfair"
         sentence = (
             f"unfair: {exact_text}, a careful first-time player at 0/{n}, {agent_text}: only "
@@ -256,6 +264,14 @@ def agent_verdict(
         sentence = (
             f"agent-limited: {exact_text}, {fair_text}, {agent_text}, so the agent, not the "
             "level, fails here"
+        )
+    elif n_fair == 0:
+        kind = "hard-for-players"
+        fair_captures = "none of the first-time player's captures was unfair, "
+        sentence = (
+            f"hard for players too: {exact_text}, a careful first-time player at 0/{n}, "
+            f"{agent_text}: {fair_captures if unfair_moments == 0 else ''}so the level, not "
+            "the agent, is hard"
         )
     elif n_fair < PLAYER_SHARE * exact:
         kind = "hard-for-players"
