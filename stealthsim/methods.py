@@ -464,16 +464,20 @@ def _solve_rrt(world: World, options: RrtOptions, rng: Rng) -> MethodResult:
 def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     from stealthsim.agent.firsttime import firsttime_runs
     from stealthsim.agent.replay import simulate
+    from stealthsim.agent.shipped import is_shipped
 
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
     models = options.resolved()
     trained = [world.name in (m.info.get("levels") or ()) for m in models]
     converged = list(options.converged) or [None] * len(models)  # on its training levels
-    for model, here, ok in zip(models, trained, converged, strict=True):
+    shipped = [is_shipped(m) for m in models]
+    for model, here, ok, ship in zip(models, trained, converged, shipped, strict=True):
         replays = simulate(model, world, runs=options.runs, max_steps=options.max_steps)
         for t in replays:  # each run says whose it is, so saved runs still give the verdict
-            t.extra.update(seed=int(model.config.seed), trained_here=here, converged=ok)
+            t.extra.update(
+                seed=int(model.config.seed), trained_here=here, converged=ok, shipped=ship
+            )
         trajectories.extend(replays)
         outcomes.append([bool(t.success) for t in replays])
     # the first-time player at the same entry phases; its exact verdict per phase is the one
@@ -486,6 +490,7 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
         "fair": list(players.fair),
         "converged": converged,
         "trained_here": trained,
+        "shipped": shipped,
         "player_unfair": len(players.unfair),
     }
     facts["verdict"] = qcon_verdict(facts)
@@ -496,7 +501,8 @@ def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
     """The verdict (:func:`~stealthsim.metrics.verdict.agent_verdict`) of QCON's facts, as JSON.
 
     ``facts`` holds ``entry_safe`` and ``fair`` per phase, ``outcomes[seed][phase]``,
-    ``model_seeds`` and, per seed, ``converged`` and ``trained_here`` (``None`` when unknown),
+    ``model_seeds`` and, per seed, ``converged``, ``trained_here`` and ``shipped`` (``None``
+    when unknown),
     and ``player_unfair``, the count of the first-time player's unfair captures at those
     phases (absent or ``None``: unknown; a level it never gets through is ``unfair`` only with
     at least one).
@@ -512,6 +518,7 @@ def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
         seeds=facts.get("model_seeds"),
         trained_here=facts.get("trained_here") or [None] * k,
         unfair_moments=facts.get("player_unfair"),
+        shipped=facts.get("shipped") or [None] * k,
     ).to_dict()
 
 
@@ -589,7 +596,7 @@ def _rrt_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, An
 
 
 #: What a QCON job, compare entry and summary row keep of the verdict's facts.
-_VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here", "player_unfair")
+_VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here", "shipped", "player_unfair")
 
 
 def _qcon_job_options(batch: Any, seed: int | None, model: Any) -> QconOptions:
@@ -647,6 +654,7 @@ def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:
         "fair": list(players.fair),
         "converged": [g[0].extra.get("converged") for g in groups],
         "trained_here": [g[0].extra.get("trained_here") for g in groups],
+        "shipped": [g[0].extra.get("shipped") for g in groups],
         "player_unfair": len(players.unfair),
     }
     if any(not isinstance(s, int) for s in facts["model_seeds"]):
@@ -670,6 +678,7 @@ def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, A
             "fair": list(results[0]["fair"]),
             "converged": [r["converged"][0] for r in results],
             "trained_here": [r["trained_here"][0] for r in results],
+            "shipped": [(r.get("shipped") or [None])[0] for r in results],
             "player_unfair": results[0].get("player_unfair"),
         }
         out.update(facts)

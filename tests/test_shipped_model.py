@@ -45,6 +45,18 @@ def _copy(tmp_path: Path) -> Path:
     return folder
 
 
+def test_is_shipped_tells_the_shipped_model_by_content(tmp_path):
+    from stealthsim.agent.shipped import is_shipped
+
+    first = shipped_model()[0]
+    copy = tmp_path / "model.npz"
+    first.save(copy)
+    assert is_shipped(first) and is_shipped(QconModel.load(copy))  # a copy is still it
+    other = QconModel.load(copy)
+    other.info = {**other.info, "epochs_done": 1}  # e.g. practised further: another model
+    assert not is_shipped(other)
+
+
 def test_a_damaged_shipped_model_is_one_line(tmp_path):
     folder = _copy(tmp_path)
     path = folder / "firsttime-1.npz"

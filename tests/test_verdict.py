@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import pytest
 
-from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE, agent_verdict
+from stealthsim.metrics.verdict import (
+    KINDS,
+    NOT_HERE,
+    NOT_TRAINED_HERE,
+    TRAINED_ELSEWHERE,
+    agent_verdict,
+)
 
 ALL = [True] * 10
 NONE = [False] * 10
@@ -104,15 +110,31 @@ def test_the_boundaries_are_the_documented_shares():
 
 
 def test_a_model_not_trained_on_the_level_says_so_rather_than_a_convergence():
-    v = agent_verdict(ALL, ALL, [NONE, NONE], trained_here=[False, False])
+    v = agent_verdict(ALL, ALL, [NONE, NONE], trained_here=[False, False], shipped=[1, 1])
     assert v.sentence.endswith(f"({NOT_TRAINED_HERE})")
     assert [s.converged for s in v.per_seed] == [None, None]
-    trained_elsewhere = agent_verdict(ALL, ALL, [ALL, ALL], [True, False], trained_here=[0, 0])
-    assert trained_elsewhere.sentence.endswith(
-        f"({NOT_TRAINED_HERE}; seed 1 did not converge on its training levels)"
+    trained_elsewhere = agent_verdict(
+        ALL, ALL, [ALL, ALL], [True, False], trained_here=[0, 0], shipped=[0, 0]
     )
+    assert trained_elsewhere.sentence.endswith(
+        f"({TRAINED_ELSEWHERE}; seed 1 did not converge on its training levels)"
+    )
+    assert not_shipped_text_is_not_first_time(trained_elsewhere.sentence)
+    unknown_whose = agent_verdict(ALL, ALL, [ALL], trained_here=[False])
+    assert unknown_whose.sentence.endswith(f"({NOT_HERE})")
     unknown = agent_verdict(ALL, ALL, [ALL])
     assert unknown.sentence.endswith("(convergence unknown)")
+
+
+def not_shipped_text_is_not_first_time(sentence: str) -> bool:
+    return "first-time model" not in sentence and "model trained on other levels" in sentence
+
+
+def test_only_the_shipped_model_is_called_the_first_time_model():
+    # a model practised on another level is not a first-time model
+    v = agent_verdict(ALL, ALL, [ALL], [True], trained_here=[False], shipped=[False])
+    assert v.sentence.endswith("(model trained on other levels, not on this level)")
+    assert v.per_seed[0].to_dict()["shipped"] is False
 
 
 def test_to_dict_has_the_counts_and_every_seed():

@@ -449,6 +449,7 @@ def _judge(
             seeds=[s["seed"] for s in summaries],
             trained_here=[True] * len(summaries),
             unfair_moments=unfair,
+            shipped=[False] * len(summaries),  # a training's own models
         )
         row.update(
             entry_safe=list(safe[i]),

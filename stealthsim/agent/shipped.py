@@ -13,6 +13,7 @@ a traceback and never a silently different answer.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 from pathlib import Path
 from typing import Any
@@ -100,6 +101,31 @@ def shipped_model(folder: str | Path | None = None) -> list[Any]:
     if len(set(seeds)) != len(seeds):
         raise StealthsimError(f"the shipped first-time models share a seed {seeds}")
     return models
+
+
+@functools.cache
+def _shipped_arrays() -> tuple[dict[str, Any], ...]:
+    try:
+        return tuple(m.arrays() for m in shipped_model())
+    except StealthsimError:  # no (valid) shipped model here: no model is it
+        return ()
+
+
+def is_shipped(model: Any) -> bool:
+    """Whether ``model`` is one of the shipped first-time models (by its weights and meta).
+
+    Content, not file names: a model that travelled as bytes (a batch job) or was loaded from
+    a copy of a shipped file is still the shipped model.
+    """
+    import numpy as np
+
+    arrays = model.arrays()
+    for shipped in _shipped_arrays():
+        if shipped.keys() == arrays.keys() and all(
+            np.array_equal(shipped[k], arrays[k]) for k in arrays
+        ):
+            return True
+    return False
 
 
 def shipped_source() -> dict[str, Any]:

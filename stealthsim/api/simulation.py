@@ -25,6 +25,7 @@ _VERDICT_FACTS = (
     "fair",
     "converged",
     "trained_here",
+    "shipped",
     "player_unfair",
     "verdict",
 )

@@ -27,8 +27,9 @@ the agent's success over the fair phases, the mean over its seeds):
 
 Each seed also says whether its training converged (``True`` / ``False`` / ``None`` unknown);
 a seed that did not converge is named in the sentence, and a model replayed on a level it was
-never trained on says so (``trained_here``) instead of a convergence on this level (a seed whose
-own training did not converge is still named).
+never trained on says so (``trained_here``) instead of a convergence on this level: "first-time
+model" for the shipped one (``shipped``), "model trained on other levels" for any other (a
+seed whose own training did not converge is still named).
 """
 
 from __future__ import annotations
@@ -42,7 +43,9 @@ __all__ = [
     "KINDS",
     "NOT_TRAINED_HERE",
     "PLAYER_SHARE",
+    "NOT_HERE",
     "SeedVerdict",
+    "TRAINED_ELSEWHERE",
     "Verdict",
     "agent_verdict",
 ]
@@ -53,8 +56,12 @@ KINDS = ("impossible", "unfair", "agent-limited", "hard-for-players", "agrees")
 AGENT_SHARE = 0.8
 #: Below this share of the exact search's phases the first-time player finds the level hard.
 PLAYER_SHARE = 0.8
-#: What the sentence says of a model replayed on a level it was not trained on.
+#: What the sentence says of the shipped first-time model replayed on a level.
 NOT_TRAINED_HERE = "first-time model, not trained on this level"
+#: What it says of a model trained on other levels (a ``stealthsim train`` of other levels).
+TRAINED_ELSEWHERE = "model trained on other levels, not on this level"
+#: What it says when it is not known whether the model is the shipped one (old saved runs).
+NOT_HERE = "not trained on this level"
 
 
 @dataclass(frozen=True)
@@ -71,6 +78,8 @@ class SeedVerdict:
     """Whether its training converged on its training levels (``None``: unknown)."""
     trained_here: bool | None = None
     """Whether it was trained on this level (``None``: unknown)."""
+    shipped: bool | None = None
+    """Whether it is the shipped first-time model (``None``: unknown)."""
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (JSON)."""
@@ -80,6 +89,7 @@ class SeedVerdict:
             "fair_successes": self.fair_successes,
             "converged": self.converged,
             "trained_here": self.trained_here,
+            "shipped": self.shipped,
         }
 
 
@@ -153,16 +163,24 @@ def _agent_text(per_seed: Sequence[SeedVerdict], phases: int, fair: int | None =
 def _training_text(per_seed: Sequence[SeedVerdict]) -> str:
     """What the sentence says of the seeds' trainings ("" when every seed converged).
 
-    A model never trained on this level says so; its own training's convergence (on its
-    training levels), when known and not reached, is still named.
+    A model never trained on this level says so: :data:`NOT_TRAINED_HERE` for the shipped
+    first-time model, :data:`TRAINED_ELSEWHERE` for a model trained on other levels,
+    :data:`NOT_HERE` when which is unknown; its own training's convergence (on its training
+    levels), when known and not reached, is still named.
     """
     stalled = [str(s.seed) for s in per_seed if s.converged is False]
     many = "s" if len(stalled) > 1 else ""
     if per_seed and all(s.trained_here is False for s in per_seed):
+        if all(s.shipped is True for s in per_seed):
+            where = NOT_TRAINED_HERE
+        elif all(s.shipped is False for s in per_seed):
+            where = TRAINED_ELSEWHERE
+        else:
+            where = NOT_HERE
         if not stalled:
-            return NOT_TRAINED_HERE
+            return where
         said = f"seed{many} {_and(stalled)} did not converge on its training levels"
-        return f"{NOT_TRAINED_HERE}; {said}"
+        return f"{where}; {said}"
     parts = []
     if stalled:
         parts.append(f"seed{many} {_and(stalled)} did not converge")
@@ -185,6 +203,7 @@ def agent_verdict(
     seeds: Sequence[int] | None = None,
     trained_here: Sequence[bool | None] | None = None,
     unfair_moments: int | None = None,
+    shipped: Sequence[bool | None] | None = None,
 ) -> Verdict:
     """The verdict of one level from its per-phase facts (see the module docstring).
 
@@ -203,11 +222,16 @@ def agent_verdict(
         The seeds' numbers, for the sentence (default ``0 .. K-1``).
     trained_here
         Per seed, whether it was trained on this level (``None``: unknown); when no seed was,
-        the sentence says :data:`NOT_TRAINED_HERE`.
+        the sentence says so (see ``shipped``).
     unfair_moments
         How many of the first-time player's captures were unfair moments
         (:func:`~stealthsim.metrics.fairness.unfair_moments`; ``None``: unknown). Only with at
         least one is a level the player never gets through ``unfair``.
+    shipped
+        Per seed, whether it is the shipped first-time model (``None``: unknown). A model not
+        trained here is called the "first-time model" only when it is the shipped one
+        (:data:`NOT_TRAINED_HERE`), else "model trained on other levels"
+        (:data:`TRAINED_ELSEWHERE`), or just :data:`NOT_HERE` when unknown.
 
     Returns
     -------
@@ -227,8 +251,9 @@ def agent_verdict(
     seeds = list(range(k)) if seeds is None else [int(s) for s in seeds]
     converged = [None] * k if converged is None else list(converged)
     trained_here = [None] * k if trained_here is None else list(trained_here)
-    if len(seeds) != k or len(converged) != k or len(trained_here) != k:
-        raise ValueError("seeds, converged and trained_here need one value per seed")
+    shipped = [None] * k if shipped is None else list(shipped)
+    if len(seeds) != k or len(converged) != k or len(trained_here) != k or len(shipped) != k:
+        raise ValueError("seeds, converged, trained_here and shipped need one value per seed")
     exact = sum(bool(s) for s in entry_safe)
     n_fair = sum(bool(f) for f in fair)
     per_seed = tuple(
@@ -238,6 +263,7 @@ def agent_verdict(
             fair_successes=sum(1 for o, f in zip(outcomes[i], fair, strict=True) if o and f),
             converged=None if converged[i] is None else bool(converged[i]),
             trained_here=None if trained_here[i] is None else bool(trained_here[i]),
+            shipped=None if shipped[i] is None else bool(shipped[i]),
         )
         for i in range(k)
     )

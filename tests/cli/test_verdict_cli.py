@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE
+from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE, TRAINED_ELSEWHERE
 
 TINY_HALL = """
 version: 1
@@ -163,7 +163,9 @@ def test_train_simulate_and_batch_say_each_seeds_convergence(hall, tmp_path, cli
     assert code == 0, stderr
     (elsewhere,) = json.loads(stdout)
     assert elsewhere["trained_here"] == [False, False] and elsewhere["converged"] == expected
-    assert f"({NOT_TRAINED_HERE}" in elsewhere["verdict"]["sentence"]
+    # a model trained here on other levels is not the shipped first-time model
+    assert f"({TRAINED_ELSEWHERE}" in elsewhere["verdict"]["sentence"]
+    assert "first-time model" not in elsewhere["verdict"]["sentence"]
     stalled_elsewhere = (
         "did not converge on its training levels" in elsewhere["verdict"]["sentence"]
     )
@@ -225,7 +227,8 @@ def test_compare_train_on_other_levels_uses_the_training_summary(hall, tmp_path,
     qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
     summary = json.loads((out / "agent" / "summary.json").read_text())
     assert qcon["trained_here"] == [False] and qcon["converged"] == [summary["converged"]]
-    assert qcon["verdict"]["sentence"].find(NOT_TRAINED_HERE) > 0
+    assert qcon["verdict"]["sentence"].find(TRAINED_ELSEWHERE) > 0
+    assert "first-time model" not in qcon["verdict"]["sentence"]
     header, *rows = stdout.splitlines()
     assert header.split(",")[-1] == "verdict"
     assert [r.split(",")[-1] for r in rows] == ["", qcon["verdict"]["kind"]]
