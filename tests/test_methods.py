@@ -74,7 +74,7 @@ def test_qcon_replays_are_the_agent_replays(hall):
     expected = []
     for m in models:
         for t in simulate(m, hall, runs=4):
-            t.extra.update(seed=m.config.seed, trained_here=False, converged=None)
+            t.extra.update(seed=m.config.seed, trained_here=False, converged=None, shipped=False)
             expected.append(t)
     _same(result.trajectories, expected)
     assert [t.extra["seed"] for t in result.trajectories] == [3] * 4 + [4] * 4
