@@ -171,6 +171,11 @@ class QconOptions:
     """Per model, whether its training converged (on its training levels), as its training
     summary says (``None`` or empty: unknown; :func:`~stealthsim.agent.seeds.training_converged`).
     On a level the model was not trained on, the verdict says so first."""
+    trained_levels: tuple[tuple[str, ...] | None, ...] = ()
+    """Per model, the digests (:attr:`~stealthsim.world.World.digest`) of its training levels,
+    as its training summary records them (``None`` or empty: not recorded;
+    :func:`~stealthsim.agent.seeds.training_digests`). "Trained on this level" compares them
+    with the world's; without them it is unknown when the model file names this level."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` when there is no run."""
@@ -178,6 +183,8 @@ class QconOptions:
             raise StealthsimError(f"QCON runs must be at least 1, got {self.runs}")
         if self.converged and len(self.converged) != len(self.models):
             raise StealthsimError("QCON converged needs one value per model")
+        if self.trained_levels and len(self.trained_levels) != len(self.models):
+            raise StealthsimError("QCON trained_levels needs one value per model")
 
     def resolved(self) -> tuple[Any, ...]:
         """The models that replay: :attr:`models`, or the shipped first-time models."""
@@ -469,7 +476,8 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
     models = options.resolved()
-    trained = [world.name in (m.info.get("levels") or ()) for m in models]
+    digests = list(options.trained_levels) or [None] * len(models)
+    trained = [_trained_here(world, m, d) for m, d in zip(models, digests, strict=True)]
     converged = list(options.converged) or [None] * len(models)  # on its training levels
     shipped = [is_shipped(m) for m in models]
     for model, here, ok, ship in zip(models, trained, converged, shipped, strict=True):
@@ -490,18 +498,31 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
         "fair": list(players.fair),
         "converged": converged,
         "trained_here": trained,
-        "shipped": shipped,
+        "shipped_model": shipped,
         "player_unfair": len(players.unfair),
     }
     facts["verdict"] = qcon_verdict(facts)
     return MethodResult("qcon", trajectories, facts)
 
 
+def _trained_here(world: World, model: Any, digests: Sequence[str] | None) -> bool | None:
+    """Whether ``model`` was trained on ``world``: by content, not by name.
+
+    With its training levels' ``digests`` recorded (its training summary), whether the world's
+    :attr:`~stealthsim.world.World.digest` is one of them. Without: ``False`` when the model
+    file's training levels do not name the world, else ``None`` (unknown: a level of the same
+    name may differ, e.g. a copy with a guard's speed changed).
+    """
+    if digests is not None:
+        return world.digest in digests
+    return None if world.name in (model.info.get("levels") or ()) else False
+
+
 def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
     """The verdict (:func:`~stealthsim.metrics.verdict.agent_verdict`) of QCON's facts, as JSON.
 
     ``facts`` holds ``entry_safe`` and ``fair`` per phase, ``outcomes[seed][phase]``,
-    ``model_seeds`` and, per seed, ``converged``, ``trained_here`` and ``shipped`` (``None``
+    ``model_seeds`` and, per seed, ``converged``, ``trained_here`` and ``shipped_model`` (``None``
     when unknown),
     and ``player_unfair``, the count of the first-time player's unfair captures at those
     phases (absent or ``None``: unknown; a level it never gets through is ``unfair`` only with
@@ -518,7 +539,7 @@ def qcon_verdict(facts: dict[str, Any]) -> dict[str, Any]:
         seeds=facts.get("model_seeds"),
         trained_here=facts.get("trained_here") or [None] * k,
         unfair_moments=facts.get("player_unfair"),
-        shipped=facts.get("shipped") or [None] * k,
+        shipped=facts.get("shipped_model") or [None] * k,
     ).to_dict()
 
 
@@ -596,20 +617,36 @@ def _rrt_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, An
 
 
 #: What a QCON job, compare entry and summary row keep of the verdict's facts.
-_VERDICT_FACTS = ("entry_safe", "fair", "converged", "trained_here", "shipped", "player_unfair")
+_VERDICT_FACTS = (
+    "entry_safe",
+    "fair",
+    "converged",
+    "trained_here",
+    "shipped_model",
+    "player_unfair",
+)
 
 
 def _qcon_job_options(batch: Any, seed: int | None, model: Any) -> QconOptions:
     converged = tuple(batch.converged)
+    trained = tuple(getattr(batch, "trained_levels", ()))
     i = int(seed or 0)
     return QconOptions(
-        models=(model,), runs=batch.runs, converged=converged[i : i + 1] if converged else ()
+        models=(model,),
+        runs=batch.runs,
+        converged=converged[i : i + 1] if converged else (),
+        trained_levels=trained[i : i + 1] if trained else (),
     )
 
 
 def _qcon_cache_options(batch: Any) -> dict[str, Any]:
     converged = list(batch.converged)
-    return {"runs": batch.runs, **({"converged": converged} if converged else {})}
+    trained = [None if d is None else list(d) for d in getattr(batch, "trained_levels", ())]
+    return {
+        "runs": batch.runs,
+        **({"converged": converged} if converged else {}),
+        **({"trained_levels": trained} if trained else {}),
+    }
 
 
 def _qcon_facts(world: World, result: MethodResult) -> dict[str, Any]:
@@ -654,7 +691,7 @@ def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:
         "fair": list(players.fair),
         "converged": [g[0].extra.get("converged") for g in groups],
         "trained_here": [g[0].extra.get("trained_here") for g in groups],
-        "shipped": [g[0].extra.get("shipped") for g in groups],
+        "shipped_model": [g[0].extra.get("shipped") for g in groups],
         "player_unfair": len(players.unfair),
     }
     if any(not isinstance(s, int) for s in facts["model_seeds"]):
@@ -678,7 +715,7 @@ def _qcon_row(results: list[dict[str, Any]], row: dict[str, Any]) -> dict[str, A
             "fair": list(results[0]["fair"]),
             "converged": [r["converged"][0] for r in results],
             "trained_here": [r["trained_here"][0] for r in results],
-            "shipped": [(r.get("shipped") or [None])[0] for r in results],
+            "shipped_model": [(r.get("shipped_model") or [None])[0] for r in results],
             "player_unfair": results[0].get("player_unfair"),
         }
         out.update(facts)

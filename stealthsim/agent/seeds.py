@@ -39,6 +39,7 @@ __all__ = [
     "train_seed",
     "train_seeds",
     "training_converged",
+    "training_digests",
 ]
 
 #: Greedy replays per training level after training (entry phases spread over the cycle).
@@ -231,6 +232,9 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "method": "qcon",
         "preset": getattr(config, "preset", None),
         "levels": [w.name for w in worlds],
+        # what "trained on this level" compares (the model file records names only, and its
+        # bytes are pinned by golden hashes): each level's compiled content
+        "level_digests": [w.digest for w in worlds],
         "seed": config.seed,
         "epochs": config.epochs,
         "config": asdict(config),
@@ -490,6 +494,7 @@ def _aggregate(
         "method": "qcon",
         "preset": first.get("preset"),
         "levels": first["levels"],
+        "level_digests": first.get("level_digests"),
         "seeds": seeds,
         "epochs": first["epochs"],
         "config": config,
@@ -629,6 +634,30 @@ def load_models(path: str | Path) -> list[tuple[Path, Any]]:
                 "results over seeds need one training repeated with other seeds"
             )
     return models
+
+
+def _summary_beside(f: Path) -> dict[str, Any] | None:
+    try:
+        summary = json.loads((f.parent / "summary.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError):
+        return None
+    return summary if isinstance(summary, dict) else None
+
+
+def training_digests(files: Sequence[str | Path]) -> tuple[tuple[str, ...] | None, ...]:
+    """Per model file, the digests (:attr:`World.digest`) of the levels it was trained on.
+
+    From the ``level_digests`` of the ``summary.json`` beside it; ``None`` for a model without
+    one, or from a training that did not record them (before digests were recorded, the shipped
+    first-time models): then only the names in the model file are known.
+    """
+    out: list[tuple[str, ...] | None] = []
+    for f in map(Path, files):
+        summary = _summary_beside(f)
+        value = summary.get("level_digests") if summary is not None else None
+        ok = isinstance(value, list) and all(isinstance(d, str) for d in value)
+        out.append(tuple(value) if ok else None)
+    return tuple(out)
 
 
 def training_converged(files: Sequence[str | Path]) -> tuple[bool | None, ...]:

@@ -37,7 +37,7 @@ def batch_methods(
         (``None`` without a model).
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.seeds import training_converged
+    from stealthsim.agent.seeds import training_converged, training_digests
     from stealthsim.agent.shipped import model_blobs_or_shipped, models_or_shipped
     from stealthsim.batch import MethodOptions, parse_methods
 
@@ -51,6 +51,7 @@ def batch_methods(
     blobs = None
     sha = ""
     converged: tuple[bool | None, ...] = ()
+    trained: tuple[tuple[str, ...] | None, ...] = ()
     if registry.needs_model(chosen):
         # a wrong file or folder (or a damaged shipped model) fails here, in one line
         blobs = model_blobs_or_shipped(model)
@@ -59,10 +60,15 @@ def batch_methods(
         else:  # a training folder: the hash of its models' hashes, in seed order
             sha = hashlib.sha256(b"".join(hashlib.sha256(b).digest() for b in blobs)).hexdigest()
         if model is not None:  # what each seed's training summary says (the shipped: nothing)
-            converged = training_converged([f for f, _ in models_or_shipped(model)])
+            files = [f for f, _ in models_or_shipped(model)]
+            converged = training_converged(files)
             converged = () if all(c is None for c in converged) else converged
+            trained = training_digests(files)
+            trained = () if all(d is None for d in trained) else trained
     budget = {} if rrt_iterations is None else {"rrt_iterations": rrt_iterations}
-    options = MethodOptions(runs=runs, model_sha256=sha, converged=converged, **budget)
+    options = MethodOptions(
+        runs=runs, model_sha256=sha, converged=converged, trained_levels=trained, **budget
+    )
     options.validate()
     return chosen, options, blobs
 

@@ -224,7 +224,7 @@ def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
     The entry holds every seed's runs (``seed`` in each trajectory) and ``success``, the success
     over seeds and entry phases with its interval and over the phases where the start is safe.
     """
-    from stealthsim.agent.seeds import training_converged
+    from stealthsim.agent.seeds import training_converged, training_digests
     from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.api.training import train, train_cached
     from stealthsim.intervals import success_summary
@@ -258,6 +258,7 @@ def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
         models=tuple(m for _, m in models),
         runs=ask.runs,
         converged=training_converged([f for f, _ in models]),
+        trained_levels=training_digests([f for f, _ in models]),
     )
     replays = registry.solve(name, ask.world, options)
     entry = method_entry(ask.world, replays.trajectories)

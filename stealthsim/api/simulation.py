@@ -25,7 +25,7 @@ _VERDICT_FACTS = (
     "fair",
     "converged",
     "trained_here",
-    "shipped",
+    "shipped_model",
     "player_unfair",
     "verdict",
 )
@@ -194,7 +194,7 @@ def simulate(
         When no level is given, or a model or level cannot be read (the shipped model too).
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.seeds import level_dirs, training_converged
+    from stealthsim.agent.seeds import level_dirs, training_converged, training_digests
     from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.errors import StealthsimError
     from stealthsim.io import write_json
@@ -212,6 +212,7 @@ def simulate(
         runs=runs,
         max_steps=max_steps,
         converged=training_converged([f for f, _ in models]),
+        trained_levels=training_digests([f for f, _ in models]),
     )
     summaries = []
     for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):

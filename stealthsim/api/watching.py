@@ -93,12 +93,13 @@ def rebuild(
     agent = ""
     if models:
         from stealthsim import methods as registry
-        from stealthsim.agent.seeds import training_converged
+        from stealthsim.agent.seeds import training_converged, training_digests
 
         options = registry.QconOptions(
             models=tuple(m for _, m in models),
             runs=runs,
             converged=training_converged([f for f, _ in models]),
+            trained_levels=training_digests([f for f, _ in models]),
         )
         replays = registry.solve("qcon", world, options)  # with its verdict on its number
         runs_done = replays.trajectories

@@ -85,6 +85,10 @@ class MethodOptions:
     converged: tuple[bool | None, ...] = ()
     """Per QCON model, whether its training converged, as its training summary says (empty:
     unknown; :func:`~stealthsim.agent.seeds.training_converged`); said in QCON's verdict."""
+    trained_levels: tuple[tuple[str, ...] | None, ...] = ()
+    """Per QCON model, the digests of its training levels, as its training summary records them
+    (empty: not recorded; :func:`~stealthsim.agent.seeds.training_digests`); QCON's verdict
+    compares them with each level's to say whether the model was trained on it."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""

@@ -164,6 +164,12 @@ class BatchReport:
             opts.pop("converged", None)
         else:
             opts["converged"] = list(opts["converged"])
+        if not opts.get("trained_levels"):
+            opts.pop("trained_levels", None)
+        else:
+            opts["trained_levels"] = [
+                None if d is None else list(d) for d in opts["trained_levels"]
+            ]
         return {
             "stealthsim_version": stealthsim.__version__,
             "ok": self.exit_code == 0,

@@ -180,6 +180,38 @@ class World:
             return False
         return not (self.walls[y, x] or self.fov[t, y, x])
 
+    @cached_property
+    def digest(self) -> str:
+        """SHA-256 of what an agent plays: the compiled arrays and timing, not the name or file.
+
+        Two levels with the same digest are the same level to every method (a renamed copy, a
+        reformatted file); a guard's changed speed or a moved wall changes it. A training
+        records its levels' digests, so "trained on this level" compares content, not names.
+        """
+        import hashlib
+
+        h = hashlib.sha256()
+        for name, a in (
+            ("walls", self.walls.astype(np.bool_)),
+            ("goal", self.goal.astype(np.bool_)),
+            ("fov", self.fov.astype(np.bool_)),
+            ("start", self.start.astype(np.int64)),
+            ("goal_xy", self.goal_xy.astype(np.float64)),
+            ("enemies", self.enemies.astype(np.float64)),
+            ("enemy_kind", self.enemy_kind.astype(np.int8)),
+            ("enemy_range", self.enemy_range.astype(np.float64)),
+            ("enemy_fov", self.enemy_fov.astype(np.float64)),
+        ):
+            a = np.ascontiguousarray(a)
+            h.update(f"{name}{a.shape}{a.dtype.str}\0".encode())
+            h.update(a.tobytes())
+        timing = {
+            "period": self.meta.get("period"),
+            "horizon_requested": self.meta.get("horizon_requested"),
+        }
+        h.update(json.dumps(timing, sort_keys=True).encode())
+        return h.hexdigest()
+
     # -- persistence ---------------------------------------------------------------------------
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the world as a compressed ``.npz`` (atomically)."""

@@ -27,6 +27,11 @@ guards:
     fov: 90
 """
 
+#: Another level: another name and a faster guard (a renamed copy is the same level).
+OTHER_HALL = TINY_HALL.replace("name: tiny-hall", "name: other-hall").replace(
+    "speed: 0.25", "speed: 0.5"
+)
+
 
 @pytest.fixture(autouse=True)
 def _own_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
@@ -158,7 +163,7 @@ def test_train_simulate_and_batch_say_each_seeds_convergence(hall, tmp_path, cli
     assert f"| {level['verdict']['kind']} |" in md and level["verdict"]["sentence"] in md
     # on a level it never trained on: it says so, and names a seed whose own training stalled
     other = tmp_path / "other.yaml"
-    other.write_text(TINY_HALL.replace("name: tiny-hall", "name: other-hall"))
+    other.write_text(OTHER_HALL)
     code, stdout, stderr = cli("simulate", agent, other, "--out", tmp_path / "sim2", "--json")
     assert code == 0, stderr
     (elsewhere,) = json.loads(stdout)
@@ -219,7 +224,7 @@ def test_watch_says_the_agents_verdict_on_every_save(hall):
 
 def test_compare_train_on_other_levels_uses_the_training_summary(hall, tmp_path, cli):
     other = tmp_path / "other.yaml"
-    other.write_text(TINY_HALL.replace("name: tiny-hall", "name: other-hall"))
+    other.write_text(OTHER_HALL)
     out = tmp_path / "cmp"
     argv = ["compare", hall, "--train", other, "--epochs", "10", "--seeds", "1", "--runs", "2"]
     code, stdout, stderr = cli(*argv, "--no-plot", "--format", "csv", "--out", out)
@@ -232,3 +237,32 @@ def test_compare_train_on_other_levels_uses_the_training_summary(hall, tmp_path,
     header, *rows = stdout.splitlines()
     assert header.split(",")[-1] == "verdict"
     assert [r.split(",")[-1] for r in rows] == ["", qcon["verdict"]["kind"]]
+
+
+def test_trained_here_compares_the_levels_content_not_its_name(hall, tmp_path, cli):
+    agent = tmp_path / "agent"
+    code, _, stderr = cli("train", hall, "--epochs", "10", "--seeds", "1", "--out", agent)
+    assert code == 0, stderr
+    summary = json.loads((agent / "summary.json").read_text())
+    assert len(summary["level_digests"]) == 1
+    faster = tmp_path / "faster.yaml"  # the same name, a guard's speed changed
+    faster.write_text(TINY_HALL.replace("speed: 0.25", "speed: 0.5"))
+    renamed = tmp_path / "renamed.yaml"  # the same level under another name
+    renamed.write_text(TINY_HALL.replace("name: tiny-hall", "name: renamed-hall"))
+
+    def here(level: Path) -> list:
+        out = tmp_path / f"sim-{level.stem}"
+        code, stdout, stderr = cli("simulate", agent, level, "--runs", "2", "--json", "--out", out)
+        assert code == 0, stderr
+        return json.loads(stdout)[0]["trained_here"]
+
+    assert here(hall) == [True]
+    assert here(faster) == [False]
+    assert here(renamed) == [True]
+    # a training that recorded names only: a level of that name is unknown, not trained here
+    del summary["level_digests"]
+    (agent / "summary.json").write_text(json.dumps(summary))
+    assert here(faster) == [None]
+    other = tmp_path / "other.yaml"
+    other.write_text(OTHER_HALL)
+    assert here(other) == [False]  # a name it never trained on
