@@ -245,6 +245,53 @@ def test_practice_stops_once_every_safe_phase_succeeds_and_keeps_the_best_weight
     assert np.array_equal(idler.b_out, walker.b_out)
 
 
+def test_practice_with_no_exact_safe_phase_stops_at_the_first_check_without_a_restart():
+    from stealthsim.agent.practice import CHECK_EVERY, practise
+
+    fov = np.zeros((20, 1, 5), bool)
+    fov[:, 0, 2] = True  # the one way to the goal is seen at every step: no phase is safe
+    world = grid_world(["S...G"], horizon=20, fov=fov)
+    cfg = preset_config("player", epochs=200, time_samples=20, seed=1)
+    model, info = practise(world, cfg, [(_biased(cfg, Action.FORWARD), "walker"), (None, "x")])
+    assert info["safe_check_phases"] == 0
+    assert len(info["attempts"]) == 1  # no restart: there is nothing to converge to
+    assert model.info["epochs_done"] == CHECK_EVERY
+    assert info["attempts"][0]["check"]["stopped_early_at"] == CHECK_EVERY
+
+
+CAUGHT = """
+version: 1
+name: caught
+size: [9, 3]
+horizon: 40
+start: {at: [0.5, 1.5], heading: east}
+goal: {at: [8.5, 1.5], radius: 0.5}
+cameras:
+  - at: [4.5, 1.5]
+    range: 6
+    fov: 359
+    heading: 0
+"""
+
+
+def test_train_on_a_level_with_no_exact_safe_phase_says_convergence_does_not_apply(
+    tmp_path, write_level, cli
+):
+    from stealthsim.agent.practice import CHECK_EVERY
+
+    level = write_level(CAUGHT, "caught.yaml")
+    out = tmp_path / "caught"
+    args = ["train", str(level), "--out", str(out), "--epochs", "200", "--time-samples", "6"]
+    code, _, err = cli(*args, "--start", "scratch", "--seeds", "1")
+    assert code == 0, err
+    summary = json.loads((out / "summary.json").read_text())
+    p = summary["practice"]
+    assert summary["converged"] is None and p["converged"] is None
+    assert p["restarts"] == 0 and p["attempts"][0]["epochs_done"] == CHECK_EVERY
+    assert "did NOT converge" not in err
+    assert "convergence not applicable" in " ".join(err.split())
+
+
 def test_a_seed_that_does_not_converge_is_restarted_reproducibly():
     from stealthsim.agent.practice import ATTEMPTS, practise
 

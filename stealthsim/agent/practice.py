@@ -32,7 +32,9 @@
 Each practised seed says whether it *converged*: whether the model it keeps gets through at
 least :data:`CONVERGED_RATE` of the exact-safe entry phases (plain training keeps
 :func:`converged`, over its training episodes). A seed that did not converge after its restarts
-is reported (``converged: false`` in the summary and a line from ``train``).
+is reported (``converged: false`` in the summary and a line from ``train``). On a level where no
+check phase is exact-safe there is nothing to converge to: practice stops at its first check,
+does not restart, and says ``converged: null`` (not applicable) and why.
 """
 
 from __future__ import annotations
@@ -256,7 +258,9 @@ class GreedyWatch:
     ``every`` epochs the current model is replayed greedily from the real start at ``runs``
     entry phases; its success over the phases where the exact search gets through (``safe``)
     is the check's rate. The best weights seen are kept (a tie keeps the later ones), and the
-    training stops once every safe phase succeeds: the time saved pays for restarts.
+    training stops once every safe phase succeeds: the time saved pays for restarts. When no
+    check phase is exact-safe (``safe`` all False) there is nothing to converge to: the training
+    stops at the first check.
     """
 
     world: Any
@@ -289,10 +293,16 @@ class GreedyWatch:
         """After epoch ``epoch``: check every ``every`` epochs; True stops the training."""
         if epoch % self.every:
             return False
-        if self._note(epoch, model_at()) >= 1.0:
+        rate = self._note(epoch, model_at())
+        if rate >= 1.0 or not self.any_safe:
             self.stopped_at = epoch
             return True
         return False
+
+    @property
+    def any_safe(self) -> bool:
+        """Whether some check phase is exact-safe (``safe`` unknown: assumed so)."""
+        return self.safe is None or any(self.safe)
 
     def settle(self, model: Any, epochs_done: int) -> None:
         """Check the final model too, and put the best weights seen into ``model``."""
@@ -326,13 +336,16 @@ def practise(
     safe phase is followed by a restart from the next starting model of ``starts`` (the last
     one repeats) on another random stream of the seed (``stream=(1, attempt)``), up to
     ``attempts`` attempts. The attempt with the best check rate is returned (a tie keeps the
-    earlier); ``train_options`` go to :func:`~stealthsim.agent.train.train`.
+    earlier); ``train_options`` go to :func:`~stealthsim.agent.train.train`. When no check phase
+    is exact-safe, there is no convergence to reach: one attempt, stopped at its first check, and
+    no restart.
 
     Returns
     -------
     tuple
         The practised model (its ``history`` is its own attempt's) and ``{"attempt", "attempts":
-        [per attempt: start_model, epochs_done, curriculum, check]}``.
+        [per attempt: start_model, epochs_done, curriculum, check], "safe_check_phases"}`` (how
+        many of the :data:`CHECK_RUNS` check phases are exact-safe).
     """
     from stealthsim.agent.replay import entry_phases
     from stealthsim.agent.train import train
@@ -366,10 +379,10 @@ def practise(
         )
         if watch.best_rate > best_rate:
             best, best_rate, best_attempt = model, watch.best_rate, attempt
-        if watch.best_rate >= 1.0:
+        if watch.best_rate >= 1.0 or not any(safe):  # converged, or nothing to converge to
             break
     assert best is not None
-    return best, {"attempt": best_attempt, "attempts": tried}
+    return best, {"attempt": best_attempt, "attempts": tried, "safe_check_phases": sum(safe)}
 
 
 def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, str]]:
@@ -611,6 +624,14 @@ def seed_lines(summary: dict[str, Any]) -> list[str]:
         p = s.get("practice")
         if s["converged"]:
             verdict = "converged"
+        elif s["converged"] is None and p is not None:
+            stopped = (p.get("attempts") or [{}])[p.get("attempt", 0)].get("epochs_done")
+            verdict = (
+                "convergence not applicable (the exact search gets through at none of the "
+                f"{CHECK_RUNS} check phases, so there is nothing to converge to; practice "
+                + (f"stopped at its first check, epoch {stopped}, " if stopped else "stopped ")
+                + "with no restart)"
+            )
         elif p is not None:
             verdict = (
                 f"did NOT converge (the kept model gets through less than {CONVERGED_RATE:.0%} "

@@ -179,8 +179,12 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         practised["attempt"] = attempts["attempt"]
         practised["restarts"] = len(attempts["attempts"]) - 1
         practised["attempts"] = attempts["attempts"]
+        practised["safe_check_phases"] = attempts["safe_check_phases"]
+        # no exact-safe check phase: nothing to converge to, so unknown / not applicable
         practised["converged"] = (
-            max(practised["practised_rate"], practised["first_time_rate"] or 0.0)
+            None
+            if attempts["safe_check_phases"] == 0
+            else max(practised["practised_rate"], practised["first_time_rate"] or 0.0)
             >= practice.CONVERGED_RATE
         )
     model.save(out / "model.npz")
