@@ -66,15 +66,28 @@ def test_agent_limited_when_the_agent_fails_where_a_first_time_player_gets_throu
 
 
 def test_agent_limited_counts_the_agent_at_the_players_own_phases():
-    # as many successes as the player in all, but at other phases: it misses the fair ones
+    # fewer successes than the player, and at other phases: it misses the fair ones
     players = _first(4)
-    agent = [i >= 4 and i < 8 for i in range(10)]
-    v = agent_verdict(ALL, players, [agent, ALL])
-    assert v.kind == "agent-limited"  # 0 + 4 of the 8 fair runs
-    assert "the agent at 4/10 and 10/10 (seeds 0 and 1; 0/4 and 4/4 of the first-time " in (
+    agent = [i >= 4 and i < 6 for i in range(10)]
+    v = agent_verdict(ALL, players, [agent, _first(3)])
+    assert v.kind == "agent-limited"  # 0 + 3 of the 8 fair runs; 2.5 phases against 4
+    assert "the agent at 2/10 and 3/10 (seeds 0 and 1; 0/4 and 3/4 of the first-time " in (
         v.sentence
     )
-    assert [s.fair_successes for s in v.per_seed] == [0, 4]
+    assert [s.fair_successes for s in v.per_seed] == [0, 3]
+
+
+def test_an_agent_through_at_more_phases_than_the_player_is_not_agent_limited():
+    # exact 10/10, the first-time player 1/10, the agent 9/10 per seed missing the player's one
+    players = _first(1)
+    agent = [i >= 1 for i in range(10)]
+    v = agent_verdict(ALL, players, [agent, agent], [True, True])
+    assert v.kind == "hard-for-players"
+    assert "so the agent, not the level, fails here" not in v.sentence
+    assert "the agent at 9/10 and 9/10" in v.sentence
+    assert "as many phases as a first-time player or more" in v.sentence
+    # the same counts at the player's phases, but fewer phases in all: agent-limited
+    assert agent_verdict(ALL, _first(3), [_first(2)]).kind == "agent-limited"
 
 
 def test_a_seed_that_did_not_converge_is_named():

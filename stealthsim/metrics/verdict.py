@@ -18,8 +18,11 @@ the agent's success over the fair phases, the mean over its seeds):
   :func:`stealthsim.metrics.fairness.unfair_moments`): only foreknowledge gets through; a
   first-time player cannot, so neither number measures the agent. When ``fair == 0`` but every
   capture was fair (or the count is unknown), the level is ``hard-for-players`` instead.
-* ``agent-limited`` -- ``agent over fair`` < :data:`AGENT_SHARE` (80 %): the agent fails where a
-  careful first-time player gets through; the agent, not the level, is what the number measures.
+* ``agent-limited`` -- ``agent over fair`` < :data:`AGENT_SHARE` (80 %) *and* the agent gets
+  through at fewer exact-safe phases (the mean over its seeds) than the first-time player: the
+  agent fails where a careful first-time player gets through, and does not make up for it
+  elsewhere; the agent, not the level, is what the number measures. An agent that misses the
+  player's phases but gets through at as many others or more falls through to the next kinds.
 * ``hard-for-players`` -- ``fair`` < :data:`PLAYER_SHARE` (80 %) of ``exact``, the agent about
   as good as the first-time player: the level is hard for players too.
 * ``agrees`` -- otherwise: the agent, the first-time player and the exact search agree; the
@@ -270,6 +273,10 @@ def agent_verdict(
     agent = sum(s.successes for s in per_seed)
     agent_fair = sum(s.fair_successes for s in per_seed)
     share = agent_fair / (n_fair * k) if n_fair else None
+    # at the exact-safe phases: the player's count, and the agent's mean over its seeds
+    player_safe = sum(1 for f, e in zip(fair, entry_safe, strict=True) if f and e)
+    agent_safe = sum(1 for o in outcomes for x, e in zip(o, entry_safe, strict=True) if x and e) / k
+    fewer = agent_safe < player_safe
     exact_text = f"the exact search gets through at {_count(exact, n)} phases"
     fair_text = f"a careful first-time player at {_count(n_fair, n)}"
     agent_text = _agent_text(per_seed, n)
@@ -283,7 +290,7 @@ def agent_verdict(
             f"unfair: {exact_text}, a careful first-time player at 0/{n}, {agent_text}: only "
             "foreknowledge of the enemies gets through, which no first-time player has"
         )
-    elif share is not None and share < AGENT_SHARE:
+    elif share is not None and share < AGENT_SHARE and fewer:
         kind = "agent-limited"
         # which phases it misses: those the first-time player gets through
         agent_text = _agent_text(per_seed, n, n_fair if n_fair < n else None)
@@ -301,9 +308,15 @@ def agent_verdict(
         )
     elif n_fair < PLAYER_SHARE * exact:
         kind = "hard-for-players"
+        where = (
+            "the agent gets through where a first-time player does"
+            if share is None or share >= AGENT_SHARE
+            else "the agent gets through at as many phases as a first-time player or more, "
+            "if not the same ones"
+        )
         sentence = (
-            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: the agent gets "
-            "through where a first-time player does, so the level, not the agent, is hard"
+            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: {where}, so the "
+            "level, not the agent, is hard"
         )
     else:
         kind = "agrees"
