@@ -21,6 +21,7 @@ from stealthsim.cli.options import (
     emit,
     format_option,
     json_option,
+    method_column,
     out_dir_option,
     output_option,
     resolve_format,
@@ -471,7 +472,11 @@ def _print_batch_table(report: Any, fmt: Format) -> None:
     columns = [
         Column("file", "level", justify="left"),
         *(_figure_column(m, f, fmt) for m, f in registry.table_figures()),
-        *(Column(k, h) for m in map(registry.get_method, report.methods) for k, h in m.columns),
+        *(
+            method_column(k, h)
+            for m in map(registry.get_method, report.methods)
+            for k, h in m.columns
+        ),
         Column("expect", "expect", rich=expect_cell, justify="left"),
     ]
     if fmt is Format.csv:  # numbers for machines

@@ -115,6 +115,16 @@ class Column:
         return self.show(value) if self.show is not None else cell(value)
 
 
+#: Method columns (:attr:`stealthsim.methods.Method.columns`) whose cells are words, not numbers:
+#: left-aligned in the table and the markdown.
+TEXT_COLUMNS = frozenset({"verdict"})
+
+
+def method_column(key: str, header: str) -> Column:
+    """The table column of one of a method's own columns (words left, numbers right)."""
+    return Column(key, header, justify="left" if key in TEXT_COLUMNS else "right")
+
+
 def cell(value: Any) -> str:
     """The plain text of a value: ``-`` for none, 3 significant digits for a float."""
     if value is None:

@@ -21,6 +21,7 @@ from stealthsim.cli.options import (
     format_option,
     json_lines_option,
     json_option,
+    method_column,
     out_dir_option,
     resolve_format,
 )
@@ -63,7 +64,7 @@ def solve(
             err.print(f"{row['level']}: {line.strip()}", highlight=False, soft_wrap=True)
     emit(
         table,
-        SOLVE_COLUMNS + tuple(Column(k, h) for m in played for k, h in m.columns),
+        SOLVE_COLUMNS + tuple(method_column(k, h) for m in played for k, h in m.columns),
         fmt,
         document=rows,
         json_lines=json_lines,
