@@ -106,8 +106,10 @@ def test_a_model_trained_on_the_level_reports_its_convergence(hall, tmp_path, cl
     assert qcon["trained_here"] == [True]
     assert qcon["converged"] == [summary["converged"]]
     assert qcon["verdict"]["per_seed"][0]["converged"] is summary["converged"]
-    if summary["converged"] is False:  # 10 epochs rarely converge: the seed is named
-        assert "seed 0 did not converge" in qcon["verdict"]["sentence"]
+    assert isinstance(summary["converged"], bool)  # the exact search gets through here
+    # the seed is named exactly when it did not converge (10 epochs rarely do)
+    said = "seed 0 did not converge" in qcon["verdict"]["sentence"]
+    assert said is (summary["converged"] is False)
 
 
 def test_batch_json_markdown_and_level_files_carry_the_verdict(hall, tmp_path, cli):
@@ -126,6 +128,7 @@ def test_batch_json_markdown_and_level_files_carry_the_verdict(hall, tmp_path, c
     code, md, stderr = cli(*argv, "--format", "markdown")
     assert code == 0, stderr
     assert md.splitlines()[2].split("|")[-3].strip() == "verdict"
+    assert md.splitlines()[3].split("|")[-3].strip() == "---"  # words: left-aligned
     assert f"- tiny-hall.yaml: qcon: {row['verdict']['sentence']}" in md
     # a batch without QCON has no verdict column and says nothing more
     code, md, _ = cli("batch", hall, "--methods", "optimal", "--format", "markdown", "--no-cache")
