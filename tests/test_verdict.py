@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import pytest
 
-from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE, agent_verdict
+from stealthsim.metrics.verdict import (
+    KINDS,
+    NOT_HERE,
+    NOT_TRAINED_HERE,
+    TRAINED_ELSEWHERE,
+    agent_verdict,
+)
 
 ALL = [True] * 10
 NONE = [False] * 10
@@ -23,12 +29,28 @@ def test_impossible_when_the_exact_search_never_gets_through():
 
 
 def test_unfair_when_only_foreknowledge_gets_through():
-    v = agent_verdict(ALL, NONE, [_first(3)], [True])
+    v = agent_verdict(ALL, NONE, [_first(3)], [True], unfair_moments=2)
     assert v.kind == "unfair"
     assert "a careful first-time player at 0/10" in v.sentence
     assert "the agent at 3/10" in v.sentence
     assert "foreknowledge" in v.sentence
     assert v.agent_fair_share is None
+
+
+def test_no_unfair_capture_is_not_unfair_but_hard_for_players():
+    # the first-time player gets through at no phase, yet every capture of it was fair
+    v = agent_verdict(ALL, NONE, [NONE, NONE], [True, True], unfair_moments=0)
+    assert v.kind == "hard-for-players"
+    assert v.sentence.startswith(
+        "hard for players too: the exact search gets through at 10/10 phases, a careful "
+        "first-time player at 0/10, the agent at 0/10 and 0/10 (seeds 0 and 1): none of the "
+        "first-time player's captures was unfair"
+    )
+    assert "foreknowledge" not in v.sentence
+    # an unknown count claims no unfairness either
+    unknown = agent_verdict(ALL, NONE, [NONE])
+    assert unknown.kind == "hard-for-players"
+    assert "captures" not in unknown.sentence
 
 
 def test_agent_limited_when_the_agent_fails_where_a_first_time_player_gets_through():
@@ -44,15 +66,28 @@ def test_agent_limited_when_the_agent_fails_where_a_first_time_player_gets_throu
 
 
 def test_agent_limited_counts_the_agent_at_the_players_own_phases():
-    # as many successes as the player in all, but at other phases: it misses the fair ones
+    # fewer successes than the player, and at other phases: it misses the fair ones
     players = _first(4)
-    agent = [i >= 4 and i < 8 for i in range(10)]
-    v = agent_verdict(ALL, players, [agent, ALL])
-    assert v.kind == "agent-limited"  # 0 + 4 of the 8 fair runs
-    assert "the agent at 4/10 and 10/10 (seeds 0 and 1; 0/4 and 4/4 of the first-time " in (
+    agent = [i >= 4 and i < 6 for i in range(10)]
+    v = agent_verdict(ALL, players, [agent, _first(3)])
+    assert v.kind == "agent-limited"  # 0 + 3 of the 8 fair runs; 2.5 phases against 4
+    assert "the agent at 2/10 and 3/10 (seeds 0 and 1; 0/4 and 3/4 of the first-time " in (
         v.sentence
     )
-    assert [s.fair_successes for s in v.per_seed] == [0, 4]
+    assert [s.fair_successes for s in v.per_seed] == [0, 3]
+
+
+def test_an_agent_through_at_more_phases_than_the_player_is_not_agent_limited():
+    # exact 10/10, the first-time player 1/10, the agent 9/10 per seed missing the player's one
+    players = _first(1)
+    agent = [i >= 1 for i in range(10)]
+    v = agent_verdict(ALL, players, [agent, agent], [True, True])
+    assert v.kind == "hard-for-players"
+    assert "so the agent, not the level, fails here" not in v.sentence
+    assert "the agent at 9/10 and 9/10" in v.sentence
+    assert "as many phases as a first-time player or more" in v.sentence
+    # the same counts at the player's phases, but fewer phases in all: agent-limited
+    assert agent_verdict(ALL, _first(3), [_first(2)]).kind == "agent-limited"
 
 
 def test_a_seed_that_did_not_converge_is_named():
@@ -88,15 +123,31 @@ def test_the_boundaries_are_the_documented_shares():
 
 
 def test_a_model_not_trained_on_the_level_says_so_rather_than_a_convergence():
-    v = agent_verdict(ALL, ALL, [NONE, NONE], trained_here=[False, False])
+    v = agent_verdict(ALL, ALL, [NONE, NONE], trained_here=[False, False], shipped=[1, 1])
     assert v.sentence.endswith(f"({NOT_TRAINED_HERE})")
     assert [s.converged for s in v.per_seed] == [None, None]
-    trained_elsewhere = agent_verdict(ALL, ALL, [ALL, ALL], [True, False], trained_here=[0, 0])
-    assert trained_elsewhere.sentence.endswith(
-        f"({NOT_TRAINED_HERE}; seed 1 did not converge on its training levels)"
+    trained_elsewhere = agent_verdict(
+        ALL, ALL, [ALL, ALL], [True, False], trained_here=[0, 0], shipped=[0, 0]
     )
+    assert trained_elsewhere.sentence.endswith(
+        f"({TRAINED_ELSEWHERE}; seed 1 did not converge on its training levels)"
+    )
+    assert not_shipped_text_is_not_first_time(trained_elsewhere.sentence)
+    unknown_whose = agent_verdict(ALL, ALL, [ALL], trained_here=[False])
+    assert unknown_whose.sentence.endswith(f"({NOT_HERE})")
     unknown = agent_verdict(ALL, ALL, [ALL])
     assert unknown.sentence.endswith("(convergence unknown)")
+
+
+def not_shipped_text_is_not_first_time(sentence: str) -> bool:
+    return "first-time model" not in sentence and "model trained on other levels" in sentence
+
+
+def test_only_the_shipped_model_is_called_the_first_time_model():
+    # a model practised on another level is not a first-time model
+    v = agent_verdict(ALL, ALL, [ALL], [True], trained_here=[False], shipped=[False])
+    assert v.sentence.endswith("(model trained on other levels, not on this level)")
+    assert v.per_seed[0].to_dict()["shipped"] is False
 
 
 def test_to_dict_has_the_counts_and_every_seed():

@@ -39,6 +39,7 @@ __all__ = [
     "train_seed",
     "train_seeds",
     "training_converged",
+    "training_digests",
 ]
 
 #: Greedy replays per training level after training (entry phases spread over the cycle).
@@ -178,8 +179,12 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         practised["attempt"] = attempts["attempt"]
         practised["restarts"] = len(attempts["attempts"]) - 1
         practised["attempts"] = attempts["attempts"]
+        practised["safe_check_phases"] = attempts["safe_check_phases"]
+        # no exact-safe check phase: nothing to converge to, so unknown / not applicable
         practised["converged"] = (
-            max(practised["practised_rate"], practised["first_time_rate"] or 0.0)
+            None
+            if attempts["safe_check_phases"] == 0
+            else max(practised["practised_rate"], practised["first_time_rate"] or 0.0)
             >= practice.CONVERGED_RATE
         )
     model.save(out / "model.npz")
@@ -231,6 +236,9 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "method": "qcon",
         "preset": getattr(config, "preset", None),
         "levels": [w.name for w in worlds],
+        # what "trained on this level" compares (the model file records names only, and its
+        # bytes are pinned by golden hashes): each level's compiled content
+        "level_digests": [w.digest for w in worlds],
         "seed": config.seed,
         "epochs": config.epochs,
         "config": asdict(config),
@@ -417,18 +425,19 @@ def train_seeds(
     return aggregate
 
 
-def _fair_phases(worlds: Sequence[Any], runs: int) -> list[list[bool]]:
-    """Per level, whether the first-time player gets through at each of the replays' phases."""
+def _fair_phases(worlds: Sequence[Any], runs: int) -> list[tuple[list[bool], int]]:
+    """Per level, the first-time player's success at each replay phase and its unfair moments."""
     from stealthsim.agent.firsttime import firsttime_runs
 
-    return [list(firsttime_runs(w, runs).fair) for w in worlds]
+    players = [firsttime_runs(w, runs) for w in worlds]
+    return [(list(p.fair), len(p.unfair)) for p in players]
 
 
 def _judge(
     greedy: list[dict[str, Any]],
     summaries: list[dict[str, Any]],
     safe: tuple[tuple[bool, ...], ...],
-    fair: list[list[bool]],
+    fair: list[tuple[list[bool], int]],
 ) -> None:
     """Add each level's per-phase facts and verdict (:mod:`stealthsim.metrics.verdict`).
 
@@ -439,15 +448,23 @@ def _judge(
 
     for i, row in enumerate(greedy):
         outcomes = [s["greedy"][i]["outcomes"] for s in summaries]
+        players, unfair = fair[i]
         verdict = agent_verdict(
             safe[i],
-            fair[i],
+            players,
             outcomes,
             [s.get("converged") for s in summaries],
             seeds=[s["seed"] for s in summaries],
             trained_here=[True] * len(summaries),
+            unfair_moments=unfair,
+            shipped=[False] * len(summaries),  # a training's own models
         )
-        row.update(entry_safe=list(safe[i]), fair=list(fair[i]), verdict=verdict.to_dict())
+        row.update(
+            entry_safe=list(safe[i]),
+            fair=list(players),
+            player_unfair=unfair,
+            verdict=verdict.to_dict(),
+        )
 
 
 def _aggregate(
@@ -481,6 +498,7 @@ def _aggregate(
         "method": "qcon",
         "preset": first.get("preset"),
         "levels": first["levels"],
+        "level_digests": first.get("level_digests"),
         "seeds": seeds,
         "epochs": first["epochs"],
         "config": config,
@@ -620,6 +638,30 @@ def load_models(path: str | Path) -> list[tuple[Path, Any]]:
                 "results over seeds need one training repeated with other seeds"
             )
     return models
+
+
+def _summary_beside(f: Path) -> dict[str, Any] | None:
+    try:
+        summary = json.loads((f.parent / "summary.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError):
+        return None
+    return summary if isinstance(summary, dict) else None
+
+
+def training_digests(files: Sequence[str | Path]) -> tuple[tuple[str, ...] | None, ...]:
+    """Per model file, the digests (:attr:`World.digest`) of the levels it was trained on.
+
+    From the ``level_digests`` of the ``summary.json`` beside it; ``None`` for a model without
+    one, or from a training that did not record them (before digests were recorded, the shipped
+    first-time models): then only the names in the model file are known.
+    """
+    out: list[tuple[str, ...] | None] = []
+    for f in map(Path, files):
+        summary = _summary_beside(f)
+        value = summary.get("level_digests") if summary is not None else None
+        ok = isinstance(value, list) and all(isinstance(d, str) for d in value)
+        out.append(tuple(value) if ok else None)
+    return tuple(out)
 
 
 def training_converged(files: Sequence[str | Path]) -> tuple[bool | None, ...]:

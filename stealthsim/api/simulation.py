@@ -19,7 +19,16 @@ __all__ = ["level_summary", "simulate", "split_model_and_levels"]
 
 #: What a level's summary keeps of the replays' facts: the per-phase facts and the verdict
 #: (:func:`stealthsim.methods.qcon_verdict`) they give.
-_VERDICT_FACTS = ("outcomes", "entry_safe", "fair", "converged", "trained_here", "verdict")
+_VERDICT_FACTS = (
+    "outcomes",
+    "entry_safe",
+    "fair",
+    "converged",
+    "trained_here",
+    "shipped_model",
+    "player_unfair",
+    "verdict",
+)
 
 
 def level_summary(
@@ -185,7 +194,7 @@ def simulate(
         When no level is given, or a model or level cannot be read (the shipped model too).
     """
     from stealthsim import methods as registry
-    from stealthsim.agent.seeds import level_dirs, training_converged
+    from stealthsim.agent.seeds import level_dirs, training_converged, training_digests
     from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.errors import StealthsimError
     from stealthsim.io import write_json
@@ -203,6 +212,7 @@ def simulate(
         runs=runs,
         max_steps=max_steps,
         converged=training_converged([f for f, _ in models]),
+        trained_levels=training_digests([f for f, _ in models]),
     )
     summaries = []
     for world, sub in zip(worlds, level_dirs([w.name for w in worlds]), strict=True):

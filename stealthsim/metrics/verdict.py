@@ -13,10 +13,16 @@ The kinds, checked in this order (``phases`` is the number of entry phases, ``ex
 the agent's success over the fair phases, the mean over its seeds):
 
 * ``impossible`` -- ``exact == 0``: no player gets through; the agent's 0 is the level's.
-* ``unfair`` -- ``exact > 0`` and ``fair == 0``: only foreknowledge gets through; a first-time
-  player cannot, so neither number measures the agent.
-* ``agent-limited`` -- ``agent over fair`` < :data:`AGENT_SHARE` (80 %): the agent fails where a
-  careful first-time player gets through; the agent, not the level, is what the number measures.
+* ``unfair`` -- ``exact > 0``, ``fair == 0`` and the first-time player's failures include
+  unfair moments (a capture by an enemy first seen fewer than 4 steps before, or never;
+  :func:`stealthsim.metrics.fairness.unfair_moments`): only foreknowledge gets through; a
+  first-time player cannot, so neither number measures the agent. When ``fair == 0`` but every
+  capture was fair (or the count is unknown), the level is ``hard-for-players`` instead.
+* ``agent-limited`` -- ``agent over fair`` < :data:`AGENT_SHARE` (80 %) *and* the agent gets
+  through at fewer exact-safe phases (the mean over its seeds) than the first-time player: the
+  agent fails where a careful first-time player gets through, and does not make up for it
+  elsewhere; the agent, not the level, is what the number measures. An agent that misses the
+  player's phases but gets through at as many others or more falls through to the next kinds.
 * ``hard-for-players`` -- ``fair`` < :data:`PLAYER_SHARE` (80 %) of ``exact``, the agent about
   as good as the first-time player: the level is hard for players too.
 * ``agrees`` -- otherwise: the agent, the first-time player and the exact search agree; the
@@ -24,8 +30,9 @@ the agent's success over the fair phases, the mean over its seeds):
 
 Each seed also says whether its training converged (``True`` / ``False`` / ``None`` unknown);
 a seed that did not converge is named in the sentence, and a model replayed on a level it was
-never trained on says so (``trained_here``) instead of a convergence on this level (a seed whose
-own training did not converge is still named).
+never trained on says so (``trained_here``) instead of a convergence on this level: "first-time
+model" for the shipped one (``shipped``), "model trained on other levels" for any other (a
+seed whose own training did not converge is still named).
 """
 
 from __future__ import annotations
@@ -39,7 +46,9 @@ __all__ = [
     "KINDS",
     "NOT_TRAINED_HERE",
     "PLAYER_SHARE",
+    "NOT_HERE",
     "SeedVerdict",
+    "TRAINED_ELSEWHERE",
     "Verdict",
     "agent_verdict",
 ]
@@ -50,8 +59,12 @@ KINDS = ("impossible", "unfair", "agent-limited", "hard-for-players", "agrees")
 AGENT_SHARE = 0.8
 #: Below this share of the exact search's phases the first-time player finds the level hard.
 PLAYER_SHARE = 0.8
-#: What the sentence says of a model replayed on a level it was not trained on.
+#: What the sentence says of the shipped first-time model replayed on a level.
 NOT_TRAINED_HERE = "first-time model, not trained on this level"
+#: What it says of a model trained on other levels (a ``stealthsim train`` of other levels).
+TRAINED_ELSEWHERE = "model trained on other levels, not on this level"
+#: What it says when it is not known whether the model is the shipped one (old saved runs).
+NOT_HERE = "not trained on this level"
 
 
 @dataclass(frozen=True)
@@ -68,6 +81,8 @@ class SeedVerdict:
     """Whether its training converged on its training levels (``None``: unknown)."""
     trained_here: bool | None = None
     """Whether it was trained on this level (``None``: unknown)."""
+    shipped: bool | None = None
+    """Whether it is the shipped first-time model (``None``: unknown)."""
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (JSON)."""
@@ -77,6 +92,7 @@ class SeedVerdict:
             "fair_successes": self.fair_successes,
             "converged": self.converged,
             "trained_here": self.trained_here,
+            "shipped": self.shipped,
         }
 
 
@@ -150,16 +166,24 @@ def _agent_text(per_seed: Sequence[SeedVerdict], phases: int, fair: int | None =
 def _training_text(per_seed: Sequence[SeedVerdict]) -> str:
     """What the sentence says of the seeds' trainings ("" when every seed converged).
 
-    A model never trained on this level says so; its own training's convergence (on its
-    training levels), when known and not reached, is still named.
+    A model never trained on this level says so: :data:`NOT_TRAINED_HERE` for the shipped
+    first-time model, :data:`TRAINED_ELSEWHERE` for a model trained on other levels,
+    :data:`NOT_HERE` when which is unknown; its own training's convergence (on its training
+    levels), when known and not reached, is still named.
     """
     stalled = [str(s.seed) for s in per_seed if s.converged is False]
     many = "s" if len(stalled) > 1 else ""
     if per_seed and all(s.trained_here is False for s in per_seed):
+        if all(s.shipped is True for s in per_seed):
+            where = NOT_TRAINED_HERE
+        elif all(s.shipped is False for s in per_seed):
+            where = TRAINED_ELSEWHERE
+        else:
+            where = NOT_HERE
         if not stalled:
-            return NOT_TRAINED_HERE
+            return where
         said = f"seed{many} {_and(stalled)} did not converge on its training levels"
-        return f"{NOT_TRAINED_HERE}; {said}"
+        return f"{where}; {said}"
     parts = []
     if stalled:
         parts.append(f"seed{many} {_and(stalled)} did not converge")
@@ -181,6 +205,8 @@ def agent_verdict(
     *,
     seeds: Sequence[int] | None = None,
     trained_here: Sequence[bool | None] | None = None,
+    unfair_moments: int | None = None,
+    shipped: Sequence[bool | None] | None = None,
 ) -> Verdict:
     """The verdict of one level from its per-phase facts (see the module docstring).
 
@@ -199,7 +225,16 @@ def agent_verdict(
         The seeds' numbers, for the sentence (default ``0 .. K-1``).
     trained_here
         Per seed, whether it was trained on this level (``None``: unknown); when no seed was,
-        the sentence says :data:`NOT_TRAINED_HERE`.
+        the sentence says so (see ``shipped``).
+    unfair_moments
+        How many of the first-time player's captures were unfair moments
+        (:func:`~stealthsim.metrics.fairness.unfair_moments`; ``None``: unknown). Only with at
+        least one is a level the player never gets through ``unfair``.
+    shipped
+        Per seed, whether it is the shipped first-time model (``None``: unknown). A model not
+        trained here is called the "first-time model" only when it is the shipped one
+        (:data:`NOT_TRAINED_HERE`), else "model trained on other levels"
+        (:data:`TRAINED_ELSEWHERE`), or just :data:`NOT_HERE` when unknown.
 
     Returns
     -------
@@ -219,8 +254,9 @@ def agent_verdict(
     seeds = list(range(k)) if seeds is None else [int(s) for s in seeds]
     converged = [None] * k if converged is None else list(converged)
     trained_here = [None] * k if trained_here is None else list(trained_here)
-    if len(seeds) != k or len(converged) != k or len(trained_here) != k:
-        raise ValueError("seeds, converged and trained_here need one value per seed")
+    shipped = [None] * k if shipped is None else list(shipped)
+    if len(seeds) != k or len(converged) != k or len(trained_here) != k or len(shipped) != k:
+        raise ValueError("seeds, converged, trained_here and shipped need one value per seed")
     exact = sum(bool(s) for s in entry_safe)
     n_fair = sum(bool(f) for f in fair)
     per_seed = tuple(
@@ -230,12 +266,17 @@ def agent_verdict(
             fair_successes=sum(1 for o, f in zip(outcomes[i], fair, strict=True) if o and f),
             converged=None if converged[i] is None else bool(converged[i]),
             trained_here=None if trained_here[i] is None else bool(trained_here[i]),
+            shipped=None if shipped[i] is None else bool(shipped[i]),
         )
         for i in range(k)
     )
     agent = sum(s.successes for s in per_seed)
     agent_fair = sum(s.fair_successes for s in per_seed)
     share = agent_fair / (n_fair * k) if n_fair else None
+    # at the exact-safe phases: the player's count, and the agent's mean over its seeds
+    player_safe = sum(1 for f, e in zip(fair, entry_safe, strict=True) if f and e)
+    agent_safe = sum(1 for o in outcomes for x, e in zip(o, entry_safe, strict=True) if x and e) / k
+    fewer = agent_safe < player_safe
     exact_text = f"the exact search gets through at {_count(exact, n)} phases"
     fair_text = f"a careful first-time player at {_count(n_fair, n)}"
     agent_text = _agent_text(per_seed, n)
@@ -243,13 +284,13 @@ def agent_verdict(
         kind = "impossible"
         why = "no player gets through, so the agent's number is the level's"
         sentence = f"impossible: the exact search gets through at 0/{n} phases, {agent_text}: {why}"
-    elif n_fair == 0:
+    elif n_fair == 0 and unfair_moments:
         kind = "unfair"
         sentence = (
             f"unfair: {exact_text}, a careful first-time player at 0/{n}, {agent_text}: only "
             "foreknowledge of the enemies gets through, which no first-time player has"
         )
-    elif share is not None and share < AGENT_SHARE:
+    elif share is not None and share < AGENT_SHARE and fewer:
         kind = "agent-limited"
         # which phases it misses: those the first-time player gets through
         agent_text = _agent_text(per_seed, n, n_fair if n_fair < n else None)
@@ -257,11 +298,25 @@ def agent_verdict(
             f"agent-limited: {exact_text}, {fair_text}, {agent_text}, so the agent, not the "
             "level, fails here"
         )
+    elif n_fair == 0:
+        kind = "hard-for-players"
+        fair_captures = "none of the first-time player's captures was unfair, "
+        sentence = (
+            f"hard for players too: {exact_text}, a careful first-time player at 0/{n}, "
+            f"{agent_text}: {fair_captures if unfair_moments == 0 else ''}so the level, not "
+            "the agent, is hard"
+        )
     elif n_fair < PLAYER_SHARE * exact:
         kind = "hard-for-players"
+        where = (
+            "the agent gets through where a first-time player does"
+            if share is None or share >= AGENT_SHARE
+            else "the agent gets through at as many phases as a first-time player or more, "
+            "if not the same ones"
+        )
         sentence = (
-            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: the agent gets "
-            "through where a first-time player does, so the level, not the agent, is hard"
+            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: {where}, so the "
+            "level, not the agent, is hard"
         )
     else:
         kind = "agrees"

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE
+from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE, TRAINED_ELSEWHERE
 
 TINY_HALL = """
 version: 1
@@ -26,6 +26,11 @@ guards:
     range: 2
     fov: 90
 """
+
+#: Another level: another name and a faster guard (a renamed copy is the same level).
+OTHER_HALL = TINY_HALL.replace("name: tiny-hall", "name: other-hall").replace(
+    "speed: 0.25", "speed: 0.5"
+)
 
 
 @pytest.fixture(autouse=True)
@@ -101,8 +106,10 @@ def test_a_model_trained_on_the_level_reports_its_convergence(hall, tmp_path, cl
     assert qcon["trained_here"] == [True]
     assert qcon["converged"] == [summary["converged"]]
     assert qcon["verdict"]["per_seed"][0]["converged"] is summary["converged"]
-    if summary["converged"] is False:  # 10 epochs rarely converge: the seed is named
-        assert "seed 0 did not converge" in qcon["verdict"]["sentence"]
+    assert isinstance(summary["converged"], bool)  # the exact search gets through here
+    # the seed is named exactly when it did not converge (10 epochs rarely do)
+    said = "seed 0 did not converge" in qcon["verdict"]["sentence"]
+    assert said is (summary["converged"] is False)
 
 
 def test_batch_json_markdown_and_level_files_carry_the_verdict(hall, tmp_path, cli):
@@ -121,6 +128,7 @@ def test_batch_json_markdown_and_level_files_carry_the_verdict(hall, tmp_path, c
     code, md, stderr = cli(*argv, "--format", "markdown")
     assert code == 0, stderr
     assert md.splitlines()[2].split("|")[-3].strip() == "verdict"
+    assert md.splitlines()[3].split("|")[-3].strip() == "---"  # words: left-aligned
     assert f"- tiny-hall.yaml: qcon: {row['verdict']['sentence']}" in md
     # a batch without QCON has no verdict column and says nothing more
     code, md, _ = cli("batch", hall, "--methods", "optimal", "--format", "markdown", "--no-cache")
@@ -158,12 +166,14 @@ def test_train_simulate_and_batch_say_each_seeds_convergence(hall, tmp_path, cli
     assert f"| {level['verdict']['kind']} |" in md and level["verdict"]["sentence"] in md
     # on a level it never trained on: it says so, and names a seed whose own training stalled
     other = tmp_path / "other.yaml"
-    other.write_text(TINY_HALL.replace("name: tiny-hall", "name: other-hall"))
+    other.write_text(OTHER_HALL)
     code, stdout, stderr = cli("simulate", agent, other, "--out", tmp_path / "sim2", "--json")
     assert code == 0, stderr
     (elsewhere,) = json.loads(stdout)
     assert elsewhere["trained_here"] == [False, False] and elsewhere["converged"] == expected
-    assert f"({NOT_TRAINED_HERE}" in elsewhere["verdict"]["sentence"]
+    # a model trained here on other levels is not the shipped first-time model
+    assert f"({TRAINED_ELSEWHERE}" in elsewhere["verdict"]["sentence"]
+    assert "first-time model" not in elsewhere["verdict"]["sentence"]
     stalled_elsewhere = (
         "did not converge on its training levels" in elsewhere["verdict"]["sentence"]
     )
@@ -217,7 +227,7 @@ def test_watch_says_the_agents_verdict_on_every_save(hall):
 
 def test_compare_train_on_other_levels_uses_the_training_summary(hall, tmp_path, cli):
     other = tmp_path / "other.yaml"
-    other.write_text(TINY_HALL.replace("name: tiny-hall", "name: other-hall"))
+    other.write_text(OTHER_HALL)
     out = tmp_path / "cmp"
     argv = ["compare", hall, "--train", other, "--epochs", "10", "--seeds", "1", "--runs", "2"]
     code, stdout, stderr = cli(*argv, "--no-plot", "--format", "csv", "--out", out)
@@ -225,7 +235,37 @@ def test_compare_train_on_other_levels_uses_the_training_summary(hall, tmp_path,
     qcon = json.loads((out / "compare.json").read_text())["methods"]["qcon"]
     summary = json.loads((out / "agent" / "summary.json").read_text())
     assert qcon["trained_here"] == [False] and qcon["converged"] == [summary["converged"]]
-    assert qcon["verdict"]["sentence"].find(NOT_TRAINED_HERE) > 0
+    assert qcon["verdict"]["sentence"].find(TRAINED_ELSEWHERE) > 0
+    assert "first-time model" not in qcon["verdict"]["sentence"]
     header, *rows = stdout.splitlines()
     assert header.split(",")[-1] == "verdict"
     assert [r.split(",")[-1] for r in rows] == ["", qcon["verdict"]["kind"]]
+
+
+def test_trained_here_compares_the_levels_content_not_its_name(hall, tmp_path, cli):
+    agent = tmp_path / "agent"
+    code, _, stderr = cli("train", hall, "--epochs", "10", "--seeds", "1", "--out", agent)
+    assert code == 0, stderr
+    summary = json.loads((agent / "summary.json").read_text())
+    assert len(summary["level_digests"]) == 1
+    faster = tmp_path / "faster.yaml"  # the same name, a guard's speed changed
+    faster.write_text(TINY_HALL.replace("speed: 0.25", "speed: 0.5"))
+    renamed = tmp_path / "renamed.yaml"  # the same level under another name
+    renamed.write_text(TINY_HALL.replace("name: tiny-hall", "name: renamed-hall"))
+
+    def here(level: Path) -> list:
+        out = tmp_path / f"sim-{level.stem}"
+        code, stdout, stderr = cli("simulate", agent, level, "--runs", "2", "--json", "--out", out)
+        assert code == 0, stderr
+        return json.loads(stdout)[0]["trained_here"]
+
+    assert here(hall) == [True]
+    assert here(faster) == [False]
+    assert here(renamed) == [True]
+    # a training that recorded names only: a level of that name is unknown, not trained here
+    del summary["level_digests"]
+    (agent / "summary.json").write_text(json.dumps(summary))
+    assert here(faster) == [None]
+    other = tmp_path / "other.yaml"
+    other.write_text(OTHER_HALL)
+    assert here(other) == [False]  # a name it never trained on
