@@ -10,6 +10,7 @@ from conftest import grid_world
 
 from stealthsim.agent import QconModel, train
 from stealthsim.agent.practice import (
+    CHECK_RUNS,
     PRACTICE_EPOCHS,
     ReverseCurriculum,
     converged,
@@ -230,7 +231,7 @@ def test_practice_stops_once_every_safe_phase_succeeds_and_keeps_the_best_weight
     done = model.info["epochs_done"]
     assert done < 200 and done % CHECK_EVERY == 0 and len(info["attempts"]) == 1
     assert info["attempts"][0]["check"] == {
-        "check_runs": 20,
+        "check_runs": CHECK_RUNS,
         "check_every": CHECK_EVERY,
         "best_check_rate": 1.0,
         "best_epoch": done,
@@ -389,3 +390,17 @@ def test_a_band_is_passed_once_the_greedy_replay_from_it_gets_through():
     plain = ReverseCurriculum.for_world(world, bands=3, demo_passes=0, greedy_pass=False)
     epoch(plain, walker, 0)
     assert plain.passed == 0 and plain.summary()["greedy_pass"] is False
+
+
+def test_practice_checks_at_phases_the_report_does_not_use():
+    from stealthsim.agent.practice import check_phases
+    from stealthsim.agent.replay import entry_phases
+
+    for period in (20, 37, 192, 400):
+        w = type("W", (), {"period": period})()  # the phases depend on the cycle alone
+        checks, report = check_phases(w), entry_phases(w, 10)
+        assert len(checks) == CHECK_RUNS and len(set(checks.tolist())) == CHECK_RUNS
+        assert not set(checks.tolist()) & set(report.tolist())  # never the reported phases
+        assert checks.min() >= 0 and checks.max() < period
+        # each check sits between two reported phases
+        assert np.all(checks > report) and np.all(checks[:-1] < report[1:])

@@ -61,6 +61,8 @@ __all__ = [
     "GreedyWatch",
     "ReverseCurriculum",
     "converged",
+    "check_phases",
+    "greedy_successes",
     "keep_better",
     "practice_config",
     "practice_epochs",
@@ -90,9 +92,10 @@ PRACTICE_REPLAY = 2
 FINETUNE_TEMP = 0.3
 #: Epochs between practice's greedy checks (:class:`GreedyWatch`; a check is a few ms).
 CHECK_EVERY = 10
-#: Entry phases of a greedy check: twice the report's 10, so that the check (which stops
-#: practice and picks the weights kept) is not the report's own 10 phases alone.
-CHECK_RUNS = 20
+#: Entry phases of a greedy check (:func:`check_phases`): the 10 halfway between the report's
+#: 10, so that nothing practice chooses (when to stop, which weights, which model is kept) is
+#: chosen on the phases its success is reported at.
+CHECK_RUNS = 10
 #: Attempts per seed: the first from the starting model, the others restarts of a seed that has
 #: not converged (:func:`restart_starts`), each with the run's epochs.
 ATTEMPTS = 2
@@ -268,9 +271,9 @@ class GreedyWatch:
 
     def rate(self, model: Any) -> float:
         """The greedy success of ``model`` over the safe check phases."""
-        from stealthsim.agent.replay import simulate
-
-        return _rate([t.success for t in simulate(model, self.world, runs=self.runs)], self.safe)
+        return _rate(
+            greedy_successes(model, self.world, check_phases(self.world, self.runs)), self.safe
+        )
 
     def _note(self, epoch: int, model: Any) -> float:
         rate = self.rate(model)
@@ -340,11 +343,10 @@ def practise(
         [per attempt: start_model, epochs_done, curriculum, check], "safe_check_phases"}`` (how
         many of the :data:`CHECK_RUNS` check phases are exact-safe).
     """
-    from stealthsim.agent.replay import entry_phases
     from stealthsim.agent.train import train
     from stealthsim.planners.search import entry_safety
 
-    safe = tuple(bool(s) for s in entry_safety(world, entry_phases(world, CHECK_RUNS)))
+    safe = tuple(bool(s) for s in entry_safety(world, check_phases(world)))
     best, best_rate, best_attempt = None, -1.0, 0
     tried = []
     for attempt in range(max(1, attempts)):
@@ -375,7 +377,12 @@ def practise(
         if watch.best_rate >= 1.0 or not any(safe):  # converged, or nothing to converge to
             break
     assert best is not None
-    return best, {"attempt": best_attempt, "attempts": tried, "safe_check_phases": sum(safe)}
+    return best, {
+        "attempt": best_attempt,
+        "attempts": tried,
+        "safe_check_phases": sum(safe),
+        "check_safe": safe,
+    }
 
 
 def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, str]]:
@@ -575,6 +582,27 @@ def converged(
     return float(np.mean([float(r["reached"]) for r in rows])) >= 0.5
 
 
+def check_phases(world: Any, runs: int = CHECK_RUNS) -> np.ndarray:
+    """The entry phases practice checks at, none of them the report's.
+
+    ``runs`` steps spread over the enemies' cycle, each halfway between two of
+    :func:`~stealthsim.agent.replay.entry_phases` (the report's), so a check and the report share
+    no phase unless the cycle is too short to tell them apart.
+    """
+    return ((2 * np.arange(runs, dtype=np.int64) + 1) * int(world.period)) // (2 * runs)
+
+
+def greedy_successes(model: Any, world: Any, phases: np.ndarray) -> list[bool]:
+    """Whether the greedy replay of ``model`` from the level's start gets through at each phase."""
+    from stealthsim.agent.replay import level_state, run_greedy
+    from stealthsim.agent.sensors import level_sensors
+    from stealthsim.constants import GOAL
+
+    sensors = level_sensors(world, model.config)
+    state = level_state(world, sensors, model.packed(), phases, world.horizon_requested)
+    return [bool(o == GOAL) for o in run_greedy(state).outcome]
+
+
 def _rate(outcomes: list[bool], safe: tuple[bool, ...] | None) -> float:
     pick = [o for o, s in zip(outcomes, safe, strict=True) if s] if safe and any(safe) else outcomes
     return sum(pick) / len(pick) if pick else 0.0
@@ -585,18 +613,18 @@ def keep_better(
 ) -> dict[str, Any]:
     """Keep the better of the practised and the first-time model (in ``practised``, in place).
 
-    Both are replayed greedily at ``runs`` entry phases; success is over the phases where the
-    exact search gets through (``safe``; all phases when none is). When the first-time model
+    Both are replayed greedily at the ``runs`` check phases (:func:`check_phases`, not the
+    report's); success is over the phases where the exact search gets through (``safe``, at
+    those phases; all phases when none is). When the first-time model
     does strictly better its weights replace the practised ones (the configuration and training
     log stay, so the seeds of one training folder still agree). Returns ``kept``
     (``"practised"`` or ``"first-time"``) and both rates.
     """
-    from stealthsim.agent.replay import simulate
-
-    mine = _rate([t.success for t in simulate(practised, world, runs=runs)], safe)
+    phases = check_phases(world, runs)
+    mine = _rate(greedy_successes(practised, world, phases), safe)
     if first_time is None:
         return {"kept": "practised", "practised_rate": mine, "first_time_rate": None}
-    theirs = _rate([t.success for t in simulate(first_time, world, runs=runs)], safe)
+    theirs = _rate(greedy_successes(first_time, world, phases), safe)
     kept = "first-time" if theirs > mine else "practised"
     if kept == "first-time":
         practised.w_in = first_time.w_in.copy()

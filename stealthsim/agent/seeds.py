@@ -171,8 +171,11 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     config = model.config
     practised = None
     if job.practice:
-        safe0 = job.safe[0] if job.safe is not None else None
-        practised = practice.keep_better(model, job.start_model, worlds[0], job.runs, safe0)
+        # chosen at the check phases, never at the report's (job.runs) phases
+        safe0 = attempts.pop("check_safe")
+        practised = practice.keep_better(
+            model, job.start_model, worlds[0], practice.CHECK_RUNS, safe0
+        )
         practised["start_model"] = job.start_name
         kept_attempt = attempts["attempts"][attempts["attempt"]]
         practised["curriculum"] = kept_attempt["curriculum"]
