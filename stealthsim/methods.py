@@ -486,6 +486,8 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
             t.extra.update(
                 seed=int(model.config.seed), trained_here=here, converged=ok, shipped=ship
             )
+            if options.max_steps is not None:  # saved runs judge their phases by the same limit
+                t.extra["max_steps"] = int(options.max_steps)
         trajectories.extend(replays)
         outcomes.append([bool(t.success) for t in replays])
     # the first-time player at the same entry phases; its exact verdict per phase is the one
@@ -586,7 +588,8 @@ def success_over_seeds(world: World, trajectories: Sequence[Trajectory]) -> dict
     if groups and same and all(isinstance(p, int) for p in phases[0]):
         from stealthsim.planners.search import entry_safety
 
-        safe = [bool(x) for x in entry_safety(world, phases[0])]
+        limit = _runs_max_steps(trajectories)
+        safe = [bool(x) for x in entry_safety(world, phases[0], max_steps=limit)]
     return over_seeds(trajectories, safe)
 
 
@@ -666,6 +669,13 @@ def _qcon_report_row(world: World, runs: list[Trajectory]) -> dict[str, Any]:
     return {"success": success, **_runs_verdict(world, runs)}
 
 
+def _runs_max_steps(runs: Sequence[Trajectory]) -> int | None:
+    """The step limit the runs were replayed with (their ``max_steps``; None: the horizon)."""
+    limits = {tr.extra.get("max_steps") for tr in runs}
+    limit = limits.pop() if len(limits) == 1 else None
+    return int(limit) if isinstance(limit, int) else None
+
+
 def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:
     """The verdict of saved QCON runs, when every seed entered at the replays' own phases.
 
@@ -683,7 +693,7 @@ def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:
     phases = [int(p) for p in entry_phases(world, n)]
     if any([tr.extra.get("phase") for tr in g] != phases for g in groups):
         return {}
-    players = firsttime_runs(world, n)
+    players = firsttime_runs(world, n, max_steps=_runs_max_steps(runs))
     facts = {
         "model_seeds": [g[0].extra.get("seed") for g in groups],
         "outcomes": [[bool(tr.success) for tr in g] for g in groups],

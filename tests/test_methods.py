@@ -174,3 +174,18 @@ def test_summary_skips_missing_values_and_checks_its_arguments():
         summarize_runs([True], [{"steps": 1}], "safe")
     with pytest.raises(ValueError, match="2 successes for 1 rows"):
         summarize_runs([True, False], [{"steps": 1}])
+
+
+def test_saved_qcon_runs_are_judged_with_the_step_limit_they_ran_with(hall):
+    from stealthsim.agent import QconModel, TrainConfig
+
+    models = (QconModel.initial(TrainConfig(hidden=4, seed=3), np.random.default_rng(3)),)
+    result = methods.solve("qcon", hall, methods.QconOptions(models=models, runs=4, max_steps=3))
+    assert result.facts["entry_safe"] == [False] * 4  # 3 steps do not reach the goal
+    assert all(t.extra["max_steps"] == 3 for t in result.trajectories)
+    again = methods._runs_verdict(hall, result.trajectories)
+    assert again["entry_safe"] == result.facts["entry_safe"]
+    assert again["fair"] == result.facts["fair"]
+    assert again["verdict"]["exact"] == result.facts["verdict"]["exact"] == 0
+    over = methods.success_over_seeds(hall, result.trajectories)
+    assert over is not None and over["safe_phases"] == 0  # judged by the same limit
