@@ -288,6 +288,7 @@ def test_train_on_a_level_with_no_exact_safe_phase_says_convergence_does_not_app
     p = summary["practice"]
     assert summary["converged"] is None and p["converged"] is None
     assert p["restarts"] == 0 and p["attempts"][0]["epochs_done"] == CHECK_EVERY
+    assert summary["epochs"] == 200 and summary["epochs_run"] == [CHECK_EVERY]  # what ran
     assert "did NOT converge" not in err
     assert "convergence not applicable" in " ".join(err.split())
 

@@ -241,6 +241,12 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "level_digests": [w.digest for w in worlds],
         "seed": config.seed,
         "epochs": config.epochs,
+        # what ran: practice stops early (and may restart), so per attempt, not the budget
+        "epochs_run": (
+            [int(a["epochs_done"]) for a in attempts["attempts"]]
+            if attempts is not None
+            else [int(model.info.get("epochs_done", config.epochs))]
+        ),
         "config": asdict(config),
         "agent_steps": steps[0],
         "seconds": round(seconds, 3),
@@ -520,6 +526,7 @@ def _aggregate(
                 "training_reached_rate": s["training_reached_rate"],
                 "greedy_success_rate": s["greedy_success_rate"],
                 "seconds": s["seconds"],
+                "epochs_run": s.get("epochs_run"),
                 "converged": s["converged"],
                 **({"kept": s["kept"], "practice": s["practice"]} if "kept" in s else {}),
             }

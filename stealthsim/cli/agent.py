@@ -173,7 +173,9 @@ class _TrainDisplay:
             )
         elif event == "seed_done":
             summary = message["summary"]
-            self.progress.update(self.bars[summary["seed"]], completed=summary["epochs"])
+            # the epochs its last attempt ran (practice stops early), not the budget
+            ran = (summary.get("epochs_run") or [summary["epochs"]])[-1]
+            self.progress.update(self.bars[summary["seed"]], total=ran, completed=ran)
 
     def interrupted(self, out: Path) -> None:
         """Say where the checkpoints are, after Ctrl-C."""

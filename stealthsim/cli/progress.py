@@ -55,15 +55,28 @@ class PlainProgress:
         }
         return task
 
-    def update(self, task: int, completed: float | None = None, **fields: Any) -> None:
-        """Record a seed's progress; print every seed's line if :attr:`every` s have passed."""
+    def update(
+        self,
+        task: int,
+        completed: float | None = None,
+        total: float | None = None,
+        **fields: Any,
+    ) -> None:
+        """Record a seed's progress; print every seed's line if :attr:`every` s have passed.
+
+        ``total`` changes its epochs (practice that stopped early ends at the epochs it ran).
+        """
         t = self.tasks[task]
         now = time.monotonic()
-        changed = (completed is not None and completed != t["completed"]) or any(
-            t["fields"].get(k) != v for k, v in fields.items()
+        changed = (
+            (completed is not None and completed != t["completed"])
+            or (total is not None and total != t["total"])
+            or any(t["fields"].get(k) != v for k, v in fields.items())
         )
         if completed is not None:
             t["completed"] = completed
+        if total is not None:
+            t["total"] = total
         t["fields"].update(fields)
         if t["first"] is None:
             t["first"] = (now, t["completed"])

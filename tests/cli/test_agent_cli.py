@@ -92,7 +92,9 @@ def test_train_then_simulate(tmp_path, write_level, cli):
     traj = json.loads((out / "tiny/trajectory.json").read_text())
     assert traj["method"] == "qcon" and traj["points"][0] == [0, 0.5, 2.5]
     assert greedy["phase0_reason"] == traj["reason"]
-    assert "epoch 60/60" in err and "reached (failures forgiven)" in err
+    ran = summary["epochs_run"][-1]  # the bar ends at the epochs that ran, not the budget of 60
+    assert kept["epochs_done"] in summary["epochs_run"] and summary["epochs"] == 60
+    assert f"epoch {ran}/{ran}" in err and "reached (failures forgiven)" in err
     # the greedy replay is the result (stdout); the training's progress and notes are stderr
     assert "greedy replay after training" in stdout and "tiny" in stdout
     assert "(single seed)" in stdout and "phase 0" in stdout

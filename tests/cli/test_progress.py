@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import json
 import re
 
 from rich.console import Console
@@ -36,6 +37,16 @@ def test_plain_progress_prints_epochs_done_of_total_and_the_time_left(monkeypatc
     assert lines[-1].startswith("seed 0: epoch 100/100") and lines[-1].endswith("done")
 
 
+def test_plain_progress_ends_at_the_epochs_that_ran_when_practice_stopped_early():
+    buf = io.StringIO()
+    with PlainProgress(Console(file=buf, width=200), every=1000.0) as bar:
+        task = bar.add_task("seed 0", total=600, completed=0, reached=0.0)
+        bar.update(task, completed=10, reached=0.0)
+        bar.update(task, total=10, completed=10)  # seed_done: it stopped at its first check
+    last = buf.getvalue().splitlines()[-1]
+    assert last.startswith("seed 0: epoch 10/10") and last.endswith("done")
+
+
 def test_train_outside_a_terminal_writes_plain_lines_and_explains_forgiven(tmp_path, cli):
     level = tmp_path / "tiny.yaml"
     level.write_text(TINY)
@@ -43,5 +54,9 @@ def test_train_outside_a_terminal_writes_plain_lines_and_explains_forgiven(tmp_p
     code, _, err = cli("train", level, "--seeds", "1", "--epochs", "20", "--out", out)
     assert code == 0, err
     assert FORGIVEN_NOTE in err.replace("\n", " ")
-    assert re.search(r"^train: epoch 20/20, reached \d+% \(failures forgiven\), .*done$", err, re.M)
+    # the bar ends at the epochs that ran (practice stops once every safe phase gets through)
+    ran = json.loads((out / "summary.json").read_text())["epochs_run"][-1]
+    assert ran <= 20
+    line = rf"^train: epoch {ran}/{ran}, reached \d+% \(failures forgiven\), .*done$"
+    assert re.search(line, err, re.M)
     assert "…" not in err  # nothing squeezed to "0:0…"
