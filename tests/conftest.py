@@ -165,3 +165,23 @@ def cli(capsys: pytest.CaptureFixture[str]):
         return Result(code, captured.out, captured.err)
 
     return _run
+
+
+#: A tiny hall with one pacing guard: the level the API, compare and verdict tests replay on.
+TINY_HALL = """
+version: 1
+name: tiny-hall
+size: [12, 5]
+horizon: 80
+start: {at: [1.5, 2.5], heading: east}
+goal: {at: [10.5, 2.5], radius: 0.5}
+walls:
+  - rect: [0, 0, 12, 1]
+  - rect: [0, 4, 12, 1]
+guards:
+  - path: [[5.5, 3.5], [5.5, 1.5]]
+    speed: 0.25
+    mode: pingpong
+    range: 2
+    fov: 90
+"""

@@ -8,28 +8,10 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import FIG6, REPO
+from conftest import FIG6, REPO, TINY_HALL
 
 import stealthsim
 from stealthsim.api import training
-
-TINY_HALL = """
-version: 1
-name: tiny-hall
-size: [12, 5]
-horizon: 80
-start: {at: [1.5, 2.5], heading: east}
-goal: {at: [10.5, 2.5], radius: 0.5}
-walls:
-  - rect: [0, 0, 12, 1]
-  - rect: [0, 4, 12, 1]
-guards:
-  - path: [[5.5, 3.5], [5.5, 1.5]]
-    speed: 0.25
-    mode: pingpong
-    range: 2
-    fov: 90
-"""
 
 #: The smallest training that still trains: one seed, a few epochs.
 TINY = {"seeds": 1, "epochs": 5}

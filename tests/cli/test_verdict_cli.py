@@ -6,26 +6,9 @@ import json
 from pathlib import Path
 
 import pytest
+from conftest import TINY_HALL
 
 from stealthsim.metrics.verdict import KINDS, NOT_TRAINED_HERE, TRAINED_ELSEWHERE
-
-TINY_HALL = """
-version: 1
-name: tiny-hall
-size: [12, 5]
-horizon: 80
-start: {at: [1.5, 2.5], heading: east}
-goal: {at: [10.5, 2.5], radius: 0.5}
-walls:
-  - rect: [0, 0, 12, 1]
-  - rect: [0, 4, 12, 1]
-guards:
-  - path: [[5.5, 3.5], [5.5, 1.5]]
-    speed: 0.25
-    mode: pingpong
-    range: 2
-    fov: 90
-"""
 
 #: Another level: another name and a faster guard (a renamed copy is the same level).
 OTHER_HALL = TINY_HALL.replace("name: tiny-hall", "name: other-hall").replace(
