@@ -8,6 +8,8 @@ from stealthsim.metrics.verdict import (
     KINDS,
     NOT_HERE,
     NOT_TRAINED_HERE,
+    PRACTICE_HARD,
+    PRACTISED,
     TRAINED_ELSEWHERE,
     agent_verdict,
 )
@@ -104,6 +106,50 @@ def test_hard_for_players_when_the_first_time_player_and_the_agent_both_struggle
     assert v.sentence.startswith("hard for players too: the exact search gets through at 10/10")
     assert "a careful first-time player at 5/10, the agent at 5/10" in v.sentence
     assert v.agent_fair_share == 1.0
+
+
+def test_a_model_trained_here_through_where_the_first_time_player_is_not_says_practice():
+    # practice (or training on this level) gets through; a first-time player would not
+    v = agent_verdict(ALL, NONE, [ALL], [True], trained_here=[True], unfair_moments=0)
+    assert v.kind == "hard-for-players"  # still hard for a first-time player
+    assert v.sentence == (
+        "hard for players: the exact search gets through at 10/10 phases, a careful first-time "
+        "player at 0/10, the agent at 10/10: none of the first-time player's captures was "
+        f"unfair; {PRACTISED}, so {PRACTICE_HARD}"
+    )
+    assert "the level, not the agent, is hard" not in v.sentence
+    # the first-time player through at some phases, the trained agent at more of them
+    more = agent_verdict(ALL, _first(3), [ALL, ALL], [True, False], trained_here=[True, True])
+    assert more.kind == "hard-for-players"
+    assert more.sentence.startswith("hard for players: ")
+    assert f"the agent at 10/10 and 10/10 (seeds 0 and 1): {PRACTISED}, so " in more.sentence
+    assert more.sentence.endswith(f"{PRACTICE_HARD} (seed 1 did not converge)")
+    # ... and missing some of the player's phases: it says that too
+    other = [i >= 2 for i in range(10)]
+    missed = agent_verdict(ALL, _first(3), [other], trained_here=[True])
+    assert missed.kind == "hard-for-players"
+    assert f"{PRACTISED}, though not at every phase the first-time player gets through" in (
+        missed.sentence
+    )
+
+
+def test_the_practice_wording_is_only_for_a_model_trained_here_that_beats_the_player():
+    shipped = agent_verdict(
+        ALL, NONE, [ALL, ALL], trained_here=[False, False], unfair_moments=0, shipped=[1, 1]
+    )
+    assert shipped.kind == "hard-for-players"
+    assert shipped.sentence.startswith("hard for players too: ")
+    assert "so the level, not the agent, is hard" in shipped.sentence
+    assert PRACTISED not in shipped.sentence
+    assert shipped.sentence.endswith(f"({NOT_TRAINED_HERE})")
+    # unknown or elsewhere: no claim of practice on this level
+    for here in ([None], [False]):
+        v = agent_verdict(ALL, _first(3), [ALL], trained_here=here)
+        assert v.kind == "hard-for-players" and PRACTISED not in v.sentence
+    # trained here but through only where the player is too: as before
+    same = agent_verdict(ALL, _first(5), [_first(5)], [True], trained_here=[True])
+    assert same.sentence.startswith("hard for players too: ") and PRACTISED not in same.sentence
+    assert "the agent gets through where a first-time player does" in same.sentence
 
 
 def test_agrees_when_agent_player_and_exact_search_agree():

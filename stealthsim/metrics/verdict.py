@@ -24,7 +24,12 @@ the agent's success over the fair phases, the mean over its seeds):
   elsewhere; the agent, not the level, is what the number measures. An agent that misses the
   player's phases but gets through at as many others or more falls through to the next kinds.
 * ``hard-for-players`` -- ``fair`` < :data:`PLAYER_SHARE` (80 %) of ``exact``, the agent about
-  as good as the first-time player: the level is hard for players too.
+  as good as the first-time player: the level is hard for players too. When every seed was
+  trained on this level (plain training or practice) and the agent gets through at a phase the
+  first-time player does not, the sentence says so instead ("hard for players: ... trained on
+  this level, the agent gets through where a first-time player would not, so practice gets
+  through and the level is hard for first-time players"): the kind is the same, since the
+  level is still hard for a first-time player, but the agent is not what finds it hard.
 * ``agrees`` -- otherwise: the agent, the first-time player and the exact search agree; the
   number measures the level.
 
@@ -47,6 +52,8 @@ __all__ = [
     "NOT_TRAINED_HERE",
     "PLAYER_SHARE",
     "NOT_HERE",
+    "PRACTICE_HARD",
+    "PRACTISED",
     "SeedVerdict",
     "TRAINED_ELSEWHERE",
     "Verdict",
@@ -65,6 +72,11 @@ NOT_TRAINED_HERE = "first-time model, not trained on this level"
 TRAINED_ELSEWHERE = "model trained on other levels, not on this level"
 #: What it says when it is not known whether the model is the shipped one (old saved runs).
 NOT_HERE = "not trained on this level"
+#: What a ``hard-for-players`` sentence says of a model trained on this level (plain training
+#: or practice) that gets through at a phase the first-time player does not.
+PRACTISED = "trained on this level, the agent gets through where a first-time player would not"
+#: And what that means for the level.
+PRACTICE_HARD = "practice gets through and the level is hard for first-time players"
 
 
 @dataclass(frozen=True)
@@ -277,6 +289,10 @@ def agent_verdict(
     player_safe = sum(1 for f, e in zip(fair, entry_safe, strict=True) if f and e)
     agent_safe = sum(1 for o in outcomes for x, e in zip(o, entry_safe, strict=True) if x and e) / k
     fewer = agent_safe < player_safe
+    # trained here (plain training or practice) and through where the first-time player is not
+    practised = all(s.trained_here is True for s in per_seed) and any(
+        s.successes > s.fair_successes for s in per_seed
+    )
     exact_text = f"the exact search gets through at {_count(exact, n)} phases"
     fair_text = f"a careful first-time player at {_count(n_fair, n)}"
     agent_text = _agent_text(per_seed, n)
@@ -300,24 +316,42 @@ def agent_verdict(
         )
     elif n_fair == 0:
         kind = "hard-for-players"
-        fair_captures = "none of the first-time player's captures was unfair, "
-        sentence = (
-            f"hard for players too: {exact_text}, a careful first-time player at 0/{n}, "
-            f"{agent_text}: {fair_captures if unfair_moments == 0 else ''}so the level, not "
-            "the agent, is hard"
-        )
+        fair_captures = "none of the first-time player's captures was unfair"
+        if practised:
+            said = f"{fair_captures}; " if unfair_moments == 0 else ""
+            sentence = (
+                f"hard for players: {exact_text}, a careful first-time player at 0/{n}, "
+                f"{agent_text}: {said}{PRACTISED}, so {PRACTICE_HARD}"
+            )
+        else:
+            said = f"{fair_captures}, " if unfair_moments == 0 else ""
+            sentence = (
+                f"hard for players too: {exact_text}, a careful first-time player at 0/{n}, "
+                f"{agent_text}: {said}so the level, not the agent, is hard"
+            )
     elif n_fair < PLAYER_SHARE * exact:
         kind = "hard-for-players"
-        where = (
-            "the agent gets through where a first-time player does"
-            if share is None or share >= AGENT_SHARE
-            else "the agent gets through at as many phases as a first-time player or more, "
-            "if not the same ones"
-        )
-        sentence = (
-            f"hard for players too: {exact_text}, {fair_text}, {agent_text}: {where}, so the "
-            "level, not the agent, is hard"
-        )
+        if practised:
+            missed = (
+                ""
+                if share is None or share >= AGENT_SHARE
+                else ", though not at every phase the first-time player gets through"
+            )
+            sentence = (
+                f"hard for players: {exact_text}, {fair_text}, {agent_text}: {PRACTISED}"
+                f"{missed}, so {PRACTICE_HARD}"
+            )
+        else:
+            where = (
+                "the agent gets through where a first-time player does"
+                if share is None or share >= AGENT_SHARE
+                else "the agent gets through at as many phases as a first-time player or "
+                "more, if not the same ones"
+            )
+            sentence = (
+                f"hard for players too: {exact_text}, {fair_text}, {agent_text}: {where}, so "
+                "the level, not the agent, is hard"
+            )
     else:
         kind = "agrees"
         sentence = f"agrees: {exact_text}, {fair_text}, {agent_text}: the number measures the level"
