@@ -13,7 +13,8 @@ goes through :func:`solve` or :func:`run` and reads what else it needs from the 
   alone or among others).
 * ``qcon``: greedy replays of trained QCON models (:func:`~stealthsim.agent.replay.simulate`),
   ``runs`` entry phases per model, each trajectory tagged with its model's training ``seed``;
-  the first-time player plays the same phases, for the verdict (:func:`qcon_verdict`).
+  the first-time player plays the same phases, for the verdict (:func:`qcon_verdict`; in a
+  batch once per level, for every model, :func:`player_facts`).
 * ``firsttime``: the first-time player (:mod:`stealthsim.agent.firsttime`), who knows only
   what it has seen, at ``runs`` entry phases; deterministic. Its fair phases and unfair moments
   are :mod:`stealthsim.metrics.fairness`'s.
@@ -34,8 +35,9 @@ A new method is its own module (the planner or player model) plus one entry here
 Everything but the first three fields has a default, so an entry says only what differs:
 
 * what ``stealthsim batch`` runs (:attr:`Method.jobs`, :attr:`Method.batch_options`,
-  :attr:`Method.cache_options`, :attr:`Method.needs_model`, :attr:`Method.auto`) and keeps of a
-  job besides its trajectories and metrics (:attr:`Method.job_facts`);
+  :attr:`Method.cache_options`, :attr:`Method.needs_model`, :attr:`Method.auto`), keeps of a
+  job besides its trajectories and metrics (:attr:`Method.job_facts`) and computes once per level
+  for all its jobs there (:attr:`Method.shared`);
 * how its runs become its summary row (:func:`stealthsim.metrics.summarize_runs` over the
   successful runs for every method, then :attr:`Method.summary`; a :attr:`Method.seeded` method
   reports its success over training seeds and entry phases, :func:`success_over_seeds`);
@@ -97,6 +99,7 @@ __all__ = [
     "names",
     "needs_model",
     "order_of",
+    "player_facts",
     "qcon_verdict",
     "run",
     "solve",
@@ -176,6 +179,11 @@ class QconOptions:
     as its training summary records them (``None`` or empty: not recorded;
     :func:`~stealthsim.agent.seeds.training_digests`). "Trained on this level" compares them
     with the world's; without them it is unknown when the model file names this level."""
+    player: bool = True
+    """Whether the first-time player plays the replays' entry phases for the verdict (False:
+    the caller has its facts already; a batch plays it once per level, :func:`player_facts`,
+    for every model's job, which then has no ``entry_safe``, ``fair``, ``player_unfair`` or
+    ``verdict``)."""
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` when there is no run."""
@@ -334,6 +342,17 @@ class Method:
         default=_no_facts, repr=False
     )
     """``(world, result) -> dict``: what a batch job keeps besides trajectories and metrics."""
+    shared: Callable[[World, Any], dict[str, Any]] | None = field(default=None, repr=False)
+    """``(world, batch options) -> dict``: what every job of it on one level shares, computed by
+    a batch once per level in a job of its own (cached like any job, keyed by
+    :attr:`shared_options`) and merged into each of its jobs' results before :attr:`summary`
+    (QCON: the first-time player's facts at the replays' entry phases, for the verdict, which
+    its model jobs then leave out, :attr:`batch_options`)."""
+    shared_options: Callable[[Any], dict[str, Any]] | None = field(default=None, repr=False)
+    """``(batch options) -> dict``: the batch options the :attr:`shared` job depends on (its
+    cache key; default: :attr:`cache_options`)."""
+    shared_doc: str = "shared facts"
+    """What the :attr:`shared` job is, for progress lines (``level.yaml qcon: ...``)."""
 
     # -- how its runs become its summary row
     summary: Callable[[list[dict[str, Any]], dict[str, Any]], dict[str, Any]] = field(
@@ -424,6 +443,12 @@ class Method:
         """The batch options its jobs depend on (:attr:`cache_options`, default: none)."""
         return {} if self.cache_options is None else self.cache_options(batch)
 
+    def shared_key_options(self, batch: Any) -> dict[str, Any]:
+        """The batch options its :attr:`shared` job depends on (default: :meth:`key_options`)."""
+        if self.shared_options is None:
+            return self.key_options(batch)
+        return self.shared_options(batch)
+
     def level_figures(self, row: dict[str, Any] | None) -> dict[str, Any]:
         """:attr:`figures` read from its summary ``row`` (``None`` each when it did not run)."""
         return {f.key: _at(row, f.path) for f in self.figures}
@@ -469,7 +494,6 @@ def _solve_rrt(world: World, options: RrtOptions, rng: Rng) -> MethodResult:
 
 
 def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
-    from stealthsim.agent.firsttime import firsttime_runs
     from stealthsim.agent.replay import simulate
     from stealthsim.agent.shipped import is_shipped
 
@@ -490,21 +514,34 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
                 t.extra["max_steps"] = int(options.max_steps)
         trajectories.extend(replays)
         outcomes.append([bool(t.success) for t in replays])
-    # the first-time player at the same entry phases; its exact verdict per phase is the one
-    # the replays are judged by (entry_safety at those phases, with the same step limit)
-    players = firsttime_runs(world, options.runs, max_steps=options.max_steps)
-    facts = {
+    facts: dict[str, Any] = {
         "model_seeds": [int(m.config.seed) for m in models],
         "outcomes": outcomes,
-        "entry_safe": list(players.entry_safe),
-        "fair": list(players.fair),
         "converged": converged,
         "trained_here": trained,
         "shipped_model": shipped,
+    }
+    if options.player:
+        facts.update(player_facts(world, options.runs, options.max_steps))
+        facts["verdict"] = qcon_verdict(facts)
+    return MethodResult("qcon", trajectories, facts)
+
+
+def player_facts(world: World, runs: int, max_steps: int | None = None) -> dict[str, Any]:
+    """The first-time player at QCON's ``runs`` entry phases: what the verdict sets beside them.
+
+    ``entry_safe`` (the exact search's verdict per phase, with the same step limit: the one the
+    replays are judged by), ``fair`` (whether the first-time player gets through at each) and
+    ``player_unfair`` (how many of its captures were unfair moments).
+    """
+    from stealthsim.agent.firsttime import firsttime_runs
+
+    players = firsttime_runs(world, runs, max_steps=max_steps)
+    return {
+        "entry_safe": list(players.entry_safe),
+        "fair": list(players.fair),
         "player_unfair": len(players.unfair),
     }
-    facts["verdict"] = qcon_verdict(facts)
-    return MethodResult("qcon", trajectories, facts)
 
 
 def _trained_here(world: World, model: Any, digests: Sequence[str] | None) -> bool | None:
@@ -639,7 +676,12 @@ def _qcon_job_options(batch: Any, seed: int | None, model: Any) -> QconOptions:
         runs=batch.runs,
         converged=converged[i : i + 1] if converged else (),
         trained_levels=trained[i : i + 1] if trained else (),
+        player=False,  # played once per level by the shared job (_qcon_shared)
     )
+
+
+def _qcon_shared(world: World, batch: Any) -> dict[str, Any]:
+    return player_facts(world, batch.runs)
 
 
 def _qcon_cache_options(batch: Any) -> dict[str, Any]:
@@ -654,7 +696,8 @@ def _qcon_cache_options(batch: Any) -> dict[str, Any]:
 
 def _qcon_facts(world: World, result: MethodResult) -> dict[str, Any]:
     facts = result.facts
-    return {"model_seed": facts["model_seeds"][0], **{k: facts[k] for k in _VERDICT_FACTS}}
+    kept = {k: facts[k] for k in _VERDICT_FACTS if k in facts}  # the player's: shared
+    return {"model_seed": facts["model_seeds"][0], **kept}
 
 
 def _qcon_compare_facts(result: MethodResult, options: QconOptions) -> dict[str, Any]:
@@ -894,6 +937,9 @@ REGISTRY: dict[str, Method] = {
             batch_options=_qcon_job_options,
             cache_options=_qcon_cache_options,  # and the job's own model
             job_facts=_qcon_facts,
+            shared=_qcon_shared,
+            shared_options=lambda batch: {"runs": batch.runs},
+            shared_doc="first-time player",
             summary=_qcon_row,
             seeded=True,
             compare_facts=_qcon_compare_facts,

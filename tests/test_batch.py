@@ -238,3 +238,57 @@ def test_every_expectation_key_is_checked_against_its_figure():
         "pass" if e.comparison == "equals" else "fail" for e in EXPECTATIONS
     ]
     assert [v.measured for v in verdicts] == [result[e.measured] for e in EXPECTATIONS]
+
+
+def test_the_first_time_player_plays_once_per_level_for_every_qcon_model(tmp_path, monkeypatch):
+    from dataclasses import replace
+
+    from conftest import TINY_HALL
+
+    import stealthsim
+    from stealthsim import methods
+    from stealthsim.agent import firsttime
+    from stealthsim.api.batches import batch_methods
+
+    root = tmp_path / "levels"
+    root.mkdir()
+    (root / "a.yaml").write_text(TINY_HALL)
+    (root / "b.yaml").write_text(TINY_HALL.replace("tiny-hall", "b").replace("0.25", "0.5"))
+    specs, problems, _ = load_levels([root])
+    assert not problems
+    chosen, options, blobs = batch_methods("optimal,qcon", None, 4, None)
+    assert len(blobs) == 2  # the shipped model's two seeds: two jobs per level
+    played = []
+    real = firsttime.firsttime_runs
+
+    def counted(world, *args, **kwargs):
+        played.append(world.name)
+        return real(world, *args, **kwargs)
+
+    monkeypatch.setattr(firsttime, "firsttime_runs", counted)
+    jobs = plan_jobs(specs, chosen, options, blobs)
+    assert [(j.method, j.seed, j.shared) for j in jobs[:4]] == [
+        ("optimal", None, False), ("qcon", None, True), ("qcon", 0, False), ("qcon", 1, False)
+    ]  # fmt: skip
+    assert jobs[1].describe() == "a.yaml qcon: first-time player"
+    cache = ResultCache(tmp_path / "cache")
+    report = run_batch(specs, chosen, options, InProcessExecutor(), cache=cache, model=blobs)
+    assert sorted(played) == ["b", "tiny-hall"]  # once per level, not once per model
+    # the verdict is the one a single QCON run (the player at the same phases) gives
+    for spec, level in zip(specs, report.levels, strict=True):
+        world = stealthsim.load_level(spec.file)
+        alone = methods.solve("qcon", world, methods.QconOptions(runs=4)).facts
+        row = level["methods"]["qcon"]
+        assert row["verdict"] == alone["verdict"]
+        assert [row[k] for k in ("entry_safe", "fair", "player_unfair")] == [
+            alone[k] for k in ("entry_safe", "fair", "player_unfair")
+        ]
+    # the shared job is cached too, and does not depend on what only the models' jobs read
+    played.clear()
+    again = run_batch(
+        specs, chosen, replace(options, converged=(True, False)), InProcessExecutor(),
+        cache=cache, model=blobs,
+    )  # fmt: skip
+    assert played == [] and {j.method for j in again.stats.run} == {"qcon"}
+    assert not any(j.shared for j in again.stats.run)  # only the model jobs ran again
+    assert again.levels[0]["methods"]["qcon"]["converged"] == [True, False]

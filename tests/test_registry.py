@@ -242,3 +242,35 @@ def test_no_module_outside_the_registry_dispatches_on_a_method_name():
     ]
     found = [hit for p in files for hit in _name_comparisons(p)]
     assert found == []
+
+
+def test_a_methods_shared_facts_are_one_job_per_level_merged_into_each_of_its_jobs(
+    monkeypatch, hall
+):
+    computed = []
+
+    def shared(world, batch):
+        computed.append(world.name)
+        return {"width": int(world.walls.shape[1])}
+
+    entry = Method(
+        "toy",
+        ToyOptions,
+        _solve_toy,
+        jobs="seeds",
+        batch_options=lambda batch, seed, model: ToyOptions(seed=int(seed or 0)),
+        shared=shared,
+        shared_doc="the room's width",
+        summary=lambda results, row: {**row, "widths": [r["width"] for r in results]},
+    )
+    monkeypatch.setitem(methods.REGISTRY, "toy", entry)
+    specs, _, _ = load_levels([hall.parent])
+    options = MethodOptions(runs=3)
+    jobs = plan_jobs(specs, ("toy",), options)
+    assert [(j.seed, j.shared) for j in jobs] == [(None, True), (0, False), (1, False), (2, False)]
+    assert jobs[0].describe() == "hall.yaml toy: the room's width"
+    assert len({j.key for j in jobs}) == 4
+    report = run_batch(specs, ("toy",), options, InProcessExecutor())
+    assert computed == ["hall"]  # once for the level's three jobs
+    row = report.levels[0]["methods"]["toy"]
+    assert row["widths"] == [12, 12, 12] and row["runs"] == 3  # the shared job runs nothing

@@ -51,7 +51,7 @@ __all__ = [
 #: Every method a batch can run, in report order (the methods layer's registry).
 METHODS = registry.NAMES
 #: Bumped when the shape of a job's result changes, so old cache entries are not reused.
-RESULT_FORMAT = 2
+RESULT_FORMAT = 3
 #: Samples per RRT run in a batch: batch's own budget, smaller than the planner's default
 #: (:class:`stealthsim.methods.RrtOptions`), since a batch runs levels x seeds of them.
 BATCH_RRT_ITERATIONS = 20_000
@@ -105,6 +105,10 @@ class MethodOptions:
         Its entry's :attr:`~stealthsim.methods.Method.cache_options`.
         """
         return registry.get_method(method).key_options(self)
+
+    def for_shared(self, method: str) -> dict[str, Any]:
+        """The options ``method``'s :attr:`~stealthsim.methods.Method.shared` job depends on."""
+        return registry.get_method(method).shared_key_options(self)
 
     def for_job(self, method: str, seed: int | None, model: Any = None) -> Any:
         """The methods layer's options of one job.
@@ -213,26 +217,33 @@ class Job:
     model: bytes | None = field(default=None, repr=False)
     version: str = stealthsim.__version__
     code: str = field(default_factory=lambda: code_fingerprint())
+    shared: bool = False
+    """The method's :attr:`~stealthsim.methods.Method.shared` job of this level (no seed, no
+    model): what every job of the method on the level shares, computed once."""
 
     @property
     def key(self) -> str:
         """The cache key: level data, method, its options, seed, stealthsim version and code."""
-        return _hash(
-            {
-                "format": RESULT_FORMAT,
-                "stealthsim": self.version,
-                "code": self.code,
-                "level": self.level.key,
-                "method": self.method,
-                "seed": self.seed,
-                "options": self.options.for_method(self.method),
-                "model": _model_hash(self.model),
-            }
-        )
+        key = {
+            "format": RESULT_FORMAT,
+            "stealthsim": self.version,
+            "code": self.code,
+            "level": self.level.key,
+            "method": self.method,
+            "seed": self.seed,
+            "options": self.options.for_method(self.method),
+            "model": _model_hash(self.model),
+        }
+        if self.shared:
+            key.update(shared=True, options=self.options.for_shared(self.method))
+        return _hash(key)
 
     def describe(self) -> str:
         """The job for people: ``<level label> <method>``, plus ``seed N`` or ``model N``."""
-        what = "model" if registry.get_method(self.method).jobs == "models" else "seed"
+        method = registry.get_method(self.method)
+        if self.shared:
+            return f"{self.level.label} {self.method}: {method.shared_doc}"
+        what = "model" if method.jobs == "models" else "seed"
         seed = "" if self.seed is None else f" {what} {self.seed}"
         return f"{self.level.label} {self.method}{seed}"
 
@@ -263,13 +274,17 @@ def plan_jobs(
     greedy replays (with the model's bytes, so a worker needs no shared file system), ``level``
     (the exact search) one job per level. ``model`` is one model file's bytes or a list of them
     (the seeds of a training folder, in seed order). An unknown name is refused, with the known
-    ones.
+    ones. A method with :attr:`~stealthsim.methods.Method.shared` facts gets one job more per
+    level, before its own, that computes them once for all of them (QCON: the first-time
+    player, whom every model's verdict sets beside it).
     """
     blobs = model_blobs(model)
     entries = [registry.get_method(m) for m in methods]
     jobs: list[Job] = []
     for spec in levels:
         for method in entries:
+            if method.shared is not None:
+                jobs.append(Job(spec, method.name, None, options, shared=True))
             if method.jobs == "seeds":
                 jobs.extend(Job(spec, method.name, seed, options) for seed in range(options.runs))
             elif method.jobs == "models":
@@ -311,6 +326,17 @@ def run_job(job: Job) -> dict[str, Any]:
         )
     world = _world(job.level)
     method = registry.get_method(job.method)
+    if job.shared and method.shared is not None:  # facts only: no runs to keep or measure
+        facts = _jsonable(method.shared(world, job.options))
+        return {
+            "method": job.method,
+            "seed": None,
+            "shared": True,
+            **facts,
+            "trajectories": [],
+            "metrics": [],
+            "code": code_fingerprint(),
+        }
     model = _model(job) if method.needs_model else None
     result = registry.solve(job.method, world, job.options.for_job(job.method, job.seed, model))
     trajectories = result.trajectories

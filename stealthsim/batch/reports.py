@@ -57,7 +57,9 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
     ``results`` are the job results of this level (any methods, any order); RRT runs are put in
     seed order. A method's means are over its successful runs (a failed RRT run has no path to
     measure), named so: ``mean_steps_success``, ``mean_danger_success``, ...; ``None`` when there
-    were none; its registry entry adds the rest (:attr:`~stealthsim.methods.Method.summary`).
+    were none; its registry entry adds the rest (:attr:`~stealthsim.methods.Method.summary`,
+    given each job's result with the facts of the method's shared job on the level merged in,
+    :attr:`~stealthsim.methods.Method.shared`).
     The level's own figures are every method's :attr:`~stealthsim.methods.Method.figures`:
     ``solvable``, ``optimal_steps``, ``safe_phase_share``, ``rrt_success``, ``agent_success``
     (QCON's success over seeds and entry phases) and ``agent_interval`` (its 95 % interval),
@@ -68,9 +70,14 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
     """
     errors = [r for r in results if "error" in r]
     broken = {r["method"] for r in errors}  # a method with an internal error is not summarized
+    shared: dict[str, dict[str, Any]] = {}  # each method's facts shared by its jobs here
     by_method: dict[str, list[dict[str, Any]]] = {}
     for r in results:
-        if r["method"] not in broken:
+        if r["method"] in broken:
+            continue
+        if r.get("shared"):
+            shared[r["method"]] = {k: v for k, v in r.items() if k not in _NOT_SHARED}
+        else:
             by_method.setdefault(r["method"], []).append(r)
     methods: dict[str, Any] = {}
     for method in registry.REGISTRY.values():  # report order
@@ -78,6 +85,8 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
         if not rs:
             continue
         rs = sorted(rs, key=lambda r: -1 if r["seed"] is None else r["seed"])
+        if method.name in shared:
+            rs = [{**shared[method.name], **r} for r in rs]
         trajectories = [t for r in rs for t in r["trajectories"]]
         metrics = [m for r in rs for m in r["metrics"]]
         methods[method.name] = method.summary(rs, _aggregate(trajectories, metrics))
@@ -97,6 +106,10 @@ def summarize_level(spec: LevelSpec, results: Sequence[dict[str, Any]]) -> dict[
             for r in sorted(errors, key=lambda r: (registry.order_of(r["method"]), r["seed"] or 0))
         ]
     return summary
+
+
+#: What a shared job's result holds besides the facts it shares.
+_NOT_SHARED = ("method", "seed", "shared", "trajectories", "metrics")
 
 
 def _aggregate(trajectories: list[dict[str, Any]], metrics: list[dict[str, Any]]) -> dict[str, Any]:
