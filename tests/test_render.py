@@ -158,6 +158,49 @@ def test_a_method_panel_draws_every_run_and_says_which_is_bold(yard):
     assert cbar.get_xlim() == (0.0, float(max(tr.steps for tr in [*losses, *wins])))
 
 
+VERDICT = (
+    "QCON verdict: hard for players too: the exact search gets through at 10/10 phases, a "
+    "careful first-time player at 0/10, the agent at 0/10 and 0/10 (seeds 0 and 1): none of the "
+    "first-time player's captures was unfair, so the level, not the agent, is hard"
+)
+
+
+@pytest.mark.parametrize("picture", ["method", "comparison"])
+def test_a_verdict_subtitle_reads_over_the_map_and_leaves_it_its_size(yard, picture):
+    runs = [grid_path(WALK), grid_path(WALK[:5], reason="caught")]
+
+    def draw(**kwargs):
+        if picture == "method":  # compare-qcon.png: the legend beside the map
+            return render.render_method_runs(yard, "qcon", runs, **kwargs)
+        return render.render_comparison(yard, {"qcon": runs}, **kwargs)  # compare.png
+
+    plain, fig = draw(), draw(subtitle=VERDICT)
+    title = plain.axes[0].get_title()
+    assert fig._suptitle.get_text() == title  # the title, now above the verdict
+    said = fig.axes[0].get_title(loc="left")
+    assert " ".join(said.split()) == VERDICT and "\n" in said  # all of it, wrapped
+    plain.draw_without_rendering()
+    fig.draw_without_rendering()
+    renderer = fig.canvas.get_renderer()
+    ax = fig.axes[0].get_window_extent(renderer)
+    text = fig.axes[0]._left_title
+    box = text.get_window_extent(renderer)
+    assert ax.x0 - 1 <= box.x0 and box.x1 <= ax.x1 + 1  # within the map's width: no legend
+    heading = fig._suptitle.get_window_extent(renderer)
+    assert heading.y0 >= box.y1 - 2 and box.y0 >= ax.y1 - 2  # title, verdict, map: no overlap
+    assert abs((heading.x0 + heading.x1) / 2 - (ax.x0 + ax.x1) / 2) < 2  # centred on the map
+    for legend in fig.legends:  # nothing runs into the legend beside (or under) the map
+        other = legend.get_window_extent(renderer)
+        for b in (box, heading):
+            assert not (b.x0 < other.x1 and other.x0 < b.x1 and b.y0 < other.y1 and other.y0 < b.y1)
+    fig_box = fig.bbox
+    assert heading.y1 <= fig_box.y1 and heading.x0 >= 0 and heading.x1 <= fig_box.x1  # no clip
+    # the map keeps its size: the figure grows by the verdict's lines
+    before = plain.axes[0].get_window_extent(plain.canvas.get_renderer())
+    assert abs(ax.width - before.width) < 0.02 * before.width
+    assert fig.get_figheight() > plain.get_figheight()
+
+
 def test_compare_labels_never_collide(yard):
     # three methods ending in the same cell at different times: fig9's "goal t=86" pile-up
     ends = [grid_path(WALK, "optimal"), shifted(grid_path(WALK, "qcon"), 30),

@@ -118,9 +118,12 @@ class Comparison:
         if pictures:
             from stealthsim.methods import REGISTRY
 
-            verdicts = [(REGISTRY[m].title, verdict_of(m, e)) for m, e in self.methods.items()]
-            said = "\n".join(f"{m} verdict: {v['sentence']}" for m, v in verdicts if v is not None)
-            document["plots"] = _plot(self.world, self.trajectories, out, said or None)
+            said = {
+                m: f"{REGISTRY[m].title} verdict: {v['sentence']}"
+                for m, e in self.methods.items()
+                if (v := verdict_of(m, e)) is not None
+            }
+            document["plots"] = _plot(self.world, self.trajectories, out, said)
         write_json(out / "compare.json", document)
         return document
 
@@ -381,13 +384,18 @@ def compare(
 
 
 def _plot(
-    world: Any, runs: dict[str, list[Trajectory]], out_dir: Path, subtitle: str | None = None
+    world: Any,
+    runs: dict[str, list[Trajectory]],
+    out_dir: Path,
+    verdicts: Mapping[str, str] | None = None,
 ) -> dict[str, str]:
     """Save the paths of the methods, like the paper's Fig. 9; return the files by method.
 
     One picture with one run of each (its median-length success, else its median-length
-    failure), ``compare.png`` under ``"all"``, with ``subtitle`` (the verdicts) under its title,
-    and one per method with every run, ``compare-<method>.png``; none when no method has a run.
+    failure), ``compare.png`` under ``"all"``, and one per method with every run,
+    ``compare-<method>.png``; none when no method has a run. ``verdicts`` holds, by method, the
+    line that says its verdict (``QCON verdict: ...``, for the methods that have one): each
+    method's picture has its own under its title, ``compare.png`` every one.
     """
     from stealthsim import render
     from stealthsim.methods import REGISTRY
@@ -396,8 +404,11 @@ def _plot(
     if not runs:
         return {}
 
+    verdicts = dict(verdicts or {})
+    subtitle = "\n".join(verdicts.values()) or None
+
     def method_picture(method: str) -> Any:
-        fig = render.render_method_runs(world, method, runs[method])
+        fig = render.render_method_runs(world, method, runs[method], subtitle=verdicts.get(method))
         entry = REGISTRY.get(method)
         if entry is not None and entry.draw_paths is not None:  # e.g. the unfair moments
             row = {} if entry.report_row is None else entry.report_row(world, runs[method])

@@ -56,6 +56,7 @@ def render_method_runs(
     *,
     highlight: bool = True,
     title: str | None = None,
+    subtitle: str | None = None,
     legend: bool = True,
     figsize: tuple[float, float] | None = None,
     dpi: float = 100,
@@ -65,7 +66,8 @@ def render_method_runs(
     Successes are solid time gradients, failures dotted, each ending in a marker where it was
     caught, hit a wall or timed out. With ``highlight``, one run (the median-length success, else
     the median-length failure: :func:`pick_run`) is drawn bold with its labels, and the title
-    names the rule.
+    names the rule. A ``subtitle`` (e.g. QCON's verdict) goes under the title in smaller type,
+    wrapped to the figure's width, as :func:`render_comparison` draws it.
 
     Returns
     -------
@@ -79,7 +81,7 @@ def render_method_runs(
         title = f"{world.name} · {method}: {_rate(runs)}"
         if index is not None and len(runs) > 1:
             title += f"\nbold: the {rule}"
-    return _map_with_paths(
+    fig = _map_with_paths(
         world,
         None,
         "heat",
@@ -89,6 +91,9 @@ def render_method_runs(
         figsize,
         dpi,
     )
+    if subtitle:
+        _subtitle(fig, title, subtitle, grow=figsize is None)
+    return fig
 
 
 def render_comparison(
@@ -135,17 +140,30 @@ def render_comparison(
         legend_below=True,
     )
     if subtitle:
-        _subtitle(fig, title, subtitle)
+        _subtitle(fig, title, subtitle, grow=figsize is None)
     return fig
 
 
-def _subtitle(fig: Figure, title: str, subtitle: str) -> None:
-    """The title above the figure and ``subtitle`` under it, wrapped, where the title was."""
+def _subtitle(fig: Figure, title: str, subtitle: str, grow: bool = False) -> None:
+    """The title above the map and ``subtitle`` under it, wrapped, where the title was.
+
+    Laid out once to measure the map: the title is centred over it and the subtitle starts at
+    its left edge, wrapped to its width, so neither runs into a legend or colour bar beside it.
+    With ``grow`` the figure grows by the subtitle's height, so the map keeps its size.
+    """
     import textwrap
 
     ax = fig.axes[0]
-    width = max(40, int(fig.get_figwidth() * 15))  # characters of 8-point type per line
-    lines = [textwrap.fill(part, width) for part in subtitle.splitlines() if part.strip()]
-    fig.suptitle(title, fontsize=10)
     ax.set_title("", loc="center")
-    ax.set_title("\n".join(lines), fontsize=8, color="#333333", loc="left")
+    heading = fig.suptitle(title, fontsize=10)
+    fig.draw_without_rendering()  # the layout: where and how wide the map is drawn
+    box = ax.get_position()
+    heading.set_x((box.x0 + box.x1) / 2)
+    width = max(40, int(box.width * fig.get_figwidth() * 15))  # characters of 8-point type
+    lines = [textwrap.fill(part, width) for part in subtitle.splitlines() if part.strip()]
+    text = ax.set_title("\n".join(lines), fontsize=8, color="#333333", loc="left")
+    if grow:  # room for the subtitle's lines, so the map keeps its size
+        w, h = fig.get_size_inches()
+        fig.set_size_inches(
+            w, h + text.get_window_extent(fig.canvas.get_renderer()).height / fig.dpi
+        )

@@ -252,3 +252,27 @@ def test_trained_here_compares_the_levels_content_not_its_name(hall, tmp_path, c
     other = tmp_path / "other.yaml"
     other.write_text(OTHER_HALL)
     assert here(other) == [False]  # a name it never trained on
+
+
+def test_compare_qcon_png_says_the_verdict_under_its_title_as_compare_png(
+    hall, tmp_path, monkeypatch
+):
+    import stealthsim
+    from stealthsim import render
+
+    drawn = {}
+
+    def save_figures(jobs):  # in this process, keeping what each picture says over its map
+        for path, draw in jobs:
+            fig = draw()
+            heading = fig._suptitle.get_text() if fig._suptitle is not None else None
+            drawn[Path(path).name] = (heading, " ".join(fig.axes[0].get_title("left").split()))
+        return [Path(path) for path, _ in jobs]
+
+    monkeypatch.setattr(render, "save_figures", save_figures)
+    result = stealthsim.compare(hall, ["optimal", "qcon"], runs=4)
+    result.save(tmp_path / "cmp")
+    said = f"QCON verdict: {result.summary['qcon']['verdict']['sentence']}"
+    assert drawn["compare.png"][1] == drawn["compare-qcon.png"][1] == said
+    assert drawn["compare-qcon.png"][0].startswith("tiny-hall · qcon: ")  # its title above
+    assert drawn["compare-optimal.png"] == (None, "")  # no verdict: the picture as it was
