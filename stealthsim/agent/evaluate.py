@@ -10,7 +10,7 @@ counts the failure reasons and the successes that wait for a guard (:func:`waits
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -22,13 +22,29 @@ from stealthsim.metrics import success_over_seeds
 from stealthsim.planners.search import entry_safety
 from stealthsim.world.world import World
 
+#: ``(world) -> (trajectories, facts)``: every model's ``runs`` greedy replays on ``world``, model
+#: by model (:func:`~stealthsim.agent.replay.simulate`'s), and what is known of them besides
+#: (a ``verdict`` among them is kept: ``stealthsim reproduce`` replays through the methods
+#: registry, which judges each level against the exact search and the first-time player).
+Replay = Callable[[World], tuple[Sequence[Any], dict[str, Any]]]
 
-def evaluate_level(models: Sequence[QconModel], world: World, runs: int = 10) -> dict[str, Any]:
-    """One level: each seed's greedy runs, the success summary, reasons and hiding waits."""
+
+def evaluate_level(
+    models: Sequence[QconModel], world: World, runs: int = 10, replay: Replay | None = None
+) -> dict[str, Any]:
+    """One level: each seed's greedy runs, the success summary, reasons and hiding waits.
+
+    ``replay`` plays the models instead of :func:`~stealthsim.agent.replay.simulate` here (the
+    same runs); the ``verdict`` of its facts is the level's ``verdict``.
+    """
     safe = entry_safety(world, entry_phases(world, runs))
+    if replay is None:
+        played, facts = [simulate(model, world, runs=runs) for model in models], {}
+    else:
+        replays, facts = replay(world)
+        played = [list(replays[i * runs : (i + 1) * runs]) for i in range(len(models))]
     runs_of_all, reasons, waits, wins = [], {}, 0, 0
-    for i, model in enumerate(models):
-        trajectories = simulate(model, world, runs=runs)
+    for i, trajectories in enumerate(played):
         for t in trajectories:
             t.extra["seed"] = i  # the model's runs form one seed (its position: seeds may repeat)
         runs_of_all.extend(trajectories)
@@ -37,22 +53,28 @@ def evaluate_level(models: Sequence[QconModel], world: World, runs: int = 10) ->
             if t.success:
                 wins += 1
                 waits += bool(waits_for_guards(world, t))
-    return {
+    out = {
         "level": world.name,
         "success": success_over_seeds(runs_of_all, [bool(s) for s in safe]),
         "reasons": dict(sorted(reasons.items())),
         "successes": wins,
         "successes_waiting_for_guards": waits,
     }
+    if facts.get("verdict") is not None:
+        out["verdict"] = facts["verdict"]
+    return out
 
 
 def evaluate_models(
-    models: Sequence[QconModel], sets: dict[str, Sequence[World]], runs: int = 10
+    models: Sequence[QconModel],
+    sets: dict[str, Sequence[World]],
+    runs: int = 10,
+    replay: Replay | None = None,
 ) -> dict[str, Any]:
-    """Every set of levels: per level (:func:`evaluate_level`) and the set's means."""
+    """Every set of levels: per level (:func:`evaluate_level`, with ``replay``), the set's means."""
     out: dict[str, Any] = {}
     for name, worlds in sets.items():
-        levels = [evaluate_level(models, w, runs) for w in worlds]
+        levels = [evaluate_level(models, w, runs, replay) for w in worlds]
         rates = [lv["success"]["success_rate"] for lv in levels]
         safe_rates = [
             lv["success"]["safe_success_rate"]
@@ -70,13 +92,18 @@ def evaluate_models(
 
 
 def markdown_table(result: dict[str, Any], title: str) -> str:
-    """The result of :func:`evaluate_models` as the Markdown table the docs show."""
+    """The result of :func:`evaluate_models` as the Markdown table the docs show.
+
+    When its levels carry a ``verdict``, a ``verdict`` column holds each level's kind and each
+    level's sentence follows the table, one line each.
+    """
+    judged = any("verdict" in lv for block in result.values() for lv in block["levels"])
     lines = [
         f"**{title}**",
         "",
         "| set | level | success (95 % interval) | over safe phases | safe phases "
-        "| failures | successes that wait for a guard |",
-        "| --- | --- | --- | --- | --- | --- | --- |",
+        "| failures | successes that wait for a guard |" + (" verdict |" if judged else ""),
+        "| --- | --- | --- | --- | --- | --- | --- |" + (" --- |" if judged else ""),
     ]
     for name, block in result.items():
         for lv in block["levels"]:
@@ -89,13 +116,30 @@ def markdown_table(result: dict[str, Any], title: str) -> str:
                 f"| {name} | {lv['level']} | {s['success_rate']:.0%} ({lo:.0%}-{hi:.0%}) | {safe} "
                 f"| {s['safe_phases']}/{s['runs_per_seed']} | {fails} "
                 f"| {lv['successes_waiting_for_guards']}/{lv['successes']} |"
+                + (f" {lv['verdict']['kind'] if 'verdict' in lv else '-'} |" if judged else "")
             )
         mean = block["mean_success"]
         safe_mean = block["mean_safe_success"]
         lines.append(
-            f"| **{name}** | **mean of {len(block['levels'])} levels** | **{mean:.0%}** "
-            f"| **{safe_mean:.0%}** | | | |"
-            if mean is not None and safe_mean is not None
-            else f"| **{name}** | mean | - | - | | | |"
+            (
+                f"| **{name}** | **mean of {len(block['levels'])} levels** | **{mean:.0%}** "
+                f"| **{safe_mean:.0%}** | | | |"
+                if mean is not None and safe_mean is not None
+                else f"| **{name}** | mean | - | - | | | |"
+            )
+            + (" |" if judged else "")
         )
+    said = verdict_lines(result)
+    if said:
+        lines += ["", *(f"- {line}" for line in said)]
     return "\n".join(lines) + "\n"
+
+
+def verdict_lines(result: dict[str, Any]) -> list[str]:
+    """``SET/LEVEL: sentence``: each judged level's verdict in words, in table order."""
+    return [
+        f"{name}/{lv['level']}: {lv['verdict']['sentence']}"
+        for name, block in result.items()
+        for lv in block["levels"]
+        if lv.get("verdict")
+    ]

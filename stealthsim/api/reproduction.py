@@ -125,8 +125,10 @@ def reproduce(
     -------
     dict
         The ``reproduce.json`` document: ``preset``, ``title``, ``training`` (agent-steps and
-        seconds) and ``sets`` (per set, per level success over seeds and entry phases);
-        ``out/reproduce.md`` holds its markdown table.
+        seconds) and ``sets`` (per set, per level success over seeds and entry phases, and the
+        ``verdict`` of that number: :attr:`stealthsim.methods.Method.verdict`, against the exact
+        search and the first-time player at the same entry phases, with each seed's convergence);
+        ``out/reproduce.md`` holds its markdown table and each level's verdict in words.
     """
     from stealthsim.agent.evaluate import evaluate_models, markdown_table
     from stealthsim.agent.presets import preset_config
@@ -163,8 +165,11 @@ def reproduce(
         )
     with make_executor(workers=n) as executor:
         summary = train_seeds(worlds, configs, out / "agent", executor, runs=runs)
-    models = [m for _, m in load_models(out / "agent")]
-    result = evaluate_models(models, judged, runs=runs)
+    found = load_models(out / "agent")
+    models = [m for _, m in found]
+    result = evaluate_models(
+        models, judged, runs=runs, replay=_judged_replays(models, [f for f, _ in found], runs)
+    )
     # the table holds only figures the same command reproduces exactly (no timings)
     title = (
         f"{preset} preset, {seeds} seeds"
@@ -179,3 +184,30 @@ def reproduce(
     write_json(out / "reproduce.json", document)
     write_text(out / "reproduce.md", table)
     return document
+
+
+def _judged_replays(models: Sequence[Any], files: Sequence[Path], runs: int) -> Any:
+    """``(world) -> (trajectories, facts)``: the models' replays through the methods registry.
+
+    QCON's entry plays them (the same greedy replays
+    :func:`~stealthsim.agent.evaluate.evaluate_level` makes) and judges them
+    (:attr:`~stealthsim.methods.Method.verdict`), with each seed's convergence and training
+    levels from its summary, so a level it never trained on is said to be one.
+    """
+    from stealthsim import methods as registry
+    from stealthsim.agent.seeds import training_converged, training_digests
+
+    qcon = registry.get_method("qcon")
+    options = registry.QconOptions(
+        models=tuple(models),
+        runs=runs,
+        converged=training_converged(files),
+        trained_levels=training_digests(files),
+    )
+
+    def replay(world: Any) -> tuple[list[Any], dict[str, Any]]:
+        result = registry.solve(qcon.name, world, options)
+        verdict = None if qcon.verdict is None else qcon.verdict(result.facts)
+        return result.trajectories, {"verdict": verdict}
+
+    return replay

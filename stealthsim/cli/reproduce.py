@@ -12,7 +12,7 @@ from typing import Any
 
 import typer
 
-from stealthsim.cli.app import app, err
+from stealthsim.cli.app import app, err, out
 from stealthsim.cli.options import (
     Column,
     Format,
@@ -53,7 +53,10 @@ def reproduce_command(
     fmt: Format = format_option(),
     as_json: bool = json_option(),
 ) -> None:
-    """Train SEEDS seeds of PRESET and print success per level over seeds and entry phases."""
+    """Train SEEDS seeds of PRESET and print success per level over seeds and entry phases.
+
+    Each level's number has its verdict (measures the level or the agent?), also in words.
+    """
     from stealthsim.api import reproduce
     from stealthsim.api.reproduction import eval_sets as parse_eval_sets
     from stealthsim.api.reproduction import parse_overrides
@@ -78,13 +81,18 @@ def reproduce_command(
     if fmt is Format.markdown:  # the table of docs/reproduction.md, as reproduce.md holds it
         print((out_dir / "reproduce.md").read_text(encoding="utf-8"), end="")
         return
-    emit(
-        _level_rows(document["sets"]),
-        LEVEL_COLUMNS,
-        fmt,
-        document=document,
-        title=document["title"],
-    )
+    _print_levels(document, fmt)
+
+
+def _print_levels(document: dict[str, Any], fmt: Format) -> None:
+    """The table (csv, json) and, under a table, each level's verdict in words."""
+    from stealthsim.agent.evaluate import verdict_lines
+
+    rows = _level_rows(document["sets"])
+    emit(rows, LEVEL_COLUMNS, fmt, document=document, title=document["title"])
+    if fmt is Format.table:  # reproduce.md has them too
+        for line in verdict_lines(document["sets"]):
+            out.print(line, soft_wrap=True, markup=False, highlight=False)
 
 
 def _pct(v: float | None) -> str:
@@ -101,6 +109,7 @@ LEVEL_COLUMNS = (
     Column("safe_phases", "safe phases", justify="left"),
     Column("failures", "failures", justify="left"),
     Column("waiting", "successes that wait for a guard", justify="left"),
+    Column("verdict", "verdict", justify="left"),
 )
 
 
@@ -124,6 +133,7 @@ def _level_rows(result: dict[str, Any]) -> list[dict[str, Any]]:
                     "safe_phases": f"{s['safe_phases']}/{s['runs_per_seed']}",
                     "failures": ", ".join(f"{n} {k}" for k, n in failed.items()) or "-",
                     "waiting": f"{lv['successes_waiting_for_guards']}/{lv['successes']}",
+                    "verdict": (lv.get("verdict") or {}).get("kind"),
                 }
             )
         rows.append(

@@ -38,6 +38,26 @@ def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, cli):
     table = (out / "reproduce.md").read_text()
     assert "| paper | fig9 |" in table and "mean of 2 levels" in table and table in stdout
     assert (out / "agent" / "seed-0" / "model.npz").is_file()
+    # each map's number has its verdict: the agent beside the exact search and the first-time
+    # player at the same phases, the seeds' convergence from their training summaries
+    from stealthsim.metrics.verdict import KINDS, TRAINED_ELSEWHERE
+
+    summaries = [
+        json.loads((out / "agent" / f"seed-{s}" / "summary.json").read_text()) for s in (0, 1)
+    ]
+    for lv in levels:
+        v = lv["verdict"]
+        assert v["kind"] in KINDS and (v["phases"], v["seeds"]) == (4, 2)
+        assert v["agent"] == lv["successes"]
+        assert v["exact"] == lv["success"]["safe_phases"]
+        assert [s["converged"] for s in v["per_seed"]] == [s["converged"] for s in summaries]
+        assert [s["trained_here"] for s in v["per_seed"]] == [False, False]  # never trained here
+        assert TRAINED_ELSEWHERE in v["sentence"]
+        assert f"- paper/{lv['level']}: {v['sentence']}" in table
+        assert f"| paper | {lv['level']} |" in table
+    rows = [line for line in table.splitlines() if line.startswith("| paper | fig")]
+    assert [r.split("|")[-2].strip() for r in rows] == [lv["verdict"]["kind"] for lv in levels]
+    assert table.splitlines()[2].endswith("| verdict |")
 
 
 def test_reproduce_refuses_to_judge_on_its_training_levels(tmp_path, cli):
@@ -71,6 +91,9 @@ def test_reproduce_sets_options_and_the_first_seed(tmp_path, cli):
     )
     assert code == 0
     assert "patience=16" in (out / "reproduce.md").read_text()
+    (fig9,) = json.loads((out / "reproduce.json").read_text())["sets"]["paper"]["levels"]
+    said = " ".join(stdout.split())  # the table, then each map's verdict in words
+    assert f"paper/fig9: {fig9['verdict']['sentence']}" in said and "verdict" in stdout
     from stealthsim.agent.seeds import load_models
 
     [(_, model)] = load_models(out / "agent")
@@ -79,3 +102,14 @@ def test_reproduce_sets_options_and_the_first_seed(tmp_path, cli):
     levels = ["--train", LEVELS / "train" / "t3-pillar-hall.yaml", "--eval", f"paper={FIG9}"]
     code, _, err = cli("reproduce", "--out", tmp_path / "r", *levels, "--set", "nonsense=1")
     assert code != 0 and "nonsense" in err
+
+
+def test_evaluating_models_without_the_registry_gives_no_verdict(fig9):
+    from stealthsim.agent.evaluate import evaluate_models, markdown_table
+    from stealthsim.agent.shipped import shipped_model
+
+    result = evaluate_models(shipped_model(), {"paper": [fig9]}, runs=2)
+    (level,) = result["paper"]["levels"]
+    assert "verdict" not in level  # scripts/evaluate_shipped.py's table, as it was
+    table = markdown_table(result, "shipped")
+    assert "verdict" not in table and table.splitlines()[-1].endswith("| | | |")
