@@ -379,9 +379,28 @@ class SweepResult:
         """The ``sweep.csv`` header."""
         cols = ["point", *(s.path for s in self.sets)]
         cols += _figure_keys()
+        cols += [f"{method}_verdict" for method in self.judged()]
         for method in self.methods:
             cols += [f"{method}_{m}" for m in SWEEP_METRICS if m != "success_rate"]
         return cols
+
+    def judged(self) -> list[str]:
+        """The methods that ran whose number has a verdict (:attr:`Method.verdict`, QCON's)."""
+        return [m for m in self.methods if registry.get_method(m).verdict is not None]
+
+    def verdict_kind(self, row: dict[str, Any], method: str) -> str | None:
+        """One method's verdict kind at one point (``None`` when it has none there)."""
+        verdict = row.get("verdicts", {}).get(method)
+        return None if verdict is None else verdict["kind"]
+
+    def verdict_lines(self) -> list[str]:
+        """``point 0 (guards[0].speed=0.5): qcon: sentence``: every point's verdicts in words."""
+        lines = []
+        for row in self.rows:
+            values = ", ".join(f"{s.path}={_show(row['params'][s.path])}" for s in self.sets)
+            for method, verdict in row.get("verdicts", {}).items():
+                lines.append(f"point {row['point']} ({values}): {method}: {verdict['sentence']}")
+        return lines
 
     def value(self, row: dict[str, Any], method: str, metric: str) -> float | None:
         """One method's value of one metric at one point (``None`` when not measured)."""
@@ -430,19 +449,35 @@ def run_sweep(
         for method, s in summary["methods"].items():
             # every figure of the method's summary: runs, success rate, means over successes
             per_method[method] = {k: v for k, v in s.items() if not isinstance(v, (dict, list))}
-        result.rows.append(
-            {
-                "point": point.index,
-                "params": point.params,
-                **{k: summary[k] for k in _figure_keys()},
-                "methods": per_method,
-            }
-        )
+        row = {
+            "point": point.index,
+            "params": point.params,
+            **{k: summary[k] for k in _figure_keys()},
+            "methods": per_method,
+        }
+        verdicts = _verdicts(summary)
+        if verdicts:  # each point is its own level: its verdict is the point's own facts'
+            row["verdicts"] = verdicts
+        result.rows.append(row)
     return result
 
 
+def _verdicts(summary: dict[str, Any]) -> dict[str, Any]:
+    """Each method's verdict on one point (:attr:`~stealthsim.methods.Method.verdict`)."""
+    out = {}
+    for method in registry.REGISTRY.values():
+        row = summary["methods"].get(method.name)
+        verdict = None if method.verdict is None or row is None else method.verdict(row)
+        if verdict is not None:
+            out[method.name] = verdict
+    return out
+
+
 def sweep_csv(result: SweepResult) -> str:
-    """``sweep.csv``: one row per point (parameters, verdict columns, per-method means).
+    """``sweep.csv``: one row per point (parameters, figures, verdicts, per-method means).
+
+    ``<method>_verdict`` is the kind of a method's verdict at the point (QCON's: each point is
+    a level of its own, judged against the exact search and the first-time player there).
 
     Written by :func:`stealthsim.tables.csv_text` (floats with every digit, ``true`` / ``false``).
     """
@@ -450,6 +485,7 @@ def sweep_csv(result: SweepResult) -> str:
     for row in result.rows:
         cells: list[Any] = [row["point"], *(row["params"][s.path] for s in result.sets)]
         cells += [row[k] for k in _figure_keys()]
+        cells += [result.verdict_kind(row, method) for method in result.judged()]
         for method in result.methods:
             cells += [result.value(row, method, m) for m in SWEEP_METRICS if m != "success_rate"]
         rows.append(cells)

@@ -158,3 +158,35 @@ def test_temporary_plots_of_a_killed_run_are_removed_by_the_next(level, tmp_path
     write_sweep(result, tmp_path / "out")
     names = sorted(p.name for p in plots.iterdir())
     assert names and all(n.endswith(".png") and not n.startswith(".") for n in names), names
+
+
+def test_every_point_has_its_own_qcon_verdict_in_the_rows_csv_and_words(level):
+    import stealthsim
+    from stealthsim import methods
+    from stealthsim.api.batches import batch_methods
+    from stealthsim.sweep import sweep_csv
+
+    source = read_source(level)
+    sets = [parse_set("guards[0].speed=0.5,2")]
+    chosen, options, blobs = batch_methods("optimal,qcon", None, 3, None)
+    result = run_sweep(source, sets, chosen, options, InProcessExecutor(), model=blobs)
+    assert result.judged() == ["qcon"]
+    header, *lines = sweep_csv(result).splitlines()
+    column = header.split(",").index("qcon_verdict")
+    for row, line, speed in zip(result.rows, lines, (0.5, 2), strict=True):
+        # the point's verdict is the one QCON gives on that variant of the level alone
+        data = LEVEL.replace("speed: 0.5", f"speed: {speed}")
+        point = level.with_name(f"point-{row['point']}.yaml")
+        point.write_text(data)
+        alone = methods.solve("qcon", stealthsim.load_level(point), methods.QconOptions(runs=3))
+        assert row["verdicts"]["qcon"] == alone.facts["verdict"]
+        assert line.split(",")[column] == alone.facts["verdict"]["kind"]
+    said = result.verdict_lines()
+    assert said == [
+        f"point {r['point']} (guards[0].speed={s}): qcon: {r['verdicts']['qcon']['sentence']}"
+        for r, s in zip(result.rows, ("0.5", "2"), strict=True)
+    ]
+    # a sweep without a judged method has none: its files are as they were
+    plain = run_sweep(source, sets, ("optimal",), OPTIONS, InProcessExecutor())
+    assert not plain.judged() and not plain.verdict_lines()
+    assert "verdicts" not in plain.rows[0] and "verdict" not in sweep_csv(plain)

@@ -509,6 +509,18 @@ def _print_verdicts(levels: list[dict[str, Any]], chosen: Sequence[str], fmt: Fo
         out.print(f"{f}: {m}: {v}", soft_wrap=True, markup=False, highlight=False)
 
 
+def _print_lines(lines: list[str], fmt: Format) -> None:
+    """Under the table (and the markdown), what the rows' verdicts say in words."""
+    from stealthsim.tables import markdown_escape
+
+    if fmt is Format.markdown and lines:
+        out.file.write("\n" + "".join(f"- {markdown_escape(line)}\n" for line in lines))
+        out.file.flush()
+    elif fmt is Format.table:
+        for line in lines:
+            out.print(line, soft_wrap=True, markup=False, highlight=False)
+
+
 # -- sweep ----------------------------------------------------------------------------------------
 @app.command()
 def sweep(
@@ -535,7 +547,7 @@ def sweep(
     """Run a level's variants over a grid of parameter values; table, CSV, JSON and plots.
 
     For example, --set guards[0].speed=0.25:1.5:6 runs six variants, the first guard's speed
-    from 0.25 to 1.5.
+    from 0.25 to 1.5. With qcon each point, a level of its own, has its own verdict.
     """
     from stealthsim.api import sweep as run_sweep
     from stealthsim.sweep import write_sweep
@@ -577,6 +589,7 @@ def _print_sweep_table(result: Any, fmt: Format) -> None:
         for method in result.methods:
             danger = result.value(row, method, "mean_danger_success")
             shown[f"{method}_mean_danger_success"] = danger
+        shown.update({f"{m}_verdict": result.verdict_kind(row, m) for m in result.judged()})
         rows.append(shown)
     dash = "–"
     columns = [
@@ -592,6 +605,8 @@ def _print_sweep_table(result: Any, fmt: Format) -> None:
                 show=lambda v: dash if v is None else f"{v:.3g}",
             )
         )
+    for method in map(registry.get_method, result.judged()):
+        columns.append(Column(f"{method.name}_verdict", f"{method.title} verdict", justify="left"))
     emit(
         rows,
         columns,
@@ -600,6 +615,7 @@ def _print_sweep_table(result: Any, fmt: Format) -> None:
         title=f"stealthsim sweep: {result.level}",
         caption="danger: the mean over each method's successful runs",
     )
+    _print_lines(result.verdict_lines(), fmt)
 
 
 def _show(v: Any) -> str:

@@ -71,3 +71,24 @@ def test_cli_bad_set_is_one_line_exit_2(level, cli):
     )
     code, _, err = cli("sweep", level, "--set", "guards[0].speed=1:2:100000", "--out", "o")
     assert code == 2 and len(err.strip().splitlines()) == 1
+
+
+def test_sweep_with_qcon_says_each_points_verdict(level, tmp_path, cli, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    argv = ["sweep", level, "--set", "guards[0].speed=0.5,2", "--methods", "optimal,qcon"]
+    argv += ["--runs", "2", "-j", "1", "--no-cache", "--out", "out"]
+    code, table, err = cli(*argv)
+    assert code == 0, err
+    doc = json.loads(Path("out/sweep.json").read_text())
+    verdicts = [p["verdicts"]["qcon"] for p in doc["points"]]
+    said = " ".join(table.split())
+    assert "QCON verdict" in table and all(v["kind"] in table for v in verdicts)
+    for point, v in zip(doc["points"], verdicts, strict=True):
+        speed = point["params"]["guards[0].speed"]
+        assert f"point {point['point']} (guards[0].speed={speed}): qcon: {v['sentence']}" in said
+    with open("out/sweep.csv", newline="") as f:
+        assert [r["qcon_verdict"] for r in csv.DictReader(f)] == [v["kind"] for v in verdicts]
+    code, md, err = cli(*argv, "--format", "markdown")
+    assert code == 0, err
+    assert md.splitlines()[2].endswith("| QCON verdict |")
+    assert f"- point 0 (guards[0].speed=0.5): qcon: {verdicts[0]['sentence']}" in md
