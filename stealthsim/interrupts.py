@@ -13,6 +13,11 @@ workers); ``kill PID`` reaches this process only. Either way the same happens:
 * :func:`deferred` holds an interrupt back while a process is being started (a half-started
   forkserver or manager prints tracebacks and can hang) and delivers it afterwards.
 
+A helper process forked for one job while this one goes on (:func:`fork_child`: half the
+pictures, numba compiling a group of kernels) ignores Ctrl-C, which this process hears too: this
+process kills and reaps it on an interrupt or a failure of its own (:meth:`Child.stop`), so no
+process is left behind.
+
 The library installs no handler of its own in this process: SIGTERM becomes an interrupt only
 where the caller (the CLI) says so.
 """
@@ -21,6 +26,7 @@ from __future__ import annotations
 
 import os
 import signal
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -29,8 +35,11 @@ from typing import Any
 
 __all__ = [
     "STOP_GRACE",
+    "Child",
+    "can_fork",
     "check_interrupt",
     "deferred",
+    "fork_child",
     "run_in_worker",
     "start_forkserver",
     "stop_workers",
@@ -200,3 +209,96 @@ def worker_context() -> Any:
         ctx.set_forkserver_preload(list(_PRELOAD))
         start_forkserver()
     return ctx
+
+
+def can_fork() -> bool:
+    """Whether a forked helper process can run beside this one: Linux, two CPUs or more."""
+    return sys.platform.startswith("linux") and len(os.sched_getaffinity(0)) >= 2
+
+
+def _reap(pid: int) -> int:
+    """Wait for child ``pid`` and return its wait status (0 if it was reaped already)."""
+    while True:
+        try:
+            return os.waitpid(pid, 0)[1]
+        except ChildProcessError:
+            return 0
+        except InterruptedError:  # pragma: no cover - Python retries these itself (PEP 475)
+            continue
+
+
+class Child:
+    """A process forked by :func:`fork_child`: wait for its end, or stop it.
+
+    Attributes
+    ----------
+    pid
+        Its process id.
+    """
+
+    def __init__(self, pid: int, read: int) -> None:
+        self.pid = pid
+        self._read = read
+        self._result: tuple[str, int] | None = None
+
+    def wait(self) -> tuple[str, int]:
+        """Wait for the job to end; return what went wrong in it and its exit code.
+
+        The first part is ``"TypeName\0message"`` of the exception that ended the job (``""``
+        when it ran through), the second its exit code (0, 1 after an exception, minus the
+        signal that killed it). A second call returns the same at once.
+        """
+        if self._result is None:
+            try:
+                with os.fdopen(self._read, "rb") as fh:
+                    self._read = -1
+                    failed = fh.read().decode(errors="replace")
+            except BaseException:  # an interrupt while waiting: the job is not wanted
+                self.stop()
+                raise
+            self._result = (failed, os.waitstatus_to_exitcode(_reap(self.pid)))
+        return self._result
+
+    def stop(self) -> None:
+        """Kill the process and reap it (nothing when it has been waited for already)."""
+        if self._result is not None:
+            return
+        try:
+            os.kill(self.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        code = os.waitstatus_to_exitcode(_reap(self.pid))
+        if self._read != -1:
+            os.close(self._read)
+            self._read = -1
+        self._result = ("", code)
+
+
+def fork_child(job: Callable[[], Any]) -> Child:
+    """Run ``job()`` in a forked process while this one goes on; see :class:`Child`.
+
+    The child ignores Ctrl-C (it reaches the whole process group: this process hears it and
+    stops the child) and dies of SIGTERM; it reports an exception that ends the job through a
+    pipe and leaves with ``os._exit`` (no buffers flushed twice, no handlers run), so another
+    thread of this process (a progress spinner) is never in its way. Only where
+    :func:`can_fork` says so.
+    """
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: run the job, say what went wrong, and never return
+        code = 1
+        try:
+            os.close(read)
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            job()
+            code = 0
+        except BaseException as exc:
+            try:
+                os.write(write, f"{type(exc).__name__}\0{exc}".encode()[:60000])
+            except BaseException:
+                pass
+        finally:
+            os._exit(code)
+    os.close(write)
+    return Child(pid, read)

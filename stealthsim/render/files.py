@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import os
-import signal
-import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -15,6 +13,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from stealthsim.errors import StealthsimError
+from stealthsim.interrupts import can_fork, fork_child
 from stealthsim.io import atomic_path
 
 #: Still-picture file formats.
@@ -99,26 +98,6 @@ def save_figure(
     return target
 
 
-def _reap(pid: int) -> int:
-    """Wait for child ``pid`` and return its wait status (0 if it was reaped already)."""
-    while True:
-        try:
-            return os.waitpid(pid, 0)[1]
-        except ChildProcessError:
-            return 0
-        except InterruptedError:  # pragma: no cover - Python retries these itself (PEP 475)
-            continue
-
-
-def _stop(pid: int) -> None:
-    """Kill child ``pid`` and reap it, so that no process is left behind."""
-    try:
-        os.kill(pid, signal.SIGKILL)
-    except ProcessLookupError:
-        pass
-    _reap(pid)
-
-
 def save_figures(
     jobs: Sequence[tuple[str | os.PathLike[str], Callable[[], Figure]]],
 ) -> list[Path]:
@@ -127,11 +106,10 @@ def save_figures(
     Drawing (the layout and the rendering, in matplotlib's Python) is most of a picture's time.
     On Linux with two or more CPUs a forked process draws the second half of the jobs while this
     one draws the first half: the same code on the same data, so the same bytes, in about half
-    the time (``compare`` draws three pictures or more). The child only draws and writes its
-    files, then leaves with ``os._exit`` (no buffers flushed twice, no handlers run), so another
-    thread of this process (a progress spinner) is never in its way. The child ignores Ctrl-C
-    (the parent hears it too); when the parent is interrupted or its own half fails, it kills
-    and reaps the child before the exception goes on, so no process is left behind. A child
+    the time (``compare`` draws three pictures or more). The child
+    (:func:`stealthsim.interrupts.fork_child`) only draws and writes its files; when this
+    process is interrupted or its own half fails, it kills and reaps the child before the
+    exception goes on, so no process is left behind. A child
     that dies without a word (``kill -9``, the OOM killer) is a :class:`StealthsimError`. With
     one job or one CPU, or where processes cannot fork safely, they are drawn here one after
     another.
@@ -148,37 +126,21 @@ def save_figures(
     """
     jobs = list(jobs)
     half = len(jobs) // 2
-    if half == 0 or not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2:
+    if half == 0 or not can_fork():
         return [save_figure(draw(), path) for path, draw in jobs]
-    read, write = os.pipe()
-    pid = os.fork()
-    if pid == 0:  # the child: draw its half, say what went wrong, and never return
-        os.close(read)
-        # Ctrl-C reaches the whole process group: the parent hears it and stops this process
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
-        signal.signal(signal.SIGTERM, signal.SIG_DFL)
-        code = 0
-        try:
-            for path, draw in jobs[half:]:
-                save_figure(draw(), path)
-        except BaseException as exc:
-            os.write(write, f"{type(exc).__name__}\0{exc}".encode()[:60000])
-            code = 1
-        os._exit(code)
-    os.close(write)
+
+    def other_half() -> None:
+        for path, draw in jobs[half:]:
+            save_figure(draw(), path)
+
+    child = fork_child(other_half)
     try:
         for path, draw in jobs[:half]:
             save_figure(draw(), path)
-        with os.fdopen(read, "rb") as fh:
-            read = -1
-            failed = fh.read().decode(errors="replace")
+        failed, code = child.wait()
     except BaseException:  # an interrupt, or this half failed: the other half is not wanted
-        _stop(pid)
+        child.stop()
         raise
-    finally:
-        if read != -1:
-            os.close(read)
-    code = os.waitstatus_to_exitcode(_reap(pid))
     names = ", ".join(str(p) for p, _ in jobs[half:])
     if failed:
         kind, _, message = failed.partition("\0")
