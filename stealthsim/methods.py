@@ -504,6 +504,9 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     trained = [_trained_here(world, m, d) for m, d in zip(models, digests, strict=True)]
     converged = list(options.converged) or [None] * len(models)  # on its training levels
     shipped = [is_shipped(m) for m in models]
+    # the first-time player at the same entry phases, for the verdict. It plays first: on a
+    # cold start a forked process compiles the replay meanwhile (stealthsim.kernels in compare)
+    players = player_facts(world, options.runs, options.max_steps) if options.player else None
     for model, here, ok, ship in zip(models, trained, converged, shipped, strict=True):
         replays = simulate(model, world, runs=options.runs, max_steps=options.max_steps)
         for t in replays:  # each run says whose it is, so saved runs still give the verdict
@@ -521,8 +524,8 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
         "trained_here": trained,
         "shipped_model": shipped,
     }
-    if options.player:
-        facts.update(player_facts(world, options.runs, options.max_steps))
+    if players is not None:
+        facts.update(players)
         facts["verdict"] = qcon_verdict(facts)
     return MethodResult("qcon", trajectories, facts)
 

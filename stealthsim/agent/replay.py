@@ -26,6 +26,7 @@ from stealthsim.agent.qcon import QconModel, forward_all, greedy
 from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
 from stealthsim.constants import GUARD, NO_OUTCOME, REASON_NAMES, REASON_OF_OUTCOME, Reason
 from stealthsim.errors import StealthsimError
+from stealthsim.kernels import ready
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
 
@@ -102,7 +103,13 @@ def level_state(
 
 
 def run_greedy(state: ReplayState) -> ReplayBuffers:
-    """Greedy runs of ``state`` (:func:`replay_greedy` into fresh :func:`replay_buffers`)."""
+    """Greedy runs of ``state`` (:func:`replay_greedy` into fresh :func:`replay_buffers`).
+
+    When a forked process is compiling the replay (:func:`stealthsim.kernels.compiled_ahead`,
+    group ``"replay"``, :func:`warm_up`), this waits for it first and then loads the kernel from
+    numba's cache.
+    """
+    ready("replay")
     buffers = replay_buffers(state)
     replay_greedy(state, buffers)
     return buffers
@@ -146,6 +153,15 @@ def replay_greedy(state, buffers):
             if oc != 0:
                 outcome[r] = oc
                 break
+
+
+def warm_up(model: QconModel, world: World) -> None:
+    """Compile (or load) :func:`replay_greedy` for ``model`` on ``world``: one one-step run.
+
+    The argument types are those of every replay of this model on this world, whatever the
+    number of runs and steps, so a later :func:`simulate` of it compiles nothing.
+    """
+    simulate(model, world, runs=1, max_steps=1)
 
 
 def entry_phases(world: World, runs: int) -> np.ndarray:

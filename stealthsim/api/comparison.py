@@ -218,6 +218,36 @@ def _run_method(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
     return entry
 
 
+def _replays_only(ask: _Ask) -> bool:
+    """Whether QCON replays a given or the shipped model (nothing trains first)."""
+    return ask.model is not None or (
+        not ask.train and ask.seeds is None and ask.preset is None and ask.epochs is None
+    )
+
+
+def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
+    """On a cold start, a forked process compiles the replay while the other methods run here.
+
+    Only when a method replays a model without training first: the child replays the first
+    model once for one step on the compared world (:func:`stealthsim.agent.replay.warm_up`), so
+    its kernel is compiled for exactly the types of the real replay; the exact search, the
+    first-time player (which QCON's verdict plays before the replays) and RRT compile here
+    meanwhile (:mod:`stealthsim.kernels`).
+    """
+    from contextlib import nullcontext
+
+    if not any(needs_model) or not _replays_only(ask):
+        return nullcontext()
+    from stealthsim.agent import replay
+    from stealthsim.agent.shipped import models_or_shipped
+    from stealthsim.kernels import compiled_ahead
+
+    def job() -> None:
+        replay.warm_up(models_or_shipped(ask.model)[0][1], ask.world)
+
+    return compiled_ahead("replay", [replay.replay_greedy], job)
+
+
 def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
     """Replay the QCON agent: a given model, one trained first, else the shipped model.
 
@@ -236,7 +266,7 @@ def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
     if ask.model is not None:
         source_path = ask.model
         source: dict[str, Any] = {"model": str(ask.model)}
-    elif not ask.train and ask.seeds is None and ask.preset is None and ask.epochs is None:
+    elif _replays_only(ask):
         source_path = None  # no model, no training asked for: the shipped first-time model
         source = shipped_source()
     else:
@@ -360,21 +390,22 @@ def compare(
         progress=progress or (lambda message: None),
     )
     entries: dict[str, dict[str, Any]] = {}
-    for name in methods:
-        has_runs = "runs" in {f.name for f in fields(registry.get_method(name).options)}
-        ask.progress(
-            {
-                "event": "method",
-                "method": name,
-                "level": ask.world.name,
-                "runs": runs if has_runs else 1,
-            }
-        )
-        # each says how long its method took (a trained method: its training too)
-        run = _run_trained if registry.get_method(name).needs_model else _run_method
-        entries[name] = run(ask, registry, name)
-    if ask.search is None:
-        _run_method(ask, registry, registry.EXACT)
+    with _replay_ahead(ask, [registry.get_method(m).needs_model for m in methods]):
+        for name in methods:
+            has_runs = "runs" in {f.name for f in fields(registry.get_method(name).options)}
+            ask.progress(
+                {
+                    "event": "method",
+                    "method": name,
+                    "level": ask.world.name,
+                    "runs": runs if has_runs else 1,
+                }
+            )
+            # each says how long its method took (a trained method: its training too)
+            run = _run_trained if registry.get_method(name).needs_model else _run_method
+            entries[name] = run(ask, registry, name)
+        if ask.search is None:
+            _run_method(ask, registry, registry.EXACT)
     for entry in entries.values():  # after every method's own facts, as compare.json has it
         entry["seconds"] = round(entry.pop("seconds"), 4)
     for name, entry in entries.items():  # what its figures mean (said in the table too)

@@ -1,0 +1,100 @@
+"""Compiling numba's kernels on a cold start: one group in a forked process, the rest here.
+
+Every kernel is declared ``cache=True``: the first process that calls one compiles it (seconds)
+and writes it to numba's cache, every later one loads it (milliseconds); docs/reproduction.md
+says where the cache lives. A command's first run on a fresh install compiles every kernel it
+uses, one after another, on one CPU. :func:`compiled_ahead` gives that first run the second
+CPU: when the kernels of one group are not in the cache yet, a forked process compiles them
+(``job``, e.g. one one-step replay, which writes them to the cache) while this process goes on
+with its own work, compiling what that needs; :func:`ready` (called where the group is first
+used) waits for the child, and the group's first call here then loads it from the cache, so
+nothing is compiled twice. Warm (:func:`cached`), this costs one read of a small index file per
+kernel and forks nothing.
+
+A failed child (an exception, killed, a cache it cannot write) changes nothing but the time:
+this process then compiles the group itself on its first call, as without a child. An interrupt
+or an exception here kills and reaps the child (:class:`stealthsim.interrupts.Child`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from typing import Any
+
+from stealthsim.interrupts import Child, can_fork, fork_child
+
+__all__ = ["cached", "compiled_ahead", "ready"]
+
+#: The groups being compiled by a child now, by name.
+_pending: dict[str, Child] = {}
+
+
+def cached(kernel: Any) -> bool:
+    """Whether numba's cache holds ``kernel`` compiled from its current code for this CPU.
+
+    ``kernel`` is a ``numba.njit(cache=True)`` function. True when its index file (beside the
+    source's ``__pycache__`` or under ``NUMBA_CACHE_DIR``) is fresh (same source modification
+    time and size, same numba) and holds an entry for this bytecode and this CPU, for any
+    argument types. Also True when that cannot be told (a kernel without a cache, another
+    numba): then nothing is done ahead, as before.
+    """
+    try:
+        cache = kernel._cache
+        index = cache._cache_file._load_index()
+        magic = kernel.targetctx.codegen().magic_tuple()
+        code = hashlib.sha256(kernel.py_func.__code__.co_code).hexdigest()
+    except Exception:
+        return True
+    return any(key[1] == magic and key[2][0] == code for key in index)
+
+
+@contextmanager
+def compiled_ahead(
+    name: str, kernels: Sequence[Any], job: Callable[[], Any]
+) -> Iterator[Child | None]:
+    """While the block runs, a forked process runs ``job`` when ``kernels`` are not cached.
+
+    Parameters
+    ----------
+    name
+        The group's name, for :func:`ready`.
+    kernels
+        The group's entry kernels (the ones ``job`` calls from Python): a child is forked only
+        when one of them is not :func:`cached`, on Linux with two CPUs or more
+        (:func:`~stealthsim.interrupts.can_fork`), and when no child of that name runs yet.
+    job
+        Compiles the group (calls its kernels with the argument types the block will use; their
+        results are thrown away) in the child.
+
+    Yields
+    ------
+    Child or None
+        The child, or ``None`` when none was forked. Leaving the block waits for it (if
+        :func:`ready` did not); an exception kills and reaps it.
+    """
+    if name in _pending or not can_fork() or all(cached(k) for k in kernels):
+        yield None
+        return
+    child = fork_child(job)
+    _pending[name] = child
+    try:
+        yield child
+    except BaseException:
+        child.stop()
+        raise
+    finally:
+        _pending.pop(name, None)
+        child.wait()
+
+
+def ready(name: str) -> None:
+    """Wait for the child compiling group ``name``, if one does; call before the group's first use.
+
+    Whatever became of the child, the group's kernels are then loaded from the cache, or, when it
+    failed, compiled here.
+    """
+    child = _pending.pop(name, None)
+    if child is not None:
+        child.wait()
