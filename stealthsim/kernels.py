@@ -52,7 +52,10 @@ def cached(kernel: Any) -> bool:
 
 @contextmanager
 def compiled_ahead(
-    name: str, kernels: Sequence[Any], job: Callable[[], Any]
+    name: str,
+    kernels: Sequence[Any],
+    job: Callable[[], Any],
+    here: Callable[[], Any] | None = None,
 ) -> Iterator[Child | None]:
     """While the block runs, a forked process runs ``job`` when ``kernels`` are not cached.
 
@@ -67,6 +70,11 @@ def compiled_ahead(
     job
         Compiles the group (calls its kernels with the argument types the block will use; their
         results are thrown away) in the child.
+    here
+        Run here right after the fork (only then): compiles some kernels the group calls, the
+        ones the child reaches last, so that the child loads them from the cache instead (when
+        it reaches one before this process wrote it, it compiles it too: the same entry, only
+        time lost). A failure here is left to the kernel's first real call.
 
     Yields
     ------
@@ -80,6 +88,11 @@ def compiled_ahead(
     child = fork_child(job)
     _pending[name] = child
     try:
+        if here is not None:
+            try:
+                here()
+            except Exception:  # the real call compiles it, or says what is wrong
+                pass
         yield child
     except BaseException:
         child.stop()

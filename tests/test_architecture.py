@@ -29,6 +29,7 @@ LAYERS: tuple[str, ...] = (
     # the floor: the one user error, integer codes, seeds, atomic files, intervals
     "errors",
     "interrupts",
+    "kernels",
     "constants",
     "seeding",
     "io",

@@ -164,6 +164,23 @@ def warm_up(model: QconModel, world: World) -> None:
     simulate(model, world, runs=1, max_steps=1)
 
 
+def warm_up_steps(model: QconModel, world: World) -> None:
+    """Compile (or load) the kernels :func:`replay_greedy` calls last, with its types.
+
+    :func:`~stealthsim.agent.qcon.forward_all`, :func:`~stealthsim.agent.qcon.greedy` and the
+    dynamics' :func:`~stealthsim.agent.dynamics.step`, called once on zeros: while a forked
+    process compiles the replay (:func:`warm_up`), this process compiles these (the first-time
+    player needs ``step`` anyway), and the child, which reaches them after the sensors, loads
+    them from the cache.
+    """
+    w_in, b_hid, w_out, b_out = model.packed()[:4]
+    idx = np.zeros(w_in.shape[0], np.int32)
+    hid, q = np.zeros(b_hid.shape[0], np.float32), np.zeros(4, np.float32)
+    forward_all(w_in, b_hid, w_out, b_out, idx, 0, hid, q)
+    x, y, h = (int(v) for v in world.start[:3])
+    step(world.walls, world.goal, world.fov, world.horizon, world.period, 0, x, y, h, greedy(q))
+
+
 def entry_phases(world: World, runs: int) -> np.ndarray:
     """World steps at which the ``runs`` replays enter: spread evenly over the enemies' cycle."""
     return (np.arange(runs, dtype=np.int64) * world.period) // runs

@@ -230,9 +230,10 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
 
     Only when a method replays a model without training first: the child replays the first
     model once for one step on the compared world (:func:`stealthsim.agent.replay.warm_up`), so
-    its kernel is compiled for exactly the types of the real replay; the exact search, the
-    first-time player (which QCON's verdict plays before the replays) and RRT compile here
-    meanwhile (:mod:`stealthsim.kernels`).
+    its kernel is compiled for exactly the types of the real replay; this process compiles the
+    network's forward pass and the dynamics first, for the child to load
+    (:func:`~stealthsim.agent.replay.warm_up_steps`), then the exact search, the first-time
+    player (which QCON's verdict plays before the replays) and RRT (:mod:`stealthsim.kernels`).
     """
     from contextlib import nullcontext
 
@@ -245,7 +246,10 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
     def job() -> None:
         replay.warm_up(models_or_shipped(ask.model)[0][1], ask.world)
 
-    return compiled_ahead("replay", [replay.replay_greedy], job)
+    def here() -> None:
+        replay.warm_up_steps(models_or_shipped(ask.model)[0][1], ask.world)
+
+    return compiled_ahead("replay", [replay.replay_greedy], job, here)
 
 
 def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:

@@ -1,0 +1,174 @@
+"""Compiling a group of kernels in a forked process on a cold start (stealthsim.kernels).
+
+Each test writes a one-line numba kernel into its own folder, so it starts cold whatever the
+numba cache of the session holds; compiling it takes a fraction of a second.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from conftest import TINY_HALL
+
+from stealthsim import kernels
+from stealthsim.interrupts import can_fork
+
+forks = pytest.mark.skipif(not can_fork(), reason="needs Linux and two CPUs (fork_child)")
+
+KERNEL = """
+import numba as nb
+
+
+@nb.njit(cache=True)
+def twice(x):
+    return 2 * x
+"""
+
+
+@pytest.fixture
+def kernel(tmp_path, monkeypatch):
+    """A fresh ``njit(cache=True)`` kernel whose cache lives in ``tmp_path`` (cold)."""
+    # numba's cache folder: NUMBA_CACHE_DIR as numba read it at import, else __pycache__ beside
+    # the source; a unique module name keeps its index apart from every other test's either way
+    name = f"cold_kernel_{tmp_path.name.replace('-', '_')}"
+    path = tmp_path / f"{name}.py"
+    path.write_text(KERNEL)
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    monkeypatch.setitem(sys.modules, name, module)
+    spec.loader.exec_module(module)
+    return module.twice
+
+
+def _gone(pid: int) -> bool:
+    """Whether process ``pid`` has been reaped (no zombie left either)."""
+    try:
+        os.waitpid(pid, os.WNOHANG)
+    except ChildProcessError:
+        return True
+    return False
+
+
+def test_cached_tells_a_cold_kernel_from_a_warm_one(kernel):
+    assert not kernels.cached(kernel)  # no index file yet
+    assert kernel(21) == 42  # compiles and writes the cache
+    assert kernels.cached(kernel)
+    assert kernels.cached(np.sum)  # not a numba kernel: cannot tell, so nothing is done ahead
+
+
+@forks
+def test_the_child_compiles_and_this_process_loads_it_from_the_cache(kernel):
+    with kernels.compiled_ahead("toy", [kernel], lambda: kernel(1)) as child:
+        assert child is not None
+        kernels.ready("toy")
+        assert child.wait() == ("", 0)
+        assert kernel(21) == 42
+    assert kernel.stats.cache_hits  # loaded: nothing compiled twice
+    assert not kernel.stats.cache_misses
+    assert _gone(child.pid)
+
+
+@forks
+def test_nothing_is_forked_when_warm(kernel):
+    kernel(1)
+    with kernels.compiled_ahead("toy", [kernel], lambda: kernel(1)) as child:
+        assert child is None
+    kernels.ready("toy")  # nothing to wait for
+
+
+@forks
+def test_a_failing_child_leaves_the_compiling_to_this_process(kernel):
+    def broken() -> None:
+        raise ValueError("no cache here")
+
+    with kernels.compiled_ahead("toy", [kernel], broken) as child:
+        assert child is not None
+        kernels.ready("toy")  # says nothing of the failure
+        assert kernel(21) == 42  # compiled here, as without a child
+    assert child.wait()[0].startswith("ValueError")
+    assert kernel.stats.cache_misses
+    assert _gone(child.pid)
+
+
+@forks
+def test_an_interrupt_kills_and_reaps_the_child(kernel):
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        with kernels.compiled_ahead("toy", [kernel], lambda: time.sleep(60)) as child:
+            raise KeyboardInterrupt
+    assert time.monotonic() - t0 < 10
+    assert _gone(child.pid)
+    assert child.wait()[1] == -9  # killed, not waited for
+    assert "toy" not in kernels._pending
+
+
+def test_the_replay_warm_up_compiles_what_the_replay_runs(write_level):
+    """One one-step run gives the kernel the types of every replay on that world."""
+    from stealthsim.agent.replay import replay_greedy, simulate, warm_up
+    from stealthsim.agent.shipped import shipped_model
+    from stealthsim.api.levels import load_world
+
+    world = load_world(write_level(TINY_HALL, "tiny-hall.yaml"))
+    model = shipped_model()[0]
+    warm_up(model, world)
+    before = set(replay_greedy.signatures)
+    simulate(model, world, runs=4)
+    assert set(replay_greedy.signatures) == before
+
+
+def test_this_process_compiles_the_replays_steps_with_the_replays_types(write_level, monkeypatch):
+    """warm_up_steps calls forward_all, greedy and step with the types replay_greedy calls them.
+
+    Else the child would not find them in the cache and compile them a second time.
+    """
+    from numba.core import compiler, ir, typed_passes
+    from numba.core.registry import cpu_target
+
+    from stealthsim.agent import replay
+    from stealthsim.agent.shipped import shipped_model
+    from stealthsim.api.levels import load_world
+
+    world = load_world(write_level(TINY_HALL, "tiny-hall.yaml"))
+    model = shipped_model()[0]
+    kernels_called = {"forward_all": replay.forward_all, "greedy": replay.greedy, "step": replay.step}
+    called: dict[str, set] = {name: set() for name in kernels_called}
+
+    def recording(name, kernel):
+        def call(*args):
+            called[name].add(tuple(kernel.typeof_pyval(a) for a in args))
+            return kernel(*args)
+
+        return call
+
+    with monkeypatch.context() as patch:
+        for name, kernel in kernels_called.items():
+            patch.setattr(replay, name, recording(name, kernel))
+        replay.warm_up_steps(model, world)
+
+    # the types replay_greedy calls them with: numba's type inference of the kernel
+    state = replay.level_state(
+        world, replay.level_sensors(world, model.config), model.packed(), np.zeros(1, np.int64), 1
+    )
+    args = tuple(replay.replay_greedy.typeof_pyval(a) for a in (state, replay.replay_buffers(state)))
+    typed = typed_passes.type_inference_stage(
+        cpu_target.typing_context,
+        cpu_target.target_context,
+        compiler.run_frontend(replay.replay_greedy.py_func),
+        args,
+        None,
+    )
+    inside: dict[str, set] = {name: set() for name in kernels_called}
+    for expr, signature in typed.calltypes.items():
+        if isinstance(expr, ir.Expr) and expr.op == "call":
+            callee = typed.typemap[expr.func.name]
+            for name, kernel in kernels_called.items():
+                if getattr(callee, "dispatcher", None) is kernel:
+                    inside[name].add(tuple(signature.args))
+    assert all(inside.values())
+    assert inside == called
