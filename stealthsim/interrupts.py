@@ -274,6 +274,22 @@ class Child:
         self._result = ("", code)
 
 
+def _fresh_streams() -> None:
+    """In a forked child: new ``sys.stdout``/``sys.stderr`` objects on the same descriptors.
+
+    Another thread of the parent (a progress spinner) may have held a stream's lock at the
+    fork; in the child, where that thread does not exist, a warning written to the inherited
+    stream would wait for that lock forever. Line-buffered, so nothing is left unwritten at
+    ``os._exit``.
+    """
+    for name in ("stdout", "stderr"):
+        try:
+            fd = getattr(sys, name).fileno()
+            setattr(sys, name, open(fd, "w", buffering=1, closefd=False))  # noqa: SIM115
+        except (AttributeError, OSError, ValueError):  # no such stream, or not a file
+            pass
+
+
 def fork_child(job: Callable[[], Any]) -> Child:
     """Run ``job()`` in a forked process while this one goes on; see :class:`Child`.
 
@@ -291,6 +307,7 @@ def fork_child(job: Callable[[], Any]) -> Child:
             os.close(read)
             signal.signal(signal.SIGINT, signal.SIG_IGN)
             signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            _fresh_streams()
             job()
             code = 0
         except BaseException as exc:
