@@ -36,6 +36,7 @@ class _Listener(event.Listener):
 
 
 def main() -> None:
+    """Run ``stealthsim ARGS`` with the listener on."""
     event.register("numba:compile", _Listener())
     from stealthsim.cli import main as cli
 

@@ -244,9 +244,9 @@ class Child:
     def wait(self) -> tuple[str, int]:
         """Wait for the job to end; return what went wrong in it and its exit code.
 
-        The first part is ``"TypeName\0message"`` of the exception that ended the job (``""``
-        when it ran through), the second its exit code (0, 1 after an exception, minus the
-        signal that killed it). A second call returns the same at once.
+        The first part is the name of the exception that ended the job, a NUL byte and its
+        message (``""`` when the job ran through), the second its exit code (0, 1 after an
+        exception, minus the signal that killed it). A second call returns the same at once.
         """
         if self._result is None:
             try:
@@ -285,7 +285,7 @@ def _fresh_streams() -> None:
     for name in ("stdout", "stderr"):
         try:
             fd = getattr(sys, name).fileno()
-            setattr(sys, name, open(fd, "w", buffering=1, closefd=False))  # noqa: SIM115
+            setattr(sys, name, open(fd, "w", buffering=1, closefd=False))
         except (AttributeError, OSError, ValueError):  # no such stream, or not a file
             pass
 

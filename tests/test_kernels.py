@@ -13,7 +13,6 @@ import time
 
 import numpy as np
 import pytest
-
 from conftest import TINY_HALL
 
 from stealthsim import kernels
@@ -136,7 +135,8 @@ def test_this_process_compiles_the_replays_steps_with_the_replays_types(write_le
 
     world = load_world(write_level(TINY_HALL, "tiny-hall.yaml"))
     model = shipped_model()[0]
-    kernels_called = {"forward_all": replay.forward_all, "greedy": replay.greedy, "step": replay.step}
+    kernels_called = {"forward_all": replay.forward_all, "greedy": replay.greedy}
+    kernels_called["step"] = replay.step
     called: dict[str, set] = {name: set() for name in kernels_called}
 
     def recording(name, kernel):
@@ -155,7 +155,8 @@ def test_this_process_compiles_the_replays_steps_with_the_replays_types(write_le
     state = replay.level_state(
         world, replay.level_sensors(world, model.config), model.packed(), np.zeros(1, np.int64), 1
     )
-    args = tuple(replay.replay_greedy.typeof_pyval(a) for a in (state, replay.replay_buffers(state)))
+    buffers = replay.replay_buffers(state)
+    args = tuple(replay.replay_greedy.typeof_pyval(a) for a in (state, buffers))
     typed = typed_passes.type_inference_stage(
         cpu_target.typing_context,
         cpu_target.target_context,
