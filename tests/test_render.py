@@ -638,7 +638,9 @@ def _slow(tmp_path, name):
     """A draw that records its process and then sleeps (a picture still being drawn)."""
 
     def draw():
-        (tmp_path / f"{name}.pid").write_text(str(os.getpid()))
+        # written whole, then renamed: a reader that sees the file sees the pid
+        (tmp_path / f"{name}.pid.tmp").write_text(str(os.getpid()))
+        os.replace(tmp_path / f"{name}.pid.tmp", tmp_path / f"{name}.pid")
         time.sleep(60)
 
     return draw
