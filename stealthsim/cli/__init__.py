@@ -39,6 +39,7 @@ _LOADING = _while_loading()
 import inspect  # noqa: E402 (after the start-up handler)
 from collections.abc import Iterator  # noqa: E402
 from contextlib import contextmanager  # noqa: E402
+from typing import Any  # noqa: E402
 
 import typer  # noqa: E402
 
@@ -87,10 +88,25 @@ def _interrupts(received: list[int]) -> Iterator[None]:
         received.append(signum)
         raise KeyboardInterrupt
 
+    hook = sys.unraisablehook
+
+    def swallowed(report: Any) -> None:
+        # The KeyboardInterrupt was raised inside a C callback (numba's compiler calls back into
+        # Python) and dropped there: send the signal again a moment later, when this thread is
+        # likely back in Python code, instead of printing a traceback and running on.
+        if isinstance(report.exc_value, KeyboardInterrupt) and received:
+            again = threading.Timer(0.1, os.kill, (os.getpid(), received[-1]))
+            again.daemon = True
+            again.start()
+            return
+        hook(report)
+
     old = {s: signal.signal(s, interrupt) for s in _EXIT_CODE}
+    sys.unraisablehook = swallowed
     try:
         yield
     finally:
+        sys.unraisablehook = hook
         for s, handler in old.items():
             signal.signal(s, handler)
 
@@ -144,7 +160,7 @@ def main(argv: list[str] | None = None) -> None:
             Console(stderr=True).print_exception(show_locals=True)
             sys.exit(1)
         raise
-    if code == _EXIT_CODE[signal.SIGINT]:
+    if code == _EXIT_CODE[signal.SIGINT] or received:  # a signal whose interrupt was swallowed
         _interrupted(received)
     if isinstance(code, int) and code:  # typer.Exit(code), returned when not standalone
         sys.exit(code)

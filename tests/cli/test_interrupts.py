@@ -131,3 +131,32 @@ def test_sigterm_stops_every_worker_writes_checkpoints_and_exits_143(tmp_path: P
     r = cli("train", level, "--out", out / "seed-0", "--resume", checkpoint, "--epochs", more)
     assert r.code == 0, r.stderr
     assert TrainState.load(checkpoint).epoch == state.epoch + 3
+
+
+def test_an_interrupt_swallowed_by_a_c_callback_is_sent_again(monkeypatch) -> None:
+    """numba's compiler calls back into Python; a KeyboardInterrupt raised there is dropped by
+    ctypes ("Exception ignored"). The CLI sends the signal again, so the command still stops."""
+    import ctypes
+
+    from stealthsim import cli
+
+    reports: list = []
+    monkeypatch.setattr(sys, "unraisablehook", reports.append)
+    callback_type = ctypes.CFUNCTYPE(None)
+
+    def inside_c() -> None:  # the signal lands while C code has called back into Python
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(0.05)  # the handler runs here and its KeyboardInterrupt is dropped
+
+    received: list[int] = []
+    t0 = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        with cli._interrupts(received):
+            callback_type(inside_c)()  # returns normally: the interrupt was swallowed
+            deadline = time.monotonic() + 5
+            while time.monotonic() < deadline:
+                time.sleep(0.01)  # sent again: raised here, in Python code
+    assert time.monotonic() - t0 < 5
+    assert received == [signal.SIGTERM, signal.SIGTERM]
+    assert reports == []  # no "Exception ignored" traceback
+    assert sys.unraisablehook == reports.append  # the hook is restored after the block
