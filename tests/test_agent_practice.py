@@ -394,14 +394,29 @@ def test_a_band_is_passed_once_the_greedy_replay_from_it_gets_through():
 
 
 def test_practice_checks_at_phases_the_report_does_not_use():
-    from stealthsim.agent.practice import check_phases
+    from stealthsim.agent.practice import REPORT_RUNS, check_phases
     from stealthsim.agent.replay import entry_phases
 
-    for period in (20, 37, 192, 400):
+    for period in (37, 192, 400, 720):
         w = type("W", (), {"period": period})()  # the phases depend on the cycle alone
-        checks, report = check_phases(w), entry_phases(w, 10)
+        checks, report = check_phases(w), entry_phases(w, REPORT_RUNS)
         assert len(checks) == CHECK_RUNS and len(set(checks.tolist())) == CHECK_RUNS
         assert not set(checks.tolist()) & set(report.tolist())  # never the reported phases
         assert checks.min() >= 0 and checks.max() < period
-        # each check sits between two reported phases
-        assert np.all(checks > report) and np.all(checks[:-1] < report[1:])
+        assert np.all(np.diff(checks) > 0)  # sorted
+        # spread over the cycle: every tenth of it holds at least one check
+        assert len(set((checks * 10 // period).tolist())) == 10
+    # not a grid: a 48-step camera sweep in a 720-step cycle is met at many of its steps (the
+    # report's 10 phases meet it at 2, a grid of 20 halfway between them would at 4)
+    w = type("W", (), {"period": 720})()
+    assert sorted(set((entry_phases(w, REPORT_RUNS) % 48).tolist())) == [0, 24]
+    assert len(set((check_phases(w) % 48).tolist())) >= 15
+    # a short cycle with fewer free steps than checks: every free step, some repeated
+    w = type("W", (), {"period": 24})()
+    free = set(range(24)) - set(entry_phases(w, REPORT_RUNS).tolist())
+    checks = check_phases(w)
+    assert len(checks) == CHECK_RUNS and set(checks.tolist()) <= free
+    assert len(set(checks.tolist())) >= 12
+    # a cycle the report's phases cover: halfway between them (the only choice left)
+    w = type("W", (), {"period": 10})()
+    assert len(check_phases(w)) == CHECK_RUNS

@@ -18,16 +18,17 @@
    installation has one (``stealthsim.agent.shipped.shipped_model``), else a model or checkpoint
    given by the caller, else fresh networks.
 3. **Never worse than first time** (:func:`keep_better`): after practice both the starting model
-   and the practised one are replayed greedily at the entry phases; the better one over the
+   and the practised one are replayed greedily at the check phases; the better one over the
    phases the exact search gets through is kept (a tie keeps the practised one).
 4. **The exact path as a demonstration** (:class:`Demonstration`): after every epoch its
    transitions from the epoch's start row (from the real start once the curriculum is over) are
    replayed backwards as a lesson, :data:`DEMO_PASSES` times.
 5. **Greedy checks, early stop and restarts** (:class:`GreedyWatch`, :func:`practise`): every
    :data:`CHECK_EVERY` epochs the model is replayed greedily from the real start at
-   :data:`CHECK_RUNS` entry phases; the best weights seen are kept, practice stops once every
-   exact-safe phase succeeds, and a seed that has not got there within its epochs is restarted
-   (from the other shipped model, or on another random stream), :data:`ATTEMPTS` attempts in all.
+   :data:`CHECK_RUNS` entry phases none of which the report uses (:func:`check_phases`); the
+   best weights seen are kept, practice stops once every exact-safe phase succeeds, and a seed
+   that has not got there within its epochs is restarted (from the other shipped model, or on
+   another random stream), :data:`ATTEMPTS` attempts in all.
 
 Each practised seed says whether it *converged*: whether the model it keeps gets through at
 least :data:`CONVERGED_RATE` of the exact-safe entry phases (plain training keeps
@@ -55,6 +56,8 @@ __all__ = [
     "CHECK_RUNS",
     "CONVERGED_RATE",
     "FINETUNE_TEMP",
+    "GOLDEN",
+    "REPORT_RUNS",
     "SHARE",
     "THRESHOLD",
     "WINDOW",
@@ -92,10 +95,17 @@ PRACTICE_REPLAY = 2
 FINETUNE_TEMP = 0.3
 #: Epochs between practice's greedy checks (:class:`GreedyWatch`; a check is a few ms).
 CHECK_EVERY = 10
-#: Entry phases of a greedy check (:func:`check_phases`): the 10 halfway between the report's
-#: 10, so that nothing practice chooses (when to stop, which weights, which model is kept) is
-#: chosen on the phases its success is reported at.
-CHECK_RUNS = 10
+#: Entry phases of a greedy check (:func:`check_phases`): spread over the cycle's steps that are
+#: not the report's :data:`REPORT_RUNS`, so that nothing practice chooses (when to stop, which
+#: weights, which model is kept) is chosen on the phases its success is reported at.
+CHECK_RUNS = 20
+#: The golden ratio's fractional part, the step of the check phases' sequence
+#: (:func:`check_phases`): ``k * GOLDEN mod 1`` is spread evenly over [0, 1) after any number of
+#: steps, and unlike a grid it does not meet a sub-cycle of the enemies' cycle at a few of its
+#: steps only.
+GOLDEN = 0.6180339887498949
+#: The entry phases the report replays at (``train``'s default ``--runs``), which the checks avoid.
+REPORT_RUNS = 10
 #: Attempts per seed: the first from the starting model, the others restarts of a seed that has
 #: not converged (:func:`restart_starts`), each with the run's epochs.
 ATTEMPTS = 2
@@ -583,13 +593,26 @@ def converged(
 
 
 def check_phases(world: Any, runs: int = CHECK_RUNS) -> np.ndarray:
-    """The entry phases practice checks at, none of them the report's.
+    """The ``runs`` entry phases practice checks at (sorted), none of them the report's.
 
-    ``runs`` steps spread over the enemies' cycle, each halfway between two of
-    :func:`~stealthsim.agent.replay.entry_phases` (the report's), so a check and the report share
-    no phase unless the cycle is too short to tell them apart.
+    Drawn from the steps of the enemies' cycle that are not among
+    :func:`~stealthsim.agent.replay.entry_phases` (the report's :data:`REPORT_RUNS`) by the
+    golden-ratio sequence: the k-th is at the fraction ``(0.5 + k * GOLDEN) mod 1`` of them. Not a
+    regular grid: a grid of phases meets a camera whose sweep divides the cycle at a few of its
+    sweep's steps only (the report's 10 phases of a 720-step cycle meet a 48-step sweep at steps
+    0 and 24 of it), while this sequence spreads over every sub-cycle too. They are distinct
+    when the cycle has enough such steps (else some repeat); a cycle of at most
+    :data:`REPORT_RUNS` steps, which the report's phases cover, gives the steps halfway between
+    them.
     """
-    return ((2 * np.arange(runs, dtype=np.int64) + 1) * int(world.period)) // (2 * runs)
+    from stealthsim.agent.replay import entry_phases
+
+    period = int(world.period)
+    others = np.setdiff1d(np.arange(period, dtype=np.int64), entry_phases(world, REPORT_RUNS))
+    if len(others) == 0:
+        return ((2 * np.arange(runs, dtype=np.int64) + 1) * period) // (2 * runs)
+    frac = (0.5 + np.arange(runs) * GOLDEN) % 1.0
+    return np.sort(others[(frac * len(others)).astype(np.int64)])
 
 
 def greedy_successes(model: Any, world: Any, phases: np.ndarray) -> list[bool]:
