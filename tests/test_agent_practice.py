@@ -420,3 +420,42 @@ def test_practice_checks_at_phases_the_report_does_not_use():
     # a cycle the report's phases cover: halfway between them (the only choice left)
     w = type("W", (), {"period": 10})()
     assert len(check_phases(w)) == CHECK_RUNS
+
+
+def test_after_the_curriculum_the_real_start_is_entered_at_evenly_spread_phases(monkeypatch):
+    import importlib
+
+    from stealthsim import seeding
+    from stealthsim.agent.practice import GOLDEN
+
+    train_mod = importlib.import_module("stealthsim.agent.train")
+
+    cur = ReverseCurriculum.for_world(corridor_world())
+    rng = np.random.default_rng(3)
+    period = np.array([200])
+    phases = [int(cur.real_phase(period, rng)[0]) for _ in range(40)]
+    u = phases[0] / 200
+    assert phases[1] == int(200 * ((u + GOLDEN) % 1.0))  # the golden-ratio sequence
+    for n in (5, 10, 20, 40):  # spread however many epochs there are: no gap over 2 shares
+        p = np.sort(phases[:n])
+        gaps = np.diff(np.r_[p, p[0] + 200])
+        assert gaps.max() <= 2 * 200 / n + 1
+    assert (
+        ReverseCurriculum.for_world(corridor_world(), spread=False).real_phase(period, rng) is None
+    )
+
+    # the training enters the real start at them once the curriculum is over (share 0)
+    seen = []
+    real_run = train_mod.run_epoch
+
+    def spy(state):
+        seen.append(int(state.phase[0]))
+        return real_run(state)
+
+    monkeypatch.setattr(train_mod, "run_epoch", spy)
+    world = corridor_world()
+    cfg = preset_config("player", epochs=12, time_samples=8, seed=5)
+    train([world], cfg, curriculum=ReverseCurriculum.for_world(world, share=0.0))
+    u = seeding.rng(cfg.seed, 1).random()  # the curriculum's stream draws the offset
+    want = [int(world.period * ((u + k * GOLDEN) % 1.0)) for k in range(12)]
+    assert seen == want and set(seen) == set(range(world.period))  # the whole 6-step cycle

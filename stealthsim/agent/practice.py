@@ -12,8 +12,8 @@
    goal; once the episodes from the band reach the goal in at least :data:`THRESHOLD` of the last
    :data:`WINDOW` of them, the band moves one step back toward the real start. After the last
    band (the real start itself, entered at step 0) is passed, or at :data:`SHARE` of the epochs
-   at the latest, the rest of the epochs start from the real start at random entry phases, as
-   plain training does.
+   at the latest, the rest of the epochs start from the real start at entry phases spread
+   evenly over the enemies' cycle (:data:`SPREAD`, :meth:`ReverseCurriculum.real_phase`).
 2. **The starting model** (:func:`starting_model`): the shipped first-time model when the
    installation has one (``stealthsim.agent.shipped.shipped_model``), else a model or checkpoint
    given by the caller, else fresh networks.
@@ -59,6 +59,7 @@ __all__ = [
     "GOLDEN",
     "REPORT_RUNS",
     "SHARE",
+    "SPREAD",
     "THRESHOLD",
     "WINDOW",
     "GreedyWatch",
@@ -99,10 +100,10 @@ CHECK_EVERY = 10
 #: not the report's :data:`REPORT_RUNS`, so that nothing practice chooses (when to stop, which
 #: weights, which model is kept) is chosen on the phases its success is reported at.
 CHECK_RUNS = 20
-#: The golden ratio's fractional part, the step of the check phases' sequence
-#: (:func:`check_phases`): ``k * GOLDEN mod 1`` is spread evenly over [0, 1) after any number of
-#: steps, and unlike a grid it does not meet a sub-cycle of the enemies' cycle at a few of its
-#: steps only.
+#: The golden ratio's fractional part, the step of practice's phase sequences (check phases,
+#: :func:`check_phases`; entry phases after the curriculum, :meth:`ReverseCurriculum.real_phase`):
+#: ``k * GOLDEN mod 1`` is spread evenly over [0, 1) after any number of steps, and unlike a grid
+#: it does not meet a sub-cycle of the enemies' cycle at a few of its steps only.
 GOLDEN = 0.6180339887498949
 #: The entry phases the report replays at (``train``'s default ``--runs``), which the checks avoid.
 REPORT_RUNS = 10
@@ -119,6 +120,9 @@ GREEDY_PASS = True
 #: A practised seed has converged when the kept model's greedy success over the exact-safe entry
 #: phases is at least this (the issue's per-seed target).
 CONVERGED_RATE = 0.8
+#: After the curriculum, the epochs from the real start enter at phases spread evenly over the
+#: enemies' cycle (:meth:`ReverseCurriculum.real_phase`) instead of at random ones.
+SPREAD = True
 
 
 @dataclass
@@ -150,7 +154,11 @@ class ReverseCurriculum:
     """Passes of the exact path's lesson after each epoch (:class:`Demonstration`)."""
     greedy_pass: bool = GREEDY_PASS
     """Pass a band once the greedy replay from its farthest row gets through (:meth:`teach`)."""
+    spread: bool = SPREAD
+    """After the curriculum, enter the real start at evenly spread phases (:meth:`real_phase`)."""
     _recent: list[float] = field(default_factory=list)
+    _real: int = 0
+    _offset: float | None = None
     _on_path: bool = False
     _row: int = 0
     _demo: Any = None
@@ -199,6 +207,21 @@ class ReverseCurriculum:
         if times is not None and len(times) and rng.random() < 0.5:
             row[0] = times[int(rng.integers(0, len(times)))]
         return row
+
+    def real_phase(self, period: np.ndarray, rng: np.random.Generator) -> np.ndarray | None:
+        """The entry phase of an epoch from the real start (``period``: per agent), or None.
+
+        With :attr:`spread`, the k-th such epoch enters at ``floor(period * ((u + k * GOLDEN)
+        mod 1))``, ``u`` drawn once from ``rng``: spread evenly over the cycle however many
+        epochs there are. Without it None: the training draws a random phase.
+        """
+        if not self.spread:
+            return None
+        if self._offset is None:
+            self._offset = float(rng.random())
+        frac = (self._offset + self._real * GOLDEN) % 1.0
+        self._real += 1
+        return (np.asarray(period, dtype=np.int64) * frac).astype(np.int64)
 
     def teach(self, packed: Any, config: Any, weights: tuple[np.ndarray, ...], lr: float) -> None:
         """After an epoch: replay the exact path as a lesson into the kernel's ``weights``.

@@ -268,8 +268,13 @@ def train(
             else:
                 schedule = sampler.rounds(config.agents)
             for level in schedule:
+                spread = None
+                if on_path is None and curriculum is not None:
+                    spread = curriculum.real_phase(packed.period[level], path_rng)
                 if on_path is not None:
                     phase = np.full(len(level), on_path[0], dtype=np.int64)
+                elif spread is not None:  # practice after its curriculum: spread phases
+                    phase = spread
                 elif config.start_phase == "random":
                     phase = rng.integers(0, packed.period[level])
                 else:
