@@ -110,6 +110,8 @@ class TrainConfig:
     """With level replay: "failure" (1 - greedy success) or "learnability" (p (1 - p))."""
     level_fixed: int = 0
     """With level replay: the first N training levels are played every epoch, never drawn."""
+    demo_passes: int = 0
+    """After each epoch, replay the exact path of every level it played as a lesson N times."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""
@@ -156,6 +158,7 @@ class TrainConfig:
         need(1 <= self.level_score_every <= 1_000_000, "level score every must be >= 1")
         need(self.level_score in LEVEL_SCORES, f"level score must be one of {LEVEL_SCORES}")
         need(0 <= self.level_fixed <= 1_000_000, "level fixed must be >= 0")
+        need(0 <= self.demo_passes <= 100, "demo passes must be in 0..100")
 
     def spec(self) -> np.ndarray:
         """The sensor ``spec`` the kernels take (:func:`stealthsim.agent.sensors.make_spec`)."""

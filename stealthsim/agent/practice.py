@@ -58,12 +58,15 @@ __all__ = [
     "SHARE",
     "THRESHOLD",
     "WINDOW",
+    "Demonstration",
+    "Demonstrations",
     "GreedyWatch",
     "ReverseCurriculum",
     "converged",
     "check_phases",
     "greedy_successes",
     "keep_better",
+    "optimal_path",
     "practice_config",
     "practice_epochs",
     "practice_enabled",
@@ -149,12 +152,11 @@ class ReverseCurriculum:
     @classmethod
     def for_world(cls, world: Any, **options: Any) -> ReverseCurriculum | None:
         """The curriculum of ``world``, or None when the exact search finds no path."""
-        from stealthsim.planners.search import plan_optimal, safe_region
+        from stealthsim.planners.search import safe_region
 
-        result = plan_optimal(world)
-        if not result.solvable or result.states is None or len(result.states) < 2:
+        path = optimal_path(world)
+        if path is None:
             return None
-        path = np.asarray(result.states, dtype=np.int64)[:-1]  # the last row is the goal
         safe = safe_region(world)
         inside = safe[path[:, 0] % safe.shape[0], path[:, 2], path[:, 1]]
         if not inside.all():  # pragma: no cover - an optimal path lies in the safe region
@@ -405,6 +407,20 @@ def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, 
     return starts
 
 
+def optimal_path(world: Any) -> np.ndarray | None:
+    """The exact search's optimal path from the real start at step 0, without the goal row.
+
+    int64 rows ``(t, x, y, heading)`` (:func:`~stealthsim.planners.search.plan_optimal`), row 0
+    the real start; None when the search finds no path (or the start is the goal).
+    """
+    from stealthsim.planners.search import plan_optimal
+
+    result = plan_optimal(world)
+    if not result.solvable or result.states is None or len(result.states) < 2:
+        return None
+    return np.asarray(result.states, dtype=np.int64)[:-1]  # the last row is the goal
+
+
 class Demonstration:
     """The exact search's optimal path as a lesson: its transitions replayed like an episode.
 
@@ -414,12 +430,19 @@ class Demonstration:
     at row ``k``, the kernel's rewards), and :func:`~stealthsim.agent.epoch.replay_lesson`
     replays them backwards, last first, with the current networks, as it does after an episode
     that reached the goal. Lessons are built once per row and cached.
+
+    ``world`` is level ``level`` of ``packed`` (the levels as the kernel reads them): practice
+    has one level (0); multi-level training (``TrainConfig.demo_passes``,
+    :class:`Demonstrations`) one demonstration per level.
     """
 
-    def __init__(self, world: Any, path: np.ndarray, config: Any, packed: Any) -> None:
+    def __init__(
+        self, world: Any, path: np.ndarray, config: Any, packed: Any, level: int = 0
+    ) -> None:
         from stealthsim.agent.sensors.encode import level_sensors
 
         self.world, self.path, self.config, self.packed = world, path, config, packed
+        self.level = int(level)
         self.sensors = level_sensors(world, config)
         self._lessons: dict[int, tuple[np.ndarray, ...] | None] = {}
 
@@ -435,7 +458,7 @@ class Demonstration:
         from stealthsim.agent.sensors.spec import new_memory
         from stealthsim.constants import GOAL, OK
 
-        pk, cfg = self.packed, self.config
+        pk, cfg, i = self.packed, self.config, self.level
         rows = self.path[row:]
         n = len(rows)
         n_in = cfg.inputs
@@ -453,9 +476,9 @@ class Demonstration:
             found = None
             for a in range(4):
                 nx, ny, nh, _, outcome, r, _ = advance(
-                    pk.walls[0], pk.goal[0], pk.fov[0], pk.horizon[0], pk.period[0],
-                    pk.start[0], pk.goal_xy[0], t, x, y, h, 0, a, cfg.max_failures,
-                    pk.phi[0], cfg.reward == "shaped", cfg.step_cost, cfg.gamma,
+                    pk.walls[i], pk.goal[i], pk.fov[i], pk.horizon[i], pk.period[i],
+                    pk.start[i], pk.goal_xy[i], t, x, y, h, 0, a, cfg.max_failures,
+                    pk.phi[i], cfg.reward == "shaped", cfg.step_cost, cfg.gamma,
                 )  # fmt: skip
                 if (want is None and outcome == GOAL) or (
                     want is not None and outcome == OK and (nx, ny, nh) == want
@@ -491,6 +514,46 @@ class Demonstration:
                 len(actions), hid4, hid, w_out_old, cfg.alpha, cfg.gamma, lr, q_lo, q_span,
                 cfg.gap,
             )  # fmt: skip
+
+
+class Demonstrations:
+    """Demonstrations for multi-level training (``TrainConfig.demo_passes``).
+
+    After each epoch :meth:`teach` replays, for every level the epoch played, the exact
+    search's optimal path from the level's real start at step 0 (:func:`optimal_path`) as a
+    lesson, ``passes`` times, exactly as practice's :class:`Demonstration` does from its real
+    start. A level with no exact path gets no lesson. Each level's lesson is built the first
+    time the level is played and cached; nothing here is random or carried over from one epoch
+    to the next but that cache, which a resumed run rebuilds alike.
+    """
+
+    def __init__(self, worlds: Any, config: Any, packed: Any, passes: int) -> None:
+        self.worlds, self.config, self.packed, self.passes = worlds, config, packed, int(passes)
+        self._demos: dict[int, Demonstration | None] = {}
+
+    def demonstration(self, level: int) -> Demonstration | None:
+        """Level ``level``'s demonstration, or None when the exact search finds no path."""
+        if level not in self._demos:
+            path = optimal_path(self.worlds[level])
+            self._demos[level] = (
+                None
+                if path is None
+                else Demonstration(self.worlds[level], path, self.config, self.packed, level)
+            )
+        return self._demos[level]
+
+    def teach(self, levels: Any, weights: tuple[np.ndarray, ...], lr: float) -> int:
+        """Replay the lesson of every level in ``levels`` (each once, in ascending order).
+
+        Returns how many levels had a lesson.
+        """
+        taught = 0
+        for level in np.unique(np.asarray(levels, dtype=np.int64)):
+            demo = self.demonstration(int(level))
+            if demo is not None and self.passes > 0:
+                demo.replay(0, weights, lr, self.passes)
+                taught += 1
+        return taught
 
 
 def practice_enabled(worlds: Any, config: Any, resume: Any = None) -> bool:

@@ -207,6 +207,7 @@ _OMIT_AT_DEFAULT = {
     "level_score_every": 50,
     "level_score": "failure",
     "level_fixed": 0,
+    "demo_passes": 0,
 }
 
 

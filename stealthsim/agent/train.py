@@ -214,6 +214,12 @@ def train(
         if resume is not None and resume.level_replay is not None:
             sampler.restore(resume.level_replay)
     sensors = None
+    # demonstrations: the exact path of every level an epoch played, as a lesson after it
+    demos = None
+    if config.demo_passes > 0 and curriculum is None:
+        from stealthsim.agent.practice import Demonstrations
+
+        demos = Demonstrations(worlds, config, packed, config.demo_passes)
     # the curriculum draws its start states from a stream of its own
     path_rng = seeding.rng(config.seed, 1, *stream) if curriculum is not None else None
     w_in, b_hid, w_out, b_out, mask = model.packed()
@@ -309,6 +315,8 @@ def train(
             if curriculum is not None:  # practice: the exact path as a lesson
                 curriculum.teach(packed, config, (w_in, b_hid, w_out, b_out, mask), lr_eff)
             level = np.concatenate(levels)
+            if demos is not None:  # the exact path of each level played, as a lesson
+                demos.teach(level, (w_in, b_hid, w_out, b_out, mask), lr_eff)
             stats = np.concatenate(parts)
             rows = _rows(epoch, level, stats, packed.names, temp)
             if curriculum is not None:

@@ -1,0 +1,119 @@
+"""Demonstrations in multi-level training (``TrainConfig.demo_passes``): off it changes nothing;
+on, the exact path of every level an epoch played is replayed as a lesson after it."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from conftest import TINY_HALL, grid_world
+
+from stealthsim.agent import QconModel, TrainState, train
+from stealthsim.agent.epoch import PackedWorlds
+from stealthsim.agent.practice import Demonstration, Demonstrations, optimal_path
+from stealthsim.agent.presets import preset_config
+from stealthsim.agent.qcon import read_npz
+from stealthsim.errors import StealthsimError
+
+CORRIDOR = ["#########", "#S.....G#", "#########"]
+
+
+def corridor():
+    return grid_world(CORRIDOR, horizon=40, name="corridor")
+
+
+def walled():
+    """The corridor with a wall before the goal: the exact search finds no path."""
+    return grid_world(["#########", "#S....#G#", "#########"], horizon=40, name="walled")
+
+
+@pytest.fixture
+def hall(write_level):
+    from stealthsim.world import load_world
+
+    return load_world(write_level(TINY_HALL, "tiny-hall.yaml"))
+
+
+def config(**kw):
+    return preset_config("player", **{"epochs": 12, "time_samples": 120, "seed": 5, **kw})
+
+
+def saved(model, path):
+    model.save(path)
+    return path.read_bytes()
+
+
+def test_off_changes_nothing_and_leaves_the_field_out_of_the_file(tmp_path, hall):
+    worlds = [corridor(), hall]
+    plain = train(worlds, config())
+    off = train(worlds, config(demo_passes=0))
+    assert saved(plain, tmp_path / "plain.npz") == saved(off, tmp_path / "off.npz")
+    meta = json.loads(str(read_npz(tmp_path / "off.npz")["meta"]))
+    assert "demo_passes" not in meta["config"]
+    saved(train(worlds, config(demo_passes=1)), tmp_path / "on.npz")
+    meta = json.loads(str(read_npz(tmp_path / "on.npz")["meta"]))
+    assert meta["config"]["demo_passes"] == 1
+    assert QconModel.load(tmp_path / "on.npz").config.demo_passes == 1
+    assert QconModel.load(tmp_path / "off.npz").config.demo_passes == 0
+    with pytest.raises(StealthsimError, match="demo passes"):
+        config(demo_passes=-1).validate()
+
+
+def test_on_the_lessons_change_the_weights_and_the_same_seed_gives_the_same_bytes(tmp_path, hall):
+    worlds = [corridor(), hall, walled()]
+    plain = train(worlds, config())
+    a = train(worlds, config(demo_passes=1))
+    b = train(worlds, config(demo_passes=1))
+    two = train(worlds, config(demo_passes=2))
+    assert saved(a, tmp_path / "a.npz") == saved(b, tmp_path / "b.npz")
+    assert a.history == b.history
+    assert not np.array_equal(a.w_in, plain.w_in)
+    assert not np.array_equal(two.w_in, a.w_in)
+    # the episodes themselves see the changed weights: the log differs from the plain run's
+    assert a.history != plain.history
+
+
+def test_a_lesson_is_the_levels_exact_path_from_its_real_start_and_none_without_one(hall):
+    cfg = config()
+    worlds = [corridor(), hall, walled()]
+    packed = PackedWorlds.from_worlds(worlds, cfg)  # levels of different sizes, padded
+    demos = Demonstrations(worlds, cfg, packed, passes=1)
+    assert demos.demonstration(2) is None and optimal_path(walled()) is None
+    demo = demos.demonstration(1)
+    assert demo is demos.demonstration(1)  # built once, cached
+    # level 1 of the padded pack teaches what the hall alone would (practice's demonstration)
+    alone = Demonstration(hall, optimal_path(hall), cfg, PackedWorlds.from_worlds([hall], cfg))
+    for got, want in zip(demo.lesson(0), alone.lesson(0), strict=True):
+        assert np.array_equal(got, want)
+    states, counts, actions, rewards, terminal = demo.lesson(0)
+    assert len(actions) == len(optimal_path(hall)) and terminal[-1] and not terminal[:-1].any()
+    assert optimal_path(hall)[0].tolist() == [0, *(int(v) for v in hall.start[:3])]
+    # teach: each level played once, the one with no path gets no lesson
+    weights = QconModel.initial(cfg, np.random.default_rng(0)).packed()
+    before = [w.copy() for w in weights[:4]]
+    assert demos.teach(np.array([2, 1, 1, 0, 2]), weights, 0.1) == 2
+    assert any(not np.array_equal(x, y) for x, y in zip(before, weights[:4], strict=True))
+    untouched = QconModel.initial(cfg, np.random.default_rng(0)).packed()
+    assert demos.teach(np.array([2]), untouched, 0.1) == 0
+    assert all(np.array_equal(x, y) for x, y in zip(before, untouched[:4], strict=True))
+
+
+def test_resume_gives_the_bytes_of_an_uninterrupted_run(tmp_path, hall):
+    worlds = [corridor(), hall]
+    cfg = config(demo_passes=1)
+    full = train(worlds, cfg)
+
+    def stop_at_7(report):
+        if report.epoch == 7:
+            raise KeyboardInterrupt
+
+    ckpt = tmp_path / "ckpt.npz"
+    with pytest.raises(KeyboardInterrupt):
+        train(worlds, cfg, progress=stop_at_7, checkpoint=ckpt, checkpoint_every=5)
+    state = TrainState.load(ckpt)
+    assert state.epoch == 7 and state.model.config.demo_passes == 1
+    # the checkpoint's configuration wins: the resumed run keeps its demonstrations
+    resumed = train(worlds, config(), resume=state)
+    assert saved(resumed, tmp_path / "resumed.npz") == saved(full, tmp_path / "full.npz")
+    assert resumed.history == full.history
