@@ -50,7 +50,7 @@ def test_off_changes_nothing_and_leaves_the_field_out_of_the_file(tmp_path, hall
     off = train(worlds, config(demo_passes=0))
     assert saved(plain, tmp_path / "plain.npz") == saved(off, tmp_path / "off.npz")
     meta = json.loads(str(read_npz(tmp_path / "off.npz")["meta"]))
-    assert "demo_passes" not in meta["config"]
+    assert not [k for k in meta["config"] if k.startswith("demo_")]
     saved(train(worlds, config(demo_passes=1)), tmp_path / "on.npz")
     meta = json.loads(str(read_npz(tmp_path / "on.npz")["meta"]))
     assert meta["config"]["demo_passes"] == 1
@@ -117,3 +117,61 @@ def test_resume_gives_the_bytes_of_an_uninterrupted_run(tmp_path, hall):
     resumed = train(worlds, config(), resume=state)
     assert saved(resumed, tmp_path / "resumed.npz") == saved(full, tmp_path / "full.npz")
     assert resumed.history == full.history
+
+
+def test_the_lessons_rotate_over_entry_phases_each_walking_unseen_from_its_phase(hall):
+    from stealthsim.agent.dynamics import step_world
+    from stealthsim.constants import GOAL, OK
+    from stealthsim.planners.search import plan_optimal
+
+    cfg = config(demo_phases=4)
+    worlds = [corridor(), hall]
+    demos = Demonstrations(worlds, cfg, PackedWorlds.from_worlds(worlds, cfg), 1, phases=4)
+    period = int(hall.period)
+    assert [demos.phase(1, e) for e in range(5)] == [
+        0,
+        period // 4,
+        period // 2,
+        3 * period // 4,
+        0,
+    ]
+    assert Demonstrations(worlds, cfg, None, 1).phase(1, 3) == 0  # one phase: step 0 always
+    # phase 0 is the plain search; another phase enters later and walks unseen from there
+    assert np.array_equal(plan_optimal(hall, 0).states, plan_optimal(hall).states)
+    paths = {}
+    for e in range(4):
+        p = demos.phase(1, e)
+        demo = demos.demonstration(1, p)
+        paths[p] = demo.path
+        assert demo.path[0].tolist() == [p, *(int(v) for v in hall.start[:3])]
+        states, counts, actions, rewards, terminal = demo.lesson(0)
+        t, x, y, h = (int(v) for v in demo.path[0])
+        for k, a in enumerate(actions):
+            r = step_world(hall, t, x, y, h, int(a))
+            assert r.outcome == (GOAL if k + 1 == len(actions) else OK)
+            t, x, y, h = r.t, r.x, r.y, r.heading
+    # the guard's timing makes some phase's path differ from step 0's (a wait, another length)
+    assert any(not np.array_equal(v[:, 1:], paths[0][:, 1:]) for v in paths.values())
+
+
+def test_rotated_lessons_are_deterministic_and_resume_exactly(tmp_path, hall):
+    worlds = [corridor(), hall]
+    cfg = config(demo_passes=1, demo_phases=3)
+    full = train(worlds, cfg)
+    again = train(worlds, cfg)
+    one = train(worlds, config(demo_passes=1))
+    assert saved(full, tmp_path / "full.npz") == saved(again, tmp_path / "again.npz")
+    assert not np.array_equal(full.w_in, one.w_in)
+
+    def stop_at_4(report):
+        if report.epoch == 4:
+            raise KeyboardInterrupt
+
+    ckpt = tmp_path / "ckpt.npz"
+    with pytest.raises(KeyboardInterrupt):
+        train(worlds, cfg, progress=stop_at_4, checkpoint=ckpt, checkpoint_every=3)
+    resumed = train(worlds, config(), resume=TrainState.load(ckpt))
+    assert resumed.config.demo_phases == 3
+    assert saved(resumed, tmp_path / "resumed.npz") == tmp_path.joinpath("full.npz").read_bytes()
+    meta = json.loads(str(read_npz(tmp_path / "full.npz")["meta"]))
+    assert meta["config"]["demo_phases"] == 3

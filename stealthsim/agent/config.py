@@ -112,6 +112,8 @@ class TrainConfig:
     """With level replay: the first N training levels are played every epoch, never drawn."""
     demo_passes: int = 0
     """After each epoch, replay the exact path of every level it played as a lesson N times."""
+    demo_phases: int = 1
+    """With demonstrations: entry phases the lessons rotate over, epoch by epoch (1: step 0)."""
 
     def validate(self) -> None:
         """Raise StealthsimError on a value no run can use."""
@@ -159,6 +161,7 @@ class TrainConfig:
         need(self.level_score in LEVEL_SCORES, f"level score must be one of {LEVEL_SCORES}")
         need(0 <= self.level_fixed <= 1_000_000, "level fixed must be >= 0")
         need(0 <= self.demo_passes <= 100, "demo passes must be in 0..100")
+        need(1 <= self.demo_phases <= 1000, "demo phases must be in 1..1000")
 
     def spec(self) -> np.ndarray:
         """The sensor ``spec`` the kernels take (:func:`stealthsim.agent.sensors.make_spec`)."""

@@ -407,15 +407,16 @@ def restart_starts(start_model: Any, start_name: str | None) -> list[tuple[Any, 
     return starts
 
 
-def optimal_path(world: Any) -> np.ndarray | None:
-    """The exact search's optimal path from the real start at step 0, without the goal row.
+def optimal_path(world: Any, phase: int = 0) -> np.ndarray | None:
+    """The exact search's optimal path from the real start, entered at step ``phase``.
 
     int64 rows ``(t, x, y, heading)`` (:func:`~stealthsim.planners.search.plan_optimal`), row 0
-    the real start; None when the search finds no path (or the start is the goal).
+    the real start at world step ``phase``, the goal row left out; None when the search finds no
+    path (or the start is the goal).
     """
     from stealthsim.planners.search import plan_optimal
 
-    result = plan_optimal(world)
+    result = plan_optimal(world) if phase == 0 else plan_optimal(world, phase)
     if not result.solvable or result.states is None or len(result.states) < 2:
         return None
     return np.asarray(result.states, dtype=np.int64)[:-1]  # the last row is the goal
@@ -517,39 +518,50 @@ class Demonstration:
 
 
 class Demonstrations:
-    """Demonstrations for multi-level training (``TrainConfig.demo_passes``).
+    """Demonstrations for multi-level training (``TrainConfig.demo_passes``, ``demo_phases``).
 
     After each epoch :meth:`teach` replays, for every level the epoch played, the exact
-    search's optimal path from the level's real start at step 0 (:func:`optimal_path`) as a
-    lesson, ``passes`` times, exactly as practice's :class:`Demonstration` does from its real
-    start. A level with no exact path gets no lesson. Each level's lesson is built the first
-    time the level is played and cached; nothing here is random or carried over from one epoch
-    to the next but that cache, which a resumed run rebuilds alike.
+    search's optimal path from the level's real start (:func:`optimal_path`) as a lesson,
+    ``passes`` times, exactly as practice's :class:`Demonstration` does from its real start.
+    The entry phase rotates with the epoch over ``phases`` phases spread over the level's cycle
+    (:func:`~stealthsim.agent.replay.entry_phases`; 1: step 0 only). A level with no exact path
+    at that phase gets no lesson. Each (level, phase) lesson is built the first time it is
+    needed and cached; nothing here is random or carried over from one epoch to the next but
+    that cache, which a resumed run rebuilds alike.
     """
 
-    def __init__(self, worlds: Any, config: Any, packed: Any, passes: int) -> None:
+    def __init__(self, worlds: Any, config: Any, packed: Any, passes: int, phases: int = 1) -> None:
         self.worlds, self.config, self.packed, self.passes = worlds, config, packed, int(passes)
-        self._demos: dict[int, Demonstration | None] = {}
+        self.phases = max(1, int(phases))
+        self._demos: dict[tuple[int, int], Demonstration | None] = {}
 
-    def demonstration(self, level: int) -> Demonstration | None:
-        """Level ``level``'s demonstration, or None when the exact search finds no path."""
-        if level not in self._demos:
-            path = optimal_path(self.worlds[level])
-            self._demos[level] = (
+    def phase(self, level: int, epoch: int) -> int:
+        """The entry phase of level ``level``'s lesson after epoch ``epoch`` (0-based)."""
+        if self.phases == 1:
+            return 0
+        period = int(self.worlds[level].period)
+        return (epoch % self.phases) * period // self.phases
+
+    def demonstration(self, level: int, phase: int = 0) -> Demonstration | None:
+        """Level ``level``'s demonstration entered at ``phase``, or None when it has no path."""
+        key = (int(level), int(phase))
+        if key not in self._demos:
+            path = optimal_path(self.worlds[level], phase)
+            self._demos[key] = (
                 None
                 if path is None
                 else Demonstration(self.worlds[level], path, self.config, self.packed, level)
             )
-        return self._demos[level]
+        return self._demos[key]
 
-    def teach(self, levels: Any, weights: tuple[np.ndarray, ...], lr: float) -> int:
+    def teach(self, levels: Any, weights: tuple[np.ndarray, ...], lr: float, epoch: int = 0) -> int:
         """Replay the lesson of every level in ``levels`` (each once, in ascending order).
 
         Returns how many levels had a lesson.
         """
         taught = 0
         for level in np.unique(np.asarray(levels, dtype=np.int64)):
-            demo = self.demonstration(int(level))
+            demo = self.demonstration(int(level), self.phase(int(level), epoch))
             if demo is not None and self.passes > 0:
                 demo.replay(0, weights, lr, self.passes)
                 taught += 1

@@ -208,6 +208,7 @@ _OMIT_AT_DEFAULT = {
     "level_score": "failure",
     "level_fixed": 0,
     "demo_passes": 0,
+    "demo_phases": 1,
 }
 
 

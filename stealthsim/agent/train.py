@@ -219,7 +219,7 @@ def train(
     if config.demo_passes > 0 and curriculum is None:
         from stealthsim.agent.practice import Demonstrations
 
-        demos = Demonstrations(worlds, config, packed, config.demo_passes)
+        demos = Demonstrations(worlds, config, packed, config.demo_passes, config.demo_phases)
     # the curriculum draws its start states from a stream of its own
     path_rng = seeding.rng(config.seed, 1, *stream) if curriculum is not None else None
     w_in, b_hid, w_out, b_out, mask = model.packed()
@@ -316,7 +316,7 @@ def train(
                 curriculum.teach(packed, config, (w_in, b_hid, w_out, b_out, mask), lr_eff)
             level = np.concatenate(levels)
             if demos is not None:  # the exact path of each level played, as a lesson
-                demos.teach(level, (w_in, b_hid, w_out, b_out, mask), lr_eff)
+                demos.teach(level, (w_in, b_hid, w_out, b_out, mask), lr_eff, epoch)
             stats = np.concatenate(parts)
             rows = _rows(epoch, level, stats, packed.names, temp)
             if curriculum is not None:

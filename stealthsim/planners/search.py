@@ -160,13 +160,17 @@ def _goal_box(goal: np.ndarray) -> tuple[tuple[slice, slice], np.ndarray]:
     return box, goal[box].astype(np.uint8) * _ALL
 
 
-def plan_optimal(world: World) -> SearchResult:
+def plan_optimal(world: World, phase: int = 0) -> SearchResult:
     """Find the earliest arrival at the goal area under the agent's dynamics, and one such path.
 
     Parameters
     ----------
     world
-        The compiled world; its horizon bounds the search (steps ``0 .. T-1``).
+        The compiled world; its horizon bounds the search (steps ``0 .. T-1`` after entry).
+    phase
+        World step at which the player enters (default 0); later steps continue periodically
+        (:meth:`~stealthsim.world.world.World.time_index`). The path's rows then carry world
+        steps ``phase ..``; ``arrival`` stays the number of steps after entry.
 
     Returns
     -------
@@ -180,7 +184,8 @@ def plan_optimal(world: World) -> SearchResult:
     box, goal_bits = _goal_box(world.goal)
 
     bits = np.zeros((h, w), np.uint8)
-    if 0 <= sx < w and 0 <= sy < h and world.free_at(0, sx, sy):
+    phase = int(phase)
+    if 0 <= sx < w and 0 <= sy < h and world.free_at(world.time_index(phase), sx, sy):
         bits[sy, sx] = _BIT[sh % 4]
     frames = [bits]
     arrived = None
@@ -190,7 +195,7 @@ def plan_optimal(world: World) -> SearchResult:
             break
         if t + 1 >= world.horizon or not bits.any():
             break
-        mask = stepper.free_mask(world.fov[t + 1])
+        mask = stepper.free_mask(world.fov[world.time_index(phase + t + 1)])
         bits = stepper.step(bits, mask, np.empty((h, w), np.uint8))
         frames.append(bits)
 
@@ -198,6 +203,8 @@ def plan_optimal(world: World) -> SearchResult:
     if arrived is None:
         return SearchResult(False, None, None, None, explored, start)
     states, actions = _backtrack(frames, world.goal)
+    if phase:
+        states[:, 0] += phase
     return SearchResult(True, arrived, states, actions, explored, start)
 
 
