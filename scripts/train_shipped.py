@@ -63,7 +63,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gen-seed", type=int, default=GEN_SEED, help="generator seed (not 500)")
     ap.add_argument("--style", default="broad", help="generator style (broad: all seven)")
     ap.add_argument("--epochs", type=int, default=EPOCHS, help="epochs (each plays every level)")
-    ap.add_argument("--seeds", type=int, default=SEEDS, help="training seeds 0 .. K-1")
+    ap.add_argument("--seeds", type=int, default=SEEDS, help="training seeds S .. S+K-1")
+    ap.add_argument("--first-seed", type=int, default=0, help="the first training seed S")
     ap.add_argument("--workers", type=int, default=2, help="processes (one seed each)")
     ap.add_argument("--no-train-levels", action="store_true", help="leave out levels/train")
     ap.add_argument(
@@ -95,7 +96,8 @@ def main(argv: list[str] | None = None) -> int:
         except ValueError:
             overrides[key] = text
     configs = [
-        preset_config("player", seed=s, epochs=args.epochs, **overrides) for s in range(args.seeds)
+        preset_config("player", seed=s, epochs=args.epochs, **overrides)
+        for s in range(args.first_seed, args.first_seed + args.seeds)
     ]
     for c in configs:
         c.validate()
