@@ -7,8 +7,9 @@
 replays every shipped seed greedily at 10 entry phases per level (the same replays as
 ``stealthsim simulate``) and writes ``OUT/evaluation.md`` (the table of docs/reproduction.md)
 and ``OUT/evaluation.json``: per level and set, success over all phases and over the phases the
-exact search says are safe. ``--models DIR`` measures the ``firsttime-*.npz`` of DIR instead
-(candidates, on the validation set only).
+exact search says are safe; it prints each set's means and its failed runs by reason.
+``--models DIR`` measures the ``firsttime-*.npz`` of DIR instead (candidates, on the validation
+set only). A bad ``--set`` or ``--models`` is one line on stderr, exit 2.
 """
 
 from __future__ import annotations
@@ -20,6 +21,18 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+
+
+def failure_totals(block: dict) -> dict[str, int]:
+    """A set's failed runs by reason (``caught``, ``timeout``, ...), over levels and seeds."""
+    from stealthsim.constants import Reason
+
+    failed: dict[str, int] = {}
+    for level in block["levels"]:
+        for reason, n in level["reasons"].items():
+            if reason != Reason.GOAL.label:
+                failed[reason] = failed.get(reason, 0) + n
+    return dict(sorted(failed.items()))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -60,12 +73,20 @@ def main(argv: list[str] | None = None) -> int:
     write_json(out / "evaluation.json", result)
     write_text(out / "evaluation.md", table)
     for name, block in result.items():
+        failures = ", ".join(f"{n} {why}" for why, n in failure_totals(block).items()) or "none"
         print(
             f"{name}: {block['mean_success']:.1%} over all phases, "
-            f"{block['mean_safe_success']:.1%} over safe phases, per seed {block['per_seed_mean']}"
+            f"{block['mean_safe_success']:.1%} over safe phases, "
+            f"per seed {block['per_seed_mean']}; failed runs: {failures}"
         )
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from stealthsim.errors import StealthsimError
+
+    try:
+        sys.exit(main())
+    except StealthsimError as exc:  # a bad --set or --models: one line, exit 2
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)

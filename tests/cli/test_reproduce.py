@@ -113,3 +113,38 @@ def test_evaluating_models_without_the_registry_gives_no_verdict(fig9):
     assert "verdict" not in level  # scripts/evaluate_shipped.py's table, as it was
     table = markdown_table(result, "shipped")
     assert "verdict" not in table and table.splitlines()[-1].endswith("| | | |")
+
+
+def _evaluate_shipped_script():
+    import importlib.util
+
+    path = LEVELS.parent / "scripts" / "evaluate_shipped.py"
+    spec = importlib.util.spec_from_file_location("evaluate_shipped", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module, path
+
+
+def test_evaluate_shipped_totals_a_sets_failures_by_reason_and_leaves_out_successes():
+    module, _ = _evaluate_shipped_script()
+    block = {
+        "levels": [
+            {"reasons": {"goal": 15, "timeout": 3, "caught": 2}},
+            {"reasons": {"goal": 20}},
+            {"reasons": {"caught": 4, "collision": 1}},
+        ]
+    }
+    assert module.failure_totals(block) == {"caught": 6, "collision": 1, "timeout": 3}
+    assert module.failure_totals({"levels": [{"reasons": {"goal": 20}}]}) == {}
+
+
+def test_evaluate_shipped_says_a_set_that_matches_nothing_in_one_line(tmp_path):
+    import subprocess
+    import sys
+
+    _, path = _evaluate_shipped_script()
+    args = [sys.executable, str(path), "--out", str(tmp_path / "e"), "--set", "none=nowhere/*.y"]
+    done = subprocess.run(args, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2
+    assert done.stderr.strip() == "error: --set none: no level matches nowhere/*.y"
+    assert not (tmp_path / "e").exists()
