@@ -25,6 +25,7 @@ where the caller (the CLI) says so.
 from __future__ import annotations
 
 import os
+import select
 import signal
 import sys
 import threading
@@ -241,21 +242,38 @@ class Child:
         self._read = read
         self._result: tuple[str, int] | None = None
 
-    def wait(self) -> tuple[str, int]:
+    def wait(self, timeout: float | None = None) -> tuple[str, int]:
         """Wait for the job to end; return what went wrong in it and its exit code.
 
         The first part is the name of the exception that ended the job, a NUL byte and its
         message (``""`` when the job ran through), the second its exit code (0, 1 after an
         exception, minus the signal that killed it). A second call returns the same at once.
+        After ``timeout`` seconds (``None``: no limit) the job is killed (:meth:`stop`): its
+        exit code is then ``-9``.
         """
         if self._result is None:
+            read, self._read = self._read, -1  # closed here, whatever happens
+            deadline = None if timeout is None else time.monotonic() + timeout
+            chunks: list[bytes] = []
+            ended = False  # the pipe's end: the child has exited (or closed it to exit)
             try:
-                with os.fdopen(self._read, "rb") as fh:
-                    self._read = -1
-                    failed = fh.read().decode(errors="replace")
+                while not ended:
+                    if deadline is not None:
+                        left = deadline - time.monotonic()
+                        if left <= 0 or not select.select([read], [], [], left)[0]:
+                            break  # too long: stopped below
+                    chunk = os.read(read, 65536)
+                    ended = not chunk
+                    chunks.append(chunk)
             except BaseException:  # an interrupt while waiting: the job is not wanted
+                os.close(read)
                 self.stop()
                 raise
+            os.close(read)
+            if not ended:
+                self.stop()
+                return self._result  # type: ignore[return-value]
+            failed = b"".join(chunks).decode(errors="replace")
             self._result = (failed, os.waitstatus_to_exitcode(_reap(self.pid)))
         return self._result
 
@@ -290,15 +308,60 @@ def _fresh_streams() -> None:
             pass
 
 
+def _compiler_lock() -> Any:
+    """The compiler lock of numba when numba is loaded (else a lock nobody else holds).
+
+    Held across a fork, so the child never starts with a copy another thread holds (a compile
+    in that thread at the fork would leave the child's copy locked for good).
+    """
+    module = sys.modules.get("numba.core.compiler_lock")
+    if module is None:
+        return threading.Lock()
+    return module.global_compiler_lock
+
+
+def _die_with_parent(parent: int) -> None:
+    """In a forked child: be killed when the parent dies (Linux ``PR_SET_PDEATHSIG``).
+
+    So that a parent killed with SIGKILL, or interrupted before it could stop the child, never
+    leaves it running; when the parent is gone already, exit at once.
+    """
+    try:
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # 1: PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # pragma: no cover - not Linux, or no prctl
+        pass
+    if os.getppid() != parent:
+        os._exit(1)
+
+
 def fork_child(job: Callable[[], Any]) -> Child:
     """Run ``job()`` in a forked process while this one goes on; see :class:`Child`.
 
     The child ignores Ctrl-C (it reaches the whole process group: this process hears it and
-    stops the child) and dies of SIGTERM; it reports an exception that ends the job through a
-    pipe and leaves with ``os._exit`` (no buffers flushed twice, no handlers run), so another
-    thread of this process (a progress spinner) is never in its way. Only where
-    :func:`can_fork` says so.
+    stops the child), dies of SIGTERM and of this process's death; it reports an exception
+    that ends the job through a pipe and leaves with ``os._exit`` (no buffers flushed twice, no
+    handlers run), so another thread of this process (a progress spinner) is never in its way.
+    The fork holds numba's compiler lock (a compile in another thread is waited for) and holds
+    Ctrl-C and SIGTERM back until the :class:`Child` exists. Only where :func:`can_fork` says
+    so.
     """
+    parent = os.getpid()
+    child: Child | None = None
+    try:
+        with deferred(), _compiler_lock():
+            child = _fork(job, parent)
+    except BaseException:  # an interrupt held back during the fork: the job is not wanted
+        if child is not None:
+            child.stop()
+        raise
+    assert child is not None  # _fork returned it, or raised
+    return child
+
+
+def _fork(job: Callable[[], Any], parent: int) -> Child:
+    """:func:`fork_child`'s fork: the child runs ``job`` and exits; this process gets a Child."""
     read, write = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child: run the job, say what went wrong, and never return
@@ -307,6 +370,7 @@ def fork_child(job: Callable[[], Any]) -> Child:
             os.close(read)
             signal.signal(signal.SIGINT, signal.SIG_IGN)
             signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            _die_with_parent(parent)
             _fresh_streams()
             job()
             code = 0

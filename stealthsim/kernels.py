@@ -11,9 +11,10 @@ used) waits for the child, and the group's first call here then loads it from th
 nothing is compiled twice. Warm (:func:`cached`), this costs one read of a small index file per
 kernel and forks nothing.
 
-A failed child (an exception, killed, a cache it cannot write) changes nothing but the time:
-this process then compiles the group itself on its first call, as without a child. An interrupt
-or an exception here kills and reaps the child (:class:`stealthsim.interrupts.Child`).
+A failed child (an exception, killed, a cache it cannot write, stuck past :data:`READY_TIMEOUT`)
+changes nothing but the time: this process then compiles the group itself on its first call, as
+without a child. An interrupt or an exception here kills and reaps the child
+(:class:`stealthsim.interrupts.Child`), and the child dies with this process.
 """
 
 from __future__ import annotations
@@ -25,7 +26,11 @@ from typing import Any
 
 from stealthsim.interrupts import Child, can_fork, fork_child
 
-__all__ = ["cached", "compiled_ahead", "ready"]
+__all__ = ["READY_TIMEOUT", "cached", "compiled_ahead", "ready"]
+
+#: Seconds :func:`ready` waits for a child before it kills it and compiles here instead: a
+#: replay compiles in about 7 s on a quiet 2-core machine and 30 s at a load of 10.
+READY_TIMEOUT = 120.0
 
 #: The groups being compiled by a child now, by name.
 _pending: dict[str, Child] = {}
@@ -35,10 +40,10 @@ def cached(kernel: Any) -> bool:
     """Whether numba's cache holds ``kernel`` compiled from its current code for this CPU.
 
     ``kernel`` is a ``numba.njit(cache=True)`` function. True when its index file (beside the
-    source's ``__pycache__`` or under ``NUMBA_CACHE_DIR``) is fresh (same source modification
-    time and size, same numba) and holds an entry for this bytecode and this CPU, for any
-    argument types. Also True when that cannot be told (a kernel without a cache, another
-    numba): then nothing is done ahead, as before.
+    source's ``__pycache__`` or under ``NUMBA_CACHE_DIR``) is fresh (the same source file, by a
+    hash of its content since numba 0.68; the same numba) and holds an entry for this bytecode
+    and this CPU, for any argument types. Also True when that cannot be told (a kernel without
+    a cache, another numba): then nothing is done ahead, as before.
     """
     try:
         cache = kernel._cache
@@ -85,9 +90,9 @@ def compiled_ahead(
     if name in _pending or not can_fork() or all(cached(k) for k in kernels):
         yield None
         return
-    child = fork_child(job)
-    _pending[name] = child
+    child: Child | None = None
     try:
+        child = _pending[name] = fork_child(job)
         if here is not None:
             try:
                 here()
@@ -95,19 +100,22 @@ def compiled_ahead(
                 pass
         yield child
     except BaseException:
-        child.stop()
+        if child is not None:
+            child.stop()
         raise
     finally:
         _pending.pop(name, None)
-        child.wait()
+        if child is not None:
+            child.wait(READY_TIMEOUT)
 
 
 def ready(name: str) -> None:
     """Wait for the child compiling group ``name``, if one does; call before the group's first use.
 
     Whatever became of the child, the group's kernels are then loaded from the cache, or, when it
-    failed, compiled here.
+    failed, compiled here. A child still compiling after :data:`READY_TIMEOUT` seconds is killed
+    (stuck, or far slower than compiling here would be) and the group compiled here.
     """
     child = _pending.pop(name, None)
     if child is not None:
-        child.wait()
+        child.wait(READY_TIMEOUT)

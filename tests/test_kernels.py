@@ -107,6 +107,83 @@ def test_an_interrupt_kills_and_reaps_the_child(kernel):
     assert "toy" not in kernels._pending
 
 
+@forks
+def test_a_compile_in_another_thread_does_not_leave_the_child_stuck(kernel):
+    """numba's compiler lock held by another thread at the fork: the fork waits for it, so the
+    child's copy is not locked for good and its compile ends."""
+    import threading
+
+    from numba.core.compiler_lock import global_compiler_lock
+
+    held = threading.Event()
+
+    def compiling() -> None:  # another thread in the middle of a compile
+        with global_compiler_lock:
+            held.set()
+            time.sleep(1.0)
+
+    other = threading.Thread(target=compiling)
+    other.start()
+    held.wait(5)
+    t0 = time.monotonic()
+    with kernels.compiled_ahead("toy", [kernel], lambda: kernel(1)) as child:
+        assert child is not None
+        assert time.monotonic() - t0 > 0.5  # the fork waited for the other thread's compile
+        assert child.wait(30) == ("", 0)  # not stuck on a copy of a held lock (-9 after 30 s)
+    other.join()
+    assert kernel(21) == 42 and kernel.stats.cache_hits
+
+
+@forks
+def test_a_stuck_child_is_killed_after_the_timeout_and_this_process_compiles(kernel, monkeypatch):
+    monkeypatch.setattr(kernels, "READY_TIMEOUT", 0.5)
+    t0 = time.monotonic()
+    with kernels.compiled_ahead("toy", [kernel], lambda: time.sleep(60)) as child:
+        kernels.ready("toy")
+        assert time.monotonic() - t0 < 10
+        assert child.wait() == ("", -9)  # killed
+        assert kernel(21) == 42  # compiled here
+    assert _gone(child.pid)
+    assert kernel.stats.cache_misses
+
+
+@forks
+def test_the_child_dies_with_its_parent(tmp_path):
+    """A parent killed with SIGKILL (no clean-up runs) leaves no child running."""
+    import signal
+    import subprocess
+
+    script = (
+        "import time\n"
+        "from stealthsim.interrupts import fork_child\n"
+        "child = fork_child(lambda: time.sleep(60))\n"
+        "print(child.pid, flush=True)\n"
+        "time.sleep(60)\n"
+    )
+    parent = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    try:
+        pid = int(parent.stdout.readline())
+        assert _running(pid)
+        parent.send_signal(signal.SIGKILL)
+        parent.wait(10)
+        deadline = time.monotonic() + 10
+        while _running(pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _running(pid)
+    finally:
+        parent.kill()
+        parent.wait()
+
+
+def _running(pid: int) -> bool:
+    """Whether process ``pid`` exists and is not a zombie (another process's child)."""
+    try:
+        with open(f"/proc/{pid}/stat") as fh:
+            return fh.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
 def test_the_replay_warm_up_compiles_what_the_replay_runs(write_level):
     """One one-step run gives the kernel the types of every replay on that world."""
     from stealthsim.agent.replay import replay_greedy, simulate, warm_up

@@ -78,25 +78,40 @@ _reflow_help()
 
 
 @contextmanager
-def _interrupts(received: list[int]) -> Iterator[None]:
-    """SIGINT and SIGTERM raise KeyboardInterrupt (one clean-up for both), noted in ``received``."""
+def _interrupts(received: list[int], dropped: list[int]) -> Iterator[None]:
+    """SIGINT and SIGTERM raise KeyboardInterrupt (one clean-up for both), noted in ``received``.
+
+    An interrupt dropped inside a C callback is sent again; one the block ends before that
+    could happen is left in ``dropped`` (the command has to say it was interrupted).
+    """
     if threading.current_thread() is not threading.main_thread():
         yield
         return
 
     def interrupt(signum: int, frame: object) -> None:
         received.append(signum)
+        dropped.clear()  # a dropped one, sent again, arrived: the command handles it
         raise KeyboardInterrupt
 
     hook = sys.unraisablehook
+    lock = threading.Lock()
+    live = [True]  # the block runs: a re-send may still land in its handler
+    timers: list[threading.Timer] = []
+
+    def resend(signum: int) -> None:
+        with lock:
+            if live[0]:
+                os.kill(os.getpid(), signum)
 
     def swallowed(report: Any) -> None:
         # The KeyboardInterrupt was raised inside a C callback (numba's compiler calls back into
         # Python) and dropped there: send the signal again a moment later, when this thread is
         # likely back in Python code, instead of printing a traceback and running on.
         if isinstance(report.exc_value, KeyboardInterrupt) and received:
-            again = threading.Timer(0.1, os.kill, (os.getpid(), received[-1]))
+            dropped.append(received[-1])
+            again = threading.Timer(0.1, resend, (received[-1],))
             again.daemon = True
+            timers.append(again)
             again.start()
             return
         hook(report)
@@ -106,6 +121,10 @@ def _interrupts(received: list[int]) -> Iterator[None]:
     try:
         yield
     finally:
+        with lock:  # no re-send after this: it would meet the restored handlers
+            live[0] = False
+        for timer in timers:
+            timer.cancel()
         sys.unraisablehook = hook
         for s, handler in old.items():
             signal.signal(s, handler)
@@ -124,11 +143,12 @@ def _interrupted(received: list[int]) -> None:
 def main(argv: list[str] | None = None) -> None:
     """Run the CLI; user errors exit 2 with one line each."""
     received: list[int] = []
+    dropped: list[int] = []  # an interrupt swallowed in a C callback and not delivered again
     state.pop("interrupted", None)
     try:
         # not standalone: typer's usage errors come here, to be printed as one line too; typer
         # turns a KeyboardInterrupt into the code 130 (no command returns 130 itself)
-        with _interrupts(received):
+        with _interrupts(received, dropped):
             code = app(args=argv, prog_name="stealthsim", standalone_mode=False)
     except typer.TyperException as exc:  # a bad flag value, unknown option, missing argument
         if type(exc).__name__ == "NoArgsIsHelpError":  # the help has been printed already
@@ -160,7 +180,7 @@ def main(argv: list[str] | None = None) -> None:
             Console(stderr=True).print_exception(show_locals=True)
             sys.exit(1)
         raise
-    if code == _EXIT_CODE[signal.SIGINT] or received:  # a signal whose interrupt was swallowed
+    if code == _EXIT_CODE[signal.SIGINT] or dropped:  # a signal whose interrupt was swallowed
         _interrupted(received)
     if isinstance(code, int) and code:  # typer.Exit(code), returned when not standalone
         sys.exit(code)

@@ -133,13 +133,15 @@ def save_figures(
         for path, draw in jobs[half:]:
             save_figure(draw(), path)
 
-    child = fork_child(other_half)
+    child = None
     try:
+        child = fork_child(other_half)
         for path, draw in jobs[:half]:
             save_figure(draw(), path)
         failed, code = child.wait()
     except BaseException:  # an interrupt, or this half failed: the other half is not wanted
-        child.stop()
+        if child is not None:
+            child.stop()
         raise
     names = ", ".join(str(p) for p, _ in jobs[half:])
     if failed:

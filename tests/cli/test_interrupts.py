@@ -149,14 +149,45 @@ def test_an_interrupt_swallowed_by_a_c_callback_is_sent_again(monkeypatch) -> No
         time.sleep(0.05)  # the handler runs here and its KeyboardInterrupt is dropped
 
     received: list[int] = []
+    dropped: list[int] = []
     t0 = time.monotonic()
     with pytest.raises(KeyboardInterrupt):
-        with cli._interrupts(received):
+        with cli._interrupts(received, dropped):
             callback_type(inside_c)()  # returns normally: the interrupt was swallowed
             deadline = time.monotonic() + 5
             while time.monotonic() < deadline:
                 time.sleep(0.01)  # sent again: raised here, in Python code
     assert time.monotonic() - t0 < 5
     assert received == [signal.SIGTERM, signal.SIGTERM]
+    assert dropped == []  # delivered again: nothing left for main() to say
     assert reports == []  # no "Exception ignored" traceback
     assert sys.unraisablehook == reports.append  # the hook is restored after the block
+
+
+def test_a_swallowed_interrupt_is_not_sent_after_its_block_ends(monkeypatch) -> None:
+    """A command that ends within the re-send's delay: the signal is not sent after the block
+    (it would meet the restored handlers: a traceback, or a kill), and main() is told."""
+    import ctypes
+
+    from stealthsim import cli
+
+    reports: list = []
+    monkeypatch.setattr(sys, "unraisablehook", reports.append)
+    after: list[int] = []
+    old = signal.signal(signal.SIGTERM, lambda signum, frame: after.append(signum))
+    try:
+
+        def inside_c() -> None:
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(0.02)
+
+        received: list[int] = []
+        dropped: list[int] = []
+        with cli._interrupts(received, dropped):
+            ctypes.CFUNCTYPE(None)(inside_c)()  # swallowed; the block ends at once
+        time.sleep(0.5)  # past the re-send's delay, with this test's handler back
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    assert received == [signal.SIGTERM] and dropped == [signal.SIGTERM]
+    assert after == []  # nothing sent after the block
+    assert reports == []

@@ -4,7 +4,9 @@ loop over two saves, stopped by its ``stop_event``."""
 from __future__ import annotations
 
 import json
+import os
 import queue
+import signal
 import threading
 import time
 from pathlib import Path
@@ -117,8 +119,10 @@ def test_ctrl_c_exits_0_without_half_written_files(tmp_path, monkeypatch, cli):
     level, picture = tmp_path / "room.yaml", tmp_path / "room.png"
     level.write_text(GOOD)
 
-    def interrupted(*args, **kwargs):
-        raise KeyboardInterrupt
+    def interrupted(*args, **kwargs):  # a real Ctrl-C, through the CLI's signal handler
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(5)
+        raise AssertionError("the Ctrl-C did not interrupt")
 
     monkeypatch.setattr(watch_cli, "watch_level", interrupted)
     code, _, err = cli("watch", level, "-o", picture)
