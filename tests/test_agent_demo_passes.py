@@ -175,3 +175,31 @@ def test_rotated_lessons_are_deterministic_and_resume_exactly(tmp_path, hall):
     assert saved(resumed, tmp_path / "resumed.npz") == tmp_path.joinpath("full.npz").read_bytes()
     meta = json.loads(str(read_npz(tmp_path / "full.npz")["meta"]))
     assert meta["config"]["demo_phases"] == 3
+
+
+@pytest.mark.parametrize(
+    ("field", "value", "message"),
+    [
+        ("demo_passes", "3", "demo_passes must be a whole number, got '3'"),
+        ("demo_passes", "abc", "demo_passes must be a whole number, got 'abc'"),
+        ("demo_passes", 1.5, "demo_passes must be a whole number, got 1.5"),
+        ("demo_passes", True, "demo_passes must be a whole number, got True"),
+        ("demo_phases", [2], "demo_phases must be a whole number, got [2]"),
+        ("demo_phases", 2.0, "demo_phases must be a whole number, got 2.0"),
+        ("lr", "fast", "lr must be a number, got 'fast'"),
+        ("level_replay", 1, "level_replay must be true or false, got 1"),
+        ("reward", 3, "reward must be a string, got 3"),
+    ],
+)
+def test_a_value_of_the_wrong_type_is_a_one_line_error_not_a_type_error(field, value, message):
+    # a --set demo_passes=abc (reproduce, train_shipped) reached validate()'s comparisons
+    with pytest.raises(StealthsimError) as info:
+        config(**{field: value}).validate()
+    assert str(info.value) == f"training configuration: {message}"
+
+
+def test_numpy_numbers_and_the_presets_still_validate():
+    config(demo_passes=np.int64(2), demo_phases=np.int32(3), lr=np.float32(0.5)).validate()
+    config(lr=2, lr_end=None, time_samples=None).validate()  # an int where a float goes: fine
+    preset_config("paper").validate()
+    preset_config("player").validate()

@@ -7,7 +7,8 @@ has a one-line doc (``TrainConfig.field_docs``, used by help texts and docs).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import numbers
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -24,6 +25,24 @@ START_PHASES = ("zero", "random")
 TARGET_MAPS = ("scale", "clip")
 REWARDS = ("paper", "shaped")
 LEVEL_SCORES = ("failure", "learnability")
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+#: Each field's annotation: how :meth:`TrainConfig.validate` checks its value's type, and how it
+#: names the type it wants (numpy's numbers count as numbers; a bool is not one).
+_KINDS = {
+    "int": (_is_int, "a whole number"),
+    "float": (_is_real, "a number"),
+    "bool": (lambda v: isinstance(v, (bool, np.bool_)), "true or false"),
+    "str": (lambda v: isinstance(v, str), "a string"),
+}
 
 
 @dataclass
@@ -122,6 +141,13 @@ class TrainConfig:
             if not ok:
                 raise StealthsimError(f"training configuration: {message}")
 
+        for f in fields(self):  # the type first: a --set FIELD=abc is a user's error, one line
+            kind = _KINDS.get(str(f.type).removesuffix(" | None"))
+            value = getattr(self, f.name)
+            if kind is None or (value is None and str(f.type).endswith(" | None")):
+                continue
+            check, what = kind
+            need(check(value), f"{f.name} must be {what}, got {value!r}")
         need(isinstance(self.epochs, int) and self.epochs >= 1, "epochs must be >= 1")
         need(self.time_samples is None or self.time_samples >= 1, "time samples must be >= 1")
         need(1 <= self.hidden <= 4096, "hidden units must be in 1..4096")
