@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import json
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -53,6 +52,7 @@ def _train(job: tuple[list, object, str]) -> object:
 def main(argv: list[str] | None = None) -> int:
     """Train the models and print their sha256; 0 when done."""
     from stealthsim.agent.presets import preset_config
+    from stealthsim.api.reproduction import parse_overrides
     from stealthsim.errors import StealthsimError
     from stealthsim.io import make_dirs
     from stealthsim.world import load_world
@@ -79,6 +79,23 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.gen_seed in (500, 1000):
         raise StealthsimError(f"--gen-seed {args.gen_seed} is a validation or held-out set")
+    for flag, value, least in (
+        ("--seeds", args.seeds, 1),
+        ("--workers", args.workers, 1),
+        ("--levels", args.levels, 0),
+        ("--hand-weight", args.hand_weight, 0),
+    ):
+        if value < least:
+            raise StealthsimError(f"{flag} must be at least {least}, got {value}")
+    # every seed's configuration is checked before any level is made
+    overrides: dict[str, object] = {"level_replay": True} if args.level_replay else {}
+    overrides.update(parse_overrides(args.set))
+    configs = [
+        preset_config("player", seed=s, epochs=args.epochs, **overrides)
+        for s in range(args.first_seed, args.first_seed + args.seeds)
+    ]
+    for c in configs:
+        c.validate()
 
     t0 = time.perf_counter()
     hand = [] if args.no_train_levels else sorted(ROOT.glob("levels/train/*.yaml"))
@@ -88,19 +105,6 @@ def main(argv: list[str] | None = None) -> int:
         worlds += list(pool.map(_generated, jobs))
     print(f"{len(worlds)} training levels in {time.perf_counter() - t0:.0f} s", flush=True)
 
-    overrides: dict[str, object] = {"level_replay": True} if args.level_replay else {}
-    for spec in args.set:
-        key, _, text = spec.partition("=")
-        try:
-            overrides[key] = json.loads(text)
-        except ValueError:
-            overrides[key] = text
-    configs = [
-        preset_config("player", seed=s, epochs=args.epochs, **overrides)
-        for s in range(args.first_seed, args.first_seed + args.seeds)
-    ]
-    for c in configs:
-        c.validate()
     out = make_dirs(args.out)
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=min(args.workers, args.seeds)) as pool:
@@ -116,4 +120,10 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    from stealthsim.errors import StealthsimError
+
+    try:
+        sys.exit(main())
+    except StealthsimError as exc:  # a bad argument or --set: one line, exit 2
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)

@@ -162,7 +162,7 @@ class TrainConfig:
         need(self.temp_epochs is None or self.temp_epochs >= 1, "temp epochs must be >= 1")
         need(self.view >= 1 and self.view % 2 == 1, "view must be an odd number >= 1")
         need(1 <= self.agents <= 65536, "agents must be in 1..65536")
-        need(isinstance(self.seed, int) and 0 <= self.seed < 2**63, "seed must be >= 0")
+        need(0 <= self.seed < 2**63, f"seed must be in 0..2**63-1, got {self.seed}")
         need(self.max_failures >= 1, "max failures must be >= 1")
         need(self.init_scale > 0, "init scale must be > 0")
         need(self.start_phase in START_PHASES, f"start phase must be one of {START_PHASES}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 
+import pytest
 from conftest import FIG6, FIG9, LEVELS
 
 
@@ -148,3 +149,50 @@ def test_evaluate_shipped_says_a_set_that_matches_nothing_in_one_line(tmp_path):
     assert done.returncode == 2
     assert done.stderr.strip() == "error: --set none: no level matches nowhere/*.y"
     assert not (tmp_path / "e").exists()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["--first-seed", "-1"],
+            "error: training configuration: seed must be in 0..2**63-1, got -1",
+        ),
+        (
+            ["--first-seed", str(2**63 - 1), "--seeds", "2"],
+            f"error: training configuration: seed must be in 0..2**63-1, got {2**63}",
+        ),
+        (["--seeds", "0"], "error: --seeds must be at least 1, got 0"),
+        (["--workers", "0"], "error: --workers must be at least 1, got 0"),
+        (["--levels", "-1"], "error: --levels must be at least 0, got -1"),
+        (["--epochs", "0"], "error: training configuration: epochs must be >= 1"),
+        (["--hand-weight", "-2"], "error: --hand-weight must be at least 0, got -2"),
+        (["--gen-seed", "500"], "error: --gen-seed 500 is a validation or held-out set"),
+        (
+            ["--set", "demo_passes=abc"],
+            "error: training configuration: demo_passes must be a whole number, got 'abc'",
+        ),
+        (
+            ["--set", "demo_phases=0"],
+            "error: training configuration: demo phases must be in 1..1000",
+        ),
+        (["--set", "nosuch=1"], "error: unknown training option(s): nosuch"),
+        (["--set", "demo_passes"], "error: --set 'demo_passes': expected FIELD=VALUE"),
+    ],
+)
+def test_train_shipped_says_a_bad_argument_in_one_line_before_any_work(tmp_path, args, message):
+    import subprocess
+    import sys
+
+    path = LEVELS.parent / "scripts" / "train_shipped.py"
+    out = tmp_path / "m"
+    done = subprocess.run(
+        # small, so that without the checks a bad value costs seconds (later flags win)
+        [sys.executable, str(path), "--out", str(out), "--levels", "2", "--epochs", "1", *args],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert (done.returncode, done.stderr.strip()) == (2, message)
+    assert done.stdout == ""  # not even the training levels were made
+    assert not out.exists()
