@@ -51,8 +51,7 @@ def _train(job: tuple[list, object, str]) -> object:
 
 def main(argv: list[str] | None = None) -> int:
     """Train the models and print their sha256; 0 when done."""
-    from stealthsim.agent.presets import preset_config
-    from stealthsim.api.reproduction import parse_overrides
+    from stealthsim.api.reproduction import parse_overrides, seed_configs
     from stealthsim.errors import StealthsimError
     from stealthsim.io import make_dirs
     from stealthsim.world import load_world
@@ -90,12 +89,12 @@ def main(argv: list[str] | None = None) -> int:
     # every seed's configuration is checked before any level is made
     overrides: dict[str, object] = {"level_replay": True} if args.level_replay else {}
     overrides.update(parse_overrides(args.set))
-    configs = [
-        preset_config("player", seed=s, epochs=args.epochs, **overrides)
-        for s in range(args.first_seed, args.first_seed + args.seeds)
-    ]
-    for c in configs:
-        c.validate()
+    own = {
+        "seed": "give it as --first-seed",
+        "epochs": "give it as --epochs",
+        "preset": "the shipped model is the player preset's",
+    }
+    configs = seed_configs("player", args.first_seed, args.seeds, args.epochs, overrides, own)
 
     t0 = time.perf_counter()
     hand = [] if args.no_train_levels else sorted(ROOT.glob("levels/train/*.yaml"))

@@ -17,7 +17,7 @@ from typing import Any
 from stealthsim.api.levels import load_worlds
 from stealthsim.errors import StealthsimError
 
-__all__ = ["eval_sets", "parse_overrides", "reproduce"]
+__all__ = ["eval_sets", "parse_overrides", "reproduce", "seed_configs"]
 
 
 def eval_sets(specs: Sequence[str]) -> dict[str, list[Path]]:
@@ -78,6 +78,57 @@ def parse_overrides(specs: Sequence[str]) -> dict[str, Any]:
     return overrides
 
 
+#: The training options reproduce takes as options of its own, not by ``--set``.
+OWN_OPTIONS = {
+    "seed": "give it as --seed",
+    "epochs": "give it as --epochs",
+    "preset": "give it as --preset",
+}
+
+
+def seed_configs(
+    preset: str,
+    first: int,
+    count: int,
+    epochs: int | None,
+    overrides: Mapping[str, Any],
+    own: Mapping[str, str] = OWN_OPTIONS,
+) -> list[Any]:
+    """The validated :class:`~stealthsim.agent.TrainConfig` of seeds ``first .. first+count-1``.
+
+    Parameters
+    ----------
+    preset, epochs
+        The preset and its epochs (``None``: the preset's).
+    overrides
+        ``--set`` values over the preset's (:func:`parse_overrides`); ``None`` (``null``) sets
+        a field to ``None``, it does not leave the preset's value.
+    own
+        The fields a caller takes as options of its own, each with what to say instead: a
+        ``--set`` of one would be overridden or clash with it.
+
+    Raises
+    ------
+    StealthsimError
+        On an ``own`` field, an unknown field or a value no run can use.
+    """
+    from dataclasses import replace
+
+    from stealthsim.agent.presets import preset_config
+
+    for key in overrides:
+        if key in own:
+            raise StealthsimError(f"--set {key}: {own[key]}")
+    nones = {k: None for k, v in overrides.items() if v is None}
+    configs = [
+        replace(preset_config(preset, seed=s, epochs=epochs, **overrides), **nones)
+        for s in range(first, first + count)
+    ]
+    for c in configs:
+        c.validate()
+    return configs
+
+
 def reproduce(
     out: str | os.PathLike[str],
     *,
@@ -116,7 +167,8 @@ def reproduce(
     workers
         Processes (default: the cores).
     options
-        Training options over the preset's (e.g. ``{"patience": 16}``).
+        Training options over the preset's (e.g. ``{"patience": 16}``; ``None`` sets a field to
+        ``None``; not ``seed``, ``epochs`` or ``preset``, which are parameters here).
     progress
         Called with ``{"event": "start", "seeds", "preset", "levels", "workers"}`` before the
         training.
@@ -131,7 +183,6 @@ def reproduce(
         ``out/reproduce.md`` holds its markdown table and each level's verdict in words.
     """
     from stealthsim.agent.evaluate import evaluate_models, markdown_table
-    from stealthsim.agent.presets import preset_config
     from stealthsim.agent.seeds import load_models, train_seeds
     from stealthsim.batch import default_workers, make_executor
     from stealthsim.io import write_json, write_text
@@ -147,11 +198,7 @@ def reproduce(
         if overlap:
             raise StealthsimError(f"--eval {name} holds training levels: {', '.join(overlap)}")
     overrides = dict(options or {})
-    configs = [
-        preset_config(preset, seed=s, epochs=epochs, **overrides) for s in range(seed, seed + seeds)
-    ]
-    for c in configs:
-        c.validate()
+    configs = seed_configs(preset, seed, seeds, epochs, overrides)
     n = min(seeds, workers or default_workers())
     if progress is not None:
         progress(

@@ -7,6 +7,8 @@ import json
 import pytest
 from conftest import FIG6, FIG9, LEVELS
 
+from stealthsim.agent.presets import preset_config
+
 
 def test_reproduce_writes_the_table_and_the_figures_behind_it(tmp_path, cli):
     out = tmp_path / "repro"
@@ -177,6 +179,12 @@ def test_evaluate_shipped_says_a_set_that_matches_nothing_in_one_line(tmp_path):
             "error: training configuration: demo phases must be in 1..1000",
         ),
         (["--set", "nosuch=1"], "error: unknown training option(s): nosuch"),
+        (["--set", "seed=3"], "error: --set seed: give it as --first-seed"),
+        (["--set", "epochs=3"], "error: --set epochs: give it as --epochs"),
+        (
+            ["--set", "preset=paper"],
+            "error: --set preset: the shipped model is the player preset's",
+        ),
         (["--set", "demo_passes"], "error: --set 'demo_passes': expected FIELD=VALUE"),
     ],
 )
@@ -196,3 +204,40 @@ def test_train_shipped_says_a_bad_argument_in_one_line_before_any_work(tmp_path,
     assert (done.returncode, done.stderr.strip()) == (2, message)
     assert done.stdout == ""  # not even the training levels were made
     assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    ("option", "message"),
+    [
+        ("seed=5", "error: --set seed: give it as --seed"),
+        ("epochs=2", "error: --set epochs: give it as --epochs"),
+        ("preset=paper", "error: --set preset: give it as --preset"),
+        # null is None, which preset_config reads as "not given": it was silently the preset's
+        (
+            "demo_passes=null",
+            "error: training configuration: demo_passes must be a whole number, got None",
+        ),
+    ],
+)
+def test_reproduce_refuses_a_set_that_its_own_options_or_the_preset_would_silently_override(
+    tmp_path, cli, option, message
+):
+    out = tmp_path / "repro"
+    code, stdout, stderr = cli(
+        "reproduce",
+        *("--out", out, "--seeds", 1, "--epochs", 1, "--runs", 1),
+        *("--train", LEVELS / "train" / "t3-pillar-hall.yaml", "--eval", f"paper={FIG9}"),
+        *("--set", option),
+    )
+    assert (code, stderr.strip(), stdout) == (2, message, "")
+    assert not out.exists()
+
+
+def test_reproduce_set_null_gives_a_field_that_may_be_none_none(tmp_path):
+    from stealthsim.api.reproduction import seed_configs
+
+    (config,) = seed_configs("player", 0, 1, 3, {"lr_end": None, "patience": 16})
+    assert (config.lr_end, config.patience, config.epochs, config.seed) == (None, 16, 3, 0)
+    assert seed_configs("player", 4, 2, None, {}) == [
+        preset_config("player", seed=s) for s in (4, 5)
+    ]
