@@ -97,6 +97,8 @@ def markdown_table(result: dict[str, Any], title: str) -> str:
     When its levels carry a ``verdict``, a ``verdict`` column holds each level's kind and each
     level's sentence follows the table, one line each.
     """
+    from stealthsim.tables import markdown_escape as cell
+
     judged = any("verdict" in lv for block in result.values() for lv in block["levels"])
     lines = [
         f"**{title}**",
@@ -105,7 +107,8 @@ def markdown_table(result: dict[str, Any], title: str) -> str:
         "| failures | successes that wait for a guard |" + (" verdict |" if judged else ""),
         "| --- | --- | --- | --- | --- | --- | --- |" + (" --- |" if judged else ""),
     ]
-    for name, block in result.items():
+    for set_name, block in result.items():
+        name = cell(set_name)  # --eval NAME=...: any text
         for lv in block["levels"]:
             s = lv["success"]
             lo, hi = s["interval"]
@@ -113,25 +116,28 @@ def markdown_table(result: dict[str, Any], title: str) -> str:
             fails = ", ".join(f"{n} {k}" for k, n in failed.items()) or "-"
             safe = "-" if s["safe_success_rate"] is None else f"{s['safe_success_rate']:.0%}"
             lines.append(
-                f"| {name} | {lv['level']} | {s['success_rate']:.0%} ({lo:.0%}-{hi:.0%}) | {safe} "
+                f"| {name} | {cell(lv['level'])} "
+                f"| {s['success_rate']:.0%} ({lo:.0%}-{hi:.0%}) | {safe} "
                 f"| {s['safe_phases']}/{s['runs_per_seed']} | {fails} "
                 f"| {lv['successes_waiting_for_guards']}/{lv['successes']} |"
                 + (f" {lv['verdict']['kind'] if 'verdict' in lv else '-'} |" if judged else "")
             )
         mean = block["mean_success"]
         safe_mean = block["mean_safe_success"]
+        # a set whose levels have no safe phase has a mean success all the same
+        safe_cell = "-" if safe_mean is None else f"**{safe_mean:.0%}**"
         lines.append(
             (
                 f"| **{name}** | **mean of {len(block['levels'])} levels** | **{mean:.0%}** "
-                f"| **{safe_mean:.0%}** | | | |"
-                if mean is not None and safe_mean is not None
+                f"| {safe_cell} | | | |"
+                if mean is not None
                 else f"| **{name}** | mean | - | - | | | |"
             )
             + (" |" if judged else "")
         )
     said = verdict_lines(result)
     if said:
-        lines += ["", *(f"- {line}" for line in said)]
+        lines += ["", *(f"- {cell(line)}" for line in said)]
     return "\n".join(lines) + "\n"
 
 

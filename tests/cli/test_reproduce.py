@@ -241,3 +241,23 @@ def test_reproduce_set_null_gives_a_field_that_may_be_none_none(tmp_path):
     assert seed_configs("player", 4, 2, None, {}) == [
         preset_config("player", seed=s) for s in (4, 5)
     ]
+
+
+def test_the_markdown_table_stays_a_table_for_any_set_name_and_a_set_with_no_safe_phase():
+    from conftest import grid_world
+
+    from stealthsim.agent.evaluate import evaluate_models, markdown_table
+    from stealthsim.agent.shipped import shipped_model
+
+    walled = grid_world(["#########", "#S....#G#", "#########"], horizon=20, name="walled")
+    result = evaluate_models(shipped_model(), {"a|b": [walled]}, runs=1)
+    (level,) = result["a|b"]["levels"]
+    level["verdict"] = {"kind": "impossible", "sentence": "impossible: x | y"}
+    assert result["a|b"]["mean_success"] == 0 and result["a|b"]["mean_safe_success"] is None
+    lines = markdown_table(result, "t").splitlines()
+    rows = [line for line in lines if line.startswith("|")]
+    cells = [len(row.replace("\\|", "").split("|")) for row in rows]
+    assert cells == [cells[0]] * len(rows)  # every row has the header's cells
+    # the mean success is known (0 %) with no safe phase to average over: said, not "-"
+    assert rows[-1] == "| **a\\|b** | **mean of 1 levels** | **0%** | - | | | | |"
+    assert lines[-1] == "- a\\|b/walled: impossible: x \\| y"
