@@ -90,3 +90,28 @@ def test_markdown_escapes_pipes():
         | x\\|y |   |
         """
     )
+
+
+@pytest.mark.parametrize(
+    ("level", "why"),
+    [
+        ({"file": "a.yaml", "methods": 5}, "levels[0].methods is 5"),
+        ({"file": "a.yaml", "methods": {"optimal": "x"}}, "levels[0].methods.optimal is 'x'"),
+        ({"file": "a.yaml", "methods": {}, "solvable": "yes"}, "levels[0].solvable is 'yes'"),
+        (
+            {"file": "a.yaml", "methods": {"qcon": {}}, "agent_interval": "wide"},
+            "levels[0].agent_interval is 'wide'",
+        ),
+    ],
+)
+def test_a_baseline_of_the_wrong_shape_is_one_line_not_a_type_error_later(level, why):
+    from stealthsim.batch.baseline import validate_batch_document
+
+    good = {"file": "a.yaml", "methods": {"optimal": {}}, "solvable": True}
+    validate_batch_document({"levels": [good]}, "old.json")
+    with pytest.raises(StealthsimError) as info:
+        validate_batch_document({"levels": [level]}, "old.json")
+    assert str(info.value) == (
+        f"old.json: not a stealthsim batch JSON ({why}; write one with: stealthsim batch "
+        "LEVELS --json)"
+    )

@@ -445,13 +445,46 @@ def validate_batch_document(doc: Any, what: str) -> dict[str, Any]:
         Naming ``what`` (the file) when it is not one.
     """
     levels = doc.get("levels") if isinstance(doc, dict) else None
+    why = None
     if not isinstance(levels, list) or not all(
         isinstance(lv, dict) and isinstance(lv.get("file"), str) for lv in levels
     ):
+        why = ""
+    else:  # what the comparison reads: a hand-edited file fails here, not with a TypeError
+        why = next((w for i, lv in enumerate(levels) if (w := _bad_level(lv, i))), None)
+    if why is not None:
         raise StealthsimError(
-            f"{what}: not a stealthsim batch JSON (write one with: stealthsim batch LEVELS --json)"
+            f"{what}: not a stealthsim batch JSON ({why + '; ' if why else ''}write one with: "
+            "stealthsim batch LEVELS --json)"
         )
     return doc
+
+
+def _bad_level(level: dict[str, Any], i: int) -> str | None:
+    """What in one level summary the comparison cannot read (``None``: nothing)."""
+    methods = level.get("methods")
+    if methods is not None and not isinstance(methods, dict):
+        return f"levels[{i}].methods is {_shown(methods)}"
+    for name, row in (methods or {}).items():
+        if not isinstance(row, dict):
+            return f"levels[{i}].methods.{name} is {_shown(row)}"
+    for fig in FIGURES:
+        value = _get(level, fig.path)
+        if value is not None and not isinstance(value, (bool, int, float)):
+            return f"levels[{i}].{'.'.join(fig.path)} is {_shown(value)}"
+        interval = _get(level, fig.interval) if fig.interval else None
+        if interval is not None and not (
+            isinstance(interval, list)
+            and len(interval) == 2
+            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in interval)
+        ):
+            return f"levels[{i}].{'.'.join(fig.interval)} is {_shown(interval)}"
+    return None
+
+
+def _shown(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def compare_batches(old: dict[str, Any], new: dict[str, Any]) -> Comparison:
