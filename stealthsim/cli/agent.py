@@ -211,6 +211,15 @@ def _progress_bars(configs: list[Any], resume_epoch: int | None) -> tuple[Any, d
     return progress, {c.seed: t for c, t in zip(configs, tasks, strict=True)}
 
 
+def _epochs_done(summary: dict[str, Any]) -> int | None:
+    """The epochs of the training one seed's summary describes (practice: its kept attempt's)."""
+    practice = summary.get("practice")
+    if isinstance(practice, dict) and practice.get("attempts"):
+        return int(practice["attempts"][practice.get("attempt", -1)]["epochs_done"])
+    runs = summary.get("epochs_run")
+    return int(runs[-1]) if runs else summary.get("epochs")
+
+
 def _print_train_summary(
     summary: dict[str, Any], out: Path, seconds: float, k: int, fmt: Format
 ) -> None:
@@ -219,7 +228,10 @@ def _print_train_summary(
     from stealthsim.intervals import format_success
 
     reached = summary["training_reached_rate"]
-    window = summary["training_reached_window"]
+    # the window is at most the epochs the figure is over (a short run has fewer than it)
+    seeds = summary.get("per_seed") or [summary]
+    done = [n for n in map(_epochs_done, seeds) if n is not None]
+    window = min([summary["training_reached_window"], *([max(done)] if done else [])])
     line = (
         f"training (failures forgiven): reached the goal in {_pct(reached)} of the episodes of "
         f"the last {window} epochs"

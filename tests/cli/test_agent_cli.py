@@ -376,3 +376,15 @@ def test_resume_refuses_settings_it_would_drop_and_negative_seeds(tmp_path, writ
     assert code == 2 and "hidden 59, not 8" in err
     code, _, err = cli("train", str(level), "--out", str(tmp_path / "n"), "--seed", "-1")
     assert code == 2 and "--seed" in err and "Traceback" not in err
+
+
+def test_a_short_training_says_the_epochs_its_reached_share_is_over(tmp_path, write_level, cli):
+    # the share is over the last 20 epochs at most: a 3-epoch run's is over its 3, not "20"
+    level = write_level(TINY, "tiny.yaml")
+    for seeds in ("1", "2"):
+        out = tmp_path / f"train-{seeds}"
+        args = ("--out", out, "--epochs", 3, "--time-samples", 50, "--runs", 1, "--seeds", seeds)
+        code, _, err = cli("train", level, *args)
+        assert code == 0, err
+        said = " ".join(err.split())
+        assert "of the episodes of the last 3 epochs" in said, said
