@@ -107,6 +107,11 @@ def seed_configs(
         The fields a caller takes as options of its own, each with what to say instead: a
         ``--set`` of one would be overridden or clash with it.
 
+    Returns
+    -------
+    list of TrainConfig
+        One per seed, in seed order.
+
     Raises
     ------
     StealthsimError
