@@ -7,7 +7,8 @@ has a one-line doc (``TrainConfig.field_docs``, used by help texts and docs).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+import numbers
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -24,6 +25,24 @@ START_PHASES = ("zero", "random")
 TARGET_MAPS = ("scale", "clip")
 REWARDS = ("paper", "shaped")
 LEVEL_SCORES = ("failure", "learnability")
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
+
+
+def _is_real(value: object) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+
+
+#: Each field's annotation: how :meth:`TrainConfig.validate` checks its value's type, and how it
+#: names the type it wants (numpy's numbers count as numbers; a bool is not one).
+_KINDS = {
+    "int": (_is_int, "a whole number"),
+    "float": (_is_real, "a number"),
+    "bool": (lambda v: isinstance(v, (bool, np.bool_)), "true or false"),
+    "str": (lambda v: isinstance(v, str), "a string"),
+}
 
 
 @dataclass
@@ -122,6 +141,13 @@ class TrainConfig:
             if not ok:
                 raise StealthsimError(f"training configuration: {message}")
 
+        for f in fields(self):  # the type first: a --set FIELD=abc is a user's error, one line
+            kind = _KINDS.get(str(f.type).removesuffix(" | None"))
+            value = getattr(self, f.name)
+            if kind is None or (value is None and str(f.type).endswith(" | None")):
+                continue
+            check, what = kind
+            need(check(value), f"{f.name} must be {what}, got {value!r}")
         need(isinstance(self.epochs, int) and self.epochs >= 1, "epochs must be >= 1")
         need(self.time_samples is None or self.time_samples >= 1, "time samples must be >= 1")
         need(1 <= self.hidden <= 4096, "hidden units must be in 1..4096")
@@ -136,7 +162,7 @@ class TrainConfig:
         need(self.temp_epochs is None or self.temp_epochs >= 1, "temp epochs must be >= 1")
         need(self.view >= 1 and self.view % 2 == 1, "view must be an odd number >= 1")
         need(1 <= self.agents <= 65536, "agents must be in 1..65536")
-        need(isinstance(self.seed, int) and 0 <= self.seed < 2**63, "seed must be >= 0")
+        need(0 <= self.seed < 2**63, f"seed must be in 0..2**63-1, got {self.seed}")
         need(self.max_failures >= 1, "max failures must be >= 1")
         need(self.init_scale > 0, "init scale must be > 0")
         need(self.start_phase in START_PHASES, f"start phase must be one of {START_PHASES}")
