@@ -212,3 +212,14 @@ def test_mismatched_facts_are_refused():
         agent_verdict(ALL, ALL[:9], [ALL])
     with pytest.raises(ValueError, match="at least one"):
         agent_verdict([], [], [[]])
+
+
+def test_convergence_is_not_applicable_where_the_exact_search_gets_through_nowhere():
+    """No exact-safe phase: practice says "convergence not applicable"; so does the verdict."""
+    impossible = agent_verdict(NONE, NONE, [NONE])
+    assert impossible.kind == "impossible"
+    assert impossible.sentence.endswith("(convergence not applicable)")
+    stalled = agent_verdict(NONE, NONE, [NONE, NONE], [False, None])
+    assert stalled.sentence.endswith(
+        "(seed 0 did not converge; convergence of seed 1 not applicable)"
+    )

@@ -175,8 +175,11 @@ def _agent_text(per_seed: Sequence[SeedVerdict], phases: int, fair: int | None =
     return f"the agent at {counts}" + (f" ({'; '.join(notes)})" if notes else "")
 
 
-def _training_text(per_seed: Sequence[SeedVerdict]) -> str:
+def _training_text(per_seed: Sequence[SeedVerdict], applicable: bool = True) -> str:
     """What the sentence says of the seeds' trainings ("" when every seed converged).
+
+    Where the exact search gets through at no phase (``applicable`` false) there is nothing to
+    converge to: a seed whose convergence is unknown is "not applicable", as its training says.
 
     A model never trained on this level says so: :data:`NOT_TRAINED_HERE` for the shipped
     first-time model, :data:`TRAINED_ELSEWHERE` for a model trained on other levels,
@@ -200,11 +203,12 @@ def _training_text(per_seed: Sequence[SeedVerdict]) -> str:
     if stalled:
         parts.append(f"seed{many} {_and(stalled)} did not converge")
     unknown = [str(s.seed) for s in per_seed if s.converged is None]
+    state = "unknown" if applicable else "not applicable"
     if unknown and len(unknown) == len(per_seed):
-        parts.append("convergence unknown")
+        parts.append(f"convergence {state}")
     elif unknown:
         parts.append(
-            f"convergence of seed{'s' if len(unknown) > 1 else ''} {_and(unknown)} unknown"
+            f"convergence of seed{'s' if len(unknown) > 1 else ''} {_and(unknown)} {state}"
         )
     return "; ".join(parts)
 
@@ -355,7 +359,7 @@ def agent_verdict(
     else:
         kind = "agrees"
         sentence = f"agrees: {exact_text}, {fair_text}, {agent_text}: the number measures the level"
-    training = _training_text(per_seed)
+    training = _training_text(per_seed, applicable=exact > 0)
     if training:
         sentence += f" ({training})"
     return Verdict(kind, sentence, n, exact, n_fair, agent, agent_fair, per_seed)
