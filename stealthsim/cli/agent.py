@@ -220,6 +220,13 @@ def _epochs_done(summary: dict[str, Any]) -> int | None:
     return int(runs[-1]) if runs else summary.get("epochs")
 
 
+def _reached_window(summary: dict[str, Any]) -> int:
+    """The epochs the reached share is over: its window, or fewer in a shorter run."""
+    seeds = summary.get("per_seed") or [summary]
+    done = [n for n in map(_epochs_done, seeds) if n is not None]
+    return min([summary["training_reached_window"], *([max(done)] if done else [])])
+
+
 def _print_train_summary(
     summary: dict[str, Any], out: Path, seconds: float, k: int, fmt: Format
 ) -> None:
@@ -228,10 +235,7 @@ def _print_train_summary(
     from stealthsim.intervals import format_success
 
     reached = summary["training_reached_rate"]
-    # the window is at most the epochs the figure is over (a short run has fewer than it)
-    seeds = summary.get("per_seed") or [summary]
-    done = [n for n in map(_epochs_done, seeds) if n is not None]
-    window = min([summary["training_reached_window"], *([max(done)] if done else [])])
+    window = _reached_window(summary)
     line = (
         f"training (failures forgiven): reached the goal in {_pct(reached)} of the episodes of "
         f"the last {window} epochs"
