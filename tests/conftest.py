@@ -104,6 +104,22 @@ def train_levels() -> list[World]:
         _assert_unchanged(world, arrays)
 
 
+def interrupted_training(worlds, cfg, epoch: int, checkpoint: Path, every: int):
+    """Train ``worlds`` until a Ctrl-C at the end of ``epoch``; the checkpoint's state then.
+
+    The checkpoint is written every ``every`` epochs and at the interrupt.
+    """
+    from stealthsim.agent import TrainState, train
+
+    def stop(report) -> None:
+        if report.epoch == epoch:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        train(worlds, cfg, progress=stop, checkpoint=checkpoint, checkpoint_every=every)
+    return TrainState.load(checkpoint)
+
+
 @pytest.fixture
 def corridor():
     """:data:`CORRIDOR` as a world: ``corridor(horizon=50, heading=0, fov=None)``."""

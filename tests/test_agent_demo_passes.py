@@ -7,9 +7,9 @@ import json
 
 import numpy as np
 import pytest
-from conftest import TINY_HALL, grid_world
+from conftest import TINY_HALL, grid_world, interrupted_training
 
-from stealthsim.agent import QconModel, TrainState, train
+from stealthsim.agent import QconModel, train
 from stealthsim.agent.epoch import PackedWorlds
 from stealthsim.agent.practice import Demonstration, Demonstrations, optimal_path
 from stealthsim.agent.presets import preset_config
@@ -104,14 +104,7 @@ def test_resume_gives_the_bytes_of_an_uninterrupted_run(tmp_path, hall):
     cfg = config(demo_passes=1)
     full = train(worlds, cfg)
 
-    def stop_at_7(report):
-        if report.epoch == 7:
-            raise KeyboardInterrupt
-
-    ckpt = tmp_path / "ckpt.npz"
-    with pytest.raises(KeyboardInterrupt):
-        train(worlds, cfg, progress=stop_at_7, checkpoint=ckpt, checkpoint_every=5)
-    state = TrainState.load(ckpt)
+    state = interrupted_training(worlds, cfg, 7, tmp_path / "ckpt.npz", every=5)
     assert state.epoch == 7 and state.model.config.demo_passes == 1
     # the checkpoint's configuration wins: the resumed run keeps its demonstrations
     resumed = train(worlds, config(), resume=state)
@@ -163,14 +156,8 @@ def test_rotated_lessons_are_deterministic_and_resume_exactly(tmp_path, hall):
     assert saved(full, tmp_path / "full.npz") == saved(again, tmp_path / "again.npz")
     assert not np.array_equal(full.w_in, one.w_in)
 
-    def stop_at_4(report):
-        if report.epoch == 4:
-            raise KeyboardInterrupt
-
-    ckpt = tmp_path / "ckpt.npz"
-    with pytest.raises(KeyboardInterrupt):
-        train(worlds, cfg, progress=stop_at_4, checkpoint=ckpt, checkpoint_every=3)
-    resumed = train(worlds, config(), resume=TrainState.load(ckpt))
+    state = interrupted_training(worlds, cfg, 4, tmp_path / "ckpt.npz", every=3)
+    resumed = train(worlds, config(), resume=state)
     assert resumed.config.demo_phases == 3
     assert saved(resumed, tmp_path / "resumed.npz") == tmp_path.joinpath("full.npz").read_bytes()
     meta = json.loads(str(read_npz(tmp_path / "full.npz")["meta"]))

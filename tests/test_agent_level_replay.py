@@ -6,9 +6,9 @@ import json
 
 import numpy as np
 import pytest
-from conftest import grid_world
+from conftest import grid_world, interrupted_training
 
-from stealthsim.agent import QconModel, TrainConfig, TrainState, train
+from stealthsim.agent import QconModel, TrainConfig, train
 from stealthsim.agent.level_replay import (
     LevelSampler,
     level_score,
@@ -142,14 +142,7 @@ def test_resume_continues_the_schedule_exactly(tmp_path):
     full = train(worlds, cfg)
     full.save(tmp_path / "full.npz")
 
-    def stop_at_12(report):
-        if report.epoch == 12:
-            raise KeyboardInterrupt
-
-    ckpt = tmp_path / "ckpt.npz"
-    with pytest.raises(KeyboardInterrupt):
-        train(worlds, cfg, progress=stop_at_12, checkpoint=ckpt, checkpoint_every=5)
-    state = TrainState.load(ckpt)
+    state = interrupted_training(worlds, cfg, 12, tmp_path / "ckpt.npz", every=5)
     assert state.epoch == 12 and state.level_replay["count"] == 12 * 4
     resumed = train(worlds, cfg, resume=state)
     resumed.save(tmp_path / "resumed.npz")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import grid_world
+from conftest import grid_world, interrupted_training
 
 from stealthsim.agent import QconModel, TrainConfig, TrainState, simulate, step_world, train
 from stealthsim.agent.dynamics import GOAL, OK
@@ -116,14 +116,8 @@ def test_interrupt_writes_a_checkpoint_and_resume_continues_exactly(tmp_path):
     full = train([world], cfg)
     full.save(tmp_path / "full.npz")
 
-    def stop_at_12(report):
-        if report.epoch == 12:
-            raise KeyboardInterrupt
-
     ckpt = tmp_path / "ckpt.npz"
-    with pytest.raises(KeyboardInterrupt):
-        train([world], cfg, progress=stop_at_12, checkpoint=ckpt, checkpoint_every=5)
-    state = TrainState.load(ckpt)
+    state = interrupted_training([world], cfg, 12, ckpt, every=5)
     assert state.epoch == 12 and len(state.history) == 12
     QconModel.load(ckpt)  # a checkpoint is also a usable model
     resumed = train([world], cfg, resume=state)
