@@ -50,9 +50,35 @@ class LabelRequest:
     color: str = "black"
 
 
-def _renderer(fig: Figure) -> RendererBase:
-    fig.draw_without_rendering()  # runs the constrained layout
-    return fig.canvas.get_renderer()
+def _apply_aspects(fig: Figure, renderer: RendererBase, visible_only: bool) -> None:
+    """Each axes' (and inset axes') active position, as a draw of the figure sets it."""
+    for ax in fig.axes:
+        if visible_only and not ax.get_visible():
+            continue
+        for a in (ax, *(c for c in ax.get_children() if hasattr(c, "apply_aspect"))):
+            locator = a.get_axes_locator()
+            a.apply_aspect(locator(a, renderer) if locator else None)
+
+
+def lay_out(fig: Figure) -> RendererBase:
+    """Lay the figure out as a draw would, and return its Agg renderer, without drawing.
+
+    ``fig.draw_without_rendering()`` runs the layout, then goes through every artist with
+    drawing switched off (resampling each image, laying out every text again): all the
+    positions it leaves are those of the layout and the axes' aspects, which this sets in the
+    same order (the aspects, the layout engine, the aspects again as each axes' draw does), so
+    every later measurement and the picture are the same, for about half the time.
+    """
+    renderer = fig.canvas.get_renderer()
+    _apply_aspects(fig, renderer, visible_only=False)
+    engine = fig.get_layout_engine()
+    if fig.axes and engine is not None:
+        try:
+            engine.execute(fig)
+        except ValueError:  # as in Figure.draw (a layout that cannot be made)
+            pass
+    _apply_aspects(fig, renderer, visible_only=True)
+    return renderer
 
 
 def _nice_length(span: float) -> int:
@@ -100,7 +126,7 @@ def place_scale_bar(fig: Figure, ax: Axes, world: World, keep_visible: np.ndarra
     keep_visible
         bool ``[H, W]``: cells the bar must not cover (every free cell, enemies, paths).
     """
-    renderer = _renderer(fig)
+    renderer = lay_out(fig)  # runs the constrained layout
     probe = _make_bar(ax, world, loc="lower right", borderpad=0.4)
     ax.add_artist(probe)
     box = probe.get_window_extent(renderer)
@@ -158,7 +184,7 @@ def place_labels(
     """Annotate each request at a free spot; returns the label boxes (display coordinates)."""
     if not requests:
         return []
-    renderer = _renderer(fig)
+    renderer = lay_out(fig)  # runs the constrained layout
     scale = fig.dpi / 72.0
     axes_box = ax.get_window_extent(renderer)
     points = ax.transData.transform([(r.x, r.y) for r in requests])
@@ -252,8 +278,7 @@ def place_legend_below(
     fig: Figure, ax: Axes, handles: list[Any], handler_map: dict[Any, Any], grow: bool
 ) -> None:
     """The legend under the map, in as many columns as fit: never wider than the map."""
-    renderer = fig.canvas.get_renderer()
-    fig.draw_without_rendering()
+    renderer = lay_out(fig)
     width = ax.get_window_extent(renderer).width
     for ncols in range(min(len(handles), 4), 0, -1):
         leg = fig.legend(

@@ -11,6 +11,7 @@ from collections.abc import Mapping, Sequence
 from matplotlib.figure import Figure
 
 from stealthsim.errors import StealthsimError
+from stealthsim.render.layout import lay_out
 from stealthsim.render.paths import _map_with_paths, _overlay_methods, _overlay_runs
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.world import World
@@ -156,7 +157,7 @@ def _subtitle(fig: Figure, title: str, subtitle: str, grow: bool = False) -> Non
     ax = fig.axes[0]
     ax.set_title("", loc="center")
     heading = fig.suptitle(title, fontsize=10)
-    fig.draw_without_rendering()  # the layout: where and how wide the map is drawn
+    lay_out(fig)  # the layout: where and how wide the map is drawn
     box = ax.get_position()
     heading.set_x((box.x0 + box.x1) / 2)
     width = max(40, int(box.width * fig.get_figwidth() * 15))  # characters of 8-point type
