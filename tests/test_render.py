@@ -289,6 +289,54 @@ def test_same_picture_same_bytes(yard, tmp_path):
     assert a.read_bytes() == b.read_bytes()
 
 
+def _old_layout_pass(fig):
+    """The layout pass as matplotlib draws it: every artist drawn with drawing switched off."""
+    fig.draw_without_rendering()
+    return fig.canvas.get_renderer()
+
+
+_PICTURES = {
+    "level": lambda w: render.render_level(w, trajectories=[grid_path(WALK)]),
+    "step": lambda w: render.render_level(w, t=5, trajectories=[grid_path(WALK), RRT]),
+    "method": lambda w: render.render_method_runs(
+        w,
+        "qcon",
+        [grid_path(WALK), grid_path(WALK[:9], reason="caught"), grid_path(WALK[:4])],
+        subtitle="QCON verdict: a long sentence that has to wrap under the title " * 3,
+    ),
+    "comparison": lambda w: render.render_comparison(
+        w, {"qcon": [grid_path(WALK)], "rrt": [RRT]}, subtitle="QCON verdict: it waits."
+    ),
+    "heatmap": lambda w: render.render_heatmap(w, [grid_path(WALK), RRT], overlay=[RRT]),
+}
+
+
+@pytest.mark.parametrize("picture", sorted(_PICTURES))
+def test_a_png_is_laid_out_without_drawing_and_drawn_once(yard, monkeypatch, picture):
+    """The same bytes as matplotlib's layout passes and its tight savefig, one draw instead of 5."""
+    from matplotlib.figure import Figure
+
+    import stealthsim.render.layout as layout_module
+    import stealthsim.render.runs as runs_module
+
+    make = partial(_PICTURES[picture], yard)
+    with monkeypatch.context() as old:  # the picture as it was made before lay_out
+        for module in (layout_module, runs_module):
+            old.setattr(module, "lay_out", _old_layout_pass)
+        fig = make()
+        buf = __import__("io").BytesIO()
+        fig.savefig(buf, format="png", dpi="figure", metadata={"Software": None},
+                    bbox_inches="tight", pad_inches=0.08)  # fmt: skip
+    draws = []
+    draw = Figure.draw
+    monkeypatch.setattr(Figure, "draw", lambda self, r: (draws.append(r), draw(self, r))[1])
+    fig = make()
+    assert draws == []  # laid out to place the furniture, never drawn
+    png = render.figure_bytes(fig)
+    assert len(draws) == 1  # the tight box comes from the layout: savefig draws the picture only
+    assert png == buf.getvalue()
+
+
 def test_heatmap_counts_runs_and_marks_detections(yard):
     runs = [grid_path(WALK), grid_path(WALK[:5], reason="caught"), RRT]
     counts = metrics.visit_counts(yard, runs)

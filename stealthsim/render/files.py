@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +16,7 @@ from matplotlib.figure import Figure
 from stealthsim.errors import StealthsimError
 from stealthsim.interrupts import can_fork, fork_child
 from stealthsim.io import atomic_path
+from stealthsim.render.layout import lay_out
 
 #: Still-picture file formats.
 FORMATS: tuple[str, ...] = ("png", "svg", "pdf")
@@ -22,21 +24,55 @@ FORMATS: tuple[str, ...] = ("png", "svg", "pdf")
 ANIMATION_FORMATS: tuple[str, ...] = ("gif", "mp4")
 
 
+_PAD_INCHES = 0.08
+
+
+@contextmanager
+def _no_layout_engine(fig: Figure) -> Iterator[None]:
+    """The figure without its layout engine (the layout stays as it was last run), then with it."""
+    engine = fig.get_layout_engine()
+    no_default = {"figure.autolayout": False, "figure.constrained_layout.use": False}
+    with matplotlib.rc_context(no_default):  # so that None is no engine, not the rc's default
+        fig.set_layout_engine(None)
+    try:
+        yield
+    finally:
+        fig.set_layout_engine(engine)
+
+
 def _write(fig: Figure, target: Any, fmt: str, dpi: float | None) -> None:
-    """``savefig`` without dates, versions or random ids: the same picture gives the same bytes."""
+    """``savefig`` without dates, versions or random ids: the same picture gives the same bytes.
+
+    "Tight": the saved canvas grows to hold every artist, so a long title or the legend beside
+    a tall, narrow map is never cut off at the figure's edge. ``bbox_inches="tight"`` makes
+    savefig draw twice: once with drawing switched off, for the layout and the tight box, then
+    the picture. A PNG at the figure's own dpi is laid out by the canvas's Agg renderer, so
+    here it is laid out without going through the artists at all
+    (:func:`~stealthsim.render.layout.lay_out`) and savefig, given that tight box and no
+    layout engine (it turns the engine off to draw the picture anyway), draws once: the same
+    bytes, a layout pass's drawing less.
+    """
     metadata = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
     if not isinstance(fig.canvas, FigureCanvasAgg):
         FigureCanvasAgg(fig)
-    with matplotlib.rc_context({"svg.hashsalt": "stealthsim"}):
-        # "tight": the saved canvas grows to hold every artist, so a long title or the legend
-        # beside a tall, narrow map is never cut off at the figure's edge
+    bbox: Any = "tight"
+    laid_out = nullcontext()
+    if (
+        fmt == "png"
+        and type(fig.canvas) is FigureCanvasAgg  # not a screen's canvas, whose dpi may differ
+        and fig.get_layout_engine() is not None
+        and (dpi is None or dpi == fig.dpi)
+    ):
+        bbox = fig.get_tightbbox(lay_out(fig)).padded(_PAD_INCHES)
+        laid_out = _no_layout_engine(fig)
+    with matplotlib.rc_context({"svg.hashsalt": "stealthsim"}), laid_out:
         fig.savefig(
             target,
             format=fmt,
             dpi=dpi if dpi is not None else "figure",
             metadata=metadata[fmt],
-            bbox_inches="tight",
-            pad_inches=0.08,
+            bbox_inches=bbox,
+            pad_inches=_PAD_INCHES,
         )
 
 
