@@ -561,6 +561,19 @@ def test_an_unsolvable_level_says_why(write_level):
     )
 
 
+def test_a_planner_that_gave_up_says_so_and_not_why_the_level_is_unsolvable(write_level):
+    """RRT's "no path" is its budget running out, not the level's: the exact search may well
+    get through, so its label must not claim that enemies see every way to the goal."""
+    world = stealthsim.load_level(write_level(BIG))
+    point = np.array([[0.0, 1.5, 38.5]])
+    gave_up = Trajectory("big", "rrt", False, point, [], "no_path", extra={"iterations": 100000})
+    texts = [t for t, _ in label_boxes(render.render_level(world, trajectories=[gave_up]))]
+    assert texts == ["no path found in 100,000 iterations"]
+    exact = Trajectory("big", "optimal", False, point, [], "no_path")
+    texts = [t for t, _ in label_boxes(render.render_level(world, trajectories=[exact]))]
+    assert texts == [render.no_path_reason(world)]
+
+
 def test_heatmap_marks_timeouts_and_the_time_scale_leaves_them_out(yard):
     long_wait = grid_path([(0, 0)] * 3 + [(1, 0), (2, 0), (2, 1)] + [(2, 1)] * 17, reason="timeout")
     runs = [grid_path(WALK), long_wait]  # 14 steps to the goal, 23 waiting for the horizon

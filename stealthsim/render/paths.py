@@ -127,7 +127,11 @@ def _pauses(traj: Trajectory, series: StepSeries) -> list[int]:
 
 
 def _end_text(world: World, traj: Trajectory, series: StepSeries, prefix: str) -> str:
-    if traj.reason == "no_path":
+    if traj.reason == "no_path" and traj.extra.get("iterations"):
+        # a sampling planner (RRT) whose budget ran out: no word on the level, which the exact
+        # search may well get through
+        return f"{prefix}no path found in {int(traj.extra['iterations']):,} iterations"
+    if traj.reason == "no_path":  # the exact search: why the level has no path
         return prefix + no_path_reason(world)
     steps = int(series.t[-1] - series.t[0])
     word = END_WORDS.get(traj.reason, traj.reason)
