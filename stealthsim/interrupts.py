@@ -31,7 +31,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from typing import Any
 
 __all__ = [
@@ -309,15 +309,13 @@ def _fresh_streams() -> None:
 
 
 def _compiler_lock() -> Any:
-    """The compiler lock of numba when numba is loaded (else a lock nobody else holds).
+    """The compiler lock of numba when numba is loaded (else nothing to hold).
 
     Held across a fork, so the child never starts with a copy another thread holds (a compile
     in that thread at the fork would leave the child's copy locked for good).
     """
     module = sys.modules.get("numba.core.compiler_lock")
-    if module is None:
-        return threading.Lock()
-    return module.global_compiler_lock
+    return nullcontext() if module is None else module.global_compiler_lock
 
 
 def _die_with_parent(parent: int) -> None:
