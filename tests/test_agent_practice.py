@@ -294,6 +294,21 @@ def test_train_on_a_level_with_no_exact_safe_phase_says_convergence_does_not_app
     assert "convergence not applicable" in " ".join(err.split())
 
 
+def test_plain_training_where_the_exact_search_never_gets_through_does_not_claim_a_failure(
+    tmp_path, write_level, cli
+):
+    """Not practice (the paper preset): no exact-safe phase also means not applicable."""
+    level = write_level(CAUGHT, "caught.yaml")
+    out = tmp_path / "caught"
+    args = ["train", str(level), "--out", str(out), "--epochs", "5", "--time-samples", "6"]
+    code, _, err = cli(*args, "--preset", "paper", "--seeds", "1")
+    assert code == 0, err
+    summary = json.loads((out / "summary.json").read_text())
+    assert "practice" not in summary and summary["converged"] is None
+    assert "did NOT converge" not in err
+    assert "convergence not applicable" in " ".join(err.split())
+
+
 def test_a_seed_that_does_not_converge_is_restarted_reproducibly():
     from stealthsim.agent.practice import ATTEMPTS, practise
 

@@ -774,6 +774,11 @@ def seed_lines(summary: dict[str, Any]) -> list[str]:
                 + (f"stopped at its first check, epoch {stopped}, " if stopped else "stopped ")
                 + "with no restart)"
             )
+        elif s["converged"] is None:
+            verdict = (
+                "convergence not applicable (the exact search gets through at none of the "
+                "entry phases of the greedy replays, so there is nothing to converge to)"
+            )
         elif p is not None:
             verdict = (
                 f"did NOT converge (the kept model gets through less than {CONVERGED_RATE:.0%} "

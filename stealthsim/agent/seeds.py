@@ -266,6 +266,10 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
         "converged": (
             practised["converged"]
             if practised is not None
+            # nothing to converge to where the exact search gets through at no report phase of
+            # any level (as practice says at its check phases): not applicable, not "did not"
+            else None
+            if job.safe is not None and not any(any(s) for s in job.safe)
             else practice.converged(
                 model.history, sum(g["greedy_success_rate"] for g in greedy) / len(greedy)
             )
