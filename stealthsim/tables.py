@@ -22,7 +22,12 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["csv_text", "csv_value", "markdown_escape", "markdown_table"]
+__all__ = ["csv_text", "csv_value", "markdown_escape", "markdown_table", "plural"]
+
+
+def plural(n: int, word: str) -> str:
+    """A count and its noun, as a sentence or a cell says it: ``1 level``, ``3 levels``."""
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
 
 
 def markdown_escape(text: Any) -> str:

@@ -20,6 +20,7 @@ from stealthsim.agent.replay import entry_phases, simulate, waits_for_guards
 from stealthsim.constants import Reason
 from stealthsim.metrics import success_over_seeds
 from stealthsim.planners.search import entry_safety
+from stealthsim.tables import plural
 from stealthsim.world.world import World
 
 #: ``(world) -> (trajectories, facts)``: every model's ``runs`` greedy replays on ``world``, model
@@ -128,7 +129,8 @@ def markdown_table(result: dict[str, Any], title: str) -> str:
         safe_cell = "-" if safe_mean is None else f"**{safe_mean:.0%}**"
         lines.append(
             (
-                f"| **{name}** | **mean of {len(block['levels'])} levels** | **{mean:.0%}** "
+                f"| **{name}** | **mean of {plural(len(block['levels']), 'level')}** "
+                f"| **{mean:.0%}** "
                 f"| {safe_cell} | | | |"
                 if mean is not None
                 else f"| **{name}** | mean | - | - | | | |"

@@ -22,6 +22,7 @@ from stealthsim.cli.options import (
     out_dir_option,
     resolve_format,
 )
+from stealthsim.tables import plural
 
 
 @app.command("reproduce")
@@ -139,7 +140,7 @@ def _level_rows(result: dict[str, Any]) -> list[dict[str, Any]]:
         rows.append(
             {
                 "set": name,
-                "level": f"mean of {len(block['levels'])} levels",
+                "level": f"mean of {plural(len(block['levels']), 'level')}",
                 "success_rate": block["mean_success"],
                 "safe_success_rate": block["mean_safe_success"],
             }

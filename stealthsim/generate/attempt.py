@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 import stealthsim
-from stealthsim.generate.draft import _Candidate, _plural
+from stealthsim.generate.draft import _Candidate
 from stealthsim.generate.enemies import (
     _fit_period,
     _near_path,
@@ -35,6 +35,7 @@ from stealthsim.generate.options import (
 )
 from stealthsim.generate.yaml_out import _level_data, _yaml
 from stealthsim.level.schema import Level
+from stealthsim.tables import plural
 
 
 def _attempt(
@@ -122,7 +123,7 @@ def _finish(
         f"#   {options.command()}",
         "# (the same command and version write the same bytes; see docs/generate.md).",
         f"# Style {style}: {cand.summary};",
-        f"# {_plural(n_cam, 'camera')} and {_plural(n_guard, 'guard')}, repeating every "
+        f"# {plural(n_cam, 'camera')} and {plural(n_guard, 'guard')}, repeating every "
         f"{cand.period} steps. The exact search reaches",
         f"# the goal unseen from {safe} of {SAFE_RUNS} entry phases spread over that cycle "
         f"(safe share {cand.safe_share:.1f}).",

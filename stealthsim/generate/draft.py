@@ -80,10 +80,6 @@ class _Candidate:
     summary: str
 
 
-def _plural(n: int, word: str) -> str:
-    return f"{n} {word}" if n == 1 else f"{n} {word}s"
-
-
 # -- paths ----------------------------------------------------------------------------------------
 
 

@@ -16,9 +16,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from stealthsim.generate.draft import _Draft, _plural, _Route
+from stealthsim.generate.draft import _Draft, _Route
 from stealthsim.generate.styles import _BUILDERS as _STYLE_BUILDERS
 from stealthsim.generate.styles import _hall, _pingpong, _rooms
+from stealthsim.tables import plural
 
 #: Guard speeds of the motif styles (the three styles draw from (0.5, 0.5, 1.0)).
 MOTIF_SPEEDS = (0.5, 1.0, 1.0)
@@ -67,7 +68,7 @@ def _duct(rng: np.random.Generator, w: int, h: int, n_guards: int) -> _Draft | N
         goal=path[-1],
         routes=routes,
         camera_mask=~walls,
-        summary=f"a one-cell duct of {_plural(n, 'run')}, {_plural(pockets, 'pocket')}",
+        summary=f"a one-cell duct of {plural(n, 'run')}, {plural(pockets, 'pocket')}",
         sweep_share=0.7,
         speeds=MOTIF_SPEEDS,
     )
@@ -111,7 +112,7 @@ def _gallery(rng: np.random.Generator, w: int, h: int, n_guards: int) -> _Draft 
         goal=goal,
         routes=routes,
         camera_mask=~walls,
-        summary=f"a gallery of {_plural(len(pillars), 'pillar')}",
+        summary=f"a gallery of {plural(len(pillars), 'pillar')}",
         sweep_share=0.8,
         speeds=MOTIF_SPEEDS,
     )

@@ -16,11 +16,11 @@ import numpy as np
 from stealthsim.generate.draft import (
     _Draft,
     _path_length,
-    _plural,
     _Route,
     _simplify,
     _trim,
 )
+from stealthsim.tables import plural
 
 _MIN_KEEP = 0.6  # a guard route may be trimmed to this share of its length, no shorter
 
@@ -258,7 +258,7 @@ def _hall(rng: np.random.Generator, w: int, h: int, n_guards: int) -> _Draft | N
         goal=goal,
         routes=routes,
         camera_mask=allowed,
-        summary=f"{_plural(n, 'corridor')} {cw} cells wide running {{runs}}, {alcoves} alcoves",
+        summary=f"{plural(n, 'corridor')} {cw} cells wide running {{runs}}, {alcoves} alcoves",
         sweep_share=0.4,
     )
 

@@ -259,5 +259,5 @@ def test_the_markdown_table_stays_a_table_for_any_set_name_and_a_set_with_no_saf
     cells = [len(row.replace("\\|", "").split("|")) for row in rows]
     assert cells == [cells[0]] * len(rows)  # every row has the header's cells
     # the mean success is known (0 %) with no safe phase to average over: said, not "-"
-    assert rows[-1] == "| **a\\|b** | **mean of 1 levels** | **0%** | - | | | | |"
+    assert rows[-1] == "| **a\\|b** | **mean of 1 level** | **0%** | - | | | | |"
     assert lines[-1] == "- a\\|b/walled: impossible: x \\| y"
