@@ -277,6 +277,10 @@ class Child:
             self._result = (failed, os.waitstatus_to_exitcode(_reap(self.pid)))
         return self._result
 
+    def running(self) -> bool:
+        """Whether the job is still running: not waited for, nothing (not even its end) to read."""
+        return self._result is None and not select.select([self._read], [], [], 0)[0]
+
     def stop(self) -> None:
         """Kill the process and reap it (nothing when it has been waited for already)."""
         if self._result is not None:

@@ -35,6 +35,9 @@ READY_TIMEOUT = 120.0
 #: The groups being compiled by a child now, by name.
 _pending: dict[str, Child] = {}
 
+#: What :func:`ready` does here while it would otherwise wait for a group's child, by name.
+_meanwhile: dict[str, Callable[[], Any]] = {}
+
 
 def cached(kernel: Any) -> bool:
     """Whether numba's cache holds ``kernel`` compiled from its current code for this CPU.
@@ -61,6 +64,7 @@ def compiled_ahead(
     kernels: Sequence[Any],
     job: Callable[[], Any],
     here: Callable[[], Any] | None = None,
+    meanwhile: Callable[[], Any] | None = None,
 ) -> Iterator[Child | None]:
     """While the block runs, a forked process runs ``job`` when ``kernels`` are not cached.
 
@@ -80,6 +84,10 @@ def compiled_ahead(
         ones the child reaches last, so that the child loads them from the cache instead (when
         it reaches one before this process wrote it, it compiles it too: the same entry, only
         time lost). A failure here is left to the kernel's first real call.
+    meanwhile
+        Run here by :func:`ready` when the child is still compiling (only then), before it
+        waits: work this process would do after the group anyway (compare: loading the picture
+        code), done while it would otherwise sit idle. A failure is left to that later work.
 
     Yields
     ------
@@ -93,6 +101,8 @@ def compiled_ahead(
     child: Child | None = None
     try:
         child = _pending[name] = fork_child(job)
+        if meanwhile is not None:
+            _meanwhile[name] = meanwhile
         if here is not None:
             try:
                 here()
@@ -105,6 +115,7 @@ def compiled_ahead(
         raise
     finally:
         _pending.pop(name, None)
+        _meanwhile.pop(name, None)
         if child is not None:
             child.wait(READY_TIMEOUT)
 
@@ -112,10 +123,18 @@ def compiled_ahead(
 def ready(name: str) -> None:
     """Wait for the child compiling group ``name``, if one does; call before the group's first use.
 
-    Whatever became of the child, the group's kernels are then loaded from the cache, or, when it
+    While the child is still compiling, the group's ``meanwhile`` runs here first. Whatever
+    became of the child, the group's kernels are then loaded from the cache, or, when it
     failed, compiled here. A child still compiling after :data:`READY_TIMEOUT` seconds is killed
     (stuck, or far slower than compiling here would be) and the group compiled here.
     """
     child = _pending.pop(name, None)
-    if child is not None:
-        child.wait(READY_TIMEOUT)
+    meanwhile = _meanwhile.pop(name, None)
+    if child is None:
+        return
+    if meanwhile is not None and child.running():
+        try:
+            meanwhile()
+        except Exception:  # the later work does it again, or says what is wrong
+            pass
+    child.wait(READY_TIMEOUT)

@@ -74,6 +74,45 @@ def test_the_child_compiles_and_this_process_loads_it_from_the_cache(kernel):
 
 
 @forks
+def test_meanwhile_runs_here_while_the_child_compiles(kernel, tmp_path):
+    started = tmp_path / "started"
+
+    def slow() -> None:  # the child: says it runs, then takes its time
+        started.write_text("")
+        time.sleep(1.0)
+        kernel(1)
+
+    done = []
+    with kernels.compiled_ahead("toy", [kernel], slow, meanwhile=lambda: done.append(1)) as c:
+        while not started.exists():
+            time.sleep(0.01)
+        kernels.ready("toy")  # the child is still asleep: meanwhile runs, then the wait
+        assert done == [1] and c.wait() == ("", 0)
+    assert "toy" not in kernels._meanwhile
+
+
+@forks
+def test_meanwhile_is_skipped_when_the_child_has_ended_and_its_failure_is_harmless(kernel):
+    done = []
+    with kernels.compiled_ahead("toy", [kernel], lambda: None, meanwhile=lambda: done.append(1)):
+        pass  # never ready(): nothing to do meanwhile
+    assert done == [] and "toy" not in kernels._meanwhile
+    with kernels.compiled_ahead("toy", [kernel], lambda: None, meanwhile=lambda: done.append(1)):
+        deadline = time.monotonic() + 10
+        while kernels._pending["toy"].running() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        kernels.ready("toy")  # the child has ended: no work to fill a wait
+    assert done == []
+
+    def broken() -> None:
+        raise ValueError("meanwhile fails")
+
+    with kernels.compiled_ahead("toy", [kernel], lambda: time.sleep(0.5), meanwhile=broken) as c:
+        kernels.ready("toy")  # says nothing of the failure, waits for the child
+        assert c.wait() == ("", 0)
+
+
+@forks
 def test_nothing_is_forked_when_warm(kernel):
     kernel(1)
     with kernels.compiled_ahead("toy", [kernel], lambda: kernel(1)) as child:
@@ -250,3 +289,25 @@ def test_this_process_compiles_the_replays_steps_with_the_replays_types(write_le
                     inside[name].add(tuple(signature.args))
     assert all(inside.values())
     assert inside == called
+
+
+def test_compare_loads_the_picture_code_meanwhile_only_when_pictures_come_next(
+    write_level, monkeypatch
+):
+    from contextlib import nullcontext
+
+    from stealthsim import api
+    from stealthsim.api import comparison
+
+    level = write_level(TINY_HALL, "tiny-hall.yaml")
+    asked = []
+
+    def recording(name, kernels_, job, here=None, meanwhile=None):
+        asked.append(meanwhile)
+        return nullcontext()
+
+    monkeypatch.setattr(kernels, "compiled_ahead", recording)
+    for pictures in (True, False):
+        api.compare(level, ["optimal", "qcon"], runs=1, pictures=pictures)
+    later, never = asked
+    assert never is None and later is comparison._picture_code

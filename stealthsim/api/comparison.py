@@ -194,6 +194,7 @@ class _Ask:
     out: Path | None
     cache: Path | None
     progress: Progress
+    pictures: bool = False
     search: Any = None
     """The exact search's result, once it ran (it always runs: its facts head the result)."""
 
@@ -233,7 +234,9 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
     its kernel is compiled for exactly the types of the real replay; this process compiles the
     network's forward pass and the dynamics first, for the child to load
     (:func:`~stealthsim.agent.replay.warm_up_steps`), then the exact search, the first-time
-    player (which QCON's verdict plays before the replays) and RRT (:mod:`stealthsim.kernels`).
+    player (which QCON's verdict plays before the replays) and RRT (:mod:`stealthsim.kernels`),
+    and, if the child is still compiling when the replay is needed and the pictures come next,
+    the picture code (:func:`_picture_code`).
     """
     from contextlib import nullcontext
 
@@ -249,7 +252,17 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
     def here() -> None:
         replay.warm_up_steps(models_or_shipped(ask.model)[0][1], ask.world)
 
-    return compiled_ahead("replay", [replay.replay_greedy], job, here)
+    later = _picture_code if ask.pictures else None
+    return compiled_ahead("replay", [replay.replay_greedy], job, here, later)
+
+
+def _picture_code() -> None:
+    """Import the picture code (:mod:`stealthsim.render`, matplotlib: about a second cold).
+
+    What this process does while it waits for the child compiling the replay, when the caller
+    said the pictures come next (``compare(pictures=True)``).
+    """
+    import stealthsim.render  # noqa: F401
 
 
 def _run_trained(ask: _Ask, registry: Any, name: str) -> dict[str, Any]:
@@ -322,6 +335,7 @@ def compare(
     out: str | os.PathLike[str] | None = None,
     cache: str | os.PathLike[str] | None = None,
     progress: Progress | None = None,
+    pictures: bool = False,
 ) -> Comparison:
     """Run ``methods`` on one level: success rates, path statistics and every run.
 
@@ -356,6 +370,10 @@ def compare(
         Called with ``{"event": "method", "method", "level", "runs"}`` before each method runs,
         and with the training's messages (:func:`stealthsim.api.training.train`) and
         ``{"event": "cached", "entry"}`` when QCON's models come from the cache.
+    pictures
+        Whether the caller draws the pictures next (``Comparison.save(dir)``): then, on a cold
+        start, this process imports the picture code while a forked process compiles the
+        replay (:mod:`stealthsim.kernels`). The result is the same either way.
 
     Returns
     -------
@@ -392,6 +410,7 @@ def compare(
         out=None if out is None else Path(out),
         cache=None if cache is None else Path(cache),
         progress=progress or (lambda message: None),
+        pictures=pictures,
     )
     entries: dict[str, dict[str, Any]] = {}
     with _replay_ahead(ask, [registry.get_method(m).needs_model for m in methods]):

@@ -220,6 +220,7 @@ def compare(
             out=out_dir,
             cache=None if no_cache else cache_dir / "models",
             progress=status,
+            pictures=plot,
         )
         if plot:
             status.show("drawing the paths")
