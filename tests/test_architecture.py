@@ -57,6 +57,8 @@ LAYERS: tuple[str, ...] = (
     "report",
     "api",
     "cli",
+    # ``python -m stealthsim``: the command line
+    "__main__",
 )
 
 #: third-party library -> the only room allowed to import it at all

@@ -496,6 +496,20 @@ def test_version(cli):
     assert out.strip() == f"stealthsim {stealthsim.__version__}"
 
 
+def test_python_dash_m_runs_the_command_line(tmp_path):
+    """``python -m stealthsim`` is the ``stealthsim`` script: output, user errors and exit codes."""
+    run = [sys.executable, "-m", "stealthsim"]
+    done = subprocess.run([*run, "--version"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == f"stealthsim {stealthsim.__version__}"
+    missing = tmp_path / "missing.yaml"
+    done = subprocess.run(
+        [*run, "check", str(missing)], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    said = (done.stdout + done.stderr).strip()  # check reports a level's problems on stdout
+    assert str(missing) in said and len(said.splitlines()) == 1
+
+
 def test_help_lists_every_command(cli):
     code, out, _ = cli("--help")
     assert code == 0
