@@ -10,6 +10,7 @@ import sys
 import time
 from functools import partial
 
+import matplotlib.text
 import numpy as np
 import pytest
 from PIL import Image
@@ -281,6 +282,21 @@ def test_save_figure_writes_each_format_atomically(yard, tmp_path, fmt, magic):
     assert forced.read_bytes().startswith(magic)
     with pytest.raises(StealthsimError, match="picture format"):
         render.save_figure(fig, tmp_path / "level.jpg")
+
+
+@pytest.mark.parametrize("fmt", ["png", "svg"])
+def test_control_characters_in_names_are_drawn_as_escapes_without_a_warning(yard, tmp_path, fmt):
+    """A method's name from a runs file may hold them (a level's name is a slug)."""
+    import warnings
+
+    name = "q\x1b[31m\x07"
+    fig = render.render_method_runs(yard, name, [grid_path(WALK, method=name)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # matplotlib warns for each glyph it lacks
+        render.save_figure(fig, tmp_path / f"named.{fmt}")
+    texts = [t.get_text() for t in fig.findobj(matplotlib.text.Text)]
+    assert any("q\\x1b[31m\\x07" in t for t in texts)
+    assert not any(c in t for t in texts for c in "\x1b\x07")
 
 
 def test_same_picture_same_bytes(yard, tmp_path):

@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 from stealthsim.errors import StealthsimError
 from stealthsim.interrupts import can_fork, fork_child
 from stealthsim.io import atomic_path
-from stealthsim.render.layout import lay_out
+from stealthsim.render.layout import lay_out, printable
 
 #: Still-picture file formats.
 FORMATS: tuple[str, ...] = ("png", "svg", "pdf")
@@ -53,6 +53,7 @@ def _write(fig: Figure, target: Any, fmt: str, dpi: float | None) -> None:
     bytes, a layout pass's drawing less.
     """
     metadata = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
+    printable(fig)
     if not isinstance(fig.canvas, FigureCanvasAgg):
         FigureCanvasAgg(fig)
     bbox: Any = "tight"

@@ -15,6 +15,7 @@ decision is made on what will actually be drawn:
 from __future__ import annotations
 
 import math
+import unicodedata
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -22,6 +23,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.backend_bases import RendererBase
 from matplotlib.figure import Figure
+from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
@@ -60,6 +62,28 @@ def _apply_aspects(fig: Figure, renderer: RendererBase, visible_only: bool) -> N
             a.apply_aspect(locator(a, renderer) if locator else None)
 
 
+def _escaped(text: str) -> str:
+    r"""``text`` with each control character but the line break as its escape (``\x1b``)."""
+    return "".join(
+        f"\\x{ord(c):02x}" if c != "\n" and unicodedata.category(c) == "Cc" else c for c in text
+    )
+
+
+def printable(fig: Figure) -> None:
+    r"""Every text of ``fig`` with its control characters shown as escapes (``\x07``).
+
+    A name from an input file (a level's, a method's in a runs file) may hold them; no font has
+    a glyph for one, so matplotlib would warn on stderr for each and draw an empty box. Called
+    before the figure is first laid out; a figure without such a text is left as it is.
+    """
+    for text in fig.findobj(Text):
+        shown = text.get_text()
+        if not shown.isprintable():
+            clean = _escaped(shown)
+            if clean != shown:
+                text.set_text(clean)
+
+
 def lay_out(fig: Figure) -> RendererBase:
     """Lay the figure out as a draw would, and return its Agg renderer, without drawing.
 
@@ -69,6 +93,7 @@ def lay_out(fig: Figure) -> RendererBase:
     same order (the aspects, the layout engine, the aspects again as each axes' draw does), so
     every later measurement and the picture are the same, for about half the time.
     """
+    printable(fig)
     renderer = fig.canvas.get_renderer()
     _apply_aspects(fig, renderer, visible_only=False)
     engine = fig.get_layout_engine()
