@@ -174,6 +174,9 @@ class _Converter:
         where = _object_where(obj.id, obj.name, layer_where)
         self.problems.visit(where)
         cls = obj.class_ or ""
+        if not isinstance(cls, str):  # JSON's "type"/"class" may hold any value
+            self.problems.add(where, f"the class must be a string, got {_tiled_kind(cls)}")
+            return
         if isinstance(obj, to.Text) and not cls:
             return  # a label on the map
         if not cls and in_walls:

@@ -12,7 +12,7 @@ import json
 import math
 from typing import Any
 
-from stealthsim.level.loader import MAX_DIGITS
+from stealthsim.level.loader import MAX_DEPTH, MAX_DIGITS
 from stealthsim.level.tiled.common import (
     _TEMPLATE,
     _fatal,
@@ -91,7 +91,9 @@ def _json_constant(text: str) -> float:
     raise _NumberError(f"{text} is not a number a map can hold")
 
 
-def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header) -> None:
+def _vet_json_layers(
+    problems: _Problems, raw_layers: list[Any], header: _Header, depth: int = 0
+) -> None:
     """Refuse what pytiled-parser would follow or inflate: templates, oversized tile data."""
     for i, raw_layer in enumerate(raw_layers):
         if not isinstance(raw_layer, dict):
@@ -100,7 +102,10 @@ def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header
         where = _layer_where(raw_layer, i)
         kind = raw_layer.get("type")
         if kind == "group":
-            _vet_json_layers(problems, raw_layer.get("layers") or [], header)
+            if depth >= MAX_DEPTH:
+                problems.add(where, f"layer groups nested deeper than {MAX_DEPTH} levels")
+                continue
+            _vet_json_layers(problems, raw_layer.get("layers") or [], header, depth + 1)
         elif kind == "tilelayer":
             if "chunks" in raw_layer:
                 continue  # an infinite map: refused with the header's problems

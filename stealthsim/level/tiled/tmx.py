@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from stealthsim.level.loader import MAX_DEPTH
 from stealthsim.level.tiled.common import (
     _TEMPLATE,
     _fatal,
@@ -47,6 +48,8 @@ def _read_tmx(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
         raise _fatal(path, f"unsafe XML refused: {exc}") from None
     except SafeET.ParseError as exc:
         raise _fatal(path, f"invalid XML: {exc}") from None
+    except LookupError as exc:  # <?xml encoding="..."?> names an encoding Python does not know
+        raise _fatal(path, f"invalid XML: {exc}") from None
     if root.tag != "map":
         raise _fatal(path, f"not a Tiled map (the root element is <{root.tag}>, not <map>)")
     props_element = root.find("./properties")
@@ -69,7 +72,8 @@ def _read_tmx(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     elements = [e for e in root if e.tag in ("layer", "objectgroup", "imagelayer", "group")]
     _vet_tmx_layers(problems, elements, header)
     problems.raise_if_any()
-    errors = (KeyError, TypeError, ValueError, AttributeError, RuntimeError)
+    # IndexError: a polygon's or polyline's point without a y ("0,0 16")
+    errors = (KeyError, TypeError, ValueError, AttributeError, RuntimeError, IndexError)
     return header, _parse_layers(
         problems, elements, tmx_layer.parse, errors, lambda e: dict(e.attrib)
     )
@@ -88,12 +92,17 @@ def _tmx_number(path: str, attrs: Any, key: str) -> float | None:
     return int(number) if number.is_integer() else number
 
 
-def _vet_tmx_layers(problems: _Problems, elements: list[Any], header: _Header) -> None:
+def _vet_tmx_layers(
+    problems: _Problems, elements: list[Any], header: _Header, depth: int = 0
+) -> None:
     for i, element in enumerate(elements):
         where = _layer_where(dict(element.attrib), i)
         if element.tag == "group":
+            if depth >= MAX_DEPTH:
+                problems.add(where, f"layer groups nested deeper than {MAX_DEPTH} levels")
+                continue
             children = [e for e in element if e.tag in ("layer", "objectgroup", "group")]
-            _vet_tmx_layers(problems, children, header)
+            _vet_tmx_layers(problems, children, header, depth + 1)
         elif element.tag == "layer":
             data = element.find("data")
             if data is None or data.find("chunk") is not None:

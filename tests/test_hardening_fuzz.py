@@ -1,0 +1,67 @@
+"""Hostile input found by fuzzing the level loaders (issue 17): each is one located line and exit
+code 2 from ``stealthsim check``, never a traceback or a hang."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+YARD = (ROOT / "levels" / "tiled" / "yard.tmx").read_text(encoding="utf-8")
+VAULT = json.loads((ROOT / "levels" / "tiled" / "vault.tmj").read_text(encoding="utf-8"))
+FIG6 = (ROOT / "levels" / "paper" / "fig6.yaml").read_text(encoding="utf-8")
+
+
+def _one_line(result, path: Path, *words: str) -> str:
+    """The one problem line of a refused file: exit 2, names the file, no traceback."""
+    assert result.code == 2, result
+    lines = [line for line in (result.stdout + result.stderr).splitlines() if line.strip()]
+    assert len(lines) == 1, lines
+    assert lines[0].startswith(str(path)) and "Traceback" not in lines[0]
+    for word in words:
+        assert word in lines[0], lines[0]
+    return lines[0]
+
+
+def test_a_tmx_map_in_an_unknown_encoding_is_one_line(cli, tmp_path):
+    path = tmp_path / "enc.tmx"
+    path.write_text(YARD.replace('encoding="UTF-8"', 'encoding="bogus-enc"', 1))
+    _one_line(cli("check", path), path, "invalid XML", "bogus-enc")
+
+
+@pytest.mark.parametrize("points", ["0,0 144", "0"])
+def test_a_tmx_polyline_point_without_a_y_is_one_line(cli, tmp_path, points):
+    path = tmp_path / "points.tmx"
+    assert 'points="0,0 144,0"' in YARD
+    path.write_text(YARD.replace('points="0,0 144,0"', f'points="{points}"', 1))
+    _one_line(cli("check", path), path, "layer 'enemies'", "not a valid Tiled layer")
+
+
+def test_tmx_layer_groups_nested_too_deeply_are_one_line(cli, tmp_path):
+    path = tmp_path / "deep.tmx"
+    deep = '<group id="90" name="g">' * 3000 + "</group>" * 3000
+    path.write_text(YARD.replace("</map>", deep + "</map>"))
+    _one_line(cli("check", path), path, "layer groups nested deeper than 40 levels")
+
+
+def test_json_layer_groups_nested_too_deeply_are_one_line(cli, tmp_path):
+    group: dict = {"type": "group", "name": "g", "id": 99, "layers": []}
+    inner = group
+    for i in range(400):  # within what json.loads reads, beyond Python's recursion limit
+        inner["layers"].append({"type": "group", "name": f"g{i}", "id": 100 + i, "layers": []})
+        inner = inner["layers"][0]
+    path = tmp_path / "deep.tmj"
+    path.write_text(json.dumps({**VAULT, "layers": [*VAULT["layers"], group]}))
+    _one_line(cli("check", path), path, "layer groups nested deeper than 40 levels")
+
+
+@pytest.mark.parametrize("cls", [{"a": 1}, ["guard"], 7])
+def test_a_json_object_class_that_is_not_a_string_is_one_line(cli, tmp_path, cls):
+    m = json.loads(json.dumps(VAULT))
+    obj = next(o for lay in m["layers"] for o in lay.get("objects", []) if o["type"] == "guard")
+    obj["type"] = cls
+    path = tmp_path / "cls.tmj"
+    path.write_text(json.dumps(m))
+    _one_line(cli("check", path), path, "the class must be a string")
