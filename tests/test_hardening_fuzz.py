@@ -25,6 +25,28 @@ def _one_line(result, path: Path, *words: str) -> str:
     return lines[0]
 
 
+@pytest.mark.parametrize("where", ["horizon", "size"])
+def test_a_number_of_thousands_of_digits_in_the_size_is_one_line(cli, tmp_path, where):
+    huge = "9" * 4000  # under the 4,300 digits Python converts, over any float
+    old, new = (
+        ("horizon: 1000", f"horizon: {huge}")
+        if where == "horizon"
+        else ("size: [30, 30]", f"size: [{huge}, 30]")
+    )
+    assert old in FIG6
+    path = tmp_path / "level.yaml"
+    path.write_text(FIG6.replace(old, new), encoding="utf-8")
+    line = _one_line(cli("check", path), path, "level too large to compile", "more than 10^")
+    horizon_line = FIG6[: FIG6.index("horizon:")].count("\n") + 1  # where the size limit says it
+    assert line.startswith(f"{path}:{horizon_line}: ")
+
+
+def test_a_tiled_map_of_thousands_of_digits_wide_is_one_line(cli, tmp_path):
+    path = tmp_path / "wide.tmj"
+    path.write_text(json.dumps({**VAULT, "width": int("9" * 4000)}))
+    _one_line(cli("check", path), path, "level too large to compile")
+
+
 def test_a_tmx_map_in_an_unknown_encoding_is_one_line(cli, tmp_path):
     path = tmp_path / "enc.tmx"
     path.write_text(YARD.replace('encoding="UTF-8"', 'encoding="bogus-enc"', 1))

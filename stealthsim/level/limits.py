@@ -70,5 +70,7 @@ def format_bytes(n: int) -> str:
     """A byte count for people: ``1.5 GiB``, ``12.0 KiB``, ``512 bytes``."""
     for unit, scale in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
         if n >= scale:
+            if n // scale > 10**300:  # a file's horizon or size of hundreds of digits: no float
+                return f"more than 10^{len(str(n // scale)) - 1} {unit}"
             return f"{n / scale:.1f} {unit}"
     return f"{n} bytes"
