@@ -8,6 +8,8 @@ from pathlib import Path
 
 import pytest
 
+import stealthsim
+
 ROOT = Path(__file__).resolve().parents[1]
 YARD = (ROOT / "levels" / "tiled" / "yard.tmx").read_text(encoding="utf-8")
 VAULT = json.loads((ROOT / "levels" / "tiled" / "vault.tmj").read_text(encoding="utf-8"))
@@ -87,3 +89,11 @@ def test_a_json_object_class_that_is_not_a_string_is_one_line(cli, tmp_path, cls
     path = tmp_path / "cls.tmj"
     path.write_text(json.dumps(m))
     _one_line(cli("check", path), path, "the class must be a string")
+
+
+def test_a_goal_radius_of_1e308_covers_the_map_instead_of_overflowing(cli, tmp_path):
+    path = tmp_path / "radius.yaml"
+    path.write_text(FIG6.replace("radius: 1.0}", "radius: 1.0e+308}", 1))
+    assert cli("check", path).code == 0
+    world = stealthsim.load_level(path)
+    assert (world.goal == ~world.walls).all()  # every free cell is a goal cell

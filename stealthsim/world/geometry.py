@@ -61,7 +61,9 @@ def goal_area(level: Level, walls: np.ndarray) -> np.ndarray:
     """
     gx, gy = level.goal.at
     cx, cy = cell_centres(level.width, level.height)
-    area = (cx - gx) ** 2 + (cy - gy) ** 2 <= level.goal.radius**2 + 1e-9
+    # a radius past the map's extent covers it all; squared as it is, 1e308 would overflow
+    radius = min(level.goal.radius, level.width + level.height)
+    area = (cx - gx) ** 2 + (cy - gy) ** 2 <= radius**2 + 1e-9
     ix, iy = int(np.floor(gx)), int(np.floor(gy))
     if 0 <= ix < level.width and 0 <= iy < level.height:
         area[iy, ix] = True
