@@ -4,6 +4,7 @@ code 2 from ``stealthsim check``, never a traceback or a hang."""
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import pytest
@@ -89,6 +90,25 @@ def test_a_json_object_class_that_is_not_a_string_is_one_line(cli, tmp_path, cls
     path = tmp_path / "cls.tmj"
     path.write_text(json.dumps(m))
     _one_line(cli("check", path), path, "the class must be a string")
+
+
+def test_thousands_of_copies_in_one_cell_are_checked_quickly_and_listed_in_short(cli, tmp_path):
+    cams = "".join(
+        f"  - {{at: [5.5, 1.5], range: 1, fov: 10, heading: {i % 360}}}\n" for i in range(20_000)
+    )
+    text = FIG6.split("cameras:")[0].replace("horizon: 1000", "horizon: 10") + "cameras:\n" + cams
+    path = tmp_path / "copies.yaml"
+    path.write_text(text)
+    began = time.perf_counter()
+    result = cli("check", path)
+    assert time.perf_counter() - began < 30  # all pairs of one cell compared: many minutes
+    assert result.code == 0, result
+    warnings = result.stdout.splitlines()
+    assert len(warnings) == 1000 + 1
+    assert all(w.startswith(f"{path}:") and "warning:" in w for w in warnings)
+    assert "only the first 1,000 pairs are listed" in warnings[-1]
+    # the first pairs in file order: camera 0 with the cameras 360, 720, ... of its heading
+    assert "cameras[0] and cameras[360] stand in the same cell" in warnings[0]
 
 
 def test_a_goal_radius_of_1e308_covers_the_map_instead_of_overflowing(cli, tmp_path):

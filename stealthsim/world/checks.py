@@ -9,6 +9,7 @@ to (its horizon, or the enemies' common period when that is longer and fits the 
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -214,11 +215,18 @@ def design_warnings(level: Level, source: LevelSource) -> list[Problem]:
                     f"entering it at [{entry[0]:.2f}, {entry[1]:.2f}]",
                 )
 
-    for (name_a, loc_a, cell), (name_b, _, _) in copied_enemies(level):
+    copies = copied_enemies(level, limit=MAX_COPIED_LISTED + 1)
+    for (name_a, loc_a, cell), (name_b, _, _) in copies[:MAX_COPIED_LISTED]:
         add(
             loc_a,
             f"{name_a} and {name_b} stand in the same cell [{cell[0]}, {cell[1]}] "
             "facing the same way at t = 0 (one enemy copied twice?)",
+        )
+    if len(copies) > MAX_COPIED_LISTED:
+        add(
+            copies[MAX_COPIED_LISTED][0][1],
+            f"more enemies than these are copied: only the first {MAX_COPIED_LISTED:,} pairs "
+            "are listed",
         )
 
     reach = _reachability_warning(level, walls)
@@ -228,13 +236,22 @@ def design_warnings(level: Level, source: LevelSource) -> list[Problem]:
     return out
 
 
-def copied_enemies(level: Level) -> list[tuple[tuple[str, tuple, tuple[int, int]], ...]]:
+#: Most copied-enemy pairs ``stealthsim check`` lists (a level of thousands of copies in one cell
+#: would print millions of lines); one more warning says that there are more.
+MAX_COPIED_LISTED = 1000
+
+
+def copied_enemies(
+    level: Level, limit: int | None = None
+) -> list[tuple[tuple[str, tuple, tuple[int, int]], ...]]:
     """Pairs of enemies in one cell facing the same way (within 1 degree) at t = 0.
 
     Parameters
     ----------
     level
         A valid level.
+    limit
+        Stop after this many pairs (the first ones in file order); ``None``: all of them.
 
     Returns
     -------
@@ -246,13 +263,33 @@ def copied_enemies(level: Level) -> list[tuple[tuple[str, tuple, tuple[int, int]
     by_cell: dict[tuple[int, int], list[int]] = {}  # only enemies sharing a cell are compared
     for k, pose in enumerate(poses):
         by_cell.setdefault(pose[2], []).append(k)
+    # within a cell, by heading (mod 360): each enemy is compared only with those facing within
+    # a hair more than 1 degree of it, not with every enemy of its cell
+    rings: dict[tuple[int, int], tuple[list[float], list[int]]] = {}
+    for cell, members in by_cell.items():
+        ring = sorted((poses[k][3] % 360.0, k) for k in members)
+        rings[cell] = ([h for h, _ in ring], [k for _, k in ring])
     pairs = []
     for a, (name_a, loc_a, cell_a, head_a) in enumerate(poses):
-        for b in by_cell[cell_a]:
+        headings, members = rings[cell_a]
+        if len(members) < 2:
+            continue
+        h, near = head_a % 360.0, set()
+        for turn in (0.0, -360.0, 360.0):
+            lo = bisect.bisect_left(headings, h + turn - _NEAR_DEG)
+            near.update(members[lo : bisect.bisect_right(headings, h + turn + _NEAR_DEG)])
+        for b in sorted(near):
             name_b, loc_b, cell_b, head_b = poses[b]
             if b > a and abs((head_a - head_b + 180.0) % 360.0 - 180.0) < 1.0:
                 pairs.append(((name_a, loc_a, cell_a), (name_b, loc_b, cell_b)))
+                if limit is not None and len(pairs) >= limit:
+                    return pairs
     return pairs
+
+
+#: The heading window (degrees) searched for copies: 1 degree and more than the rounding of
+#: ``head_a - head_b`` for any heading a level would use.
+_NEAR_DEG = 1.0 + 1e-6
 
 
 def _start_poses(level: Level) -> list[tuple[str, tuple, tuple[int, int], float]]:
