@@ -117,3 +117,23 @@ def test_a_goal_radius_of_1e308_covers_the_map_instead_of_overflowing(cli, tmp_p
     assert cli("check", path).code == 0
     world = stealthsim.load_level(path)
     assert (world.goal == ~world.walls).all()  # every free cell is a goal cell
+
+
+@pytest.mark.parametrize(("size", "horizon"), [(10_000, 10), (30_000, 1)])
+def test_a_huge_map_of_a_short_horizon_is_refused_up_front(cli, tmp_path, size, horizon):
+    from stealthsim.level.limits import size_problem
+    from stealthsim.level.loader import read_source, validate_source
+
+    text = (
+        f"version: 1\nname: vast\nsize: [{size}, {size}]\nhorizon: {horizon}\n"
+        "start: {at: [0.5, 0.5]}\ngoal: {at: [1.5, 0.5], radius: 0.5}\n"
+    )
+    path = tmp_path / "vast.yaml"
+    path.write_text(text)
+    source = read_source(path)
+    problem = size_problem(validate_source(source), source)  # the seen cells fit in 1 GiB
+    assert problem is not None and problem.line == 3  # the size line
+    began = time.perf_counter()
+    line = _one_line(cli("check", path), path, "cells need", "bytes a cell")  # 3 GB, 30 min
+    assert time.perf_counter() - began < 5
+    assert line.startswith(f"{path}:3: level too large to compile: its {size} x {size} cells")

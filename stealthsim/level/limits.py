@@ -34,14 +34,40 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
     need = level.horizon * w * h
     limit = max_fov_bytes()
     if need <= limit:
-        return _poses_problem(level, source, level.horizon, limit)
+        return _cells_problem(level, source, limit) or _poses_problem(
+            level, source, level.horizon, limit
+        )
     fit = max(limit // (w * h), 0)
-    hint = f"use horizon <= {fit}" if fit >= 1 else "the map itself is too large"
+    small = fit >= 1 and w * h * CELL_BYTES <= limit
+    hint = f"use horizon <= {fit}" if small else "the map itself is too large"
     return source.problem(
         ("horizon",),
         f"level too large to compile: the seen-cell grid needs "
         f"{format_bytes(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
         f"{format_bytes(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
+    )
+
+
+#: Bytes the checks and the compiler hold per cell of the map beside the seen cells (wall and goal
+#: grids, cell centres, walking distances): about 32, measured on a 4000 x 1000 map.
+CELL_BYTES = 32
+
+
+def _cells_problem(level: Level, source: LevelSource, limit: int) -> Problem | None:
+    """The problem when the map's cells alone need more than ``limit`` bytes to check or compile.
+
+    A short horizon keeps the seen-cell grid small, but every cell still costs
+    :data:`CELL_BYTES` of working memory: a 30,000 x 30,000 map of horizon 1 would need 29 GB.
+    """
+    w, h = level.size
+    need = w * h * CELL_BYTES
+    if need <= limit:
+        return None
+    return source.problem(
+        ("size",),
+        f"level too large to compile: its {w} x {h} cells need {format_bytes(need)} of working "
+        f"memory ({CELL_BYTES} bytes a cell), the limit is {format_bytes(limit)}; use a smaller "
+        f"map (or raise STEALTHSIM_MAX_FOV_MB)",
     )
 
 
