@@ -137,3 +137,22 @@ def test_a_huge_map_of_a_short_horizon_is_refused_up_front(cli, tmp_path, size, 
     line = _one_line(cli("check", path), path, "cells need", "bytes a cell")  # 3 GB, 30 min
     assert time.perf_counter() - began < 5
     assert line.startswith(f"{path}:3: level too large to compile: its {size} x {size} cells")
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "words"),
+    [
+        ("rotation", "s", "rotation must be a number, got a string ('s')"),
+        ("rotation", [1], "rotation must be a number"),
+        ("x", None, "x must be a number"),
+        ("y", {"a": 1}, "y must be a number, got a class value"),
+        ("polygon", [{"x": "a", "y": 0}] * 3, "polygon must be a list of points"),
+    ],
+)
+def test_a_json_object_whose_geometry_is_not_numbers_is_one_line(cli, tmp_path, key, value, words):
+    m = json.loads(json.dumps(VAULT))
+    obj = next(o for lay in m["layers"] for o in lay.get("objects", []) if o["type"] == "guard")
+    obj[key] = value
+    path = tmp_path / "geometry.tmj"
+    path.write_text(json.dumps(m))
+    _one_line(cli("check", path), path, f"object {obj['id']} 'hall-guard'", words)

@@ -18,10 +18,12 @@ from stealthsim.level.tiled.common import (
     _fatal,
     _Header,
     _is_map_dict,
+    _is_number,
     _layer_where,
     _object_where,
     _parse_layers,
     _Problems,
+    _tiled_kind,
     _why,
 )
 from stealthsim.level.tiled.vet import _header, _vet_tiles
@@ -121,5 +123,28 @@ def _vet_json_layers(
                 problems.add(where, message)
         elif kind == "objectgroup":
             for obj in raw_layer.get("objects") or []:
-                if isinstance(obj, dict) and obj.get("template"):
+                if not isinstance(obj, dict):
+                    continue
+                if obj.get("template"):
                     problems.add(_object_where(obj.get("id"), obj.get("name"), where), _TEMPLATE)
+                message = _object_numbers(obj)
+                if message:
+                    problems.add(_object_where(obj.get("id"), obj.get("name"), where), message)
+
+
+def _object_numbers(obj: dict[str, Any]) -> str | None:
+    """Why an object's position, size, rotation or points are not numbers (JSON holds anything)."""
+    for key in ("x", "y", "width", "height", "rotation"):
+        if key in obj and not _is_number(obj[key]):
+            return f"{key} must be a number, got {_tiled_kind(obj[key])}"
+    for key in ("polygon", "polyline"):
+        points = obj.get(key)
+        if points is not None and not (
+            isinstance(points, list)
+            and all(
+                isinstance(p, dict) and _is_number(p.get("x")) and _is_number(p.get("y"))
+                for p in points
+            )
+        ):
+            return f"{key} must be a list of points, each with a number x and y"
+    return None
