@@ -156,3 +156,10 @@ def test_a_json_object_whose_geometry_is_not_numbers_is_one_line(cli, tmp_path, 
     path = tmp_path / "geometry.tmj"
     path.write_text(json.dumps(m))
     _one_line(cli("check", path), path, f"object {obj['id']} 'hall-guard'", words)
+
+
+def test_a_json_layer_of_an_unknown_type_is_one_line(cli, tmp_path):
+    path = tmp_path / "kind.tmj"
+    weird = {"type": "weird", "name": "odd", "id": 9}
+    path.write_text(json.dumps({**VAULT, "layers": [*VAULT["layers"], weird]}))
+    _one_line(cli("check", path), path, "layer 'odd'", "not a valid Tiled layer", "weird")

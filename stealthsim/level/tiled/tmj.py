@@ -68,7 +68,8 @@ def _read_json(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     problems = _Problems(path)
     _vet_json_layers(problems, raw_layers, header)
     problems.raise_if_any()
-    errors = (KeyError, TypeError, ValueError, AttributeError, AssertionError)
+    # RuntimeError: a layer type pytiled-parser does not know ("type": "weird")
+    errors = (KeyError, TypeError, ValueError, AttributeError, AssertionError, RuntimeError)
     return header, _parse_layers(problems, raw_layers, json_layer.parse, errors, lambda d: d)
 
 
