@@ -163,3 +163,25 @@ def test_a_json_layer_of_an_unknown_type_is_one_line(cli, tmp_path):
     weird = {"type": "weird", "name": "odd", "id": 9}
     path.write_text(json.dumps({**VAULT, "layers": [*VAULT["layers"], weird]}))
     _one_line(cli("check", path), path, "layer 'odd'", "not a valid Tiled layer", "weird")
+
+
+@pytest.mark.parametrize(
+    ("wall", "code"),
+    [
+        ("rect: [1.0e+308, 0, 1.0e+308, 1]", 0),  # its right edge overflows to infinity
+        ("rect: [1.7e+308, 0, 1.7e+308, 1.7e+308]", 0),
+        ("rect: [-1.0e+308, -1.0e+308, 1.0e+308, 1.0e+308]", 0),  # ends at 0, 0
+        ("polygon: [[-1.0e+308, -1.0e+308], [1.0e+308, -1.0e+308], [0, 1.0e+308]]", 2),
+    ],
+)
+def test_walls_of_1e308_units_check_without_numpys_warnings(cli, tmp_path, wall, code):
+    import warnings
+
+    path = tmp_path / "vast-wall.yaml"
+    path.write_text(FIG6.replace("walls:\n", f"walls:\n  - {wall}\n", 1))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a RuntimeWarning would print two lines without the file
+        result = cli("check", path)
+    assert result.code == code, result
+    if code:
+        assert "start [2.5, 2.5] is inside a wall" in result.stdout  # the triangle covers it all

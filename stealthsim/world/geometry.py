@@ -38,16 +38,25 @@ def rasterize_walls(level: Level) -> np.ndarray:
     walls = np.zeros((level.height, level.width), dtype=bool)
     if not level.walls:
         return walls
-    geom = shapely.union_all([wall_shape(w) for w in level.walls])
-    # Only test the centres inside the shapes' bounding box.
-    x0, y0, x1, y1 = geom.bounds
-    ix0, iy0 = max(int(np.floor(x0 - 0.5)), 0), max(int(np.floor(y0 - 0.5)), 0)
-    ix1, iy1 = min(int(np.ceil(x1 + 0.5)), level.width), min(int(np.ceil(y1 + 0.5)), level.height)
-    if ix0 >= ix1 or iy0 >= iy1:
-        return walls
-    ys, xs = np.mgrid[iy0:iy1, ix0:ix1]
-    shapely.prepare(geom)
-    walls[iy0:iy1, ix0:ix1] = shapely.intersects_xy(geom, xs + 0.5, ys + 0.5)
+    # a wall of 1e308 units overflows inside GEOS (numpy's warning, printed without the file's
+    # name); the cells it covers come out right all the same
+    with np.errstate(over="ignore", invalid="ignore"):
+        geom = shapely.union_all([wall_shape(w) for w in level.walls])
+        # Only test the centres inside the shapes' bounding box.
+        # (clipped to the map, so that infinite bounds after an overflow stay numbers; NaN
+        # bounds mean the whole map)
+        hi = level.width + level.height + 1.0
+        b = geom.bounds
+        x0, y0 = (-1.0 if v != v else min(max(v, -1.0), hi) for v in b[:2])
+        x1, y1 = (hi if v != v else min(max(v, -1.0), hi) for v in b[2:])
+        ix0, iy0 = max(int(np.floor(x0 - 0.5)), 0), max(int(np.floor(y0 - 0.5)), 0)
+        ix1 = min(int(np.ceil(x1 + 0.5)), level.width)
+        iy1 = min(int(np.ceil(y1 + 0.5)), level.height)
+        if ix0 >= ix1 or iy0 >= iy1:
+            return walls
+        ys, xs = np.mgrid[iy0:iy1, ix0:ix1]
+        shapely.prepare(geom)
+        walls[iy0:iy1, ix0:ix1] = shapely.intersects_xy(geom, xs + 0.5, ys + 0.5)
     return walls
 
 
