@@ -185,3 +185,36 @@ def test_walls_of_1e308_units_check_without_numpys_warnings(cli, tmp_path, wall,
     assert result.code == code, result
     if code:
         assert "start [2.5, 2.5] is inside a wall" in result.stdout  # the triangle covers it all
+
+
+@pytest.mark.parametrize("name", ["zero.yaml", "zero.tmj", "zero.json"])
+def test_a_device_without_end_as_a_level_is_read_with_a_bound(cli, tmp_path, name):
+    path = tmp_path / name
+    path.symlink_to("/dev/zero")  # its size is 0, and reading it never ends
+    _one_line(cli("check", path), path, "file too large", "more than 5,000,000 bytes")
+
+
+def test_a_fifo_named_json_in_a_folder_is_not_opened(cli, tmp_path):
+    import errno
+    import os
+    import threading
+
+    (tmp_path / "fig6.yaml").write_text(FIG6)
+    fifo = tmp_path / "map.json"
+    os.mkfifo(fifo)
+
+    def unblock() -> None:  # if check waits for a writer, give it one after 8 s (no hang)
+        time.sleep(8)
+        try:
+            fd = os.open(fifo, os.O_WRONLY | os.O_NONBLOCK)
+        except OSError as exc:
+            assert exc.errno == errno.ENXIO  # no reader: nobody waits
+            return
+        os.write(fd, b"{}")
+        os.close(fd)
+
+    threading.Thread(target=unblock, daemon=True).start()
+    began = time.perf_counter()
+    result = cli("check", tmp_path)
+    assert time.perf_counter() - began < 5
+    assert result.code == 0 and "ok" in result.stderr and "fig6.yaml" in result.stderr

@@ -28,8 +28,8 @@ def find_level_files(paths: list[str | os.PathLike[str]]) -> list[Path]:
             files = sorted(
                 f
                 for f in p.rglob("*")
-                if (f.suffix in LEVEL_SUFFIXES or (f.suffix == ".json" and is_tiled_file(f)))
-                and f.is_file()
+                if f.is_file()  # first: a FIFO named *.json is never opened to look inside
+                and (f.suffix in LEVEL_SUFFIXES or (f.suffix == ".json" and is_tiled_file(f)))
                 and not any(part.startswith(".") for part in f.relative_to(p).parts)
             )
             if not files:

@@ -214,7 +214,11 @@ def read_capped(
             raise error(
                 f"file too large for {kind} ({size:,} bytes; the limit is {MAX_FILE_BYTES:,})"
             )
-        return Path(path).read_bytes()
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
+        if len(raw) > MAX_FILE_BYTES:  # a device or a pipe has no size: /dev/zero never ends
+            raise error(f"file too large for {kind} (more than {MAX_FILE_BYTES:,} bytes)")
+        return raw
     except FileNotFoundError:
         raise error("no such file") from None
     except IsADirectoryError as exc:

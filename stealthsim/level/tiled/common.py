@@ -132,8 +132,11 @@ def is_tiled_file(path: str | os.PathLike[str], raw: bytes | None = None) -> boo
         try:
             if os.path.getsize(path) > MAX_FILE_BYTES:
                 return False
-            raw = Path(path).read_bytes()
+            with open(path, "rb") as fh:
+                raw = fh.read(MAX_FILE_BYTES + 1)  # bounded: a device has no size
         except OSError:
+            return False
+        if len(raw) > MAX_FILE_BYTES:
             return False
     # cheap first: a map names its layers and its orientation or Tiled version
     if b'"layers"' not in raw or (b'"orientation"' not in raw and b'"tiledversion"' not in raw):
