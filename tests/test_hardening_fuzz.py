@@ -218,3 +218,12 @@ def test_a_fifo_named_json_in_a_folder_is_not_opened(cli, tmp_path):
     result = cli("check", tmp_path)
     assert time.perf_counter() - began < 5
     assert result.code == 0 and "ok" in result.stderr and "fig6.yaml" in result.stderr
+
+
+def test_a_json_property_whose_name_is_not_a_string_is_one_line(cli, tmp_path):
+    m = json.loads(json.dumps(VAULT))
+    start = next(o for lay in m["layers"] for o in lay.get("objects", []) if o["type"] == "start")
+    start["properties"] = [{"name": 1, "type": "string", "value": "east"}]
+    path = tmp_path / "prop.tmj"
+    path.write_text(json.dumps(m))
+    _one_line(cli("check", path), path, "'start'", "a property name must be a string, got 1")

@@ -290,6 +290,9 @@ class _Converter:
         """The known properties of the right kind; a problem for each other one."""
         out: dict[str, Any] = {}
         for name, value in props.items():
+            if not isinstance(name, str):  # JSON's property "name" may hold any value
+                self.problems.add(where, f"a property name must be a string, got {name!r}")
+                continue
             kind = allowed.get(name)
             if kind is None:
                 close = difflib.get_close_matches(name, list(allowed), n=1, cutoff=0.6)
