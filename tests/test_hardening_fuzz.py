@@ -227,3 +227,12 @@ def test_a_json_property_whose_name_is_not_a_string_is_one_line(cli, tmp_path):
     path = tmp_path / "prop.tmj"
     path.write_text(json.dumps(m))
     _one_line(cli("check", path), path, "'start'", "a property name must be a string, got 1")
+
+
+def test_a_goal_radius_of_1e308_is_drawn(cli, tmp_path):
+    path = tmp_path / "radius.yaml"
+    path.write_text(FIG6.replace("radius: 1.0}", "radius: 1.0e+308}", 1))
+    picture = tmp_path / "level.png"
+    result = cli("render", path, "-o", picture)
+    assert result.code == 0, result
+    assert picture.stat().st_size > 0

@@ -161,10 +161,12 @@ def _draw_level(
         [gx], [gy], marker="*", ms=13, color=COLORS["goal"], mec="black", mew=0.6, ls="", zorder=9
     )
     if world.goal_radius > 0:
+        # a radius past the map's extent draws as one around it (1e308 breaks matplotlib)
+        radius = min(world.goal_radius, float(sum(world.walls.shape)))
         ax.add_patch(
             patches.Circle(
                 (gx, gy),
-                world.goal_radius,
+                radius,
                 fill=False,
                 ec=COLORS["goal"],
                 lw=1.0,
