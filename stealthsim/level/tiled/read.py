@@ -174,6 +174,9 @@ class _Converter:
         where = _object_where(obj.id, obj.name, layer_where)
         self.problems.visit(where)
         cls = obj.class_ or ""
+        if not isinstance(cls, str):  # JSON's "type"/"class" may hold any value
+            self.problems.add(where, f"the class must be a string, got {_tiled_kind(cls)}")
+            return
         if isinstance(obj, to.Text) and not cls:
             return  # a label on the map
         if not cls and in_walls:
@@ -287,6 +290,9 @@ class _Converter:
         """The known properties of the right kind; a problem for each other one."""
         out: dict[str, Any] = {}
         for name, value in props.items():
+            if not isinstance(name, str):  # JSON's property "name" may hold any value
+                self.problems.add(where, f"a property name must be a string, got {name!r}")
+                continue
             kind = allowed.get(name)
             if kind is None:
                 close = difflib.get_close_matches(name, list(allowed), n=1, cutoff=0.6)

@@ -12,16 +12,18 @@ import json
 import math
 from typing import Any
 
-from stealthsim.level.loader import MAX_DIGITS
+from stealthsim.level.loader import MAX_DEPTH, MAX_DIGITS
 from stealthsim.level.tiled.common import (
     _TEMPLATE,
     _fatal,
     _Header,
     _is_map_dict,
+    _is_number,
     _layer_where,
     _object_where,
     _parse_layers,
     _Problems,
+    _tiled_kind,
     _why,
 )
 from stealthsim.level.tiled.vet import _header, _vet_tiles
@@ -66,7 +68,8 @@ def _read_json(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     problems = _Problems(path)
     _vet_json_layers(problems, raw_layers, header)
     problems.raise_if_any()
-    errors = (KeyError, TypeError, ValueError, AttributeError, AssertionError)
+    # RuntimeError: a layer type pytiled-parser does not know ("type": "weird")
+    errors = (KeyError, TypeError, ValueError, AttributeError, AssertionError, RuntimeError)
     return header, _parse_layers(problems, raw_layers, json_layer.parse, errors, lambda d: d)
 
 
@@ -91,7 +94,9 @@ def _json_constant(text: str) -> float:
     raise _NumberError(f"{text} is not a number a map can hold")
 
 
-def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header) -> None:
+def _vet_json_layers(
+    problems: _Problems, raw_layers: list[Any], header: _Header, depth: int = 0
+) -> None:
     """Refuse what pytiled-parser would follow or inflate: templates, oversized tile data."""
     for i, raw_layer in enumerate(raw_layers):
         if not isinstance(raw_layer, dict):
@@ -100,7 +105,10 @@ def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header
         where = _layer_where(raw_layer, i)
         kind = raw_layer.get("type")
         if kind == "group":
-            _vet_json_layers(problems, raw_layer.get("layers") or [], header)
+            if depth >= MAX_DEPTH:
+                problems.add(where, f"layer groups nested deeper than {MAX_DEPTH} levels")
+                continue
+            _vet_json_layers(problems, raw_layer.get("layers") or [], header, depth + 1)
         elif kind == "tilelayer":
             if "chunks" in raw_layer:
                 continue  # an infinite map: refused with the header's problems
@@ -116,5 +124,28 @@ def _vet_json_layers(problems: _Problems, raw_layers: list[Any], header: _Header
                 problems.add(where, message)
         elif kind == "objectgroup":
             for obj in raw_layer.get("objects") or []:
-                if isinstance(obj, dict) and obj.get("template"):
+                if not isinstance(obj, dict):
+                    continue
+                if obj.get("template"):
                     problems.add(_object_where(obj.get("id"), obj.get("name"), where), _TEMPLATE)
+                message = _object_numbers(obj)
+                if message:
+                    problems.add(_object_where(obj.get("id"), obj.get("name"), where), message)
+
+
+def _object_numbers(obj: dict[str, Any]) -> str | None:
+    """Why an object's position, size, rotation or points are not numbers (JSON holds anything)."""
+    for key in ("x", "y", "width", "height", "rotation"):
+        if key in obj and not _is_number(obj[key]):
+            return f"{key} must be a number, got {_tiled_kind(obj[key])}"
+    for key in ("polygon", "polyline"):
+        points = obj.get(key)
+        if points is not None and not (
+            isinstance(points, list)
+            and all(
+                isinstance(p, dict) and _is_number(p.get("x")) and _is_number(p.get("y"))
+                for p in points
+            )
+        ):
+            return f"{key} must be a list of points, each with a number x and y"
+    return None
