@@ -4,8 +4,8 @@
 continuous RRT paths and cell-centre grid paths are measured alike); :func:`step_series` adds each
 risk measure's per-step term (walking distances to the enemies, their sight lines, the near-miss
 window) and the shape of the motion, in a :class:`StepSeries` that :mod:`stealthsim.metrics.stats`
-reduces to the summary numbers. The walking distances come from :func:`grid_distances`, a
-breadth-first wavefront over whole arrays, cached per World and source cell.
+reduces to the summary numbers. The walking distances come from :func:`grid_distances`, the
+world's one breadth-first search, cached per World and source cell.
 """
 
 from __future__ import annotations
@@ -143,10 +143,9 @@ def sample_points(points: np.ndarray, world: World) -> tuple[np.ndarray, np.ndar
 def grid_distances(walls: np.ndarray, sources: np.ndarray) -> np.ndarray:
     """Walking distance in cells from each source cell to every cell (4-connected, free cells).
 
-    The one breadth-first wavefront (:func:`stealthsim.world.distances.walking_distances`) over
-    all sources at once: each step is a handful of whole-array operations on a ``[k, H, W]``
-    stack, no Python loop over cells. A source may itself be a wall (a camera mounted on one);
-    the walk then starts into its free neighbours.
+    The one breadth-first search (:func:`stealthsim.world.distances.walking_distances`) over
+    a ``[k, H, W]`` stack of sources, each its own field. A source may itself be a wall (a
+    camera mounted on one); the walk then starts into its free neighbours.
 
     Parameters
     ----------
@@ -176,7 +175,7 @@ _FIELDS: weakref.WeakKeyDictionary[World, dict[tuple[int, int], np.ndarray]] = (
     weakref.WeakKeyDictionary()
 )
 _FIELD_CACHE_BYTES = 64 << 20
-_BATCH_CELLS = 1 << 22  # sources * H * W per wavefront batch (bounds the temporary stacks)
+_BATCH_CELLS = 1 << 22  # sources * H * W per search batch (bounds the temporary stacks)
 
 
 def _pair_distances(world: World, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
