@@ -209,11 +209,25 @@ def write_json(path: str | os.PathLike[str], obj: Any, indent: int | None = 2) -
     return write_text(path, json.dumps(obj, indent=indent, allow_nan=False) + "\n")
 
 
+#: Largest JSON file :func:`read_json` reads: a runs file of millions of points is a few hundred
+#: MB at most; a file without an end (a link to ``/dev/zero``) would otherwise fill the memory.
+MAX_JSON_BYTES = 256 << 20
+
+
 def read_json(path: str | os.PathLike[str]) -> Any:
-    """Read a JSON file; a missing or malformed file is a one-line :class:`StealthsimError`."""
+    """Read a JSON file; a missing, malformed or too large file is a one-line StealthsimError.
+
+    At most :data:`MAX_JSON_BYTES` are read, so a device or a pipe without an end is refused
+    rather than read until the memory runs out.
+    """
     try:
-        with open(path, encoding="utf-8") as fh:
-            return json.load(fh)
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_JSON_BYTES + 1)
+        if len(raw) > MAX_JSON_BYTES:
+            raise StealthsimError(
+                f"{path}: larger than {MAX_JSON_BYTES >> 20} MB: not a stealthsim JSON file"
+            )
+        return json.loads(raw.decode("utf-8"))
     except FileNotFoundError as exc:
         raise StealthsimError(f"{path}: no such file") from exc
     except json.JSONDecodeError as exc:

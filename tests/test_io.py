@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -33,6 +35,20 @@ def test_a_file_in_the_way_of_the_output_folder_is_named(tmp_path):
     with pytest.raises(StealthsimError, match="runs is a file, not a folder"):
         make_dirs(tmp_path / "runs")
     assert make_dirs(tmp_path / "a" / "b").is_dir()
+
+
+def test_read_json_reads_a_file_without_an_end_only_up_to_its_bound(tmp_path, monkeypatch):
+    from stealthsim import io
+
+    monkeypatch.setattr(io, "MAX_JSON_BYTES", 64)
+    with pytest.raises(StealthsimError, match=r"^/dev/zero: larger than .*not a stealthsim JSON"):
+        read_json("/dev/zero")  # else read until the memory runs out
+    fits = tmp_path / "fits.json"
+    fits.write_text(json.dumps(list(range(15))))  # 64 bytes or fewer
+    assert read_json(fits) == list(range(15))
+    fits.write_text(json.dumps(list(range(30))))
+    with pytest.raises(StealthsimError, match="larger than"):
+        read_json(fits)
 
 
 def test_read_json_refuses_binary_files(tmp_path):
