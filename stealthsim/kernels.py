@@ -65,6 +65,7 @@ def compiled_ahead(
     job: Callable[[], Any],
     here: Callable[[], Any] | None = None,
     meanwhile: Callable[[], Any] | None = None,
+    first: Callable[[], Any] | None = None,
 ) -> Iterator[Child | None]:
     """While the block runs, a forked process runs ``job`` when ``kernels`` are not cached.
 
@@ -88,6 +89,10 @@ def compiled_ahead(
         Run here by :func:`ready` when the child is still compiling (only then), before it
         waits: work this process would do after the group anyway (compare: loading the picture
         code), done while it would otherwise sit idle. A failure is left to that later work.
+    first
+        Run here just before the fork (only when there is one): a kernel both processes need
+        at once (compare: the walking distances), compiled once and inherited by the child, not
+        compiled by both side by side. A failure is left to the kernel's first real call.
 
     Yields
     ------
@@ -98,6 +103,11 @@ def compiled_ahead(
     if name in _pending or not can_fork() or all(cached(k) for k in kernels):
         yield None
         return
+    if first is not None:
+        try:
+            first()
+        except Exception:  # the real call compiles it, or says what is wrong
+            pass
     child: Child | None = None
     try:
         child = _pending[name] = fork_child(job)

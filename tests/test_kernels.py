@@ -92,6 +92,32 @@ def test_meanwhile_runs_here_while_the_child_compiles(kernel, tmp_path):
 
 
 @forks
+def test_first_runs_here_before_the_fork_so_the_child_inherits_it(kernel):
+    done = []
+
+    def child_job() -> None:  # fails in the child unless first ran before the fork
+        if done != [1]:
+            raise RuntimeError("first did not run before the fork")
+
+    with kernels.compiled_ahead("toy", [kernel], child_job, first=lambda: done.append(1)) as c:
+        assert c.wait() == ("", 0)
+    assert done == [1]
+    kernel(1)  # warm now: no fork, and first is not run
+    with kernels.compiled_ahead("toy", [kernel], child_job, first=lambda: done.append(2)) as c:
+        assert c is None
+    assert done == [1]
+
+
+@forks
+def test_a_failing_first_still_forks_the_child(kernel):
+    def broken() -> None:
+        raise ValueError("first fails")
+
+    with kernels.compiled_ahead("toy", [kernel], lambda: kernel(1), first=broken) as c:
+        assert c is not None and c.wait() == ("", 0)
+
+
+@forks
 def test_meanwhile_is_skipped_when_the_child_has_ended_and_its_failure_is_harmless(kernel):
     done = []
     with kernels.compiled_ahead("toy", [kernel], lambda: None, meanwhile=lambda: done.append(1)):
@@ -302,8 +328,9 @@ def test_compare_loads_the_picture_code_meanwhile_only_when_pictures_come_next(
     level = write_level(TINY_HALL, "tiny-hall.yaml")
     asked = []
 
-    def recording(name, kernels_, job, here=None, meanwhile=None):
+    def recording(name, kernels_, job, here=None, meanwhile=None, first=None):
         asked.append(meanwhile)
+        assert first is comparison._distances_kernel  # compiled before the fork, either way
         return nullcontext()
 
     monkeypatch.setattr(kernels, "compiled_ahead", recording)

@@ -236,7 +236,8 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
     (:func:`~stealthsim.agent.replay.warm_up_steps`), then the exact search, the first-time
     player (which QCON's verdict plays before the replays) and RRT (:mod:`stealthsim.kernels`),
     and, if the child is still compiling when the replay is needed and the pictures come next,
-    the picture code (:func:`_picture_code`).
+    the picture code (:func:`_picture_code`). The walking distances' kernel, which both need
+    first, is compiled before the fork (:func:`_distances_kernel`).
     """
     from contextlib import nullcontext
 
@@ -253,7 +254,20 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
         replay.warm_up_steps(models_or_shipped(ask.model)[0][1], ask.world)
 
     later = _picture_code if ask.pictures else None
-    return compiled_ahead("replay", [replay.replay_greedy], job, here, later)
+    return compiled_ahead("replay", [replay.replay_greedy], job, here, later, _distances_kernel)
+
+
+def _distances_kernel() -> None:
+    """Compile (or load) the walking distances' kernel, before the fork.
+
+    The replay's sensors and the first-time player both need it first: compiled once here, the
+    child inherits it.
+    """
+    import numpy as np
+
+    from stealthsim.world.distances import walking_distances
+
+    walking_distances(np.zeros((1, 1), dtype=bool), np.ones((1, 1), dtype=bool))
 
 
 def _picture_code() -> None:
