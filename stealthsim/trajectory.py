@@ -113,7 +113,7 @@ class Trajectory:
             raise StealthsimError(f"{bad} ('success' must be true or false)")
         try:
             points = np.asarray(data["points"], dtype=float)
-        except (ValueError, TypeError) as exc:
+        except (ValueError, TypeError, OverflowError) as exc:  # Overflow: a 400-digit integer
             raise StealthsimError(f"{bad} ('points' must be [[t, x, y], ...])") from exc
         if points.size == 0:
             points = points.reshape(0, 3)

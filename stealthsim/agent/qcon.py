@@ -377,15 +377,21 @@ class QconModel:
         try:
             config = TrainConfig(**meta["config"])
             config.validate()
-        except (TypeError, KeyError) as exc:
+        except (TypeError, KeyError, OverflowError) as exc:  # Overflow: an integer of 400 digits
             raise StealthsimError(f"{bad} (bad configuration: {exc})") from exc
-        try:
-            w_in = np.asarray(arrays["w_in"], np.float32)
-            b_hidden = np.asarray(arrays["b_hidden"], np.float32)
-            w_out = np.asarray(arrays["w_out"], np.float32)
-            b_out = np.asarray(arrays["b_out"], np.float32)
-        except KeyError as exc:
-            raise StealthsimError(f"{bad} (missing {exc.args[0]})") from exc
+        except StealthsimError as exc:  # the message names the field, not the file
+            raise StealthsimError(f"{source}: {exc}") from exc
+        if not isinstance(meta.get("info", {}), dict):
+            raise StealthsimError(f"{bad} ('info' is not an object)")
+        for name in ("w_in", "b_hidden", "w_out", "b_out"):
+            if name not in arrays:
+                raise StealthsimError(f"{bad} (missing {name})")
+            if arrays[name].dtype.kind not in "fiu":  # text, complex, records: no weights
+                raise StealthsimError(f"{bad} ({name} holds {arrays[name].dtype}, not numbers)")
+        w_in = np.asarray(arrays["w_in"], np.float32)
+        b_hidden = np.asarray(arrays["b_hidden"], np.float32)
+        w_out = np.asarray(arrays["w_out"], np.float32)
+        b_out = np.asarray(arrays["b_out"], np.float32)
         h = config.hidden
         expect = {
             "w_in": (config.inputs, N_ACTIONS, h),

@@ -94,15 +94,24 @@ class TrainState:
             raise StealthsimError(f"{path}: a model, not a training checkpoint (nothing to resume)")
         try:
             state = json.loads(str(arrays["train_state"]))
+            if not isinstance(state, dict):
+                raise TypeError("the training state is not an object")
+            epoch, history = state["epoch"], state["history"]
+            if type(epoch) is not int or epoch < 0:
+                raise ValueError(f"epoch {str(epoch)[:40]} is not a count of epochs")
+            if not isinstance(history, list) or not all(isinstance(r, dict) for r in history):
+                raise TypeError("the training log is not a list of objects")
+            # the random generator's state, set on a scratch generator as train() will set it
+            np.random.default_rng(0).bit_generator.state = state["rng"]
             replay = state.get("level_replay")
             return cls(
                 model,
-                int(state["epoch"]),
+                epoch,
                 dict(state["rng"]),
-                list(state["history"]),
+                history,
                 None if replay is None else dict(replay),
             )
-        except (ValueError, KeyError, TypeError, RecursionError) as exc:
+        except (ValueError, KeyError, TypeError, RecursionError, OverflowError) as exc:
             raise StealthsimError(f"{path}: damaged training checkpoint ({exc})") from exc
 
 

@@ -249,6 +249,9 @@ class World:
         # it names output files: a slug, as a level file's name must be
         if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]{1,100}", name):
             raise StealthsimError(f"{bad} (level name {str(name)[:60]!r} is not a slug)")
+        for key, arr in arrays.items():  # text, complex, dates, records: no world's arrays
+            if arr.dtype.kind not in ("U" if key == "route_mode" else "biuf"):
+                raise StealthsimError(f"{bad} ({key} holds {arr.dtype}, not numbers)")
         fov = arrays["fov"]
         if fov.ndim != 3 or min(fov.shape) < 1:
             raise StealthsimError(f"{bad} (fov has shape {fov.shape}, expected [T, H, W])")
@@ -285,6 +288,8 @@ class World:
             raise StealthsimError(f"{bad} (unknown enemy kind {unknown[0]})")
         for key in ("walls", "goal", "fov"):
             arrays[key] = arrays[key].astype(bool, copy=False)
+        if arrays["start"].dtype.kind not in "iu":
+            raise StealthsimError(f"{bad} (start holds {arrays['start'].dtype}, not cell numbers)")
         x, y, heading = (int(v) for v in arrays["start"])
         if not (0 <= x < w and 0 <= y < h and 0 <= heading < 4):
             raise StealthsimError(f"{bad} (start {[x, y, heading]} is not a cell and heading)")
@@ -320,6 +325,8 @@ def _drawing_fields(arrays: dict[str, np.ndarray], n: int, bad: str) -> dict[str
     """The drawing fields of a loaded world; world files from before they were saved lack some."""
     out: dict[str, Any] = {}
     if "goal_radius" in arrays:
+        if arrays["goal_radius"].shape != ():
+            raise StealthsimError(f"{bad} (goal_radius has shape {arrays['goal_radius'].shape})")
         out["goal_radius"] = float(arrays["goal_radius"])
     if "wall_outline_xy" in arrays and "wall_outline_len" in arrays:
         out["wall_outlines"] = unpack_polylines(

@@ -1,0 +1,194 @@
+"""Hostile input in the files that are not levels (issue 17): runs files, models, checkpoints
+and compiled worlds. Each bad one is a one-line StealthsimError naming the file, never a
+traceback."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from test_report import LEVEL
+
+import stealthsim
+from stealthsim.errors import StealthsimError
+from stealthsim.trajectory import Trajectory, load_trajectories
+from stealthsim.world.world import World
+
+
+@pytest.fixture(scope="module")
+def hall(tmp_path_factory):
+    path = tmp_path_factory.mktemp("level") / "hall.yaml"
+    path.write_text(LEVEL.lstrip())
+    return stealthsim.load_level(path)
+
+
+def _one_line_naming(info: pytest.ExceptionInfo, path: Path) -> str:
+    message = str(info.value)
+    assert "\n" not in message and str(path) in message, message
+    return message
+
+
+def _arrays(path: Path) -> dict[str, np.ndarray]:
+    with np.load(path) as data:
+        return {k: data[k] for k in data.files}
+
+
+# -- runs files ----------------------------------------------------------------------------------
+RUN = {"level": "hall", "method": "rrt", "success": True, "points": [[0, 0.5, 0.5], [1, 1.5, 0.5]]}
+
+
+def test_a_point_of_400_digits_is_one_line(tmp_path):
+    path = tmp_path / "runs.json"
+    path.write_text(json.dumps([dict(RUN, points=[[0, 10**400, 0.5]])]))
+    with pytest.raises(StealthsimError, match="'points' must be") as info:
+        load_trajectories(path)
+    _one_line_naming(info, path)
+
+
+# -- models and checkpoints ----------------------------------------------------------------------
+def _model(tmp_path: Path, checkpoint: bool = False) -> Path:
+    from stealthsim.agent.config import TrainConfig
+    from stealthsim.agent.qcon import QconModel
+    from stealthsim.agent.train import TrainState
+
+    model = QconModel.initial(TrainConfig(hidden=3, epochs=5), np.random.default_rng(1))
+    model.info = {"levels": ["hall"]}
+    path = tmp_path / ("checkpoint.npz" if checkpoint else "model.npz")
+    if checkpoint:
+        rng = np.random.default_rng(0).bit_generator.state
+        TrainState(model, 2, rng, [{"epoch": 1, "reached": 0.0}]).save(path)
+    else:
+        model.save(path)
+    return path
+
+
+def _rewrite(path: Path, **members: np.ndarray) -> Path:
+    out = path.with_name("bad-" + path.name)
+    np.savez(out, **{**_arrays(path), **members})
+    return out
+
+
+def _meta(path: Path) -> dict:
+    return json.loads(str(_arrays(path)["meta"]))
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"hidden": "x"}, "hidden must be a whole number"),  # once without the file's name
+        ({"reward": None}, "reward must be a string"),
+        ({"lr": 10**400}, "bad configuration"),  # once an OverflowError
+    ],
+)
+def test_a_model_with_a_bad_configuration_names_the_file(tmp_path, change, message):
+    from stealthsim.agent.qcon import QconModel
+
+    good = _model(tmp_path)
+    meta = _meta(good)
+    meta["config"].update(change)
+    path = _rewrite(good, meta=np.array(json.dumps(meta)))
+    with pytest.raises(StealthsimError, match=message) as info:
+        QconModel.load(path)
+    _one_line_naming(info, path)
+
+
+@pytest.mark.parametrize("info_value", ["abc", 5, None, [1]])
+def test_a_model_whose_info_is_no_object_is_one_line(tmp_path, info_value):
+    from stealthsim.agent.qcon import QconModel
+
+    good = _model(tmp_path)
+    path = _rewrite(good, meta=np.array(json.dumps({**_meta(good), "info": info_value})))
+    with pytest.raises(StealthsimError, match="'info' is not an object") as info:
+        QconModel.load(path)
+    _one_line_naming(info, path)
+
+
+@pytest.mark.parametrize(
+    "make", [lambda a: np.full(a.shape, "a"), lambda a: np.zeros(a.shape, "V4"), complex]
+)
+@pytest.mark.parametrize("member", ["w_in", "b_out"])
+def test_weights_that_are_not_numbers_are_one_line(tmp_path, make, member):
+    from stealthsim.agent.qcon import QconModel
+
+    good = _model(tmp_path)
+    value = _arrays(good)[member]
+    value = value.astype(complex) if make is complex else make(value)
+    path = _rewrite(good, **{member: value})
+    with pytest.raises(StealthsimError, match=f"{member} holds .*, not numbers") as info:
+        QconModel.load(path)
+    _one_line_naming(info, path)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ([1, 2], "not an object"),  # once an AttributeError
+        ({"epoch": float("inf")}, "not a count of epochs"),  # once an OverflowError
+        ({"epoch": -3}, "not a count of epochs"),
+        ({"epoch": True}, "not a count of epochs"),
+        ({"epoch": 2.5}, "not a count of epochs"),
+        ({"history": [5]}, "training log"),
+        ({"history": "abc"}, "training log"),
+        ({"rng": {"bit_generator": "PCG64", "state": "x"}}, "damaged training checkpoint"),
+        ({"rng": {}}, "damaged training checkpoint"),
+        ({"rng": {"bit_generator": "MT19937"}}, "damaged training checkpoint"),
+    ],
+)
+def test_a_checkpoint_with_a_nonsense_state_is_one_line(tmp_path, change, message):
+    from stealthsim.agent.train import TrainState
+
+    good = _model(tmp_path, checkpoint=True)
+    state = json.loads(str(_arrays(good)["train_state"]))
+    state = {**state, **change} if isinstance(change, dict) else change
+    text = json.dumps(state, allow_nan=True)
+    path = _rewrite(good, train_state=np.array(text))
+    with pytest.raises(StealthsimError, match=message) as info:
+        TrainState.load(path)
+    _one_line_naming(info, path)
+
+
+def test_a_good_checkpoint_still_loads(tmp_path):
+    from stealthsim.agent.train import TrainState
+
+    state = TrainState.load(_model(tmp_path, checkpoint=True))
+    assert state.epoch == 2 and state.history == [{"epoch": 1, "reached": 0.0}]
+    assert state.rng_state == np.random.default_rng(0).bit_generator.state
+
+
+# -- compiled worlds -----------------------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("member", "make", "message"),
+    [
+        ("start", lambda a: np.full(a.shape, np.nan), "start holds float64"),
+        ("start", lambda a: np.full(a.shape, "a"), "start holds <U1, not numbers"),
+        ("goal_radius", lambda a: np.array("a"), "goal_radius holds <U1"),
+        ("goal_radius", lambda a: np.ones(3), r"goal_radius has shape \(3,\)"),
+        ("wall_outline_xy", lambda a: np.full(a.shape, "a"), "wall_outline_xy holds"),
+        ("enemy_sweep", lambda a: np.full(a.shape, "a"), "enemy_sweep holds"),
+        ("route_xy", lambda a: np.full(a.shape, "a"), "route_xy holds"),
+        ("enemies", lambda a: np.full(a.shape, "a"), "enemies holds"),
+        ("walls", lambda a: np.zeros(a.shape, "M8[s]"), "walls holds"),
+        ("fov", lambda a: np.zeros(a.shape, complex), "fov holds complex128"),
+    ],
+)
+def test_a_world_member_of_the_wrong_kind_is_one_line(hall, tmp_path, member, make, message):
+    good = tmp_path / "w.npz"
+    hall.save(good)
+    path = _rewrite(good, **{member: make(_arrays(good)[member])})
+    with pytest.raises(StealthsimError, match=message) as info:
+        World.load(path)
+    _one_line_naming(info, path)
+
+
+def test_a_good_world_still_loads(hall, tmp_path):
+    path = tmp_path / "w.npz"
+    hall.save(path)
+    back = World.load(path)
+    assert back.fov.tobytes() == hall.fov.tobytes() and back.goal_radius == hall.goal_radius
+
+
+def test_trajectory_from_dict_unchanged_for_good_records():
+    run = Trajectory.from_dict(RUN)
+    assert run.points.tolist() == RUN["points"]
