@@ -625,7 +625,7 @@ def success_over_seeds(world: World, trajectories: Sequence[Trajectory]) -> dict
     safe = None
     phases = [[tr.extra.get("phase") for tr in g] for g in groups]
     same = all(p == phases[0] for p in phases)
-    if groups and same and all(isinstance(p, int) for p in phases[0]):
+    if groups and same and all(_step(p) for p in phases[0]) and _limit_usable(world, trajectories):
         from stealthsim.planners.search import entry_safety
 
         limit = _runs_max_steps(trajectories)
@@ -712,14 +712,32 @@ def _qcon_report_row(world: World, runs: list[Trajectory]) -> dict[str, Any]:
     success = success_over_seeds(world, runs)
     if success is None:
         return {}
+    if not _limit_usable(world, runs):
+        return {"success": success}
     return {"success": success, **_runs_verdict(world, runs)}
+
+
+#: A runs file's ``max_steps`` beyond this many times the level's horizon is no replay's: the
+#: exact search and the first-time player would walk that many steps per phase (a hang).
+MAX_STEPS_PER_HORIZON = 100
+
+
+def _step(value: Any) -> bool:
+    """Whether ``value`` (from a runs file) is a world step: an int in 0..2**62."""
+    return type(value) is int and 0 <= value <= 1 << 62
+
+
+def _limit_usable(world: World, runs: Sequence[Trajectory]) -> bool:
+    """Whether the runs' step limit is one to search with: none, or 1..100 x the horizon."""
+    limit = _runs_max_steps(runs)
+    return limit is None or 1 <= limit <= MAX_STEPS_PER_HORIZON * world.horizon_requested
 
 
 def _runs_max_steps(runs: Sequence[Trajectory]) -> int | None:
     """The step limit the runs were replayed with (their ``max_steps``; None: the horizon)."""
     limits = {tr.extra.get("max_steps") for tr in runs}
     limit = limits.pop() if len(limits) == 1 else None
-    return int(limit) if isinstance(limit, int) else None
+    return int(limit) if type(limit) is int else None
 
 
 def _runs_verdict(world: World, runs: list[Trajectory]) -> dict[str, Any]:

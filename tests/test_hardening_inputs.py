@@ -192,3 +192,61 @@ def test_a_good_world_still_loads(hall, tmp_path):
 def test_trajectory_from_dict_unchanged_for_good_records():
     run = Trajectory.from_dict(RUN)
     assert run.points.tolist() == RUN["points"]
+
+
+# -- what a runs file claims bounds no search ----------------------------------------------------
+SHUT = """
+version: 1
+name: shut
+size: [12, 8]
+horizon: 30
+start: {at: [0.5, 0.5], heading: north}
+goal: {at: [10.5, 6.5], radius: 1}
+walls: [{rect: [4, 0, 1, 8]}]
+"""
+
+
+def _qcon_runs(phases, **extra):
+    return [
+        Trajectory(
+            "shut", "qcon", False, np.array([[p, 0.5, 0.5], [p + 1, 0.5, 0.5]]), None, "timeout",
+            {"seed": 0, "phase": p, **extra},
+        )
+        for p in phases
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("phases", "extra"),
+    [
+        ([0, 3], {"max_steps": 10**10}),  # once a search of 10**10 steps per phase: a hang
+        ([10**400], {}),  # once an OverflowError
+        ([-5], {}),
+    ],
+)
+def test_saved_runs_never_search_beyond_what_a_replay_can_claim(
+    write_level, monkeypatch, phases, extra
+):
+    import stealthsim.planners.search as search
+    from stealthsim import methods
+
+    world = stealthsim.load_level(write_level(SHUT))
+    asked = []
+    real = search.entry_safety
+
+    def spy(world, phases, max_steps=None):
+        asked.append((list(phases), max_steps))
+        return real(world, phases, max_steps=max_steps)
+
+    monkeypatch.setattr(search, "entry_safety", spy)
+    row = methods._qcon_report_row(world, _qcon_runs(phases, **extra))
+    assert asked == [] and "verdict" not in row
+    assert row["success"]["success_rate"] == 0.0
+
+
+def test_saved_runs_within_the_bound_are_still_searched(write_level):
+    from stealthsim import methods
+
+    world = stealthsim.load_level(write_level(SHUT))
+    row = methods._qcon_report_row(world, _qcon_runs([0], max_steps=40))
+    assert row["success"]["safe_phases"] == 0 and row["verdict"]["kind"] == "impossible"
