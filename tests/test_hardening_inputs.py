@@ -171,6 +171,15 @@ def test_a_good_checkpoint_still_loads(tmp_path):
         ("enemies", lambda a: np.full(a.shape, "a"), "enemies holds"),
         ("walls", lambda a: np.zeros(a.shape, "M8[s]"), "walls holds"),
         ("fov", lambda a: np.zeros(a.shape, complex), "fov holds complex128"),
+        ("goal_xy", lambda a: np.full(a.shape, np.nan), "goal_xy holds non-finite"),  # render
+        ("goal_xy", lambda a: np.full(a.shape, 1e308), "outside the 12 x 8 map"),  # crashed
+        ("enemies", lambda a: np.full(a.shape, np.nan), "enemies holds non-finite"),
+        ("enemy_range", lambda a: np.full(a.shape, np.inf), "enemy_range holds non-finite"),
+        ("enemy_fov", lambda a: np.full(a.shape, np.nan), "enemy_fov holds non-finite"),
+        ("goal_radius", lambda a: np.array(np.nan), "goal_radius nan is not a radius"),
+        ("goal_radius", lambda a: np.array(-1.0), "goal_radius -1.0 is not a radius"),
+        ("wall_outline_xy", lambda a: np.full(a.shape, np.inf), "wall_outline_xy holds non-f"),
+        ("route_xy", lambda a: np.full(a.shape, np.nan), "route_xy holds non-finite"),
     ],
 )
 def test_a_world_member_of_the_wrong_kind_is_one_line(hall, tmp_path, member, make, message):

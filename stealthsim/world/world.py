@@ -8,6 +8,7 @@ geometry or visibility: they index these arrays.
 from __future__ import annotations
 
 import json
+import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -283,6 +284,12 @@ class World:
                     f"{bad} ({key} has shape {arrays[key].shape}, expected {shape} "
                     f"for a {w} x {h} map with horizon {t})"
                 )
+        for key in ("goal_xy", "enemies", "enemy_range", "enemy_fov"):
+            if not np.isfinite(arrays[key]).all():
+                raise StealthsimError(f"{bad} ({key} holds non-finite values)")
+        gx, gy = (float(v) for v in arrays["goal_xy"])
+        if not (0 <= gx <= w and 0 <= gy <= h):
+            raise StealthsimError(f"{bad} (goal {[gx, gy]} is outside the {w} x {h} map)")
         unknown = sorted(set(arrays["enemy_kind"].tolist()) - {int(k) for k in EnemyKind})
         if unknown:
             raise StealthsimError(f"{bad} (unknown enemy kind {unknown[0]})")
@@ -328,6 +335,11 @@ def _drawing_fields(arrays: dict[str, np.ndarray], n: int, bad: str) -> dict[str
         if arrays["goal_radius"].shape != ():
             raise StealthsimError(f"{bad} (goal_radius has shape {arrays['goal_radius'].shape})")
         out["goal_radius"] = float(arrays["goal_radius"])
+        if not 0 <= out["goal_radius"] < math.inf:
+            raise StealthsimError(f"{bad} (goal_radius {out['goal_radius']} is not a radius)")
+    for key in ("wall_outline_xy", "route_xy"):
+        if key in arrays and not np.isfinite(arrays[key]).all():
+            raise StealthsimError(f"{bad} ({key} holds non-finite values)")
     if "wall_outline_xy" in arrays and "wall_outline_len" in arrays:
         out["wall_outlines"] = unpack_polylines(
             arrays["wall_outline_xy"], arrays["wall_outline_len"], bad
