@@ -102,6 +102,14 @@ def test_markdown_escapes_pipes():
             {"file": "a.yaml", "methods": {"qcon": {}}, "agent_interval": "wide"},
             "levels[0].agent_interval is 'wide'",
         ),
+        # NaN, infinity and 400 digits: once a traceback, or "nan%" in the table
+        ({"file": "a.yaml", "methods": {}, "optimal_steps": float("nan")}, "optimal_steps is nan"),
+        ({"file": "a.yaml", "methods": {}, "rrt_success": float("inf")}, "[0].rrt_success is inf"),
+        ({"file": "a.yaml", "methods": {}, "solvable": 10**400}, "levels[0].solvable is 1000"),
+        (
+            {"file": "a.yaml", "methods": {"qcon": {}}, "agent_interval": [0, float("nan")]},
+            "levels[0].agent_interval is [0, nan]",
+        ),
     ],
 )
 def test_a_baseline_of_the_wrong_shape_is_one_line_not_a_type_error_later(level, why):
@@ -111,7 +119,14 @@ def test_a_baseline_of_the_wrong_shape_is_one_line_not_a_type_error_later(level,
     validate_batch_document({"levels": [good]}, "old.json")
     with pytest.raises(StealthsimError) as info:
         validate_batch_document({"levels": [level]}, "old.json")
-    assert str(info.value) == (
-        f"old.json: not a stealthsim batch JSON ({why}; write one with: stealthsim batch "
-        "LEVELS --json)"
-    )
+    assert str(info.value).startswith("old.json: not a stealthsim batch JSON (")
+    assert why in str(info.value)
+    assert str(info.value).endswith("; write one with: stealthsim batch LEVELS --json)")
+
+
+def test_a_baseline_with_nonsense_run_counts_has_no_interval():
+    from stealthsim.batch.baseline import _wilson
+
+    for runs, wins in ((10**400, 1), (3, 5), (3, -1)):  # once an OverflowError, or a bad interval
+        assert _wilson({"methods": {"rrt": {"runs": runs, "successes": wins}}}, "rrt") is None
+    assert _wilson({"methods": {"rrt": {"runs": 4, "successes": 2}}}, "rrt") is not None

@@ -149,7 +149,7 @@ def _wilson(level: dict[str, Any], method: str) -> tuple[float, float] | None:
     """The Wilson interval of ``method``'s successes over its runs in a level summary."""
     row = _get(level, ("methods", method)) or {}
     runs, wins = row.get("runs"), row.get("successes")
-    if not isinstance(runs, int) or not isinstance(wins, int) or runs < 1:
+    if not isinstance(runs, int) or not isinstance(wins, int) or not 0 <= wins <= runs < 1 << 53:
         return None
     return wilson_interval(wins, runs)
 
@@ -470,16 +470,28 @@ def _bad_level(level: dict[str, Any], i: int) -> str | None:
             return f"levels[{i}].methods.{name} is {_shown(row)}"
     for fig in FIGURES:
         value = _get(level, fig.path)
-        if value is not None and not isinstance(value, (bool, int, float)):
+        if value is not None and not _finite(value):
             return f"levels[{i}].{'.'.join(fig.path)} is {_shown(value)}"
         interval = _get(level, fig.interval) if fig.interval else None
         if interval is not None and not (
             isinstance(interval, list)
             and len(interval) == 2
-            and all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in interval)
+            and all(_finite(x) and not isinstance(x, bool) for x in interval)
         ):
             return f"levels[{i}].{'.'.join(fig.interval)} is {_shown(interval)}"
     return None
+
+
+def _finite(value: Any) -> bool:
+    """Whether ``value`` is a figure a comparison can read: a bool or a finite number.
+
+    NaN and infinity (JSON's ``NaN``, ``Infinity``) and integers beyond float's range are not.
+    """
+    if isinstance(value, bool):
+        return True
+    if isinstance(value, int):
+        return abs(value) < 1 << 63
+    return isinstance(value, float) and math.isfinite(value)
 
 
 def _shown(value: Any) -> str:
