@@ -127,6 +127,7 @@ def test_weights_that_are_not_numbers_are_one_line(tmp_path, make, member):
         ([1, 2], "not an object"),  # once an AttributeError
         ({"epoch": float("inf")}, "not a count of epochs"),  # once an OverflowError
         ({"epoch": -3}, "not a count of epochs"),
+        ({"epoch": 10**400}, "not a count of epochs"),  # more than its configuration's 5
         ({"epoch": True}, "not a count of epochs"),
         ({"epoch": 2.5}, "not a count of epochs"),
         ({"history": [5]}, "training log"),

@@ -97,7 +97,7 @@ class TrainState:
             if not isinstance(state, dict):
                 raise TypeError("the training state is not an object")
             epoch, history = state["epoch"], state["history"]
-            if type(epoch) is not int or epoch < 0:
+            if type(epoch) is not int or not 0 <= epoch <= model.config.epochs:
                 raise ValueError(f"epoch {str(epoch)[:40]} is not a count of epochs")
             if not isinstance(history, list) or not all(isinstance(r, dict) for r in history):
                 raise TypeError("the training log is not a list of objects")
