@@ -260,3 +260,33 @@ def test_saved_runs_within_the_bound_are_still_searched(write_level):
     world = stealthsim.load_level(write_level(SHUT))
     row = methods._qcon_report_row(world, _qcon_runs([0], max_steps=40))
     assert row["success"]["safe_phases"] == 0 and row["verdict"]["kind"] == "impossible"
+
+
+# -- training folders: summary.json names no path outside its folder and is read with a bound ----
+@pytest.mark.parametrize("name", ["../elsewhere/model.npz", "/tmp/model.npz", "seed-0/../../m.npz"])
+def test_a_summary_naming_a_model_outside_its_folder_is_refused(tmp_path, name):
+    from stealthsim.agent.seeds import find_models
+
+    folder = tmp_path / "training"
+    folder.mkdir()
+    (tmp_path / "elsewhere").mkdir()
+    _model(tmp_path / "elsewhere")  # a real model there: once it was read
+    (folder / "summary.json").write_text(json.dumps({"models": [name]}))
+    with pytest.raises(StealthsimError, match="not a file of its folder") as info:
+        find_models(folder)
+    _one_line_naming(info, folder / "summary.json")
+
+
+def test_a_summary_without_an_end_is_not_read(tmp_path):
+    import os
+
+    from stealthsim.agent.seeds import training_converged, training_digests
+
+    folder = tmp_path / "training"
+    folder.mkdir()
+    path = _model(folder)
+    os.symlink("/dev/zero", folder / "summary.json")  # once read until the memory ran out
+    assert training_converged([path]) == (None,) and training_digests([path]) == (None,)
+    (folder / "summary.json").unlink()
+    (folder / "summary.json").write_text(json.dumps({"converged": True, "models": ["model.npz"]}))
+    assert training_converged([path]) == (True,)

@@ -16,7 +16,6 @@ The library never prints: progress goes to a callback.
 
 from __future__ import annotations
 
-import json
 import re
 import threading
 import time
@@ -611,13 +610,16 @@ def is_training_folder(path: str | Path) -> bool:
 
 
 def _listed_models(folder: Path) -> list[Path]:
-    try:
-        summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
-        names = summary["models"]
-    except (OSError, ValueError, KeyError, TypeError, RecursionError):
-        return []
+    summary = _read_summary(folder / "summary.json")
+    names = summary.get("models") if summary is not None else None
     if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
         return []
+    outside = [n for n in names if Path(n).is_absolute() or ".." in Path(n).parts]
+    if outside:  # names from a file never choose paths: the models are the folder's own
+        raise StealthsimError(
+            f"{folder / 'summary.json'} lists {outside[0][:60]!r}, which is not a file of "
+            "its folder (a damaged training folder)"
+        )
     files = [folder / n for n in names]
     missing = [n for n, f in zip(names, files, strict=True) if not f.is_file()]
     if missing:
@@ -654,12 +656,25 @@ def load_models(path: str | Path) -> list[tuple[Path, Any]]:
     return models
 
 
-def _summary_beside(f: Path) -> dict[str, Any] | None:
+def _read_summary(path: Path) -> dict[str, Any] | None:
+    """A training ``summary.json`` as a dict; ``None`` when absent, unreadable or no object.
+
+    Read through :func:`~stealthsim.io.read_json`, so a summary without an end (a link to
+    ``/dev/zero``) is read only up to its bound.
+    """
+    from stealthsim.io import read_json
+
+    if not path.is_file():
+        return None
     try:
-        summary = json.loads((f.parent / "summary.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError, RecursionError):
+        summary = read_json(path)
+    except StealthsimError:
         return None
     return summary if isinstance(summary, dict) else None
+
+
+def _summary_beside(f: Path) -> dict[str, Any] | None:
+    return _read_summary(f.parent / "summary.json")
 
 
 def training_digests(files: Sequence[str | Path]) -> tuple[tuple[str, ...] | None, ...]:
@@ -687,10 +702,7 @@ def training_converged(files: Sequence[str | Path]) -> tuple[bool | None, ...]:
     """
     out: list[bool | None] = []
     for f in map(Path, files):
-        try:
-            summary = json.loads((f.parent / "summary.json").read_text(encoding="utf-8"))
-        except (OSError, ValueError, RecursionError):
-            summary = None
-        value = summary.get("converged") if isinstance(summary, dict) else None
+        summary = _summary_beside(f)
+        value = summary.get("converged") if summary is not None else None
         out.append(value if isinstance(value, bool) else None)
     return tuple(out)
