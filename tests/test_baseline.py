@@ -124,6 +124,17 @@ def test_a_baseline_of_the_wrong_shape_is_one_line_not_a_type_error_later(level,
     assert str(info.value).endswith("; write one with: stealthsim batch LEVELS --json)")
 
 
+@pytest.mark.parametrize("problems", [5, 1.5, "x", {"a": 1}])
+def test_a_baseline_whose_problems_are_no_list_is_one_line(problems):
+    from stealthsim.batch.baseline import validate_batch_document
+
+    good = {"file": "a.yaml", "methods": {"optimal": {}}, "solvable": True}
+    validate_batch_document({"levels": [good], "problems": []}, "old.json")
+    with pytest.raises(StealthsimError, match=r"old.json: .*\(problems is ") as info:
+        validate_batch_document({"levels": [good], "problems": problems}, "old.json")  # TypeError
+    assert "\n" not in str(info.value)
+
+
 def test_a_baseline_with_nonsense_run_counts_has_no_interval():
     from stealthsim.batch.baseline import _wilson
 

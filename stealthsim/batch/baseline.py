@@ -450,6 +450,8 @@ def validate_batch_document(doc: Any, what: str) -> dict[str, Any]:
         isinstance(lv, dict) and isinstance(lv.get("file"), str) for lv in levels
     ):
         why = ""
+    elif doc.get("problems") is not None and not isinstance(doc["problems"], list):
+        why = f"problems is {_shown(doc['problems'])}"
     else:  # what the comparison reads: a hand-edited file fails here, not with a TypeError
         why = next((w for i, lv in enumerate(levels) if (w := _bad_level(lv, i))), None)
     if why is not None:
