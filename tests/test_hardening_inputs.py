@@ -58,7 +58,7 @@ def _model(tmp_path: Path, checkpoint: bool = False) -> Path:
     path = tmp_path / ("checkpoint.npz" if checkpoint else "model.npz")
     if checkpoint:
         rng = np.random.default_rng(0).bit_generator.state
-        TrainState(model, 2, rng, [{"epoch": 1, "reached": 0.0}]).save(path)
+        TrainState(model, 2, rng, [{"epoch": 1, "reached": 0.0, "collisions": 0.0}]).save(path)
     else:
         model.save(path)
     return path
@@ -131,6 +131,9 @@ def test_weights_that_are_not_numbers_are_one_line(tmp_path, make, member):
         ({"epoch": True}, "not a count of epochs"),
         ({"epoch": 2.5}, "not a count of epochs"),
         ({"history": [5]}, "training log"),
+        ({"history": [{}]}, "training log"),  # once a KeyError after the whole training
+        ({"history": [{"epoch": 1, "reached": "x", "collisions": 0}]}, "training log"),
+        ({"history": [{"epoch": 1, "reached": 0.5, "collisions": float("nan")}]}, "training log"),
         ({"history": "abc"}, "training log"),
         ({"rng": {"bit_generator": "PCG64", "state": "x"}}, "damaged training checkpoint"),
         ({"rng": {}}, "damaged training checkpoint"),
@@ -154,7 +157,7 @@ def test_a_good_checkpoint_still_loads(tmp_path):
     from stealthsim.agent.train import TrainState
 
     state = TrainState.load(_model(tmp_path, checkpoint=True))
-    assert state.epoch == 2 and state.history == [{"epoch": 1, "reached": 0.0}]
+    assert state.epoch == 2 and state.history == [{"epoch": 1, "reached": 0.0, "collisions": 0.0}]
     assert state.rng_state == np.random.default_rng(0).bit_generator.state
 
 

@@ -99,8 +99,8 @@ class TrainState:
             epoch, history = state["epoch"], state["history"]
             if type(epoch) is not int or not 0 <= epoch <= model.config.epochs:
                 raise ValueError(f"epoch {str(epoch)[:40]} is not a count of epochs")
-            if not isinstance(history, list) or not all(isinstance(r, dict) for r in history):
-                raise TypeError("the training log is not a list of objects")
+            if not isinstance(history, list) or not all(_log_row(r) for r in history):
+                raise TypeError("the training log is not a list of epoch rows")
             # the random generator's state, set on a scratch generator as train() will set it
             np.random.default_rng(0).bit_generator.state = state["rng"]
             replay = state.get("level_replay")
@@ -113,6 +113,20 @@ class TrainState:
             )
         except (ValueError, KeyError, TypeError, RecursionError, OverflowError) as exc:
             raise StealthsimError(f"{path}: damaged training checkpoint ({exc})") from exc
+
+
+def _log_row(row: Any) -> bool:
+    """Whether ``row`` is a training log row the learning curve can draw (a checkpoint's log)."""
+    import math
+
+    def number(v: Any) -> bool:
+        return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+    return (
+        isinstance(row, dict)
+        and type(row.get("epoch")) is int
+        and all(number(row.get(k)) for k in ("reached", "collisions"))
+    )
 
 
 def epoch_rounds(n_agents: int, n_levels: int) -> list[np.ndarray]:
