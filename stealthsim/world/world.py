@@ -8,6 +8,7 @@ geometry or visibility: they index these arrays.
 from __future__ import annotations
 
 import json
+import math
 import os
 import re
 from dataclasses import dataclass, field
@@ -249,6 +250,9 @@ class World:
         # it names output files: a slug, as a level file's name must be
         if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9._-]{1,100}", name):
             raise StealthsimError(f"{bad} (level name {str(name)[:60]!r} is not a slug)")
+        for key, arr in arrays.items():  # text, complex, dates, records: no world's arrays
+            if arr.dtype.kind not in ("U" if key == "route_mode" else "biuf"):
+                raise StealthsimError(f"{bad} ({key} holds {arr.dtype}, not numbers)")
         fov = arrays["fov"]
         if fov.ndim != 3 or min(fov.shape) < 1:
             raise StealthsimError(f"{bad} (fov has shape {fov.shape}, expected [T, H, W])")
@@ -280,11 +284,19 @@ class World:
                     f"{bad} ({key} has shape {arrays[key].shape}, expected {shape} "
                     f"for a {w} x {h} map with horizon {t})"
                 )
+        for key in ("goal_xy", "enemies", "enemy_range", "enemy_fov"):
+            if not np.isfinite(arrays[key]).all():
+                raise StealthsimError(f"{bad} ({key} holds non-finite values)")
+        gx, gy = (float(v) for v in arrays["goal_xy"])
+        if not (0 <= gx <= w and 0 <= gy <= h):
+            raise StealthsimError(f"{bad} (goal {[gx, gy]} is outside the {w} x {h} map)")
         unknown = sorted(set(arrays["enemy_kind"].tolist()) - {int(k) for k in EnemyKind})
         if unknown:
             raise StealthsimError(f"{bad} (unknown enemy kind {unknown[0]})")
         for key in ("walls", "goal", "fov"):
             arrays[key] = arrays[key].astype(bool, copy=False)
+        if arrays["start"].dtype.kind not in "iu":
+            raise StealthsimError(f"{bad} (start holds {arrays['start'].dtype}, not cell numbers)")
         x, y, heading = (int(v) for v in arrays["start"])
         if not (0 <= x < w and 0 <= y < h and 0 <= heading < 4):
             raise StealthsimError(f"{bad} (start {[x, y, heading]} is not a cell and heading)")
@@ -320,7 +332,14 @@ def _drawing_fields(arrays: dict[str, np.ndarray], n: int, bad: str) -> dict[str
     """The drawing fields of a loaded world; world files from before they were saved lack some."""
     out: dict[str, Any] = {}
     if "goal_radius" in arrays:
+        if arrays["goal_radius"].shape != ():
+            raise StealthsimError(f"{bad} (goal_radius has shape {arrays['goal_radius'].shape})")
         out["goal_radius"] = float(arrays["goal_radius"])
+        if not 0 <= out["goal_radius"] < math.inf:
+            raise StealthsimError(f"{bad} (goal_radius {out['goal_radius']} is not a radius)")
+    for key in ("wall_outline_xy", "route_xy"):
+        if key in arrays and not np.isfinite(arrays[key]).all():
+            raise StealthsimError(f"{bad} ({key} holds non-finite values)")
     if "wall_outline_xy" in arrays and "wall_outline_len" in arrays:
         out["wall_outlines"] = unpack_polylines(
             arrays["wall_outline_xy"], arrays["wall_outline_len"], bad
