@@ -28,6 +28,7 @@ PACKAGE = REPO / "stealthsim"
 LAYERS: tuple[str, ...] = (
     # the floor: the one user error, integer codes, seeds, atomic files, intervals
     "errors",
+    "jitcache",
     "interrupts",
     "kernels",
     "constants",

@@ -30,6 +30,7 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.constants import (
     CAUGHT,
     COLLISION,

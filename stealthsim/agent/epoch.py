@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.agent.config import TrainConfig
 from stealthsim.agent.dynamics import potential
 from stealthsim.agent.lockstep import advance

@@ -35,6 +35,7 @@ from typing import Any
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.constants import (
     CAMERA,
     ENEMY_KIND_NAMES,

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.agent.dynamics import goal_dist2, reward, shaped_reward, step
 from stealthsim.agent.sensors import encode_active
 from stealthsim.constants import CAUGHT, COLLISION, GOAL

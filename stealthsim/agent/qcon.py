@@ -41,6 +41,7 @@ import numba as nb
 import numpy as np
 
 import stealthsim
+import stealthsim.jitcache  # the package-wide cache key, before any kernel here
 from stealthsim.errors import StealthsimError
 from stealthsim.io import read_npz as io_read_npz
 from stealthsim.io import write_atomic

@@ -21,6 +21,7 @@ from typing import Any
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.agent.dynamics import step
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
 from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors

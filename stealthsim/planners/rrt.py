@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim import seeding
 from stealthsim.constants import Reason
 from stealthsim.errors import StealthsimError

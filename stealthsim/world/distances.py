@@ -11,6 +11,8 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
+
 
 def goal_distances(walls: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """Walking distance (4-connected, free cells) from every cell to the goal area: int32 [H, W].

@@ -17,6 +17,7 @@ from typing import Any
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.agent.sensors.paper import _window_group, encode_active, goal_cell, window_offsets
 from stealthsim.agent.sensors.spec import (
     _E_CONE,

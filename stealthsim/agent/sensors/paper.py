@@ -39,6 +39,7 @@ from __future__ import annotations
 import numba as nb
 import numpy as np
 
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 from stealthsim.constants import HEADING_DX, HEADING_DY, Heading
 from stealthsim.world.world import World
 
