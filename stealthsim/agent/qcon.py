@@ -24,6 +24,13 @@ Storage (:class:`QconModel`): ``w_in[input, action, hidden]``, ``b_hidden[action
 a multiple of 16 (the SIMD width) with inert units (their output weight is 0 and is never
 updated), so every row is a whole number of vectors; files hold the unpadded arrays.
 
+The kernels of one network (:func:`forward_one`, :func:`apply_update`) take a view of the
+network's slice of each weight row (``w_in[row, o : o + hp]``) before the loop over hidden units:
+indexed as ``w_in[row, o + j]`` with the signed offset ``o``, numba's negative-index wraparound
+kept LLVM from vectorising the loop (1.9 us against 0.3-0.5 us per call for the update, 207
+inputs, 25 active, 64 units). Each weight still gets the same additions in the same order, so
+the bytes are the same (tests/test_agent_golden.py).
+
 The sigmoid is computed as ``0.5 + 0.5 * tanh(z / 2)`` with a rational float32 approximation of
 tanh (max abs error 1.3e-7 against the exact logistic function) because it vectorises, unlike exp.
 """
@@ -131,12 +138,13 @@ def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):
     """Q of action ``a`` only; ``hid`` (``[Hp]``) receives that network's hidden activations."""
     hp = hid.shape[0]
     o = a * hp
+    bias = b_hid[o : o + hp]
     for j in range(hp):
-        hid[j] = b_hid[o + j]
+        hid[j] = bias[j]
     for k in range(n):
-        row = idx[k]
+        row = w_in[idx[k], o : o + hp]  # a view first: see the module's note on vectorising
         for j in range(hp):
-            hid[j] += w_in[row, o + j]
+            hid[j] += row[j]
     for j in range(hp):
         hid[j] = sigmoid(hid[j])
     return sigmoid(b_out[a] + _dot(hid, 0, w_out, o, hp))
@@ -168,16 +176,17 @@ def apply_update(w_in, b_hid, w_out, b_out, w_out_old, mask, a, idx, n, hid, del
     """
     hp = hid.shape[0]
     o = a * hp
+    out, out_old, bias = w_out[o : o + hp], w_out_old[o : o + hp], b_hid[o : o + hp]
     for j in range(hp):
         hj = hid[j]
-        dh = delta * w_out_old[o + j] * hj * (np.float32(1.0) - hj)
-        w_out[o + j] += delta * hj * mask[j]
-        b_hid[o + j] += dh
+        dh = delta * out_old[j] * hj * (np.float32(1.0) - hj)
+        out[j] += delta * hj * mask[j]
+        bias[j] += dh
         hid[j] = dh  # reuse the buffer for the hidden error
     for k in range(n):
-        row = idx[k]
+        row = w_in[idx[k], o : o + hp]  # a view first: see the module's note on vectorising
         for j in range(hp):
-            w_in[row, o + j] += hid[j]
+            row[j] += hid[j]
     b_out[a] += delta
 
 
