@@ -32,12 +32,22 @@ _PACKAGE = Path(__file__).resolve().parent
 
 
 def fingerprint(package: Path = _PACKAGE) -> str:
-    """SHA-256 of the relative paths and bytes of every ``*.py`` file under ``package``."""
+    """SHA-256 of the relative paths and bytes of every ``*.py`` file under ``package``.
+
+    A file that cannot be read counts by its path alone (the kernels' own imports say what is
+    wrong with it); a folder named ``*.py`` is no file.
+    """
     digest = hashlib.sha256()
     for path in sorted(package.rglob("*.py")):
+        try:
+            data = path.read_bytes() if path.is_file() else None
+        except OSError:
+            data = b""
+        if data is None:
+            continue
         digest.update(path.relative_to(package).as_posix().encode())
         digest.update(b"\0")
-        digest.update(hashlib.sha256(path.read_bytes()).digest())
+        digest.update(hashlib.sha256(data).digest())
     return digest.hexdigest()
 
 

@@ -66,6 +66,10 @@ def test_the_fingerprint_follows_every_python_file(tmp_path):
     assert jitcache.fingerprint(pkg) == first
     (pkg / "sub" / "b.py").rename(pkg / "b.py")  # same bytes, another module
     assert jitcache.fingerprint(pkg) != first
+    moved = jitcache.fingerprint(pkg)
+    (pkg / "odd.py").mkdir()  # a folder named like a module is no source, and no crash
+    (pkg / "dangling.py").symlink_to(pkg / "missing")
+    assert jitcache.fingerprint(pkg) == moved
 
 
 def test_outside_the_package_numba_chooses_the_locator(tmp_path):
