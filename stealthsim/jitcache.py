@@ -21,6 +21,7 @@ chooses the locators, are left to numba.
 from __future__ import annotations
 
 import hashlib
+import os
 from pathlib import Path
 from typing import Any
 
@@ -45,7 +46,7 @@ def fingerprint(package: Path = _PACKAGE) -> str:
             data = b""
         if data is None:
             continue
-        digest.update(path.relative_to(package).as_posix().encode())
+        digest.update(os.fsencode(path.relative_to(package).as_posix()))  # any file name
         digest.update(b"\0")
         digest.update(hashlib.sha256(data).digest())
     return digest.hexdigest()
@@ -67,6 +68,12 @@ class PackageLocator(caching._CacheLocator):
 
     def __init__(self, inner: Any) -> None:
         self._inner = inner
+
+    def __getattr__(self, name: str) -> Any:
+        """Anything else numba reads of its locator (``_py_file`` when a kernel is uncachable)."""
+        if name == "_inner":  # not set yet (unpickling): no recursion
+            raise AttributeError(name)
+        return getattr(self._inner, name)
 
     def ensure_cache_path(self) -> None:
         """Make the inner locator's directory (numba's hook)."""

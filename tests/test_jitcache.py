@@ -70,6 +70,8 @@ def test_the_fingerprint_follows_every_python_file(tmp_path):
     (pkg / "odd.py").mkdir()  # a folder named like a module is no source, and no crash
     (pkg / "dangling.py").symlink_to(pkg / "missing")
     assert jitcache.fingerprint(pkg) == moved
+    Path(os.fsdecode(bytes(pkg) + b"/\xffold.py")).write_text("Z = 1\n")  # not UTF-8
+    assert jitcache.fingerprint(pkg) != moved
 
 
 def test_outside_the_package_numba_chooses_the_locator(tmp_path):
@@ -113,3 +115,29 @@ def test_a_kernel_is_compiled_again_when_code_it_uses_from_another_file_changes(
     )
     assert _run(root, cache, code) == "2 0"  # compiled again from the new code
     assert _run(root, cache, code) == "2 1"
+
+
+def test_a_kernel_numba_cannot_cache_still_runs_with_numbas_warning(tmp_path):
+    """numba reads its locator's ``_py_file`` to warn about an uncachable kernel (one reading a
+    non-contiguous global array): the package's locator answers for the one it wraps."""
+    root = tmp_path / "copy"
+    shutil.copytree(
+        REPO / "stealthsim", root / "stealthsim", ignore=shutil.ignore_patterns("__pycache__")
+    )
+    (root / "stealthsim" / "zz_probe.py").write_text(
+        "import numba as nb\n"
+        "import numpy as np\n\n"
+        "import stealthsim.jitcache  # noqa: F401\n\n"
+        "_TABLE = np.arange(12.0).reshape(3, 4)[:, ::2]\n\n\n"
+        "@nb.njit(cache=True)\n"
+        "def probe(i):\n"
+        "    return _TABLE[i, 1]\n"
+    )
+    env = {**os.environ, "PYTHONPATH": str(root), "NUMBA_CACHE_DIR": str(tmp_path / "nc")}
+    code = "from stealthsim.zz_probe import probe; print(probe(1))"
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, cwd=root
+    )
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "6.0"
+    assert "Cannot cache compiled function" in out.stderr
