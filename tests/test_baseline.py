@@ -141,3 +141,15 @@ def test_a_baseline_with_nonsense_run_counts_has_no_interval():
     for runs, wins in ((10**400, 1), (3, 5), (3, -1)):  # once an OverflowError, or a bad interval
         assert _wilson({"methods": {"rrt": {"runs": runs, "successes": wins}}}, "rrt") is None
     assert _wilson({"methods": {"rrt": {"runs": 4, "successes": 2}}}, "rrt") is not None
+
+
+def test_a_change_from_a_figure_too_small_to_divide_by_has_no_relative_change():
+    """5e-324 steps before: the ratio is infinite, which JSON cannot hold (--json wrote it)."""
+    import json
+
+    (change,), _ = compare_levels(_level(optimal_steps=5e-324), _level(optimal_steps=51))
+    assert change.delta == 51.0 and change.relative is None
+    json.dumps(change.to_dict(), allow_nan=False)
+    assert "inf" not in change.describe()
+    (change,), _ = compare_levels(_level(optimal_steps=40), _level(optimal_steps=50))
+    assert change.relative == 0.25

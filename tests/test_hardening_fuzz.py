@@ -236,3 +236,46 @@ def test_a_goal_radius_of_1e308_is_drawn(cli, tmp_path):
     result = cli("render", path, "-o", picture)
     assert result.code == 0, result
     assert picture.stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "words"),
+    [
+        (
+            '<property name="horizon" type="int" value="300"/>',
+            '<property name="horizon" type="int" value="1e400"/>',
+            "invalid map properties",
+        ),
+        (
+            '<property name="horizon" type="int" value="300"/>',
+            '<property name="horizon" type="int" value="inf"/>',
+            "invalid map properties",
+        ),
+        (
+            '<property name="fov" type="float" value="60"/>',
+            '<property name="fov" type="int" value="inf"/>',
+            "not a valid Tiled layer",
+        ),
+    ],
+)
+def test_a_tmx_int_property_of_infinity_is_one_line(cli, tmp_path, old, new, words):
+    """pytiled-parser rounds the float: an OverflowError, once a traceback."""
+    assert old in YARD
+    path = tmp_path / "inf.tmx"
+    path.write_text(YARD.replace(old, new, 1))
+    _one_line(cli("check", path), path, words)
+
+
+@pytest.mark.parametrize("value", [True, -1, 1e308, "objects", {"a": 1}])
+@pytest.mark.parametrize("key", ["objects", "layers"])
+def test_a_json_layer_whose_objects_or_layers_are_no_list_is_one_line(cli, tmp_path, key, value):
+    m = json.loads(json.dumps(VAULT))
+    if key == "objects":
+        layer = next(lay for lay in m["layers"] if lay.get("type") == "objectgroup")
+    else:
+        layer = {"type": "group", "name": "g", "id": 99}
+        m["layers"].append(layer)
+    layer[key] = value
+    path = tmp_path / "nolist.tmj"
+    path.write_text(json.dumps(m))
+    _one_line(cli("check", path), path, f"{key} must be a list")

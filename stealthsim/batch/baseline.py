@@ -77,7 +77,7 @@ class FigureChange:
     delta: float | None
     """``new - old`` (``None`` for a flag or when one side has no value)."""
     relative: float | None
-    """``delta / |old|`` (``None`` when there is no delta or ``old`` is 0)."""
+    """``delta / |old|`` (``None`` when there is no delta, or ``old`` is 0 or too small for one)."""
     beyond_noise: bool
     noise: str
     """Why it is, or is not, beyond noise (the rule and, for shares, both intervals)."""
@@ -193,7 +193,9 @@ def compare_levels(
         delta = relative = None
         if fig.kind != "flag" and a is not None and b is not None:
             delta = round(float(b) - float(a), 9)
-            relative = round(delta / abs(float(a)), 9) if float(a) != 0 else None
+            ratio = delta / abs(float(a)) if float(a) != 0 else math.nan
+            # a figure of 5e-324 gives an infinite ratio: no relative change, as for 0
+            relative = round(ratio, 9) if math.isfinite(ratio) else None
         beyond, why = _noise(fig, old, new)
         changes.append(FigureChange(label, fig.name, a, b, delta, relative, beyond, why))
     return changes, skipped

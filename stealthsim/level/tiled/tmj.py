@@ -108,7 +108,11 @@ def _vet_json_layers(
             if depth >= MAX_DEPTH:
                 problems.add(where, f"layer groups nested deeper than {MAX_DEPTH} levels")
                 continue
-            _vet_json_layers(problems, raw_layer.get("layers") or [], header, depth + 1)
+            inner = raw_layer.get("layers") or []
+            if not isinstance(inner, list):
+                problems.add(where, f"layers must be a list, got {_tiled_kind(inner)}")
+                continue
+            _vet_json_layers(problems, inner, header, depth + 1)
         elif kind == "tilelayer":
             if "chunks" in raw_layer:
                 continue  # an infinite map: refused with the header's problems
@@ -123,7 +127,11 @@ def _vet_json_layers(
             if message:
                 problems.add(where, message)
         elif kind == "objectgroup":
-            for obj in raw_layer.get("objects") or []:
+            objects = raw_layer.get("objects") or []
+            if not isinstance(objects, list):
+                problems.add(where, f"objects must be a list, got {_tiled_kind(objects)}")
+                continue
+            for obj in objects:
                 if not isinstance(obj, dict):
                     continue
                 if obj.get("template"):

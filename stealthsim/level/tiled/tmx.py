@@ -55,7 +55,7 @@ def _read_tmx(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     props_element = root.find("./properties")
     try:
         props = tmx_properties.parse(props_element) if props_element is not None else {}
-    except (KeyError, ValueError) as exc:
+    except (KeyError, ValueError, OverflowError) as exc:  # type="int" value="inf"
         raise _fatal(path, f"invalid map properties ({_why(exc)})") from None
     attrs = root.attrib
     header = _header(
@@ -72,8 +72,17 @@ def _read_tmx(path: str, raw: bytes) -> tuple[_Header, list[Any]]:
     elements = [e for e in root if e.tag in ("layer", "objectgroup", "imagelayer", "group")]
     _vet_tmx_layers(problems, elements, header)
     problems.raise_if_any()
-    # IndexError: a polygon's or polyline's point without a y ("0,0 16")
-    errors = (KeyError, TypeError, ValueError, AttributeError, RuntimeError, IndexError)
+    # IndexError: a polygon's or polyline's point without a y ("0,0 16"); OverflowError: an
+    # int property of value "inf" or "1e400"
+    errors = (
+        KeyError,
+        TypeError,
+        ValueError,
+        AttributeError,
+        RuntimeError,
+        IndexError,
+        OverflowError,
+    )
     return header, _parse_layers(
         problems, elements, tmx_layer.parse, errors, lambda e: dict(e.attrib)
     )
