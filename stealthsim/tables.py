@@ -10,6 +10,9 @@ in each:
   is quoted, a quote doubled; ``None`` is empty, a boolean ``true`` / ``false``, a float its
   shortest exact text (``repr``: a file for machines keeps every digit), a list its items joined
   by ``"; "``, a mapping its compact JSON. Lines end in ``\n``.
+
+And the one rule for text from input files shown to people (:func:`visible`): control
+characters as escapes, in the terminal and on the pictures alike.
 """
 
 from __future__ import annotations
@@ -17,17 +20,42 @@ from __future__ import annotations
 import csv
 import io
 import json
+import unicodedata
 from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
 
-__all__ = ["csv_text", "csv_value", "markdown_escape", "markdown_table", "plural"]
+__all__ = ["csv_text", "csv_value", "markdown_escape", "markdown_table", "plural", "visible"]
+
+#: The characters :func:`visible` shows as escapes: control and format characters and the line
+#: and paragraph separators (what no font draws, or what moves a terminal's cursor).
+INVISIBLE = ("Cc", "Cf", "Zl", "Zp")
 
 
 def plural(n: int, word: str) -> str:
     """A count and its noun, as a sentence or a cell says it: ``1 level``, ``3 levels``."""
     return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
+def visible(text: object, kinds: Sequence[str] = INVISIBLE, keep: str = "") -> str:
+    r"""``text`` with each character of a Unicode category in ``kinds`` as ``\xNN`` / ``\uNNNN``.
+
+    A name read from a file may hold control characters: the terminal (``stealthsim.cli.text``)
+    and the pictures (``stealthsim.render.layout.printable``) show them this one way. Characters
+    in ``keep`` (a picture's line break) stay as they are; printable text is returned unchanged.
+    """
+    s = str(text)
+    if s.isprintable():  # the usual case: nothing to do
+        return s
+    return "".join(_visible(c, kinds) if c not in keep else c for c in s)
+
+
+def _visible(c: str, kinds: Sequence[str]) -> str:
+    if unicodedata.category(c) not in kinds:
+        return c
+    code = ord(c)
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
 def markdown_escape(text: Any) -> str:

@@ -9,9 +9,9 @@ markup on.
 
 from __future__ import annotations
 
-import unicodedata
-
 from rich.markup import escape
+
+from stealthsim.tables import visible
 
 __all__ = ["markup", "plain"]
 
@@ -20,21 +20,11 @@ def plain(text: object) -> str:
     r"""``text`` with every control or format character shown as ``\xNN`` / ``\uNNNN``.
 
     Tab stays a tab's escape too: a name is one line of visible characters. Other text is
-    returned unchanged.
+    returned unchanged (:func:`stealthsim.tables.visible`).
     """
-    s = str(text)
-    if s.isprintable():  # the usual case: nothing to do
-        return s
-    return "".join(_visible(c) for c in s)
+    return visible(text)
 
 
 def markup(text: object) -> str:
     """:func:`plain` text with Rich markup escaped, for ``console.print`` with markup on."""
     return escape(plain(text))
-
-
-def _visible(c: str) -> str:
-    if unicodedata.category(c) not in ("Cc", "Cf", "Zl", "Zp"):
-        return c
-    code = ord(c)
-    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"

@@ -15,7 +15,6 @@ decision is made on what will actually be drawn:
 from __future__ import annotations
 
 import math
-import unicodedata
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -27,6 +26,7 @@ from matplotlib.text import Text
 from matplotlib.transforms import Bbox
 from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
+from stealthsim.tables import visible
 from stealthsim.world.world import World
 
 #: Candidate directions for a label (unit offsets: right-up first, as readers expect).
@@ -62,13 +62,6 @@ def _apply_aspects(fig: Figure, renderer: RendererBase, visible_only: bool) -> N
             a.apply_aspect(locator(a, renderer) if locator else None)
 
 
-def _escaped(text: str) -> str:
-    r"""``text`` with each control character but the line break as its escape (``\x1b``)."""
-    return "".join(
-        f"\\x{ord(c):02x}" if c != "\n" and unicodedata.category(c) == "Cc" else c for c in text
-    )
-
-
 def printable(fig: Figure) -> None:
     r"""Every text of ``fig`` with its control characters shown as escapes (``\x07``).
 
@@ -79,7 +72,7 @@ def printable(fig: Figure) -> None:
     for text in fig.findobj(Text):
         shown = text.get_text()
         if not shown.isprintable():
-            clean = _escaped(shown)
+            clean = visible(shown, kinds=("Cc",), keep="\n")  # a label's line breaks stay
             if clean != shown:
                 text.set_text(clean)
 
