@@ -58,6 +58,19 @@ def cached(kernel: Any) -> bool:
     return any(key[1] == magic and key[2][0] == code for key in index)
 
 
+def _ahead(work: Callable[[], Any] | None) -> None:
+    """Run ``work`` (done ahead of its time), if any; a failure is left to the real call.
+
+    That later call does the work again, or says what is wrong.
+    """
+    if work is None:
+        return
+    try:
+        work()
+    except Exception:
+        pass
+
+
 @contextmanager
 def compiled_ahead(
     name: str,
@@ -103,21 +116,13 @@ def compiled_ahead(
     if name in _pending or not can_fork() or all(cached(k) for k in kernels):
         yield None
         return
-    if first is not None:
-        try:
-            first()
-        except Exception:  # the real call compiles it, or says what is wrong
-            pass
+    _ahead(first)
     child: Child | None = None
     try:
         child = _pending[name] = fork_child(job)
         if meanwhile is not None:
             _meanwhile[name] = meanwhile
-        if here is not None:
-            try:
-                here()
-            except Exception:  # the real call compiles it, or says what is wrong
-                pass
+        _ahead(here)
         yield child
     except BaseException:
         if child is not None:
@@ -143,8 +148,5 @@ def ready(name: str) -> None:
     if child is None:
         return
     if meanwhile is not None and child.running():
-        try:
-            meanwhile()
-        except Exception:  # the later work does it again, or says what is wrong
-            pass
+        _ahead(meanwhile)
     child.wait(READY_TIMEOUT)
