@@ -690,8 +690,34 @@ def test_save_figures_draws_the_same_bytes_in_two_processes(yard, tmp_path):
     pids = [int((tmp_path / f"t{t}.pid").read_text()) for t in steps]
     assert pids[0] == os.getpid()
     if sys.platform.startswith("linux") and len(os.sched_getaffinity(0)) >= 2:
-        assert pids[1] == pids[2] != os.getpid()  # the second half: one forked process
+        assert pids[1] != os.getpid()  # the second job: the forked process
+        assert pids[2] in (pids[0], pids[1])  # the third: whichever was free first
     assert not list((tmp_path / "two").glob(".*"))  # no temporary file left
+
+
+@pytest.mark.skipif(
+    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
+    reason="two processes draw only on Linux with two CPUs",
+)
+def test_save_figures_gives_the_next_job_to_the_process_that_is_free(yard, tmp_path):
+    """While this process is busy with the first picture, the other draws all the rest."""
+
+    def waits_for_the_others():
+        deadline = time.monotonic() + 30
+        while not all((tmp_path / f"{n}.png").exists() for n in "bcd"):
+            assert time.monotonic() < deadline, "the other process did not draw b, c and d"
+            time.sleep(0.02)
+        return render.render_level(yard)
+
+    jobs = [(tmp_path / "a.png", _drawn_by(tmp_path, "a", waits_for_the_others))]
+    jobs += [
+        (tmp_path / f"{n}.png", _drawn_by(tmp_path, n, partial(render.render_level, yard)))
+        for n in "bcd"
+    ]
+    assert render.save_figures(jobs) == [path for path, _ in jobs]
+    pids = {n: int((tmp_path / f"{n}.pid").read_text()) for n in "abcd"}
+    assert pids["a"] == os.getpid()
+    assert pids["b"] == pids["c"] == pids["d"] != os.getpid()  # halves would have given b here
 
 
 def test_save_figures_reports_the_other_process_failing(yard, tmp_path):

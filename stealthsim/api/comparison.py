@@ -491,8 +491,11 @@ def _plot(
     }
     for method in runs:
         jobs[method] = (out_dir / f"compare-{method}.png", partial(method_picture, method))
-    written = render.save_figures(list(jobs.values()))  # on two CPUs, two at a time
-    return {key: path.name for key, path in zip(jobs, written, strict=True)}
+    # on two CPUs, two at a time, the costliest first: a picture's time grows with its runs
+    drawn = {"all": len(runs), **{method: len(runs[method]) for method in runs}}
+    order = sorted(jobs, key=lambda key: -drawn[key])
+    written = dict(zip(order, render.save_figures([jobs[key] for key in order]), strict=True))
+    return {key: written[key].name for key in jobs}
 
 
 def steps_are(entry: Mapping[str, Any]) -> str:
