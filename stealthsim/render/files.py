@@ -26,6 +26,9 @@ ANIMATION_FORMATS: tuple[str, ...] = ("gif", "mp4")
 
 
 _PAD_INCHES = 0.08
+#: Most jobs :func:`save_figures` shares between two processes: their tokens (2 bytes each) fit
+#: in the smallest pipe Linux makes (one 4 KiB page), so writing them cannot block.
+_MAX_SHARED = 2048
 
 
 @contextmanager
@@ -218,12 +221,8 @@ def save_figures(
     return [Path(path) for path, _ in jobs]
 
 
-#: Most jobs :func:`save_figures` shares between two processes: their tokens (2 bytes each) fit
-#: in the smallest pipe Linux makes (one 4 KiB page), so writing them cannot block.
-_MAX_SHARED = 2048
-
-
 def _write_all(fd: int, data: bytes) -> None:
+    """Write all of ``data`` to ``fd`` (a pipe's write may take less than it is given)."""
     view = memoryview(data)
     while view:
         view = view[os.write(fd, view) :]
