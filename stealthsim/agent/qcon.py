@@ -29,7 +29,9 @@ network's slice of each weight row (``w_in[row, o : o + hp]``) before the loop o
 indexed as ``w_in[row, o + j]`` with the signed offset ``o``, numba's negative-index wraparound
 kept LLVM from vectorising the loop (1.9 us against 0.3-0.5 us per call for the update, 207
 inputs, 25 active, 64 units). Each weight still gets the same additions in the same order, so
-the bytes are the same (tests/test_agent_golden.py).
+the bytes are the same (tests/test_agent_golden.py). The forward passes then add four rows per
+pass over the hidden sums (:func:`_gather`), the same additions in the same order with a quarter
+of the loads and stores of the sums.
 
 The sigmoid is computed as ``0.5 + 0.5 * tanh(z / 2)`` with a rational float32 approximation of
 tanh (max abs error 1.3e-7 against the exact logistic function) because it vectorises, unlike exp.
@@ -91,25 +93,56 @@ def sigmoid(z):
 
 
 @nb.njit(inline="always", **_JIT)
-def _dot(hid, h0, w, o, hp):
-    """``sum(hid[h0 + j] * w[o + j] for j < hp)`` in a fixed order, the same bits everywhere.
+def _dot(hid, w, hp):
+    """``sum(hid[j] * w[j] for j < hp)`` in a fixed order, the same bits everywhere.
 
     ``hp`` is a multiple of :data:`SIMD`. Eight running sums take every eighth term, then they
     are added pairwise in a fixed tree: no reassociation is needed for the compiler to put the
-    eight sums in one vector register, and no machine can sum in another order.
+    eight sums in one vector register, and no machine can sum in another order. ``hid`` and
+    ``w`` are views that start at the network's first unit, indexed from ``8 * c``: with a
+    signed offset in each index (or a stepped range) numba's negative-index wraparound put a
+    compare and a select before every load (see the module's note on vectorising).
     """
     s0 = s1 = s2 = s3 = s4 = s5 = s6 = s7 = np.float32(0.0)
-    for b in range(0, hp, 8):
-        i, k = h0 + b, o + b
-        s0 += hid[i] * w[k]
-        s1 += hid[i + 1] * w[k + 1]
-        s2 += hid[i + 2] * w[k + 2]
-        s3 += hid[i + 3] * w[k + 3]
-        s4 += hid[i + 4] * w[k + 4]
-        s5 += hid[i + 5] * w[k + 5]
-        s6 += hid[i + 6] * w[k + 6]
-        s7 += hid[i + 7] * w[k + 7]
+    for c in range(hp // 8):
+        b = 8 * c
+        s0 += hid[b] * w[b]
+        s1 += hid[b + 1] * w[b + 1]
+        s2 += hid[b + 2] * w[b + 2]
+        s3 += hid[b + 3] * w[b + 3]
+        s4 += hid[b + 4] * w[b + 4]
+        s5 += hid[b + 5] * w[b + 5]
+        s6 += hid[b + 6] * w[b + 6]
+        s7 += hid[b + 7] * w[b + 7]
     return ((s0 + s4) + (s2 + s6)) + ((s1 + s5) + (s3 + s7))
+
+
+@nb.njit(inline="always", **_JIT)
+def _gather(w_in, o, bias, idx, n, hid):
+    """``hid = bias + w_in[idx[0], o:] + w_in[idx[1], o:] + ...`` over ``len(hid)`` columns.
+
+    The rows are added in the order of ``idx``, four of them per pass over ``hid``:
+    ``(((h + r0) + r1) + r2) + r3`` is, unit by unit, the same chain of additions as four
+    passes of ``h += r``, so the bits are the same, but ``hid`` is loaded and stored once per
+    four rows instead of once per row (that store traffic bounded the old loop).
+    """
+    m = hid.shape[0]
+    for j in range(m):
+        hid[j] = bias[j]
+    k = 0
+    while k + 4 <= n:
+        r0 = w_in[idx[k], o : o + m]  # views first: see the module's note on vectorising
+        r1 = w_in[idx[k + 1], o : o + m]
+        r2 = w_in[idx[k + 2], o : o + m]
+        r3 = w_in[idx[k + 3], o : o + m]
+        for j in range(m):
+            hid[j] = hid[j] + r0[j] + r1[j] + r2[j] + r3[j]
+        k += 4
+    while k < n:
+        row = w_in[idx[k], o : o + m]
+        for j in range(m):
+            hid[j] += row[j]
+        k += 1
 
 
 @nb.njit(**_JIT)
@@ -121,16 +154,12 @@ def forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q):
     """
     width = hid.shape[0]
     hp = width // 4
-    for j in range(width):
-        hid[j] = b_hid[j]
-    for k in range(n):
-        row = idx[k]
-        for j in range(width):
-            hid[j] += w_in[row, j]
+    _gather(w_in, 0, b_hid, idx, n, hid)
     for j in range(width):
         hid[j] = sigmoid(hid[j])
     for a in range(4):
-        q[a] = sigmoid(b_out[a] + _dot(hid, a * hp, w_out, a * hp, hp))
+        o = a * hp
+        q[a] = sigmoid(b_out[a] + _dot(hid[o : o + hp], w_out[o : o + hp], hp))
 
 
 @nb.njit(**_JIT)
@@ -138,16 +167,10 @@ def forward_one(w_in, b_hid, w_out, b_out, a, idx, n, hid):
     """Q of action ``a`` only; ``hid`` (``[Hp]``) receives that network's hidden activations."""
     hp = hid.shape[0]
     o = a * hp
-    bias = b_hid[o : o + hp]
-    for j in range(hp):
-        hid[j] = bias[j]
-    for k in range(n):
-        row = w_in[idx[k], o : o + hp]  # a view first: see the module's note on vectorising
-        for j in range(hp):
-            hid[j] += row[j]
+    _gather(w_in, o, b_hid[o : o + hp], idx, n, hid)
     for j in range(hp):
         hid[j] = sigmoid(hid[j])
-    return sigmoid(b_out[a] + _dot(hid, 0, w_out, o, hp))
+    return sigmoid(b_out[a] + _dot(hid, w_out[o : o + hp], hp))
 
 
 @nb.njit(**_JIT)
