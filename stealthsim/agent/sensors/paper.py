@@ -94,6 +94,11 @@ def _window_group(grid, outside, x, y, heading, offsets, base, out, m):
     """Write one window group: ``base + k`` for every window cell ``k`` where ``grid`` is set.
 
     ``base + n`` ("none") when there is none. Cells beyond the map count as ``outside``.
+
+    Every cell's index is written at ``out[m]`` and ``m`` advances only on a hit: whether a
+    cell is set is as good as random, and a branch on it was mispredicted often. The extra
+    writes land at or past the group's end (an index is never below the count written
+    before it), inside ``out``, and are overwritten or beyond the returned count.
     """
     n = offsets.shape[1]
     hgt, wid = grid.shape
@@ -105,13 +110,10 @@ def _window_group(grid, outside, x, y, heading, offsets, base, out, m):
             hit = outside
         else:
             hit = grid[cy, cx]
-        if hit:
-            out[m] = base + k
-            m += 1
-    if m == m0:
-        out[m] = base + n
-        m += 1
-    return m
+        out[m] = base + k
+        m += np.int64(hit)
+    out[m] = base + n
+    return m + np.int64(m == m0)
 
 
 @nb.njit(cache=True, error_model="numpy")
