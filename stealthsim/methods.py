@@ -80,6 +80,7 @@ __all__ = [
     "DEFAULT_RUNS",
     "EXACT",
     "JOBS",
+    "MAX_RUNS",
     "NAMES",
     "REGISTRY",
     "FirstTimeOptions",
@@ -91,6 +92,7 @@ __all__ = [
     "QconOptions",
     "RrtOptions",
     "auto_methods",
+    "check_runs",
     "compared_figures",
     "entry_safe",
     "get_method",
@@ -109,6 +111,17 @@ __all__ = [
 
 #: Runs per method when a command does not say: RRT seeds, QCON entry phases per model.
 DEFAULT_RUNS = 10
+#: The most runs per method and level a command takes (``train`` and ``simulate --runs`` too):
+#: beyond it, a typo such as ``--runs 10000000000`` would run for ever instead of failing.
+MAX_RUNS = 100_000
+
+
+def check_runs(what: str, runs: int) -> None:
+    """Raise a one-line :class:`StealthsimError` unless ``1 <= runs <=`` :data:`MAX_RUNS`."""
+    if not 1 <= runs <= MAX_RUNS:
+        raise StealthsimError(f"{what} must be within 1..{MAX_RUNS}, got {runs}")
+
+
 #: The exact search: every comparison runs it (its facts head the result) and judges entry
 #: phases safe by it.
 EXACT = "optimal"
@@ -152,8 +165,7 @@ class RrtOptions:
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""
-        if self.runs < 1:
-            raise StealthsimError(f"RRT runs must be at least 1, got {self.runs}")
+        check_runs("RRT runs", self.runs)
         if self.seed < 0:
             raise StealthsimError(f"RRT seed must be >= 0, got {self.seed}")
         self.config().validate()
@@ -187,8 +199,7 @@ class QconOptions:
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` when there is no run."""
-        if self.runs < 1:
-            raise StealthsimError(f"QCON runs must be at least 1, got {self.runs}")
+        check_runs("QCON runs", self.runs)
         if self.converged and len(self.converged) != len(self.models):
             raise StealthsimError("QCON converged needs one value per model")
         if self.trained_levels and len(self.trained_levels) != len(self.models):
@@ -214,8 +225,7 @@ class FirstTimeOptions:
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""
-        if self.runs < 1:
-            raise StealthsimError(f"first-time runs must be at least 1, got {self.runs}")
+        check_runs("first-time runs", self.runs)
         if self.config is not None:
             self.config.validate()
 

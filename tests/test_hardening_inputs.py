@@ -5,6 +5,7 @@ traceback."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +13,10 @@ import pytest
 from test_report import LEVEL
 
 import stealthsim
+from stealthsim.batch import MethodOptions
 from stealthsim.errors import StealthsimError
+from stealthsim.methods import FirstTimeOptions, QconOptions, RrtOptions
+from stealthsim.planners.rrt import RrtConfig
 from stealthsim.trajectory import Trajectory, load_trajectories
 from stealthsim.world.world import World
 
@@ -293,3 +297,33 @@ def test_a_summary_without_an_end_is_not_read(tmp_path):
     (folder / "summary.json").unlink()
     (folder / "summary.json").write_text(json.dumps({"converged": True, "models": ["model.npz"]}))
     assert training_converged([path]) == (True,)
+
+
+# -- option values the library is given (issue 17) -----------------------------------------------
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (RrtOptions(runs=10**30), "RRT runs must be within 1..100000"),
+        (QconOptions(runs=10**30), "QCON runs must be within 1..100000"),
+        (FirstTimeOptions(runs=10**6), "first-time runs must be within 1..100000"),
+        (MethodOptions(runs=10**30), "--runs must be within 1..100000"),
+        (MethodOptions(rrt_iterations=10**30), "--rrt-iterations must be within 1..10000000"),
+    ],
+)
+def test_runs_beyond_what_can_finish_are_refused(options, message):
+    with pytest.raises(StealthsimError, match=message):
+        options.validate()
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"max_speed": math.inf}, "maximum speed must be a positive number"),
+        ({"max_speed": math.nan}, "maximum speed must be a positive number"),
+        ({"max_edge_steps": math.inf}, "RRT edge length must be a positive number"),
+        ({"iterations": 10**30}, "RRT iterations must be within 1..10000000"),
+    ],
+)
+def test_an_rrt_configuration_that_cannot_run_or_be_saved_is_refused(change, message):
+    with pytest.raises(StealthsimError, match=message):
+        RrtConfig(**change).validate()

@@ -32,6 +32,7 @@ from stealthsim.batch.cache import code_fingerprint
 from stealthsim.errors import StealthsimError
 from stealthsim.level.loader import LevelSource
 from stealthsim.level.schema import Level
+from stealthsim.planners.rrt import MAX_ITERATIONS as MAX_RRT_ITERATIONS
 
 __all__ = [
     "BATCH_RRT_GOAL_BIAS",
@@ -92,10 +93,12 @@ class MethodOptions:
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""
-        if self.runs < 1:
-            raise StealthsimError(f"--runs must be at least 1, got {self.runs}")
-        if self.rrt_iterations < 1:
-            raise StealthsimError(f"--rrt-iterations must be at least 1, got {self.rrt_iterations}")
+        registry.check_runs("--runs", self.runs)
+        if not 1 <= self.rrt_iterations <= MAX_RRT_ITERATIONS:
+            raise StealthsimError(
+                f"--rrt-iterations must be within 1..{MAX_RRT_ITERATIONS}, "
+                f"got {self.rrt_iterations}"
+            )
         if not 0.0 <= self.rrt_goal_bias <= 1.0:
             raise StealthsimError(f"RRT goal bias must be within [0, 1], got {self.rrt_goal_bias}")
 

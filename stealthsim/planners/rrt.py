@@ -53,6 +53,11 @@ __all__ = [
 ]
 
 
+#: The most samples one RRT run may draw: its tree keeps a node per sample (about 100 bytes each),
+#: so ten million is a gigabyte; beyond it the arrays could not be allocated.
+MAX_ITERATIONS = 10_000_000
+
+
 @dataclass(frozen=True)
 class RrtConfig:
     """Parameters of :func:`plan_rrt`."""
@@ -70,14 +75,17 @@ class RrtConfig:
 
     def validate(self) -> None:
         """Raise :class:`StealthsimError` for values a user could pass on the command line."""
-        if self.iterations < 1:
-            raise StealthsimError(f"RRT iterations must be at least 1, got {self.iterations}")
+        if not 1 <= self.iterations <= MAX_ITERATIONS:
+            raise StealthsimError(
+                f"RRT iterations must be within 1..{MAX_ITERATIONS}, got {self.iterations}"
+            )
         if not 0.0 <= self.goal_bias <= 1.0:
             raise StealthsimError(f"RRT goal bias must be within [0, 1], got {self.goal_bias}")
-        if not self.max_speed > 0:
-            raise StealthsimError(f"maximum speed must be positive, got {self.max_speed}")
-        if self.max_edge_steps is not None and not self.max_edge_steps > 0:
-            raise StealthsimError(f"RRT edge length must be positive, got {self.max_edge_steps}")
+        if not (self.max_speed > 0 and math.isfinite(self.max_speed)):
+            raise StealthsimError(f"maximum speed must be a positive number, got {self.max_speed}")
+        edge = self.max_edge_steps
+        if edge is not None and not (edge > 0 and math.isfinite(edge)):
+            raise StealthsimError(f"RRT edge length must be a positive number, got {edge}")
 
 
 @dataclass
