@@ -327,3 +327,12 @@ def test_runs_beyond_what_can_finish_are_refused(options, message):
 def test_an_rrt_configuration_that_cannot_run_or_be_saved_is_refused(change, message):
     with pytest.raises(StealthsimError, match=message):
         RrtConfig(**change).validate()
+
+
+@pytest.mark.parametrize("fps", [0.0, math.nan, math.inf, 1e-300])
+def test_a_film_frame_rate_out_of_range_is_one_line(hall, tmp_path, fps):
+    from stealthsim.render import animate
+
+    with pytest.raises(StealthsimError, match="frames per second must be within"):
+        animate(hall, tmp_path / "a.gif", fps=fps)
+    assert not list(tmp_path.iterdir())

@@ -6,7 +6,11 @@ from pathlib import Path
 
 from stealthsim.errors import StealthsimError
 
-__all__ = ["check_picture_options", "picture_target"]
+__all__ = ["MAX_STEP", "check_picture_options", "picture_target"]
+
+#: The latest step a picture can show: beyond the horizon the enemies' cycle repeats, and a step
+#: must stay a 64-bit integer for the kernels that find its frame.
+MAX_STEP = 10**12
 
 
 def check_picture_options(fmt: str | None, t: int | None, dpi: int) -> str | None:
@@ -18,7 +22,8 @@ def check_picture_options(fmt: str | None, t: int | None, dpi: int) -> str | Non
         ``png``, ``svg`` or ``pdf`` in any case, with or without a leading dot (``None``: from the
         file name).
     t
-        The step to show (``None``: how often each cell is seen over the horizon); at least 0.
+        The step to show (``None``: how often each cell is seen over the horizon); within
+        ``0 ..`` :data:`MAX_STEP`.
     dpi
         Resolution, 20..1200.
 
@@ -40,6 +45,8 @@ def check_picture_options(fmt: str | None, t: int | None, dpi: int) -> str | Non
             raise StealthsimError(f"--format must be png, svg or pdf, not {fmt!r}")
     if t is not None and t < 0:
         raise StealthsimError(f"--t must be a step >= 0, got {t}")
+    if t is not None and t > MAX_STEP:
+        raise StealthsimError(f"--t must be a step within 0..{MAX_STEP}, got {t}")
     if not 20 <= dpi <= 1200:
         raise StealthsimError(f"--dpi must be within 20..1200, got {dpi}")
     return fmt

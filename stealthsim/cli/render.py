@@ -130,6 +130,8 @@ def render(
 
     # checked here rather than by click, so a bad value is a one-line user error (exit 2)
     fmt = check_picture_options(fmt, t, dpi)
+    if animate is not None:  # before the still is drawn: a bad film name fails with nothing written
+        r.check_animation(animate, fps)
     refuse_inputs_as_outputs(
         [("-o", output), ("--animate", animate)], [level, *(trajectory or []), *(heatmap or [])]
     )

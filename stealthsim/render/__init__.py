@@ -38,7 +38,12 @@ import sys
 
 import matplotlib
 
-from stealthsim.render.animate import AnimationResult, animate, ffmpeg_available
+from stealthsim.render.animate import (
+    AnimationResult,
+    animate,
+    check_animation,
+    ffmpeg_available,
+)
 from stealthsim.render.charts import (
     render_heatmap,
     render_learning_curve,
@@ -70,6 +75,7 @@ __all__ = [
     "FORMATS",
     "METHOD_STYLE",
     "animate",
+    "check_animation",
     "ffmpeg_available",
     "figure_bytes",
     "figure_rgb",

@@ -353,6 +353,31 @@ def ffmpeg_available() -> bool:
     return shutil.which(matplotlib.rcParams["animation.ffmpeg_path"]) is not None
 
 
+#: The frame rates a film may play at: a GIF frame shows for at most 655 s (a 16-bit delay).
+FPS_RANGE = (0.01, 1000.0)
+
+
+def check_animation(path: str | os.PathLike[str], fps: float) -> str:
+    """Check a film's name and frame rate before anything is drawn; return its format.
+
+    Raises
+    ------
+    StealthsimError
+        One line when the name is no ``.gif`` or ``.mp4`` (or MP4 without ffmpeg), or ``fps`` is
+        no number within :data:`FPS_RANGE`.
+    """
+    target = Path(path)
+    fmt = target.suffix.lstrip(".").lower()
+    if fmt not in ANIMATION_FORMATS:
+        raise StealthsimError(f"{target}: animations are .gif or .mp4, not {target.suffix!r}")
+    if fmt == "mp4" and not ffmpeg_available():
+        raise StealthsimError(f"{target}: writing MP4 needs ffmpeg on the PATH (or use .gif)")
+    low, high = FPS_RANGE
+    if not low <= fps <= high:  # NaN fails too
+        raise StealthsimError(f"frames per second must be within {low:g}..{high:g}, got {fps:g}")
+    return fmt
+
+
 def animate(
     world: World,
     path: str | os.PathLike[str],
@@ -394,13 +419,7 @@ def animate(
     AnimationResult
     """
     target = Path(path)
-    fmt = target.suffix.lstrip(".").lower()
-    if fmt not in ANIMATION_FORMATS:
-        raise StealthsimError(f"{target}: animations are .gif or .mp4, not {target.suffix!r}")
-    if fmt == "mp4" and not ffmpeg_available():
-        raise StealthsimError(f"{target}: writing MP4 needs ffmpeg on the PATH (or use .gif)")
-    if fps <= 0:
-        raise StealthsimError(f"frames per second must be positive, got {fps:g}")
+    fmt = check_animation(target, fps)
     if t1 is None:
         ends = [
             int(math.floor(float(tr.points[-1, 0]) + 1e-6)) for tr in trajectories if len(tr.points)

@@ -62,3 +62,23 @@ def test_batch_refuses_more_rrt_iterations_than_it_can_hold(cli, hall):
     result = cli("batch", hall.parent, "-m", "rrt", "--runs", "1", "--rrt-iterations", HUGE,
                  "--no-cache", "-j", "1")  # fmt: skip
     assert "--rrt-iterations must be within 1..10000000" in _one_line(result)
+
+
+@pytest.mark.parametrize("fps", ["0", "nan", "inf", "1e-300"])
+def test_render_checks_the_film_before_the_picture(cli, hall, tmp_path, fps):
+    still, film = tmp_path / "r.png", tmp_path / "a.gif"
+    result = cli("render", hall, "-o", still, "--animate", film, "--fps", fps)
+    assert "frames per second must be within 0.01..1000" in _one_line(result)
+    assert not still.exists() and not film.exists()
+
+
+def test_render_a_film_of_no_known_kind_writes_no_picture(cli, hall, tmp_path):
+    still = tmp_path / "r.png"
+    result = cli("render", hall, "-o", still, "--animate", tmp_path / "a.xyz")
+    assert "animations are .gif or .mp4" in _one_line(result)
+    assert not still.exists()
+
+
+def test_render_a_step_beyond_64_bits_is_one_line(cli, hall, tmp_path):
+    result = cli("render", hall, "-o", tmp_path / "r.png", "--t", HUGE)
+    assert "--t must be a step within 0..1000000000000" in _one_line(result)
