@@ -329,6 +329,21 @@ def test_an_rrt_configuration_that_cannot_run_or_be_saved_is_refused(change, mes
         RrtConfig(**change).validate()
 
 
+def test_a_replay_longer_than_can_be_kept_is_one_line(hall):
+    from stealthsim.agent.replay import simulate
+    from stealthsim.agent.shipped import shipped_model
+
+    with pytest.raises(StealthsimError, match="max steps must be within 1..1000000"):
+        simulate(shipped_model()[0], hall, max_steps=10**30)
+
+
+def test_more_time_samples_than_can_be_counted_are_refused():
+    from stealthsim.agent.config import TrainConfig
+
+    with pytest.raises(StealthsimError, match="time samples must be in 1..1000000"):
+        TrainConfig(time_samples=10**30).validate()
+
+
 @pytest.mark.parametrize("fps", [0.0, math.nan, math.inf, 1e-300])
 def test_a_film_frame_rate_out_of_range_is_one_line(hall, tmp_path, fps):
     from stealthsim.render import animate

@@ -149,7 +149,10 @@ class TrainConfig:
             check, what = kind
             need(check(value), f"{f.name} must be {what}, got {value!r}")
         need(isinstance(self.epochs, int) and self.epochs >= 1, "epochs must be >= 1")
-        need(self.time_samples is None or self.time_samples >= 1, "time samples must be >= 1")
+        need(
+            self.time_samples is None or 1 <= self.time_samples <= 1_000_000,
+            "time samples must be in 1..1000000",
+        )
         need(1 <= self.hidden <= 4096, "hidden units must be in 1..4096")
         need(self.lr > 0 and math.isfinite(self.lr), "lr must be > 0")
         need(

@@ -182,6 +182,11 @@ def warm_up_steps(model: QconModel, world: World) -> None:
     step(world.walls, world.goal, world.fov, world.horizon, world.period, 0, x, y, h, greedy(q))
 
 
+#: The most steps a replay may take before it times out (``simulate --max-steps``): every step
+#: of every run is kept (24 bytes a run), so a larger bound could not be allocated.
+MAX_STEPS = 1_000_000
+
+
 def entry_phases(world: World, runs: int) -> np.ndarray:
     """World steps at which the ``runs`` replays enter: spread evenly over the enemies' cycle."""
     return (np.arange(runs, dtype=np.int64) * world.period) // runs
@@ -210,8 +215,8 @@ def simulate(
     if runs < 1:
         raise StealthsimError(f"runs must be >= 1, got {runs}")
     steps = world.horizon_requested if max_steps is None else int(max_steps)
-    if steps < 1:
-        raise StealthsimError(f"max steps must be >= 1, got {steps}")
+    if not 1 <= steps <= MAX_STEPS:
+        raise StealthsimError(f"max steps must be within 1..{MAX_STEPS}, got {steps}")
     cfg = model.config
     phases = entry_phases(world, runs)
     state = level_state(world, level_sensors(world, cfg), model.packed(), phases, steps)

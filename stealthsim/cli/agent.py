@@ -315,6 +315,7 @@ _MAX_STEPS = typer.Option(
     None,
     "--max-steps",
     min=1,
+    max=1_000_000,  # stealthsim.agent.replay.MAX_STEPS, without importing numba for --help
     help="Steps before a run times out (default: the level file's horizon).",
 )
 

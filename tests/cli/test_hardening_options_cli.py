@@ -82,3 +82,14 @@ def test_render_a_film_of_no_known_kind_writes_no_picture(cli, hall, tmp_path):
 def test_render_a_step_beyond_64_bits_is_one_line(cli, hall, tmp_path):
     result = cli("render", hall, "-o", tmp_path / "r.png", "--t", HUGE)
     assert "--t must be a step within 0..1000000000000" in _one_line(result)
+
+
+def test_train_refuses_more_time_samples_than_it_can_count(cli, hall, tmp_path):
+    result = cli("train", hall, "--out", tmp_path / "tr", "--seeds", "1", "--epochs", "1",
+                 "--start", "scratch", "--time-samples", HUGE)  # fmt: skip
+    assert "time samples must be in 1..1000000" in _one_line(result)
+
+
+def test_simulate_refuses_more_steps_than_it_can_keep(cli, hall, tmp_path):
+    result = cli("simulate", hall, "--out", tmp_path / "sim", "--max-steps", HUGE)
+    assert "--max-steps" in _one_line(result)
