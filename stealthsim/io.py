@@ -97,6 +97,28 @@ def make_dirs(folder: str | os.PathLike[str]) -> Path:
     return folder
 
 
+def check_output(path: str | os.PathLike[str], folder: bool = False) -> None:
+    """Raise now the one line that writing ``path`` would raise only at the end of the work.
+
+    A long command (a batch, a sweep, a benchmark) checks its outputs before it runs, so a typo
+    in ``--out`` or ``-o`` costs nothing: a file in the way of a folder (``notes.txt/out``, or
+    ``/dev/null`` as ``--out``), a folder given as a file, or a file given as a folder (with
+    ``folder=True``) is a :class:`StealthsimError` naming them. Nothing is created.
+    """
+    target = Path(path)
+    for parent in target.parents:  # the nearest existing folder above must be a folder
+        if parent.exists():
+            if not parent.is_dir():
+                raise StealthsimError(
+                    f"cannot create folder {target.parent}: {parent} is a file, not a folder"
+                )
+            break
+    if folder and target.exists() and not target.is_dir():
+        raise StealthsimError(f"cannot create folder {target}: {target} is a file, not a folder")
+    if not folder and target.is_dir():
+        raise StealthsimError(f"cannot write {target}: it is a folder (give a file name)")
+
+
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")
 
 
@@ -144,7 +166,9 @@ def refuse_inputs_as_outputs(
 
     The same file reached by another name (``./a.yaml``, a symlink, a hard link) counts too. Two
     outputs onto one file are refused as well: the second would replace the first. A FIFO or a
-    device (``/dev/null``, ``/dev/stdout``) is no file to lose, and never refused.
+    device (``/dev/null``, ``/dev/stdout``) is no file to lose, and never refused. An output that
+    cannot be written at all (a folder, or a file in its way: :func:`check_output`) is refused
+    here too, before the work that would end in writing it.
     """
     seen: list[tuple[str, Path]] = []
     input_paths = [Path(p) for p in inputs]
@@ -154,6 +178,7 @@ def refuse_inputs_as_outputs(
         target = Path(path)
         if is_special_file(target):
             continue
+        check_output(target)
         for source in input_paths:
             if _same_file(target, source):
                 raise StealthsimError(

@@ -166,3 +166,21 @@ def test_temporary_files_carry_a_recognisable_prefix_and_the_writers_pid(tmp_pat
     keep.write_text("mine")
     assert remove_stale_temp_files(tmp_path) == []
     assert sorted(p.name for p in tmp_path.iterdir()) == [".hidden-config", "a.png"]
+
+
+# -- check_output (issue 17) ---------------------------------------------------------------------
+def test_check_output_refuses_a_file_in_the_way_and_creates_nothing(tmp_path):
+    from stealthsim.io import check_output
+
+    blocker = tmp_path / "notes.txt"
+    blocker.write_text("x")
+    for path, folder in [(blocker / "out", True), (blocker / "a" / "b.json", False)]:
+        with pytest.raises(StealthsimError, match=f"{blocker} is a file, not a folder"):
+            check_output(path, folder=folder)
+    with pytest.raises(StealthsimError, match="is a file, not a folder"):
+        check_output(blocker, folder=True)
+    with pytest.raises(StealthsimError, match="it is a folder"):
+        check_output(tmp_path, folder=False)
+    check_output(tmp_path / "new" / "deeper" / "x.json")  # missing folders are fine
+    check_output("/dev/null")  # a device is written in place
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.txt"]

@@ -86,6 +86,7 @@ def batch(
     progress: Callable[[dict[str, Any]], None] | None = None,
     outputs: Sequence[tuple[str, str | os.PathLike[str] | None]] = (),
     keep: Sequence[str | os.PathLike[str]] = (),
+    out_dir: str | os.PathLike[str] | None = None,
 ) -> Any:
     """Run the methods on every level under ``paths`` and check each level's ``expect`` block.
 
@@ -116,6 +117,10 @@ def batch(
         The files the caller will write, as ``(option, path)`` pairs (``None`` paths are
         skipped), and other input files besides the levels and the model: an output that is
         one of the inputs (or two outputs onto one file) is refused before anything runs.
+    out_dir
+        The folder the caller will write per-level results to
+        (:func:`stealthsim.batch.write_level_outputs`): a file in its way is refused before
+        anything runs.
 
     Returns
     -------
@@ -132,7 +137,7 @@ def batch(
         plan_jobs,
         run_batch,
     )
-    from stealthsim.io import refuse_inputs_as_outputs
+    from stealthsim.io import check_output, refuse_inputs_as_outputs
 
     chosen, options, blob = batch_methods(methods, model, runs, rrt_iterations)
     specs, problems, labels = load_levels(
@@ -141,6 +146,8 @@ def batch(
     refuse_inputs_as_outputs(  # before anything runs, even the report of invalid files
         list(outputs), [*labels, *filter(None, (model, *keep))]
     )
+    if out_dir is not None:
+        check_output(out_dir, folder=True)
     notify = progress or (lambda message: None)
     warnings = [line for spec in specs for line in spec.warnings]
     if warnings:

@@ -197,11 +197,13 @@ def simulate(
     from stealthsim.agent.seeds import level_dirs, training_converged, training_digests
     from stealthsim.agent.shipped import models_or_shipped, shipped_source
     from stealthsim.errors import StealthsimError
-    from stealthsim.io import write_json
+    from stealthsim.io import check_output, write_json
     from stealthsim.trajectory import save_trajectories
 
     if not isinstance(levels, (str, os.PathLike)) and len(levels) == 0:
         raise StealthsimError("simulate needs at least one level")
+    if out is not None:  # a file in the way fails now, not after the replays
+        check_output(out, folder=True)
     models = models_or_shipped(model)
     source = {"model": str(model)} if model is not None else shipped_source()
     worlds = load_worlds(levels)

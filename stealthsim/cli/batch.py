@@ -288,6 +288,7 @@ def batch(
             progress=bar,
             outputs=[("--junit", junit), ("-o", output)],
             keep=[baseline] if baseline else [],
+            out_dir=out_dir,
         )
     if report.problems:
         _refuse_invalid(report, junit, output, fmt)
@@ -550,9 +551,11 @@ def sweep(
     from 0.25 to 1.5. With qcon each point, a level of its own, has its own verdict.
     """
     from stealthsim.api import sweep as run_sweep
+    from stealthsim.io import check_output
     from stealthsim.sweep import write_sweep
 
     fmt = resolve_format(fmt, as_json)
+    check_output(out_dir, folder=True)  # a file in the way fails now, not after every job ran
     with _JobsBar("sweep") as bar:
         result = run_sweep(
             level,

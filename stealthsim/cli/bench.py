@@ -80,8 +80,11 @@ def bench(
     from rich.markup import escape
 
     from stealthsim import bench as b
+    from stealthsim.io import check_output
 
     fmt = resolve_format(fmt, as_json)
+    if output is not None:  # a folder or a file in the way fails now, not after a minute's work
+        check_output(output)
     with err.status("benchmarking...") as status:
         report = b.run_bench(quick, progress=lambda text: status.update(f"benchmarking: {text}"))
     rows = _bench_rows(report, quick)

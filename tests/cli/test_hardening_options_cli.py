@@ -93,3 +93,51 @@ def test_train_refuses_more_time_samples_than_it_can_count(cli, hall, tmp_path):
 def test_simulate_refuses_more_steps_than_it_can_keep(cli, hall, tmp_path):
     result = cli("simulate", hall, "--out", tmp_path / "sim", "--max-steps", HUGE)
     assert "--max-steps" in _one_line(result)
+
+
+# -- outputs that cannot be written fail before the work, not after it ---------------------------
+@pytest.fixture
+def blocker(tmp_path):
+    path = tmp_path / "notes.txt"
+    path.write_text("keep me\n")
+    return path
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["batch", "{dir}", "-m", "optimal", "--no-cache", "-j", "1", "--out", "{out}"],
+        ["batch", "{dir}", "-m", "optimal", "--no-cache", "-j", "1", "-o", "{out}/b.json"],
+        ["batch", "{dir}", "-m", "optimal", "--no-cache", "-j", "1", "--junit", "{out}/j.xml"],
+        [
+            "sweep",
+            "{level}",
+            "-m",
+            "optimal",
+            "--no-cache",
+            "--set",
+            "horizon=20",
+            "--out",
+            "{out}",
+        ],
+        ["simulate", "{level}", "--runs", "1", "--out", "{out}"],
+        ["bench", "--quick", "-o", "{out}/bench.json"],
+        ["watch", "{level}", "-o", "{out}/w.png"],
+    ],
+    ids=["batch-out", "batch-o", "batch-junit", "sweep", "simulate", "bench", "watch"],
+)
+def test_an_output_inside_a_file_is_refused_before_anything_runs(cli, hall, blocker, args):
+    args = [a.format(dir=hall.parent, level=hall, out=blocker / "out") for a in args]
+    line = _one_line(cli(*args))  # one line: no progress bar, no jobs line, no watching
+    assert f"{blocker} is a file, not a folder" in line
+    assert blocker.read_text() == "keep me\n"
+
+
+@pytest.mark.parametrize("command", ["batch", "sweep", "simulate"])
+def test_dev_null_as_an_output_folder_is_refused_before_anything_runs(cli, hall, command):
+    args = {
+        "batch": ["batch", hall.parent, "-m", "optimal", "--no-cache", "-j", "1"],
+        "sweep": ["sweep", hall, "-m", "optimal", "--no-cache", "--set", "horizon=20"],
+        "simulate": ["simulate", hall, "--runs", "1"],
+    }[command]
+    assert "/dev/null is a file, not a folder" in _one_line(cli(*args, "--out", "/dev/null"))
