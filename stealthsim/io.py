@@ -139,16 +139,25 @@ def unique_stems(names: Iterable[str]) -> dict[str, str]:
     stems: dict[str, str] = {}
     used: set[str] = set()
     for name in names:
-        if name in stems:
-            continue
-        base = stem = safe_stem(name)
-        n = 1
-        while stem.lower() in used:  # case-insensitive file systems: "A" and "a" are one file
-            n += 1
-            stem = f"{base}-{n}"
-        used.add(stem.lower())
-        stems[name] = stem
+        if name not in stems:
+            stems[name] = fresh_stem(name, used)
     return stems
+
+
+def fresh_stem(name: str, used: set[str]) -> str:
+    """:func:`safe_stem` of ``name``, made distinct from every stem in ``used``, and added to it.
+
+    For outputs named one by one as they are written: two levels both named ``hall`` become
+    ``hall`` and ``hall-2``, never one file written twice. ``used`` holds lower-case stems
+    (case-insensitive file systems: ``A`` and ``a`` are one file).
+    """
+    base = stem = safe_stem(name)
+    n = 1
+    while stem.lower() in used:
+        n += 1
+        stem = f"{base}-{n}"
+    used.add(stem.lower())
+    return stem
 
 
 def refuse_inputs_as_outputs(

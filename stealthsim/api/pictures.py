@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from stealthsim.errors import StealthsimError
+from stealthsim.io import safe_stem
 
 __all__ = ["MAX_STEP", "check_picture_options", "picture_target"]
 
@@ -83,7 +84,7 @@ def picture_target(
 
     target = output
     if target is None and animate is None:
-        target = Path(f"{name}.{fmt or 'png'}")
+        target = Path(f"{safe_stem(name)}.{fmt or 'png'}")  # a level named -rf: no option
     if target is None:
         return None
     suffix = target.suffix.lstrip(".").lower()

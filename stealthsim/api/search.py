@@ -49,7 +49,8 @@ def solve_levels(
         Level files, compiled worlds or folders of levels.
     out
         Also write ``NAME.optimal.json`` and the safe-region mask ``NAME.safe.npz`` per level
-        here.
+        here (NAME through :func:`~stealthsim.io.fresh_stem`: a second level of the same name is
+        ``NAME-2``).
     methods
         Methods to play beside the exact search, at the entry phases of its ``safe_phases``
         (e.g. ``firsttime``: fair phases beside safe phases): each one's facts go under its name
@@ -63,11 +64,12 @@ def solve_levels(
         ``safe_cells_at_start``) and the table row (its action counts and the time in ms).
     """
     from stealthsim.constants import Action
-    from stealthsim.io import write_atomic
+    from stealthsim.io import fresh_stem, write_atomic
     from stealthsim.planners.search import plan_optimal, safe_region
 
     played = [_played_beside(name) for name in methods]
     rows, table = [], []
+    stems: set[str] = set()  # two levels of one name must not write one file twice
     for path in level_paths(levels):
         world = load_world(path)
         t0 = time.perf_counter()
@@ -84,8 +86,9 @@ def solve_levels(
         }
         if out is not None:
             safe = safe_region(world)
-            trajectory.save(Path(out) / f"{world.name}.optimal.json")
-            safe_path = Path(out) / f"{world.name}.safe.npz"
+            stem = fresh_stem(world.name, stems)  # never a hidden or option-like file name
+            trajectory.save(Path(out) / f"{stem}.optimal.json")
+            safe_path = Path(out) / f"{stem}.safe.npz"
             write_atomic(safe_path, lambda fh, s=safe: _save_safe(fh, s))
             row["safe_region"] = str(safe_path)
             row["safe_cells_at_start"] = int(safe[0].sum())

@@ -70,9 +70,10 @@ def compile_cmd(
 ) -> None:
     """Compile a level to a time-stepped occupancy grid (.npz: walls, goal, fov, enemies, ...)."""
     import stealthsim
+    from stealthsim.io import safe_stem
 
     world = stealthsim.load_level(level)
-    target = output or Path(f"{world.name}.npz")
+    target = output or Path(f"{safe_stem(world.name)}.npz")  # never hidden nor option-like
     if target.suffix != ".npz":
         raise StealthsimError(f"{target}: the world file must end in .npz")
     world.save(target)

@@ -19,7 +19,7 @@ def import_cmd(
     output: Path = output_option("Level file to write (default: NAME.yaml)."),
 ) -> None:
     """Convert a Tiled map to a commented YAML level (the mapping: docs/tiled.md)."""
-    from stealthsim.io import write_text
+    from stealthsim.io import safe_stem, write_text
     from stealthsim.level.loader import read_source
     from stealthsim.level.tiled import TiledSource, level_yaml
     from stealthsim.world import check_source
@@ -28,7 +28,7 @@ def import_cmd(
     if not isinstance(source, TiledSource):
         raise StealthsimError(f"{map_path}: not a Tiled map (.tmj, .tmx, or Tiled .json)")
     check_source(source)  # the whole-level checks too: a map that imports is a valid level
-    target = output or Path(f"{source.data['name']}.yaml")
+    target = output or Path(f"{safe_stem(source.data['name'])}.yaml")  # never hidden
     if target.suffix not in (".yaml", ".yml"):
         raise StealthsimError(f"{target}: the level file must end in .yaml or .yml")
     write_text(target, level_yaml(source))
@@ -50,13 +50,13 @@ def export_cmd(
     ),
 ) -> None:
     """Convert a level to a Tiled JSON map: walls as shapes, enemies, start and goal as objects."""
-    from stealthsim.io import refuse_inputs_as_outputs, write_text
+    from stealthsim.io import refuse_inputs_as_outputs, safe_stem, write_text
     from stealthsim.level.loader import read_source, validate_source
     from stealthsim.level.tiled import map_json
 
     # schema-valid is enough: a level with a misplaced start can be opened and fixed in the editor
     lvl = validate_source(read_source(level))
-    target = output or Path(f"{lvl.name}.tmj")
+    target = output or Path(f"{safe_stem(lvl.name)}.tmj")  # never hidden nor option-like
     if target.suffix not in (".tmj", ".json"):
         raise StealthsimError(f"{target}: a Tiled JSON map must end in .tmj or .json")
     refuse_inputs_as_outputs([("-o", target)], [level])

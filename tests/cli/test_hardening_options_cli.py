@@ -141,3 +141,44 @@ def test_dev_null_as_an_output_folder_is_refused_before_anything_runs(cli, hall,
         "simulate": ["simulate", hall, "--runs", "1"],
     }[command]
     assert "/dev/null is a file, not a folder" in _one_line(cli(*args, "--out", "/dev/null"))
+
+
+# -- names from level files choose no output they should not -------------------------------------
+def test_solve_out_keeps_both_levels_of_one_name(cli, hall, tmp_path):
+    folder = tmp_path / "two"
+    folder.mkdir()
+    (folder / "a.yaml").write_text(hall.read_text())
+    (folder / "b.yaml").write_text(hall.read_text().replace("horizon: 30", "horizon: 40"))
+    out = tmp_path / "out"
+    assert cli("solve", folder, "--out", out).code == 0
+    assert sorted(p.name for p in out.iterdir()) == [
+        "hall-2.optimal.json", "hall-2.safe.npz", "hall.optimal.json", "hall.safe.npz",
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize("name", [".hidden", "-rf", ".."])
+@pytest.mark.parametrize(
+    ("command", "suffix"), [("render", ".png"), ("compile", ".npz"), ("export", ".tmj")]
+)
+def test_a_default_output_name_is_never_hidden_nor_an_option(
+    cli, hall, tmp_path, monkeypatch, name, command, suffix
+):
+    level = tmp_path / "odd.yaml"
+    level.write_text(hall.read_text().replace("name: hall", f'name: "{name}"'))
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    result = cli(command, level)
+    assert result.code == 0, result.stderr
+    written = [p.name for p in work.iterdir()]
+    assert len(written) == 1 and written[0].endswith(suffix), written
+    assert not written[0].startswith((".", "-")), written
+
+
+def test_solve_out_names_no_hidden_file(cli, hall, tmp_path):
+    level = tmp_path / "odd.yaml"
+    level.write_text(hall.read_text().replace("name: hall", 'name: ".hidden"'))
+    assert cli("solve", level, "--out", tmp_path / "out").code == 0
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
+        "hidden.optimal.json", "hidden.safe.npz",
+    ]  # fmt: skip
