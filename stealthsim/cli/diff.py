@@ -20,7 +20,7 @@ from stealthsim.cli.batch import (
     _prepare,
     _print_rows,
 )
-from stealthsim.cli.options import out_dir_option
+from stealthsim.cli.options import out_dir_option, resolve_format
 from stealthsim.errors import StealthsimError
 
 _FORMATS = ("table", "csv", "json", "markdown")
@@ -40,7 +40,9 @@ def diff(
     ),
     no_cache: bool = _NO_CACHE,
     cache_dir: Path = _CACHE_DIR,
-    fmt: str = typer.Option("table", "--format", help="table, csv, json or markdown (stdout)."),
+    fmt: str = typer.Option(
+        None, "--format", help="table, csv, json or markdown (stdout; default: table)."
+    ),
     as_json: bool = typer.Option(False, "--json", help="The figure table as JSON on stdout."),
 ) -> None:
     """Compare two versions of a level.
@@ -51,9 +53,9 @@ def diff(
     from stealthsim.batch import make_executor
     from stealthsim.diff import diff_levels, write_diff
 
-    fmt = "json" if as_json else fmt
-    if fmt not in _FORMATS:
+    if fmt is not None and fmt not in _FORMATS:
         raise StealthsimError(f"--format must be one of {', '.join(_FORMATS)}, not {fmt!r}")
+    fmt = resolve_format(fmt, as_json).value  # --json with --format csv: one line, as elsewhere
     chosen, options, blob = _prepare(methods, model, runs, rrt_iterations)
     with make_executor(workers) as executor:
         result = diff_levels(

@@ -182,3 +182,9 @@ def test_solve_out_names_no_hidden_file(cli, hall, tmp_path):
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [
         "hidden.optimal.json", "hidden.safe.npz",
     ]  # fmt: skip
+
+
+def test_diff_refuses_json_with_another_format_as_every_command_does(cli, hall, tmp_path):
+    result = cli("diff", hall, hall, "--out", tmp_path / "d", "--format", "csv", "--json")
+    assert "--json means --format json; it cannot go with --format csv" in _one_line(result)
+    assert not (tmp_path / "d").exists()
