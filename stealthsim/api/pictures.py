@@ -5,8 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from stealthsim.errors import StealthsimError
+from stealthsim.io import safe_stem
 
-__all__ = ["check_picture_options", "picture_target"]
+__all__ = ["MAX_STEP", "check_picture_options", "picture_target"]
+
+#: The latest step a picture can show: beyond the horizon the enemies' cycle repeats, and a step
+#: must stay a 64-bit integer for the kernels that find its frame.
+MAX_STEP = 10**12
 
 
 def check_picture_options(fmt: str | None, t: int | None, dpi: int) -> str | None:
@@ -18,7 +23,8 @@ def check_picture_options(fmt: str | None, t: int | None, dpi: int) -> str | Non
         ``png``, ``svg`` or ``pdf`` in any case, with or without a leading dot (``None``: from the
         file name).
     t
-        The step to show (``None``: how often each cell is seen over the horizon); at least 0.
+        The step to show (``None``: how often each cell is seen over the horizon); within
+        ``0 ..`` :data:`MAX_STEP`.
     dpi
         Resolution, 20..1200.
 
@@ -40,6 +46,8 @@ def check_picture_options(fmt: str | None, t: int | None, dpi: int) -> str | Non
             raise StealthsimError(f"--format must be png, svg or pdf, not {fmt!r}")
     if t is not None and t < 0:
         raise StealthsimError(f"--t must be a step >= 0, got {t}")
+    if t is not None and t > MAX_STEP:
+        raise StealthsimError(f"--t must be a step within 0..{MAX_STEP}, got {t}")
     if not 20 <= dpi <= 1200:
         raise StealthsimError(f"--dpi must be within 20..1200, got {dpi}")
     return fmt
@@ -76,7 +84,7 @@ def picture_target(
 
     target = output
     if target is None and animate is None:
-        target = Path(f"{name}.{fmt or 'png'}")
+        target = Path(f"{safe_stem(name)}.{fmt or 'png'}")  # a level named -rf: no option
     if target is None:
         return None
     suffix = target.suffix.lstrip(".").lower()
