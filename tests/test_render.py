@@ -660,6 +660,13 @@ def test_the_reached_marker_is_neither_the_goal_star_nor_the_closest_diamond():
     assert _end_marker("goal")[0] not in ("*", "D")
 
 
+#: The tests of two drawing processes: they need Linux and two CPUs.
+_TWO_CPUS = pytest.mark.skipif(
+    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
+    reason="two processes draw only on Linux with two CPUs",
+)
+
+
 def _drawn_by(folder, name: str, draw):
     """``draw`` that first notes which process runs it."""
 
@@ -695,10 +702,7 @@ def test_save_figures_draws_the_same_bytes_in_two_processes(yard, tmp_path):
     assert not list((tmp_path / "two").glob(".*"))  # no temporary file left
 
 
-@pytest.mark.skipif(
-    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
-    reason="two processes draw only on Linux with two CPUs",
-)
+@_TWO_CPUS
 def test_save_figures_gives_the_next_job_to_the_process_that_is_free(yard, tmp_path):
     """While this process is busy with the first picture, the other draws all the rest."""
 
@@ -757,10 +761,7 @@ def _gone(pid: int) -> bool:
     return False
 
 
-@pytest.mark.skipif(
-    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
-    reason="two processes draw only on Linux with two CPUs",
-)
+@_TWO_CPUS
 def test_save_figures_stops_the_other_process_when_interrupted(yard, tmp_path):
     def interrupted():
         deadline = time.monotonic() + 30
@@ -777,10 +778,7 @@ def test_save_figures_stops_the_other_process_when_interrupted(yard, tmp_path):
     assert _gone(int((tmp_path / "child.pid").read_text()))  # killed and reaped: nothing left
 
 
-@pytest.mark.skipif(
-    not sys.platform.startswith("linux") or len(os.sched_getaffinity(0)) < 2,
-    reason="two processes draw only on Linux with two CPUs",
-)
+@_TWO_CPUS
 def test_save_figures_says_in_one_line_when_the_other_process_is_killed(yard, tmp_path):
     def killed():
         os.kill(os.getpid(), signal.SIGKILL)  # what the OOM killer or `kill -9` does

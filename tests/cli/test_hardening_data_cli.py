@@ -8,7 +8,8 @@ import pytest
 from test_report import LEVEL
 
 
-def _one_line(result, code: int = 2) -> str:
+def one_line(result, code: int = 2) -> str:
+    """The one line of stderr of a refused command (exit ``code``, no traceback)."""
     assert result.code == code, result.stdout + result.stderr
     assert "Traceback" not in result.stderr
     lines = result.stderr.strip().splitlines()
@@ -29,14 +30,14 @@ def levels(tmp_path):
 def test_batch_refuses_to_write_over_a_level(cli, levels, option):
     target = levels / "b.yaml"
     before = target.read_bytes()
-    line = _one_line(cli("batch", levels, "--methods", "optimal", option, target))
+    line = one_line(cli("batch", levels, "--methods", "optimal", option, target))
     assert "input file" in line and option in line
     assert target.read_bytes() == before
 
 
 def test_batch_refuses_one_file_for_two_outputs(cli, levels, tmp_path):
     out = tmp_path / "r.json"
-    line = _one_line(cli("batch", levels, "--methods", "optimal", "-o", out, "--junit", out))
+    line = one_line(cli("batch", levels, "--methods", "optimal", "-o", out, "--junit", out))
     assert "writes that file already" in line
     assert not out.exists()
 
@@ -45,7 +46,7 @@ def test_export_refuses_to_write_over_its_map(cli, tmp_path, levels):
     tmj = tmp_path / "a.tmj"
     assert cli("export", levels / "a.yaml", "-o", tmj).code == 0
     before = tmj.read_bytes()
-    line = _one_line(cli("export", tmj, "-o", tmj))
+    line = one_line(cli("export", tmj, "-o", tmj))
     assert "input file" in line
     assert tmj.read_bytes() == before
 
@@ -61,7 +62,7 @@ def test_tiled_import_refuses_a_map_name_that_is_a_path(cli, tmp_path, levels, m
     work = tmp_path / "deep" / "work"
     work.mkdir(parents=True)
     monkeypatch.chdir(work)
-    assert "must be a slug" in _one_line(cli("import", tmj))
+    assert "must be a slug" in one_line(cli("import", tmj))
     assert not [p for p in tmp_path.rglob("*escaped*")]
 
 

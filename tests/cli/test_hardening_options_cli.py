@@ -4,17 +4,10 @@ one line and exit 2 before anything runs, never a traceback, a hang or a half-do
 from __future__ import annotations
 
 import pytest
+from test_hardening_data_cli import one_line
 from test_report import LEVEL
 
 HUGE = str(10**30)
-
-
-def _one_line(result, code: int = 2) -> str:
-    assert result.code == code, result.stdout + result.stderr
-    assert "Traceback" not in result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, result.stderr
-    return lines[0]
 
 
 @pytest.fixture
@@ -40,7 +33,7 @@ def test_a_huge_number_of_runs_is_one_line_not_a_hang(cli, hall, tmp_path, args,
     if args[0] != "batch":
         args += ["--out", str(tmp_path / "out")]
     result = cli(*args)
-    assert message in _one_line(result)
+    assert message in one_line(result)
     assert not (tmp_path / "out").exists()
 
 
@@ -54,45 +47,45 @@ def test_a_huge_number_of_runs_is_one_line_not_a_hang(cli, hall, tmp_path, args,
 )
 def test_compare_refuses_rrt_values_it_cannot_run_or_save(cli, hall, tmp_path, args, message):
     result = cli("compare", hall, "--out", tmp_path / "out", "--no-qcon", "--rrt", *args)
-    assert message in _one_line(result)
+    assert message in one_line(result)
     assert not (tmp_path / "out").exists()
 
 
 def test_batch_refuses_more_rrt_iterations_than_it_can_hold(cli, hall):
     result = cli("batch", hall.parent, "-m", "rrt", "--runs", "1", "--rrt-iterations", HUGE,
                  "--no-cache", "-j", "1")  # fmt: skip
-    assert "--rrt-iterations must be within 1..10000000" in _one_line(result)
+    assert "--rrt-iterations must be within 1..10000000" in one_line(result)
 
 
 @pytest.mark.parametrize("fps", ["0", "nan", "inf", "1e-300"])
 def test_render_checks_the_film_before_the_picture(cli, hall, tmp_path, fps):
     still, film = tmp_path / "r.png", tmp_path / "a.gif"
     result = cli("render", hall, "-o", still, "--animate", film, "--fps", fps)
-    assert "frames per second must be within 0.01..1000" in _one_line(result)
+    assert "frames per second must be within 0.01..1000" in one_line(result)
     assert not still.exists() and not film.exists()
 
 
 def test_render_a_film_of_no_known_kind_writes_no_picture(cli, hall, tmp_path):
     still = tmp_path / "r.png"
     result = cli("render", hall, "-o", still, "--animate", tmp_path / "a.xyz")
-    assert "animations are .gif or .mp4" in _one_line(result)
+    assert "animations are .gif or .mp4" in one_line(result)
     assert not still.exists()
 
 
-def test_render_a_step_beyond_64_bits_is_one_line(cli, hall, tmp_path):
+def test_render_a_step_beyond_64_bits_isone_line(cli, hall, tmp_path):
     result = cli("render", hall, "-o", tmp_path / "r.png", "--t", HUGE)
-    assert "--t must be a step within 0..1000000000000" in _one_line(result)
+    assert "--t must be a step within 0..1000000000000" in one_line(result)
 
 
 def test_train_refuses_more_time_samples_than_it_can_count(cli, hall, tmp_path):
     result = cli("train", hall, "--out", tmp_path / "tr", "--seeds", "1", "--epochs", "1",
                  "--start", "scratch", "--time-samples", HUGE)  # fmt: skip
-    assert "time samples must be in 1..1000000" in _one_line(result)
+    assert "time samples must be in 1..1000000" in one_line(result)
 
 
 def test_simulate_refuses_more_steps_than_it_can_keep(cli, hall, tmp_path):
     result = cli("simulate", hall, "--out", tmp_path / "sim", "--max-steps", HUGE)
-    assert "--max-steps" in _one_line(result)
+    assert "--max-steps" in one_line(result)
 
 
 # -- outputs that cannot be written fail before the work, not after it ---------------------------
@@ -128,7 +121,7 @@ def blocker(tmp_path):
 )
 def test_an_output_inside_a_file_is_refused_before_anything_runs(cli, hall, blocker, args):
     args = [a.format(dir=hall.parent, level=hall, out=blocker / "out") for a in args]
-    line = _one_line(cli(*args))  # one line: no progress bar, no jobs line, no watching
+    line = one_line(cli(*args))  # one line: no progress bar, no jobs line, no watching
     assert f"{blocker} is a file, not a folder" in line
     assert blocker.read_text() == "keep me\n"
 
@@ -140,7 +133,7 @@ def test_dev_null_as_an_output_folder_is_refused_before_anything_runs(cli, hall,
         "sweep": ["sweep", hall, "-m", "optimal", "--no-cache", "--set", "horizon=20"],
         "simulate": ["simulate", hall, "--runs", "1"],
     }[command]
-    assert "/dev/null is a file, not a folder" in _one_line(cli(*args, "--out", "/dev/null"))
+    assert "/dev/null is a file, not a folder" in one_line(cli(*args, "--out", "/dev/null"))
 
 
 # -- names from level files choose no output they should not -------------------------------------
@@ -186,5 +179,5 @@ def test_solve_out_names_no_hidden_file(cli, hall, tmp_path):
 
 def test_diff_refuses_json_with_another_format_as_every_command_does(cli, hall, tmp_path):
     result = cli("diff", hall, hall, "--out", tmp_path / "d", "--format", "csv", "--json")
-    assert "--json means --format json; it cannot go with --format csv" in _one_line(result)
+    assert "--json means --format json; it cannot go with --format csv" in one_line(result)
     assert not (tmp_path / "d").exists()
