@@ -179,3 +179,48 @@ def test_measure_training_reports_three_rates():
     for key in ("single_steps_per_s", "vector_steps_per_s", "reference_steps_per_s"):
         assert out[key] > 0
     assert out["inputs"] == 88 and out["agents"] == 8
+
+
+def test_train_seeds_judges_fair_phases_while_the_seeds_train(tmp_path, monkeypatch):
+    """The first-time player's verdicts are worked out beside the training, not after it."""
+    import threading
+
+    from stealthsim.agent import seeds
+    from stealthsim.batch import InProcessExecutor
+
+    started = threading.Event()
+    real_fair, real_seed = seeds._fair_phases, seeds.train_seed
+    waited = []
+
+    def fair(worlds, runs):
+        started.set()
+        return real_fair(worlds, runs)
+
+    def seed(job):
+        waited.append(started.wait(timeout=20))  # the old order set it only after training
+        return real_seed(job)
+
+    monkeypatch.setattr(seeds, "_fair_phases", fair)
+    monkeypatch.setattr(seeds, "train_seed", seed)
+    world = room_world()
+    summary = seeds.train_seeds(
+        [world], [TrainConfig(seed=1, epochs=5, time_samples=100)], tmp_path, InProcessExecutor(),
+        runs=2,
+    )
+    assert waited == [True]
+    assert summary["greedy"][0]["fair"] == real_fair([world], 2)[0][0]
+
+
+def test_train_seeds_raises_what_the_fair_phases_raised(tmp_path, monkeypatch):
+    from stealthsim.agent import seeds
+    from stealthsim.batch import InProcessExecutor
+
+    def fair(worlds, runs):
+        raise StealthsimError("the first-time player failed")
+
+    monkeypatch.setattr(seeds, "_fair_phases", fair)
+    with pytest.raises(StealthsimError, match="first-time player failed"):
+        seeds.train_seeds(
+            [room_world()], [TrainConfig(seed=1, epochs=2, time_samples=100)], tmp_path,
+            InProcessExecutor(), runs=2,
+        )

@@ -411,6 +411,9 @@ def train_seeds(
         for c, o in zip(configs, jobs_out, strict=True)
     ]
     results: list[dict[str, Any] | None] = [None] * len(jobs)
+    # The first-time player's verdicts need no model: they are worked out here while the seeds
+    # train (this process only waits for them), not after, where they were a serial tail.
+    fair_later = _Meanwhile(_fair_phases, worlds, runs)
     t0 = time.perf_counter()
     try:
         for i, result in executor.imap(train_seed, jobs):
@@ -425,7 +428,7 @@ def train_seeds(
             manager.shutdown()
     seconds = time.perf_counter() - t0
     summaries = [r for r in results if r is not None]
-    fair = _fair_phases(worlds, runs)
+    fair = fair_later.result()
     if single:
         summary = {**summaries[0]}
         _judge(summary["greedy"], summaries, safe, fair)
@@ -435,6 +438,33 @@ def train_seeds(
     _judge(aggregate["greedy"], summaries, safe, fair)
     write_json(root / "summary.json", aggregate)
     return aggregate
+
+
+class _Meanwhile:
+    """``fn(*args)`` in a daemon thread from now on; :meth:`result` waits for it.
+
+    A daemon, so that a training stopped early (an interrupt, an error) is not held up by it:
+    its result is then never asked for.
+    """
+
+    def __init__(self, fn: Callable[..., Any], *args: Any) -> None:
+        self._out: list[Any] = []
+        self._error: list[BaseException] = []
+        self._thread = threading.Thread(target=self._run, args=(fn, args), daemon=True)
+        self._thread.start()
+
+    def _run(self, fn: Callable[..., Any], args: tuple[Any, ...]) -> None:
+        try:
+            self._out.append(fn(*args))
+        except BaseException as error:  # handed to the caller by result()
+            self._error.append(error)
+
+    def result(self) -> Any:
+        """``fn``'s return value, or its exception raised here."""
+        self._thread.join()
+        if self._error:
+            raise self._error[0]
+        return self._out[0]
 
 
 def _fair_phases(worlds: Sequence[Any], runs: int) -> list[tuple[list[bool], int]]:
