@@ -79,6 +79,14 @@ def test_a_level_named_dotdot_gets_its_own_folder():
     assert level_dirs(["..", ".", "a", "a"]) == ["level", "level-2", "a", "a-2"]
 
 
+def test_level_folders_differ_without_regard_to_case_and_never_meet_a_suffixed_name():
+    from stealthsim.agent.seeds import level_dirs
+
+    assert level_dirs(["hall", "HALL", "Hall"]) == ["hall", "HALL-2", "Hall-3"]
+    assert level_dirs(["a", "a", "a-2"]) == ["a", "a-2", "a-2-2"]
+    assert level_dirs(["fig6", "fig7"]) == ["fig6", "fig7"]
+
+
 def test_a_world_file_whose_name_is_a_path_is_refused(hall, tmp_path):
     import numpy as np
 

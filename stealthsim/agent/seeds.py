@@ -55,14 +55,22 @@ def seed_dir(seed: int) -> str:
 
 
 def level_dirs(names: Sequence[str]) -> list[str]:
-    """A folder name per level: its name, with -2, -3 ... when two levels share one."""
-    seen: dict[str, int] = {}
+    """A folder name per level: its name, with -2, -3 ... when two levels share one.
+
+    Names are told apart without regard to case (``hall`` and ``HALL`` are one folder on macOS
+    and Windows), and a suffixed name never meets a level's own (``a``, ``a``, ``a-2``).
+    """
+    used: set[str] = set()
     out = []
     for n in names:
-        name = "".join(c if c.isalnum() or c in "-_." else "_" for c in n)
-        name = name.lstrip(".") or "level"  # a level named ".." must not climb out of --out
-        seen[name] = seen.get(name, 0) + 1
-        out.append(name if seen[name] == 1 else f"{name}-{seen[name]}")
+        base = "".join(c if c.isalnum() or c in "-_." else "_" for c in n)
+        base = base.lstrip(".") or "level"  # a level named ".." must not climb out of --out
+        name, k = base, 1
+        while name.lower() in used:
+            k += 1
+            name = f"{base}-{k}"
+        used.add(name.lower())
+        out.append(name)
     return out
 
 
