@@ -98,3 +98,66 @@ def test_waits_for_guards_finds_a_wait_in_an_alcove():
     assert waits_for_guards(world, run) == []
     world.enemy_kind = np.array([GUARD], np.int8)
     assert waits_for_guards(world, Trajectory("tiny", "qcon", False, pts[:8])) == []
+
+
+# -- looking ahead (replay.replay_lookahead) --------------------------------------------------
+def _walker(anticipate: int) -> QconModel:
+    """A player-preset model whose greedy choice is always FORWARD (the rest tie)."""
+    from stealthsim.agent.presets import preset_config
+
+    model = QconModel.initial(
+        preset_config("player", anticipate=anticipate, hidden=4), np.random.default_rng(0)
+    )
+    model.w_in[:] = 0
+    model.w_out[:] = 0
+    model.b_out[:] = 0
+    model.b_out[Action.FORWARD] = 3.0
+    return model
+
+
+def _seen_at(cells, steps, horizon=20, width=5) -> np.ndarray:
+    fov = np.zeros((horizon, 1, width), bool)
+    for x in cells:
+        fov[steps, 0, x] = True
+    return fov
+
+
+def test_the_replay_waits_out_a_cone_it_sees_coming():
+    # the cell ahead of the corridor is seen at steps 2..5: walking on is caught at step 2
+    world = grid_world(["S...G"], horizon=20, fov=_seen_at([2], slice(2, 6)))
+    model = _walker(anticipate=4)
+    (plain,) = simulate(model, world, lookahead=0)
+    assert (plain.reason, plain.steps) == ("caught", 2)
+    (ahead,) = simulate(model, world)  # the model's own: its anticipation, 4 steps
+    assert (ahead.reason, ahead.steps) == ("goal", 8)
+    # it stays at cell 1 (STAY, the best of the others) until cell 2 is dark at step 6
+    assert ahead.actions == [Action.FORWARD] + [Action.STAY] * 4 + [Action.FORWARD] * 3
+    for t, x, y in ahead.points:  # never in a seen cell at its step
+        assert not world.fov[int(t), int(y), int(x)]
+
+
+def test_the_replay_acts_greedily_when_no_action_leaves_a_way_out():
+    # from step 2 on, every cell is seen: whatever it does, it is caught at step 2
+    world = grid_world(["S...G"], horizon=20, fov=_seen_at(range(5), slice(2, 20)))
+    model = _walker(anticipate=4)
+    (plain,) = simulate(model, world, lookahead=0)
+    (ahead,) = simulate(model, world)
+    assert ahead.reason == plain.reason == "caught"
+    assert ahead.actions == plain.actions == [Action.FORWARD] * 2
+
+
+def test_the_replay_looks_ahead_only_as_far_as_the_model_anticipates():
+    from stealthsim.agent.presets import preset_config
+    from stealthsim.agent.replay import LOOKAHEAD_MAX, level_state, replay_lookahead
+
+    assert replay_lookahead(preset_config("player")) == 4
+    assert replay_lookahead(preset_config("paper")) == 0  # the paper's replay, unchanged
+    assert replay_lookahead(preset_config("player", anticipate=50)) == LOOKAHEAD_MAX
+    # a cone seen 3 steps after the step that leads into a dead end: 1 step of look-ahead
+    # walks in, 4 steps wait
+    world = grid_world(["S...G"], horizon=20, fov=_seen_at([1, 2, 3], slice(3, 6)))
+    (short,) = simulate(_walker(anticipate=1), world)
+    (long,) = simulate(_walker(anticipate=4), world)
+    assert short.reason == "caught" and long.reason == "goal"
+    with pytest.raises(StealthsimError, match="look-ahead"):
+        level_state(world, None, (), [0], 5, lookahead=LOOKAHEAD_MAX + 1)

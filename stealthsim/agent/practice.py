@@ -305,7 +305,7 @@ class GreedyWatch:
     _best: tuple[np.ndarray, ...] | None = None
 
     def rate(self, model: Any) -> float:
-        """The greedy success of ``model`` over the safe check phases."""
+        """The greedy success of ``model`` (its networks alone) over the safe check phases."""
         return _rate(
             greedy_successes(model, self.world, check_phases(self.world, self.runs)), self.safe
         )
@@ -713,14 +713,23 @@ def check_phases(world: Any, runs: int = CHECK_RUNS) -> np.ndarray:
     return np.sort(others[(frac * len(others)).astype(np.int64)])
 
 
-def greedy_successes(model: Any, world: Any, phases: np.ndarray) -> list[bool]:
-    """Whether the greedy replay of ``model`` from the level's start gets through at each phase."""
+def greedy_successes(
+    model: Any, world: Any, phases: np.ndarray, lookahead: int = 0
+) -> list[bool]:
+    """Whether the greedy replay of ``model`` from the level's start gets through at each phase.
+
+    ``lookahead`` as :func:`~stealthsim.agent.replay.simulate` takes it; the default 0 is the
+    networks alone, by which practice decides everything (restarts, the epoch kept, the better of
+    the two models, convergence): what they learnt, not what the replay's look-ahead adds.
+    """
     from stealthsim.agent.replay import level_state, run_greedy
     from stealthsim.agent.sensors import level_sensors
     from stealthsim.constants import GOAL
 
     sensors = level_sensors(world, model.config)
-    state = level_state(world, sensors, model.packed(), phases, world.horizon_requested)
+    state = level_state(
+        world, sensors, model.packed(), phases, world.horizon_requested, lookahead=lookahead
+    )
     return [bool(o == GOAL) for o in run_greedy(state).outcome]
 
 

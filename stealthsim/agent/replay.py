@@ -10,6 +10,16 @@ when the compiler found one, else the compiled horizon). Run 0 enters at step 0.
   trajectory ends on that step (for a collision the last point repeats the cell at the next step);
 * after ``max_steps`` steps (``"timeout"``; default: the level file's horizon,
   ``World.horizon_requested``).
+
+**Looking ahead** (:func:`replay_lookahead`; the paper is silent, this is ours). A replayed player of a
+model with anticipation ``A`` (the player preset: 4) does not take the greedy action when,
+whatever it does for the ``A`` steps after it, it is seen or walks into a wall, and another
+action leaves it a way out: it takes the best of those by its networks' values instead (a
+shield, Alshiekh et al. 2018). It reads what its anticipation sensors show, the cells seen in
+the next ``A`` steps, for the cells it could reach; it is a player stepping out of a cone or a
+guard's way that it sees coming. When no action has a way out, it acts greedily. The paper
+preset (no anticipation) replays exactly as before. Training, its level sampler and practice's
+curriculum judge the networks alone (``lookahead=0``), so no training changes.
 """
 
 from __future__ import annotations
@@ -25,7 +35,15 @@ import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before an
 from stealthsim.agent.dynamics import step
 from stealthsim.agent.qcon import QconModel, forward_all, greedy
 from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
-from stealthsim.constants import GUARD, NO_OUTCOME, REASON_NAMES, REASON_OF_OUTCOME, Reason
+from stealthsim.constants import (
+    GOAL,
+    GUARD,
+    NO_OUTCOME,
+    OK,
+    REASON_NAMES,
+    REASON_OF_OUTCOME,
+    Reason,
+)
 from stealthsim.errors import StealthsimError
 from stealthsim.kernels import ready
 from stealthsim.trajectory import Trajectory
@@ -44,8 +62,20 @@ ReplayState = namedtuple(
         "b_out",
         "phases",  # int64 [R]: the entry phases
         "max_steps",
+        "lookahead",  # steps a chosen action must leave a way out for (0: plain greedy)
     ],
 )
+
+#: The longest look ahead (:func:`replay_lookahead`): its search tries up to 4**steps action sequences.
+LOOKAHEAD_MAX = 8
+
+
+def replay_lookahead(config: Any) -> int:
+    """Steps the greedy replay of a model with ``config`` looks ahead: its anticipation, at most 8.
+
+    The player preset: 4; the paper preset: 0 (plain greedy, the paper's replay).
+    """
+    return min(int(config.anticipate), LOOKAHEAD_MAX)
 
 #: What :func:`replay_greedy` writes: the runs (``cells``, ``actions``, ``length``, ``outcome``)
 #: and its scratch space, allocated by :func:`replay_buffers`. Allocating here, not in the
@@ -61,6 +91,7 @@ ReplayBuffers = namedtuple(
         "hid",  # float32 [4 * Hp]: the hidden activations
         "q",  # float32 [4]
         "mem",  # float64 [max(1, E) + 1, 4]: the sighting memory (sensors.new_memory)
+        "stack",  # int64 [max(1, lookahead), 4]: the look-ahead's search (x, y, heading, action)
     ],
 )
 
@@ -77,6 +108,7 @@ def replay_buffers(state: ReplayState) -> ReplayBuffers:
         np.empty(state.b_hid.shape[0], np.float32),
         np.empty(4, np.float32),
         np.zeros((max(1, state.sensors.enemies.shape[1]) + 1, 4)),
+        np.zeros((max(1, int(state.lookahead)), 4), np.int64),
     )
 
 
@@ -87,12 +119,16 @@ def level_state(
     phases: np.ndarray,
     max_steps: int,
     start: Sequence[int] | None = None,
+    lookahead: int = 0,
 ) -> ReplayState:
     """The :data:`ReplayState` of greedy runs on ``world`` at entry ``phases``.
 
     ``weights`` are the packed ``w_in, b_hid, w_out, b_out``; ``start`` is (x, y, heading),
-    default the level's.
+    default the level's; ``lookahead`` the steps a chosen action must leave a way out for
+    (:func:`replay_lookahead` of the model's configuration for a player's replay; 0: plain greedy).
     """
+    if not 0 <= lookahead <= LOOKAHEAD_MAX:
+        raise StealthsimError(f"look-ahead must be within 0..{LOOKAHEAD_MAX} steps, got {lookahead}")
     return ReplayState(
         sensors,
         world.fov,
@@ -100,6 +136,7 @@ def level_state(
         *weights[:4],
         np.asarray(phases, dtype=np.int64),
         int(max_steps),
+        int(lookahead),
     )
 
 
@@ -127,7 +164,7 @@ def replay_greedy(state, buffers):
     """
     sensors, fov, start = state.sensors, state.fov, state.start
     w_in, b_hid, w_out, b_out = state.w_in, state.b_hid, state.w_out, state.b_out
-    phases, max_steps = state.phases, state.max_steps
+    phases, max_steps, ahead = state.phases, state.max_steps, state.lookahead
     walls, goal, horizon, period = sensors.walls, sensors.goal, sensors.horizon, sensors.period
     cells, actions, length, outcome = (
         buffers.cells,
@@ -135,7 +172,7 @@ def replay_greedy(state, buffers):
         buffers.length,
         buffers.outcome,
     )
-    idx, hid, q, mem = buffers.idx, buffers.hid, buffers.q, buffers.mem
+    idx, hid, q, mem, stack = buffers.idx, buffers.hid, buffers.q, buffers.mem, buffers.stack
     runs = phases.shape[0]
     for r in range(runs):
         mem[:, :3] = 0.0
@@ -146,6 +183,8 @@ def replay_greedy(state, buffers):
             n = encode_state(sensors, t, x, y, h, mem, idx)
             forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q)
             a = greedy(q)
+            if ahead > 0:
+                a = _shielded(walls, goal, fov, horizon, period, t, x, y, h, q, a, ahead, stack)
             x, y, h, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
             t += 1
             actions[r, k] = a
@@ -154,6 +193,53 @@ def replay_greedy(state, buffers):
             if oc != 0:
                 outcome[r] = oc
                 break
+
+
+@nb.njit(cache=True)
+def _shielded(walls, goal, fov, horizon, period, t, x, y, h, q, a, steps, stack):
+    """``a``, or when it leaves no way out for ``steps`` steps, the best action by ``q`` that does.
+
+    With no action leaving one, ``a``. Ties go to the lower action, as in ``greedy``.
+    """
+    if _leaves_way_out(walls, goal, fov, horizon, period, t, x, y, h, a, steps, stack):
+        return a
+    best, best_q = a, -np.inf
+    for b in range(4):
+        if b != a and q[b] > best_q:
+            if _leaves_way_out(walls, goal, fov, horizon, period, t, x, y, h, b, steps, stack):
+                best, best_q = b, q[b]
+    return best
+
+
+@nb.njit(cache=True)
+def _leaves_way_out(walls, goal, fov, horizon, period, t, x, y, h, a, steps, stack):
+    """Whether action ``a`` at step ``t`` is followed by ``steps`` unseen steps (or the goal).
+
+    A depth-first search over the action sequences, in ``stack`` (``steps`` rows of x, y,
+    heading and the next action to try); no step of it collides or is seen.
+    """
+    nx, ny, nh, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
+    if oc == GOAL:
+        return True
+    if oc != OK:
+        return False
+    d = 0
+    stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = nx, ny, nh, 0
+    while d >= 0:
+        b = stack[d, 3]
+        if b == 4:  # every action from this depth tried
+            d -= 1
+            continue
+        stack[d, 3] = b + 1
+        nx, ny, nh, oc = step(
+            walls, goal, fov, horizon, period, t + 1 + d, stack[d, 0], stack[d, 1], stack[d, 2], b
+        )
+        if oc == GOAL or (oc == OK and d + 1 == steps):
+            return True
+        if oc == OK:
+            d += 1
+            stack[d, 0], stack[d, 1], stack[d, 2], stack[d, 3] = nx, ny, nh, 0
+    return False
 
 
 def warm_up(model: QconModel, world: World) -> None:
@@ -197,6 +283,7 @@ def simulate(
     world: World,
     runs: int = 1,
     max_steps: int | None = None,
+    lookahead: int | None = None,
 ) -> list[Trajectory]:
     """Replay ``model`` greedily on ``world``; one :class:`Trajectory` per entry phase.
 
@@ -211,6 +298,9 @@ def simulate(
     max_steps
         Steps before a run times out; default the level file's horizon
         (``World.horizon_requested``; the compiled world may be longer, a whole enemy period).
+    lookahead
+        Steps a chosen action must leave a way out for (see the module's "Looking ahead");
+        default :func:`replay_lookahead` of the model's configuration, 0 plain greedy.
     """
     if runs < 1:
         raise StealthsimError(f"runs must be >= 1, got {runs}")
@@ -219,7 +309,10 @@ def simulate(
         raise StealthsimError(f"max steps must be within 1..{MAX_STEPS}, got {steps}")
     cfg = model.config
     phases = entry_phases(world, runs)
-    state = level_state(world, level_sensors(world, cfg), model.packed(), phases, steps)
+    ahead = replay_lookahead(cfg) if lookahead is None else int(lookahead)
+    state = level_state(
+        world, level_sensors(world, cfg), model.packed(), phases, steps, lookahead=ahead
+    )
     cells, actions, length, outcome = run_greedy(state)[:4]
     out = []
     for r in range(runs):
