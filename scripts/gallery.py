@@ -81,8 +81,8 @@ def main() -> None:
             cache=None,
         )
         write_sweep(swept, sweep_dir)
-        plots = sorted((sweep_dir / "plots").glob("*.png"), key=lambda p: "success" not in p.name)
-        for png in plots[:2]:
+        for metric in ("success_rate", "mean_steps_success"):  # the two docs/gallery.md shows
+            png = sweep_dir / "plots" / f"{metric}-vs-guards-0-speed.png"
             shutil.copy(png, OUT / f"sweep-fig6-{png.name}")
 
     total = sum(p.stat().st_size for p in OUT.glob("*.png"))
