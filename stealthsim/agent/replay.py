@@ -91,7 +91,7 @@ ReplayBuffers = namedtuple(
         "hid",  # float32 [4 * Hp]: the hidden activations
         "q",  # float32 [4]
         "mem",  # float64 [max(1, E) + 1, 4]: the sighting memory (sensors.new_memory)
-        "stack",  # int64 [max(1, lookahead), 4]: the look-ahead's search (x, y, heading, action)
+        "stack",  # int64 [lookahead + 1, 4]: the look-ahead's search (x, y, heading, action)
     ],
 )
 
@@ -108,7 +108,7 @@ def replay_buffers(state: ReplayState) -> ReplayBuffers:
         np.empty(state.b_hid.shape[0], np.float32),
         np.empty(4, np.float32),
         np.zeros((max(1, state.sensors.enemies.shape[1]) + 1, 4)),
-        np.zeros((max(1, int(state.lookahead)), 4), np.int64),
+        np.zeros((int(state.lookahead) + 1, 4), np.int64),
     )
 
 
@@ -199,47 +199,40 @@ def replay_greedy(state, buffers):
 def _shielded(walls, goal, fov, horizon, period, t, x, y, h, q, a, steps, stack):
     """``a``, or when it leaves no way out for ``steps`` steps, the best action by ``q`` that does.
 
-    With no action leaving one, ``a``. Ties go to the lower action, as in ``greedy``.
+    An action leaves a way out when some ``steps`` actions after it neither collide nor are
+    seen (or it, or one of them, reaches the goal). With no action leaving one, ``a``; ties go to
+    the lower action, as in ``greedy``. Each candidate is a depth-first search over the action
+    sequences in ``stack`` (``steps + 1`` rows of x, y, heading and the next action to try; row
+    0 is this step, where only the candidate is tried), with no allocation. One function, so a
+    fresh install compiles the dynamics' ``step`` into it once.
     """
-    if _leaves_way_out(walls, goal, fov, horizon, period, t, x, y, h, a, steps, stack):
-        return a
     best, best_q = a, -np.inf
-    for b in range(4):
-        if b != a and q[b] > best_q:
-            if _leaves_way_out(walls, goal, fov, horizon, period, t, x, y, h, b, steps, stack):
-                best, best_q = b, q[b]
-    return best
-
-
-@nb.njit(cache=True)
-def _leaves_way_out(walls, goal, fov, horizon, period, t, x, y, h, a, steps, stack):
-    """Whether action ``a`` at step ``t`` is followed by ``steps`` unseen steps (or the goal).
-
-    A depth-first search over the action sequences, in ``stack`` (``steps`` rows of x, y,
-    heading and the next action to try); no step of it collides or is seen.
-    """
-    nx, ny, nh, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
-    if oc == GOAL:
-        return True
-    if oc != OK:
-        return False
-    d = 0
-    stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = nx, ny, nh, 0
-    while d >= 0:
-        b = stack[d, 3]
-        if b == 4:  # every action from this depth tried
-            d -= 1
+    for k in range(4):  # the greedy action first, then the others in order
+        b = a if k == 0 else (k - 1 if k - 1 < a else k)
+        if k > 0 and not q[b] > best_q:
             continue
-        stack[d, 3] = b + 1
-        nx, ny, nh, oc = step(
-            walls, goal, fov, horizon, period, t + 1 + d, stack[d, 0], stack[d, 1], stack[d, 2], b
-        )
-        if oc == GOAL or (oc == OK and d + 1 == steps):
-            return True
-        if oc == OK:
-            d += 1
-            stack[d, 0], stack[d, 1], stack[d, 2], stack[d, 3] = nx, ny, nh, 0
-    return False
+        stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = x, y, h, b
+        d, found = 0, False
+        while d >= 0:
+            c = stack[d, 3]
+            if c == 4 or (d == 0 and c != b):  # every action from this depth tried
+                d -= 1
+                continue
+            stack[d, 3] = c + 1
+            nx, ny, nh, oc = step(
+                walls, goal, fov, horizon, period, t + d, stack[d, 0], stack[d, 1], stack[d, 2], c
+            )
+            if oc == GOAL or (oc == OK and d == steps):
+                found = True
+                break
+            if oc == OK:
+                d += 1
+                stack[d, 0], stack[d, 1], stack[d, 2], stack[d, 3] = nx, ny, nh, 0
+        if found:
+            if k == 0:
+                return a
+            best, best_q = b, q[b]
+    return best
 
 
 def warm_up(model: QconModel, world: World) -> None:
