@@ -1,8 +1,9 @@
-"""The shipped first-time model's greedy replay at several look-ahead depths, per level set.
+"""The shipped first-time model's greedy replay at several look-ahead depths and stall steps.
 
-The table of docs/agent.md, "Looking ahead": success pooled over both shipped seeds, every
+The tables of docs/agent.md, "Looking ahead": success pooled over both shipped seeds, every
 level and 10 entry phases, over the exact-safe phases and over the first-time player's fair
-phases, with the failures' reasons, for each depth (``none``: the networks alone)::
+phases, with the failures' reasons, for each depth (``none``: the networks alone) without the
+stall rule, then at the shipped depth with the route's step after 8, 16 or 32 stalled steps::
 
     stealthsim generate --seed 500 --count 20 --out runs/val
     stealthsim generate --seed 510 --count 20 --style broad --out runs/val2
@@ -24,6 +25,7 @@ from stealthsim.agent.shipped import shipped_model
 from stealthsim.planners.search import entry_safety
 
 DEPTHS = (0, 2, 4, 6, LOOKAHEAD_MAX)
+STALLS = (8, 16, 32)
 
 
 def main(argv: list[str], runs: int = 10) -> None:
@@ -37,12 +39,13 @@ def main(argv: list[str], runs: int = 10) -> None:
             methods.solve("firsttime", w, methods.FirstTimeOptions(runs=runs)).facts["fair"]
             for w in worlds
         ]
-        for depth in DEPTHS:
+        for depth, stall in [(d, 0) for d in DEPTHS] + [(4, s) for s in STALLS]:
             wins = Counter()
             failures = Counter()
             for world, safe_w, fair_w in zip(worlds, safe, fair, strict=True):
                 for model in models:
-                    for r, run in enumerate(simulate(model, world, runs, lookahead=depth)):
+                    replays = simulate(model, world, runs, lookahead=depth, stall=stall)
+                    for r, run in enumerate(replays):
                         wins["safe_runs"] += bool(safe_w[r])
                         wins["fair_runs"] += bool(fair_w[r])
                         wins["safe"] += bool(safe_w[r] and run.success)
@@ -50,6 +53,7 @@ def main(argv: list[str], runs: int = 10) -> None:
                         if safe_w[r] and not run.success:
                             failures[run.reason] += 1
             label = "none" if depth == 0 else f"{depth} steps"
+            label += f", route's step after {stall} stalled steps" if stall else ""
             print(
                 f"{name}, look-ahead {label}: exact-safe {wins['safe']}/{wins['safe_runs']} = "
                 f"{100 * wins['safe'] / max(1, wins['safe_runs']):.1f} %, fair {wins['fair']}/"

@@ -161,3 +161,35 @@ def test_the_replay_looks_ahead_only_as_far_as_the_model_anticipates():
     assert short.reason == "caught" and long.reason == "goal"
     with pytest.raises(StealthsimError, match="look-ahead"):
         level_state(world, None, (), [0], 5, lookahead=LOOKAHEAD_MAX + 1)
+
+
+def test_a_replay_that_looks_ahead_goes_on_after_waiting_too_long():
+    from stealthsim.agent.replay import STALL_STEPS
+
+    # an idler (greedy STAY) in an empty corridor: after STALL_STEPS steps with no progress it
+    # takes the step along its route, then waits again
+    world = grid_world(["S...G"], horizon=100)
+    idler = _walker(anticipate=4)
+    idler.b_out[:] = 0
+    idler.b_out[Action.STAY] = 3.0
+    (plain,) = simulate(idler, world, lookahead=0)
+    assert plain.reason == "timeout"
+    (ahead,) = simulate(idler, world, lookahead=4)  # a look-ahead alone does not move it
+    assert ahead.reason == "timeout"
+    (player,) = simulate(idler, world)  # the model's own replay: look-ahead and stall steps
+    assert (player.reason, player.steps) == ("goal", 4 * (STALL_STEPS + 1))
+    assert player.actions == ([Action.STAY] * STALL_STEPS + [Action.FORWARD]) * 4
+
+
+def test_the_step_along_the_route_is_not_taken_into_a_cone():
+    # the idler has waited long enough at cell 1, but cell 2 is seen at steps 17..40: it waits on
+    world = grid_world(["S...G"], horizon=100, fov=_seen_at([2], slice(18, 41), horizon=100))
+    idler = _walker(anticipate=4)
+    idler.b_out[:] = 0
+    idler.b_out[Action.STAY] = 3.0
+    (run,) = simulate(idler, world)
+    assert run.success
+    for t, x, y in run.points:
+        assert not world.fov[int(t), int(y), int(x)]
+    moves = [int(t) for t, a in zip(run.points[:, 0], run.actions, strict=False) if a == Action.FORWARD]
+    assert moves[0] == 16 and moves[1] >= 40  # the second step waits for the cone to go

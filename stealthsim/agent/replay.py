@@ -17,7 +17,11 @@ whatever it does for the ``A`` steps after it, it is seen or walks into a wall, 
 action leaves it a way out: it takes the best of those by its networks' values instead (a
 shield, Alshiekh et al. 2018). It reads what its anticipation sensors show, the cells seen in
 the next ``A`` steps, for the cells it could reach; it is a player stepping out of a cone or a
-guard's way that it sees coming. When no action has a way out, it acts greedily. The paper
+guard's way that it sees coming. When no action has a way out, it acts greedily. And when it has
+not come closer to the goal for :data:`STALL_STEPS` steps (by the walking distance of its route
+sense), it first tries the step along its route (forward, or the turn towards a closer
+neighbour) and takes it if that leaves a way out: a player who has waited and sees the way
+ahead clear goes on (the player preset "does not stall"). The paper
 preset (no anticipation) replays exactly as before. Training, its level sampler and practice's
 curriculum judge the networks alone (``lookahead=0``), so no training changes.
 """
@@ -38,6 +42,9 @@ from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
 from stealthsim.constants import (
     GOAL,
     GUARD,
+    Action,
+    HEADING_DX,
+    HEADING_DY,
     NO_OUTCOME,
     OK,
     REASON_NAMES,
@@ -63,8 +70,11 @@ ReplayState = namedtuple(
         "phases",  # int64 [R]: the entry phases
         "max_steps",
         "lookahead",  # steps a chosen action must leave a way out for (0: plain greedy)
+        "stall",  # steps without getting closer before it tries its route's step (0: never)
     ],
 )
+
+_FORWARD, _RIGHT, _LEFT = int(Action.FORWARD), int(Action.RIGHT), int(Action.LEFT)
 
 #: The longest look ahead (:func:`replay_lookahead`): its search tries up to 4**steps action sequences.
 LOOKAHEAD_MAX = 8
@@ -76,6 +86,16 @@ def replay_lookahead(config: Any) -> int:
     The player preset: 4; the paper preset: 0 (plain greedy, the paper's replay).
     """
     return min(int(config.anticipate), LOOKAHEAD_MAX)
+
+
+#: Steps without coming closer to the goal after which a replay that looks ahead tries the step
+#: along its route (chosen on the validation sets: 8, 16 and 32 measured; docs/agent.md).
+STALL_STEPS = 16
+
+
+def replay_stall(config: Any) -> int:
+    """:data:`STALL_STEPS` for a replay that looks ahead (:func:`replay_lookahead`), else 0."""
+    return STALL_STEPS if replay_lookahead(config) > 0 else 0
 
 #: What :func:`replay_greedy` writes: the runs (``cells``, ``actions``, ``length``, ``outcome``)
 #: and its scratch space, allocated by :func:`replay_buffers`. Allocating here, not in the
@@ -120,15 +140,20 @@ def level_state(
     max_steps: int,
     start: Sequence[int] | None = None,
     lookahead: int = 0,
+    stall: int = 0,
 ) -> ReplayState:
     """The :data:`ReplayState` of greedy runs on ``world`` at entry ``phases``.
 
     ``weights`` are the packed ``w_in, b_hid, w_out, b_out``; ``start`` is (x, y, heading),
     default the level's; ``lookahead`` the steps a chosen action must leave a way out for
-    (:func:`replay_lookahead` of the model's configuration for a player's replay; 0: plain greedy).
+    (:func:`replay_lookahead` of the model's configuration for a player's replay; 0: plain greedy);
+    ``stall`` the steps without coming closer after which it tries its route's step
+    (:func:`replay_stall`; 0: never; only with a look-ahead, whose way out that step needs).
     """
     if not 0 <= lookahead <= LOOKAHEAD_MAX:
         raise StealthsimError(f"look-ahead must be within 0..{LOOKAHEAD_MAX} steps, got {lookahead}")
+    if stall < 0 or (stall > 0 and lookahead == 0):
+        raise StealthsimError(f"stall steps must be >= 0, and need a look-ahead; got {stall}")
     return ReplayState(
         sensors,
         world.fov,
@@ -137,6 +162,7 @@ def level_state(
         np.asarray(phases, dtype=np.int64),
         int(max_steps),
         int(lookahead),
+        int(stall),
     )
 
 
@@ -164,8 +190,9 @@ def replay_greedy(state, buffers):
     """
     sensors, fov, start = state.sensors, state.fov, state.start
     w_in, b_hid, w_out, b_out = state.w_in, state.b_hid, state.w_out, state.b_out
-    phases, max_steps, ahead = state.phases, state.max_steps, state.lookahead
+    phases, max_steps, ahead, stall = state.phases, state.max_steps, state.lookahead, state.stall
     walls, goal, horizon, period = sensors.walls, sensors.goal, sensors.horizon, sensors.period
+    dist = sensors.dist
     cells, actions, length, outcome = (
         buffers.cells,
         buffers.actions,
@@ -179,14 +206,23 @@ def replay_greedy(state, buffers):
         mem[:, 3] = NEVER_SEEN  # every run enters with an empty memory
         x, y, h, t = start[0], start[1], start[2], phases[r]
         cells[r, 0, 0], cells[r, 0, 1], cells[r, 0, 2] = x, y, h
+        best, since = _far(dist, x, y), 0  # the closest it came, and steps since
         for k in range(max_steps):
             n = encode_state(sensors, t, x, y, h, mem, idx)
             forward_all(w_in, b_hid, w_out, b_out, idx, n, hid, q)
             a = greedy(q)
             if ahead > 0:
-                a = _shielded(walls, goal, fov, horizon, period, t, x, y, h, q, a, ahead, stack)
+                stalled = stall > 0 and since >= stall
+                a = _shielded(
+                    walls, goal, fov, horizon, period, dist, t, x, y, h, q, a, ahead, stack, stalled
+                )
             x, y, h, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
             t += 1
+            d = _far(dist, x, y)
+            if d < best:
+                best, since = d, 0
+            else:
+                since += 1
             actions[r, k] = a
             cells[r, k + 1, 0], cells[r, k + 1, 1], cells[r, k + 1, 2] = x, y, h
             length[r] = k + 1
@@ -196,21 +232,46 @@ def replay_greedy(state, buffers):
 
 
 @nb.njit(cache=True)
-def _shielded(walls, goal, fov, horizon, period, t, x, y, h, q, a, steps, stack):
-    """``a``, or when it leaves no way out for ``steps`` steps, the best action by ``q`` that does.
+def _far(dist, x, y):
+    """The walking distance of cell (x, y) to the goal; off the map or unreachable: very far."""
+    if x < 0 or y < 0 or y >= dist.shape[0] or x >= dist.shape[1] or dist[y, x] < 0:
+        return 1 << 30
+    return dist[y, x]
+
+
+@nb.njit(cache=True)
+def _shielded(walls, goal, fov, horizon, period, dist, t, x, y, h, q, a, steps, stack, stalled):
+    """The action a replay that looks ahead takes at (t, x, y, h), greedy choice ``a``.
 
     An action leaves a way out when some ``steps`` actions after it neither collide nor are
-    seen (or it, or one of them, reaches the goal). With no action leaving one, ``a``; ties go to
-    the lower action, as in ``greedy``. Each candidate is a depth-first search over the action
-    sequences in ``stack`` (``steps + 1`` rows of x, y, heading and the next action to try; row
-    0 is this step, where only the candidate is tried), with no allocation. One function, so a
-    fresh install compiles the dynamics' ``step`` into it once.
+    seen (or it, or one of them, reaches the goal). When ``stalled``, the step along the route
+    (forward to a closer cell, else the turn towards one: right, left, then round by the right)
+    comes first, if it leaves a way out. Then ``a`` if it leaves one, else the best action by
+    ``q`` that does (ties to the lower action, as in ``greedy``), else ``a``. Each candidate is a
+    depth-first search over the action sequences in ``stack`` (``steps + 1`` rows of x, y,
+    heading and the next action to try; row 0 is this step, where only the candidate is tried),
+    with no allocation. One function, so a fresh install compiles ``step`` into it once.
     """
+    route = -1
+    if stalled:
+        here = _far(dist, x, y)
+        for j in range(4):  # ahead, right, left, behind
+            hh = (h, (h + 3) % 4, (h + 1) % 4, (h + 2) % 4)[j]
+            if _far(dist, x + HEADING_DX[hh], y + HEADING_DY[hh]) < here:
+                route = (_FORWARD, _RIGHT, _LEFT, _RIGHT)[j]
+                break
     best, best_q = a, -np.inf
-    for k in range(4):  # the greedy action first, then the others in order
-        b = a if k == 0 else (k - 1 if k - 1 < a else k)
-        if k > 0 and not q[b] > best_q:
-            continue
+    for k in range(5):  # the route's step, the greedy action, then the others in order
+        if k == 0:
+            if route < 0:
+                continue
+            b = route
+        elif k == 1:
+            b = a
+        else:
+            b = k - 2 if k - 2 < a else k - 1
+            if not q[b] > best_q:
+                continue
         stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = x, y, h, b
         d, found = 0, False
         while d >= 0:
@@ -229,8 +290,8 @@ def _shielded(walls, goal, fov, horizon, period, t, x, y, h, q, a, steps, stack)
                 d += 1
                 stack[d, 0], stack[d, 1], stack[d, 2], stack[d, 3] = nx, ny, nh, 0
         if found:
-            if k == 0:
-                return a
+            if k <= 1:
+                return b
             best, best_q = b, q[b]
     return best
 
@@ -277,6 +338,7 @@ def simulate(
     runs: int = 1,
     max_steps: int | None = None,
     lookahead: int | None = None,
+    stall: int | None = None,
 ) -> list[Trajectory]:
     """Replay ``model`` greedily on ``world``; one :class:`Trajectory` per entry phase.
 
@@ -294,6 +356,9 @@ def simulate(
     lookahead
         Steps a chosen action must leave a way out for (see the module's "Looking ahead");
         default :func:`replay_lookahead` of the model's configuration, 0 plain greedy.
+    stall
+        Steps without coming closer after which it tries its route's step; default
+        :func:`replay_stall` of the configuration when ``lookahead`` is its default, else 0.
     """
     if runs < 1:
         raise StealthsimError(f"runs must be >= 1, got {runs}")
@@ -303,8 +368,16 @@ def simulate(
     cfg = model.config
     phases = entry_phases(world, runs)
     ahead = replay_lookahead(cfg) if lookahead is None else int(lookahead)
+    if stall is None:
+        stall = replay_stall(cfg) if lookahead is None else 0
     state = level_state(
-        world, level_sensors(world, cfg), model.packed(), phases, steps, lookahead=ahead
+        world,
+        level_sensors(world, cfg),
+        model.packed(),
+        phases,
+        steps,
+        lookahead=ahead,
+        stall=int(stall),
     )
     cells, actions, length, outcome = run_greedy(state)[:4]
     out = []
