@@ -3,7 +3,7 @@
 The tables of docs/agent.md, "Looking ahead": success pooled over both shipped seeds, every
 level and 10 entry phases, over the exact-safe phases and over the first-time player's fair
 phases, with the failures' reasons, for each depth (``none``: the networks alone) without the
-stall rule, then at the shipped depth with the route's step after 8, 16 or 32 stalled steps::
+stall rule, then at the shipped depth with the route's step after 8 to 96 stalled steps::
 
     stealthsim generate --seed 500 --count 20 --out runs/val
     stealthsim generate --seed 510 --count 20 --style broad --out runs/val2
@@ -25,7 +25,7 @@ from stealthsim.agent.shipped import shipped_model
 from stealthsim.planners.search import entry_safety
 
 DEPTHS = (0, 2, 4, 6, LOOKAHEAD_MAX)
-STALLS = (8, 16, 32)
+STALLS = (8, 16, 32, 48, 64, 96)
 
 
 def main(argv: list[str], runs: int = 10) -> None:

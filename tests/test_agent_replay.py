@@ -168,7 +168,7 @@ def test_a_replay_that_looks_ahead_goes_on_after_waiting_too_long():
 
     # an idler (greedy STAY) in an empty corridor: after STALL_STEPS steps with no progress it
     # takes the step along its route, then waits again
-    world = grid_world(["S...G"], horizon=100)
+    world = grid_world(["S...G"], horizon=4 * STALL_STEPS + 40)
     idler = _walker(anticipate=4)
     idler.b_out[:] = 0
     idler.b_out[Action.STAY] = 3.0
@@ -182,8 +182,12 @@ def test_a_replay_that_looks_ahead_goes_on_after_waiting_too_long():
 
 
 def test_the_step_along_the_route_is_not_taken_into_a_cone():
-    # the idler has waited long enough at cell 1, but cell 2 is seen at steps 17..40: it waits on
-    world = grid_world(["S...G"], horizon=100, fov=_seen_at([2], slice(18, 41), horizon=100))
+    from stealthsim.agent.replay import STALL_STEPS
+
+    # the idler has waited long enough at cell 1, but cell 2 is seen for 24 steps from then on
+    n = STALL_STEPS
+    seen = slice(2 * n + 2, 2 * n + 26)
+    world = grid_world(["S...G"], horizon=5 * n, fov=_seen_at([2], seen, horizon=5 * n))
     idler = _walker(anticipate=4)
     idler.b_out[:] = 0
     idler.b_out[Action.STAY] = 3.0
@@ -191,5 +195,6 @@ def test_the_step_along_the_route_is_not_taken_into_a_cone():
     assert run.success
     for t, x, y in run.points:
         assert not world.fov[int(t), int(y), int(x)]
-    moves = [int(t) for t, a in zip(run.points[:, 0], run.actions, strict=False) if a == Action.FORWARD]
-    assert moves[0] == 16 and moves[1] >= 40  # the second step waits for the cone to go
+    times = run.points[:, 0]
+    moves = [int(t) for t, a in zip(times, run.actions, strict=False) if a == Action.FORWARD]
+    assert moves[0] == n and moves[1] >= seen.stop - 1  # the second step waits for the cone

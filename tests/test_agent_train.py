@@ -204,7 +204,10 @@ def test_train_seeds_judges_fair_phases_while_the_seeds_train(tmp_path, monkeypa
     monkeypatch.setattr(seeds, "train_seed", seed)
     world = room_world()
     summary = seeds.train_seeds(
-        [world], [TrainConfig(seed=1, epochs=5, time_samples=100)], tmp_path, InProcessExecutor(),
+        [world],
+        [TrainConfig(seed=1, epochs=5, time_samples=100)],
+        tmp_path,
+        InProcessExecutor(),
         runs=2,
     )
     assert waited == [True]
@@ -221,6 +224,9 @@ def test_train_seeds_raises_what_the_fair_phases_raised(tmp_path, monkeypatch):
     monkeypatch.setattr(seeds, "_fair_phases", fair)
     with pytest.raises(StealthsimError, match="first-time player failed"):
         seeds.train_seeds(
-            [room_world()], [TrainConfig(seed=1, epochs=2, time_samples=100)], tmp_path,
-            InProcessExecutor(), runs=2,
+            [room_world()],
+            [TrainConfig(seed=1, epochs=2, time_samples=100)],
+            tmp_path,
+            InProcessExecutor(),
+            runs=2,
         )

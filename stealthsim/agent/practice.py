@@ -713,9 +713,7 @@ def check_phases(world: Any, runs: int = CHECK_RUNS) -> np.ndarray:
     return np.sort(others[(frac * len(others)).astype(np.int64)])
 
 
-def greedy_successes(
-    model: Any, world: Any, phases: np.ndarray, lookahead: int = 0
-) -> list[bool]:
+def greedy_successes(model: Any, world: Any, phases: np.ndarray, lookahead: int = 0) -> list[bool]:
     """Whether the greedy replay of ``model`` from the level's start gets through at each phase.
 
     ``lookahead`` as :func:`~stealthsim.agent.replay.simulate` takes it; the default 0 is the

@@ -11,19 +11,19 @@ when the compiler found one, else the compiled horizon). Run 0 enters at step 0.
 * after ``max_steps`` steps (``"timeout"``; default: the level file's horizon,
   ``World.horizon_requested``).
 
-**Looking ahead** (:func:`replay_lookahead`; the paper is silent, this is ours). A replayed player of a
-model with anticipation ``A`` (the player preset: 4) does not take the greedy action when,
-whatever it does for the ``A`` steps after it, it is seen or walks into a wall, and another
-action leaves it a way out: it takes the best of those by its networks' values instead (a
-shield, Alshiekh et al. 2018). It reads what its anticipation sensors show, the cells seen in
-the next ``A`` steps, for the cells it could reach; it is a player stepping out of a cone or a
-guard's way that it sees coming. When no action has a way out, it acts greedily. And when it has
-not come closer to the goal for :data:`STALL_STEPS` steps (by the walking distance of its route
-sense), it first tries the step along its route (forward, or the turn towards a closer
-neighbour) and takes it if that leaves a way out: a player who has waited and sees the way
-ahead clear goes on (the player preset "does not stall"). The paper
-preset (no anticipation) replays exactly as before. Training, its level sampler and practice's
-curriculum judge the networks alone (``lookahead=0``), so no training changes.
+**Looking ahead** (:func:`replay_lookahead`; the paper is silent, this is ours). A replayed
+player of a model with anticipation ``A`` (the player preset: 4) does not take the greedy
+action when, whatever it does for the ``A`` steps after it, it is seen or walks into a wall,
+and another action leaves it a way out: it takes the best of those by its networks' values
+instead (a shield, Alshiekh et al. 2018). It reads what its anticipation sensors show, the
+cells seen in the next ``A`` steps, for the cells it could reach; it is a player stepping out
+of a cone or a guard's way that it sees coming. When no action has a way out, it acts greedily.
+And when it has not come closer to the goal for :data:`STALL_STEPS` steps (by the walking
+distance of its route sense), it first tries the step along its route (forward, or the turn
+towards a closer neighbour) and takes it if that leaves a way out: a player who has waited long
+and sees the way ahead clear goes on (the player preset "does not stall"). The paper preset (no
+anticipation) replays exactly as before. Training, its level sampler and everything practice
+decides judge the networks alone (``lookahead=0``), so no training changes.
 """
 
 from __future__ import annotations
@@ -42,13 +42,13 @@ from stealthsim.agent.sensors import NEVER_SEEN, encode_state, level_sensors
 from stealthsim.constants import (
     GOAL,
     GUARD,
-    Action,
     HEADING_DX,
     HEADING_DY,
     NO_OUTCOME,
     OK,
     REASON_NAMES,
     REASON_OF_OUTCOME,
+    Action,
     Reason,
 )
 from stealthsim.errors import StealthsimError
@@ -76,7 +76,7 @@ ReplayState = namedtuple(
 
 _FORWARD, _RIGHT, _LEFT = int(Action.FORWARD), int(Action.RIGHT), int(Action.LEFT)
 
-#: The longest look ahead (:func:`replay_lookahead`): its search tries up to 4**steps action sequences.
+#: The longest look ahead (:func:`replay_lookahead`): its search tries up to 4**steps sequences.
 LOOKAHEAD_MAX = 8
 
 
@@ -89,13 +89,15 @@ def replay_lookahead(config: Any) -> int:
 
 
 #: Steps without coming closer to the goal after which a replay that looks ahead tries the step
-#: along its route (chosen on the validation sets: 8, 16 and 32 measured; docs/agent.md).
-STALL_STEPS = 16
+#: along its route (chosen on the validation sets, first-time and practised models: 8 to 96
+#: measured; docs/agent.md).
+STALL_STEPS = 64
 
 
 def replay_stall(config: Any) -> int:
     """:data:`STALL_STEPS` for a replay that looks ahead (:func:`replay_lookahead`), else 0."""
     return STALL_STEPS if replay_lookahead(config) > 0 else 0
+
 
 #: What :func:`replay_greedy` writes: the runs (``cells``, ``actions``, ``length``, ``outcome``)
 #: and its scratch space, allocated by :func:`replay_buffers`. Allocating here, not in the
@@ -151,7 +153,9 @@ def level_state(
     (:func:`replay_stall`; 0: never; only with a look-ahead, whose way out that step needs).
     """
     if not 0 <= lookahead <= LOOKAHEAD_MAX:
-        raise StealthsimError(f"look-ahead must be within 0..{LOOKAHEAD_MAX} steps, got {lookahead}")
+        raise StealthsimError(
+            f"look-ahead must be within 0..{LOOKAHEAD_MAX} steps, got {lookahead}"
+        )
     if stall < 0 or (stall > 0 and lookahead == 0):
         raise StealthsimError(f"stall steps must be >= 0, and need a look-ahead; got {stall}")
     return ReplayState(
