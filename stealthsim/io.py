@@ -151,13 +151,21 @@ def fresh_stem(name: str, used: set[str]) -> str:
     ``hall`` and ``hall-2``, never one file written twice. ``used`` holds lower-case stems
     (case-insensitive file systems: ``A`` and ``a`` are one file).
     """
-    base = stem = safe_stem(name)
-    n = 1
-    while stem.lower() in used:
+    return distinct(safe_stem(name), used)
+
+
+def distinct(base: str, used: set[str]) -> str:
+    """``base``, or ``base-2``, ``base-3`` ...: the first not in ``used`` (lower-case), added to it.
+
+    Compared without regard to case (``A`` and ``a`` are one file on macOS and Windows); a
+    suffixed name never meets a later ``base`` of its own (``a``, ``a``, ``a-2``).
+    """
+    name, n = base, 1
+    while name.lower() in used:
         n += 1
-        stem = f"{base}-{n}"
-    used.add(stem.lower())
-    return stem
+        name = f"{base}-{n}"
+    used.add(name.lower())
+    return name
 
 
 def refuse_inputs_as_outputs(

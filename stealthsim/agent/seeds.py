@@ -60,17 +60,14 @@ def level_dirs(names: Sequence[str]) -> list[str]:
     Names are told apart without regard to case (``hall`` and ``HALL`` are one folder on macOS
     and Windows), and a suffixed name never meets a level's own (``a``, ``a``, ``a-2``).
     """
+    from stealthsim.io import distinct
+
     used: set[str] = set()
     out = []
     for n in names:
         base = "".join(c if c.isalnum() or c in "-_." else "_" for c in n)
         base = base.lstrip(".") or "level"  # a level named ".." must not climb out of --out
-        name, k = base, 1
-        while name.lower() in used:
-            k += 1
-            name = f"{base}-{k}"
-        used.add(name.lower())
-        out.append(name)
+        out.append(distinct(base, used))
     return out
 
 
