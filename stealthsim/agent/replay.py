@@ -222,11 +222,12 @@ def replay_greedy(state, buffers):
                 )
             x, y, h, oc = step(walls, goal, fov, horizon, period, t, x, y, h, a)
             t += 1
-            d = _far(dist, x, y)
-            if d < best:
-                best, since = d, 0
-            else:
-                since += 1
+            if stall > 0:  # only a replay that can stall keeps count
+                d = _far(dist, x, y)
+                if d < best:
+                    best, since = d, 0
+                else:
+                    since += 1
             actions[r, k] = a
             cells[r, k + 1, 0], cells[r, k + 1, 1], cells[r, k + 1, 2] = x, y, h
             length[r] = k + 1
