@@ -109,6 +109,39 @@ def test_the_same_options_give_the_same_runs() -> None:
     assert a.facts() == b.facts()
 
 
+def test_the_same_runs_are_played_once_and_handed_out_as_copies(monkeypatch) -> None:
+    """A compare of the first-time player and QCON (whose verdict plays it too) plays it once."""
+    from stealthsim import api
+
+    monkeypatch.setattr(ft, "_PLAYED", {})
+    played = []
+    real = ft.play
+
+    def counted(world, phase, *args, **kwargs):
+        played.append(phase)
+        return real(world, phase, *args, **kwargs)
+
+    monkeypatch.setattr(ft, "play", counted)
+    world = load_level(FIG7)
+    a = firsttime_runs(world, 3)
+    a.trajectories[0].extra["mine"] = True
+    b = firsttime_runs(world, 3)
+    assert len(played) == 3 and "mine" not in b.trajectories[0].extra
+    firsttime_runs(world, 3, FirstTimeConfig(memory=5))  # another config plays again
+    firsttime_runs(world, 3, max_steps=40)  # and so does another step limit
+    assert len(played) == 9
+    played.clear()
+    comparison = api.compare(FIG6, ("firsttime", "qcon"), runs=2)
+    assert len(played) == 2  # not 4
+    first, agent = comparison.methods["firsttime"], comparison.methods["qcon"]
+    assert agent["fair"] == first["fair"] and agent["verdict"]["kind"]
+    for _ in range(ft._PLAYED_KEPT + 2):  # the memory stays small
+        world = load_level(FIG7)
+        firsttime_runs(world, len(played) + 1)
+        played.append(0)
+    assert len(ft._PLAYED) == ft._PLAYED_KEPT
+
+
 # -- information: pairs of levels the player cannot tell apart before t* ------------------------
 
 # A corridor east from the start forks at x = 6 into a northern and a southern branch, which run

@@ -27,7 +27,9 @@ tells which enemy caught it and how long before the player had first seen that e
 
 from __future__ import annotations
 
+import copy
 import math
+import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -899,13 +901,38 @@ def firsttime_runs(
     ``max_steps`` (default: the level file's horizon) bounds both each run and the exact verdict
     per phase (:func:`~stealthsim.planners.search.entry_safety`) it is set beside.
     """
-    from stealthsim.agent.replay import entry_phases
-    from stealthsim.planners.search import entry_safety
-
     if runs < 1:
         raise StealthsimError(f"first-time runs must be at least 1, got {runs}")
     config = config or FirstTimeConfig()
     config.validate()
+    key = (world.name, world.digest, int(runs), config, max_steps)
+    with _PLAYED_LOCK:
+        played = _PLAYED.get(key)
+    if played is None:
+        played = _play_runs(world, runs, config, max_steps)
+        with _PLAYED_LOCK:  # practice plays the player in a thread beside its training
+            _PLAYED[key] = played
+            while len(_PLAYED) > _PLAYED_KEPT:
+                del _PLAYED[next(iter(_PLAYED))]
+    return copy.deepcopy(played)
+
+
+#: The last :data:`_PLAYED_KEPT` results of :func:`firsttime_runs`, by (level name, digest, runs,
+#: config, max steps). A compare or batch that asks for both the first-time player and QCON
+#: (whose verdict plays the same phases) plays them once. The play is deterministic, so the
+#: copy handed out is what playing again would give.
+_PLAYED: dict[tuple[Any, ...], FirstTimeResult] = {}
+_PLAYED_KEPT = 4
+_PLAYED_LOCK = threading.Lock()
+
+
+def _play_runs(
+    world: World, runs: int, config: FirstTimeConfig, max_steps: int | None
+) -> FirstTimeResult:
+    """:func:`firsttime_runs` without its memory: play every entry phase and judge it."""
+    from stealthsim.agent.replay import entry_phases
+    from stealthsim.planners.search import entry_safety
+
     views = Views(world.walls, config.view_radius)
     phases = entry_phases(world, runs)
     trajectories = []
