@@ -13,6 +13,7 @@ from stealthsim.agent.practice import (
     CHECK_RUNS,
     PRACTICE_EPOCHS,
     ReverseCurriculum,
+    check_rate,
     converged,
     keep_better,
     practice_enabled,
@@ -143,6 +144,35 @@ def test_keep_better_keeps_the_first_time_model_when_practice_did_worse():
     verdict = keep_better(practised, idler, world, 4, (True,) * 4)
     assert verdict["kept"] == "practised" and verdict["practised_rate"] == 1.0
     assert keep_better(practised, None, world, 4, None)["first_time_rate"] is None
+
+
+def test_practice_judges_a_model_by_the_worse_of_its_networks_and_its_reported_replay(
+    monkeypatch,
+):
+    from stealthsim.agent import practice
+    from stealthsim.agent.replay import STALL_STEPS, simulate
+
+    # a model that only stands still: its networks alone never leave the start, but the replay
+    # as reported moves it on after STALL_STEPS steps, one cell at a time, to the goal
+    world = grid_world(["S...G"], horizon=8 * STALL_STEPS)
+    idler = _biased(preset_config("player", epochs=1), Action.STAY)
+    phases = np.arange(3)
+    assert all(t.success for t in simulate(idler, world, 3))  # what the report would say
+    assert not any(practice.greedy_successes(idler, world, phases))
+    assert check_rate(idler, world, phases, None) == 0.0  # untrained networks: not converged
+    # the other way round: networks through, the reported replay not (stubbed), counts as not
+    calls = []
+
+    def stub(model, world, phases, lookahead=0, stall=0):
+        calls.append((lookahead, stall))
+        return [lookahead == 0] * len(phases)
+
+    monkeypatch.setattr(practice, "greedy_successes", stub)
+    assert check_rate(idler, world, phases, (True, True, False)) == 0.0
+    assert calls == [(0, 0), (4, STALL_STEPS)]
+    paper = _biased(preset_config("paper", epochs=1), Action.STAY)
+    calls.clear()
+    assert check_rate(paper, world, phases, None) == 1.0 and calls == [(0, 0)]  # no look-ahead
 
 
 def test_train_starts_from_a_given_model_and_refuses_another_layout():
@@ -412,7 +442,7 @@ def test_practice_checks_at_phases_the_report_does_not_use():
     from stealthsim.agent.practice import REPORT_RUNS, check_phases
     from stealthsim.agent.replay import entry_phases
 
-    for period in (37, 192, 400, 720):
+    for period in (96, 192, 400, 720):
         w = type("W", (), {"period": period})()  # the phases depend on the cycle alone
         checks, report = check_phases(w), entry_phases(w, REPORT_RUNS)
         assert len(checks) == CHECK_RUNS and len(set(checks.tolist())) == CHECK_RUNS
@@ -426,12 +456,13 @@ def test_practice_checks_at_phases_the_report_does_not_use():
     w = type("W", (), {"period": 720})()
     assert sorted(set((entry_phases(w, REPORT_RUNS) % 48).tolist())) == [0, 24]
     assert len(set((check_phases(w) % 48).tolist())) >= 15
-    # a short cycle with fewer free steps than checks: every free step, some repeated
-    w = type("W", (), {"period": 24})()
-    free = set(range(24)) - set(entry_phases(w, REPORT_RUNS).tolist())
-    checks = check_phases(w)
-    assert len(checks) == CHECK_RUNS and set(checks.tolist()) <= free
-    assert len(set(checks.tolist())) >= 12
+    # a short cycle with few free steps: most of them, some repeated, never a reported one
+    for period, distinct in ((24, 12), (37, 25)):
+        w = type("W", (), {"period": period})()
+        free = set(range(period)) - set(entry_phases(w, REPORT_RUNS).tolist())
+        checks = check_phases(w)
+        assert len(checks) == CHECK_RUNS and set(checks.tolist()) <= free
+        assert len(set(checks.tolist())) >= distinct
     # a cycle the report's phases cover: halfway between them (the only choice left)
     w = type("W", (), {"period": 10})()
     assert len(check_phases(w)) == CHECK_RUNS

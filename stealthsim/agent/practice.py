@@ -18,14 +18,16 @@
    installation has one (``stealthsim.agent.shipped.shipped_model``), else a model or checkpoint
    given by the caller, else fresh networks.
 3. **Never worse than first time** (:func:`keep_better`): after practice both the starting model
-   and the practised one are replayed greedily at the check phases; the better one over the
-   phases the exact search gets through is kept (a tie keeps the practised one).
+   and the practised one are judged at the check phases (:func:`check_rate`: the worse of the
+   networks alone and the replay as reported); the better one over the phases the exact search
+   gets through is kept (a tie keeps the practised one).
 4. **The exact path as a demonstration** (:class:`Demonstration`): after every epoch its
    transitions from the epoch's start row (from the real start once the curriculum is over) are
    replayed backwards as a lesson, :data:`DEMO_PASSES` times.
 5. **Greedy checks, early stop and restarts** (:class:`GreedyWatch`, :func:`practise`): every
    :data:`CHECK_EVERY` epochs the model is replayed greedily from the real start at
-   :data:`CHECK_RUNS` entry phases none of which the report uses (:func:`check_phases`); the
+   :data:`CHECK_RUNS` entry phases none of which the report uses (:func:`check_phases`), with
+   its networks alone and as the report replays it (:func:`check_rate`: the worse counts); the
    best weights seen are kept, practice stops once every exact-safe phase succeeds, and a seed
    that has not got there within its epochs is restarted (from the other shipped model, or on
    another random stream), :data:`ATTEMPTS` attempts in all.
@@ -68,6 +70,7 @@ __all__ = [
     "ReverseCurriculum",
     "converged",
     "check_phases",
+    "check_rate",
     "greedy_successes",
     "keep_better",
     "optimal_path",
@@ -101,8 +104,10 @@ FINETUNE_TEMP = 0.3
 CHECK_EVERY = 10
 #: Entry phases of a greedy check (:func:`check_phases`): spread over the cycle's steps that are
 #: not the report's :data:`REPORT_RUNS`, so that nothing practice chooses (when to stop, which
-#: weights, which model is kept) is chosen on the phases its success is reported at.
-CHECK_RUNS = 20
+#: weights, which model is kept) is chosen on the phases its success is reported at. 40, not 20,
+#: since checks judge the replay as reported too (:func:`check_rate`; measured on validation
+#: levels, docs/agent.md "Practice judged as it is reported").
+CHECK_RUNS = 40
 #: The golden ratio's fractional part, the step of practice's phase sequences (check phases,
 #: :func:`check_phases`; entry phases after the curriculum, :meth:`ReverseCurriculum.real_phase`):
 #: ``k * GOLDEN mod 1`` is spread evenly over [0, 1) after any number of steps, and unlike a grid
@@ -287,9 +292,9 @@ class GreedyWatch:
 
     Called by :func:`~stealthsim.agent.train.train` after every epoch (its ``stop``). Every
     ``every`` epochs the current model is replayed greedily from the real start at ``runs``
-    entry phases; its success over the phases where the exact search gets through (``safe``)
-    is the check's rate. The best weights seen are kept (a tie keeps the later ones), and the
-    training stops once every safe phase succeeds: the time saved pays for restarts. When no
+    entry phases; its :func:`check_rate` over the phases where the exact search gets through
+    (``safe``) is the check's rate. The best weights seen are kept (a tie keeps the later ones),
+    and the training stops once every safe phase succeeds: the time saved pays for restarts. When no
     check phase is exact-safe (``safe`` all False) there is nothing to converge to: the training
     stops at the first check.
     """
@@ -305,10 +310,8 @@ class GreedyWatch:
     _best: tuple[np.ndarray, ...] | None = None
 
     def rate(self, model: Any) -> float:
-        """The greedy success of ``model`` (its networks alone) over the safe check phases."""
-        return _rate(
-            greedy_successes(model, self.world, check_phases(self.world, self.runs)), self.safe
-        )
+        """:func:`check_rate` of ``model`` over the safe check phases."""
+        return check_rate(model, self.world, check_phases(self.world, self.runs), self.safe)
 
     def _note(self, epoch: int, model: Any) -> float:
         rate = self.rate(model)
@@ -713,12 +716,13 @@ def check_phases(world: Any, runs: int = CHECK_RUNS) -> np.ndarray:
     return np.sort(others[(frac * len(others)).astype(np.int64)])
 
 
-def greedy_successes(model: Any, world: Any, phases: np.ndarray, lookahead: int = 0) -> list[bool]:
+def greedy_successes(
+    model: Any, world: Any, phases: np.ndarray, lookahead: int = 0, stall: int = 0
+) -> list[bool]:
     """Whether the greedy replay of ``model`` from the level's start gets through at each phase.
 
-    ``lookahead`` as :func:`~stealthsim.agent.replay.simulate` takes it; the default 0 is the
-    networks alone, by which practice decides everything (restarts, the epoch kept, the better of
-    the two models, convergence): what they learnt, not what the replay's look-ahead adds.
+    ``lookahead`` and ``stall`` as :func:`~stealthsim.agent.replay.simulate` takes them; the
+    defaults (0, 0) replay the networks alone.
     """
     from stealthsim.agent.replay import level_state, run_greedy
     from stealthsim.agent.sensors import level_sensors
@@ -726,9 +730,37 @@ def greedy_successes(model: Any, world: Any, phases: np.ndarray, lookahead: int 
 
     sensors = level_sensors(world, model.config)
     state = level_state(
-        world, sensors, model.packed(), phases, world.horizon_requested, lookahead=lookahead
+        world,
+        sensors,
+        model.packed(),
+        phases,
+        world.horizon_requested,
+        lookahead=lookahead,
+        stall=stall,
     )
     return [bool(o == GOAL) for o in run_greedy(state).outcome]
+
+
+def check_rate(model: Any, world: Any, phases: np.ndarray, safe: tuple[bool, ...] | None) -> float:
+    """How practice judges ``model`` at ``phases``: the worse of two greedy replays' success.
+
+    Success over the ``safe`` phases (all when none is) of the networks alone *and* of the replay
+    as the report plays it (with the model's look-ahead and stall rule,
+    :func:`~stealthsim.agent.replay.replay_lookahead`; the same replay when it has none), the
+    lower of the two. Practice decides everything by it (its early stop, the weights kept, a
+    restart, the better of two models, convergence). The networks alone keep "converged" meaning
+    that they learnt the level (a look-ahead gets untrained networks through an easy level); the
+    replay as reported keeps practice from stopping at weights its report then fails with (a
+    practised model that waits on purpose, moved on by the stall rule).
+    """
+    from stealthsim.agent.replay import replay_lookahead, replay_stall
+
+    alone = _rate(greedy_successes(model, world, phases), safe)
+    ahead = replay_lookahead(model.config)
+    if ahead == 0:
+        return alone
+    reported = greedy_successes(model, world, phases, ahead, replay_stall(model.config))
+    return min(alone, _rate(reported, safe))
 
 
 def _rate(outcomes: list[bool], safe: tuple[bool, ...] | None) -> float:
@@ -741,18 +773,18 @@ def keep_better(
 ) -> dict[str, Any]:
     """Keep the better of the practised and the first-time model (in ``practised``, in place).
 
-    Both are replayed greedily at the ``runs`` check phases (:func:`check_phases`, not the
-    report's); success is over the phases where the exact search gets through (``safe``, at
+    Both are judged by :func:`check_rate` at the ``runs`` check phases (:func:`check_phases`, not
+    the report's); success is over the phases where the exact search gets through (``safe``, at
     those phases; all phases when none is). When the first-time model
     does strictly better its weights replace the practised ones (the configuration and training
     log stay, so the seeds of one training folder still agree). Returns ``kept``
     (``"practised"`` or ``"first-time"``) and both rates.
     """
     phases = check_phases(world, runs)
-    mine = _rate(greedy_successes(practised, world, phases), safe)
+    mine = check_rate(practised, world, phases, safe)
     if first_time is None:
         return {"kept": "practised", "practised_rate": mine, "first_time_rate": None}
-    theirs = _rate(greedy_successes(first_time, world, phases), safe)
+    theirs = check_rate(first_time, world, phases, safe)
     kept = "first-time" if theirs > mine else "practised"
     if kept == "first-time":
         practised.w_in = first_time.w_in.copy()
