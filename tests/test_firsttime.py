@@ -123,7 +123,11 @@ def test_the_same_runs_are_played_once_and_handed_out_as_copies(monkeypatch) -> 
 
     monkeypatch.setattr(ft, "play", counted)
     world = load_level(FIG7)
+    state = dict(vars(world))
     a = firsttime_runs(world, 3)
+    # nothing is cached into the world: practice plays the player in a thread while its process
+    # pool pickles the same world (a cached digest once broke that pickling)
+    assert vars(world).keys() == state.keys()
     a.trajectories[0].extra["mine"] = True
     b = firsttime_runs(world, 3)
     assert len(played) == 3 and "mine" not in b.trajectories[0].extra
@@ -135,10 +139,11 @@ def test_the_same_runs_are_played_once_and_handed_out_as_copies(monkeypatch) -> 
     assert len(played) == 2  # not 4
     first, agent = comparison.methods["firsttime"], comparison.methods["qcon"]
     assert agent["fair"] == first["fair"] and agent["verdict"]["kind"]
-    for _ in range(ft._PLAYED_KEPT + 2):  # the memory stays small
-        world = load_level(FIG7)
-        firsttime_runs(world, len(played) + 1)
-        played.append(0)
+    played.clear()
+    firsttime_runs(load_level(FIG7), 3)  # the same level read again: another world, played again
+    assert len(played) == 3
+    for runs in range(1, ft._PLAYED_KEPT + 3):  # the memory stays small
+        firsttime_runs(world, runs)
     assert len(ft._PLAYED) == ft._PLAYED_KEPT
 
 

@@ -905,23 +905,27 @@ def firsttime_runs(
         raise StealthsimError(f"first-time runs must be at least 1, got {runs}")
     config = config or FirstTimeConfig()
     config.validate()
-    key = (world.name, world.digest, int(runs), config, max_steps)
+    # by the world object itself: reading nothing new of it (a cached digest would be written
+    # into it while practice, in a thread, plays the player and its pool pickles the world)
+    key = (id(world), int(runs), config, max_steps)
     with _PLAYED_LOCK:
-        played = _PLAYED.get(key)
+        seen = _PLAYED.get(key)
+    played = seen[1] if seen is not None and seen[0] is world else None
     if played is None:
         played = _play_runs(world, runs, config, max_steps)
         with _PLAYED_LOCK:  # practice plays the player in a thread beside its training
-            _PLAYED[key] = played
+            _PLAYED[key] = (world, played)
             while len(_PLAYED) > _PLAYED_KEPT:
                 del _PLAYED[next(iter(_PLAYED))]
     return copy.deepcopy(played)
 
 
-#: The last :data:`_PLAYED_KEPT` results of :func:`firsttime_runs`, by (level name, digest, runs,
-#: config, max steps). A compare or batch that asks for both the first-time player and QCON
-#: (whose verdict plays the same phases) plays them once. The play is deterministic, so the
-#: copy handed out is what playing again would give.
-_PLAYED: dict[tuple[Any, ...], FirstTimeResult] = {}
+#: The last :data:`_PLAYED_KEPT` results of :func:`firsttime_runs`, by (the world object, runs,
+#: config, max steps), each with its world (so that a new world at a freed ``id`` is not taken
+#: for it). A compare that asks for both the first-time player and QCON (whose verdict plays the
+#: same phases) plays them once. The play is deterministic, so the copy handed out is what
+#: playing again would give.
+_PLAYED: dict[tuple[Any, ...], tuple[World, FirstTimeResult]] = {}
 _PLAYED_KEPT = 4
 _PLAYED_LOCK = threading.Lock()
 
