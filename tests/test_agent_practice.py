@@ -146,6 +146,14 @@ def test_keep_better_keeps_the_first_time_model_when_practice_did_worse():
     assert keep_better(practised, None, world, 4, None)["first_time_rate"] is None
 
 
+def _counted(fn, calls):
+    def counted(model, world, phases, lookahead=0, stall=0):
+        calls.append((lookahead, stall))
+        return fn(model, world, phases, lookahead, stall)
+
+    return counted
+
+
 def test_practice_judges_a_model_by_the_worse_of_its_networks_and_its_reported_replay(
     monkeypatch,
 ):
@@ -170,9 +178,15 @@ def test_practice_judges_a_model_by_the_worse_of_its_networks_and_its_reported_r
     monkeypatch.setattr(practice, "greedy_successes", stub)
     assert check_rate(idler, world, phases, (True, True, False)) == 0.0
     assert calls == [(0, 0), (4, STALL_STEPS)]
+    calls.clear()  # below the best check so far: the second replay could not change a decision
+    assert check_rate(idler, world, phases, None, floor=1.5) == 1.0 and calls == [(0, 0)]
     paper = _biased(preset_config("paper", epochs=1), Action.STAY)
     calls.clear()
     assert check_rate(paper, world, phases, None) == 1.0 and calls == [(0, 0)]  # no look-ahead
+    calls.clear()  # nor when the networks alone get through nowhere (the idler, unstubbed)
+    monkeypatch.undo()
+    monkeypatch.setattr(practice, "greedy_successes", _counted(practice.greedy_successes, calls))
+    assert check_rate(idler, world, phases, None) == 0.0 and calls == [(0, 0)]
 
 
 def test_train_starts_from_a_given_model_and_refuses_another_layout():

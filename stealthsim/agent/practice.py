@@ -309,12 +309,14 @@ class GreedyWatch:
     checks: list[tuple[int, float]] = field(default_factory=list)
     _best: tuple[np.ndarray, ...] | None = None
 
-    def rate(self, model: Any) -> float:
-        """:func:`check_rate` of ``model`` over the safe check phases."""
-        return check_rate(model, self.world, check_phases(self.world, self.runs), self.safe)
+    def rate(self, model: Any, floor: float = -1.0) -> float:
+        """:func:`check_rate` of ``model`` over the safe check phases (``floor`` as it takes it)."""
+        return check_rate(model, self.world, check_phases(self.world, self.runs), self.safe, floor)
 
     def _note(self, epoch: int, model: Any) -> float:
-        rate = self.rate(model)
+        # a check below the best so far decides nothing: it need not replay twice (its entry in
+        # ``checks`` is then the networks alone's rate, above the lower of the two)
+        rate = self.rate(model, self.best_rate)
         self.checks.append((epoch, rate))
         if rate >= self.best_rate:
             self.best_rate, self.best_epoch = rate, epoch
@@ -741,7 +743,13 @@ def greedy_successes(
     return [bool(o == GOAL) for o in run_greedy(state).outcome]
 
 
-def check_rate(model: Any, world: Any, phases: np.ndarray, safe: tuple[bool, ...] | None) -> float:
+def check_rate(
+    model: Any,
+    world: Any,
+    phases: np.ndarray,
+    safe: tuple[bool, ...] | None,
+    floor: float = -1.0,
+) -> float:
     """How practice judges ``model`` at ``phases``: the worse of two greedy replays' success.
 
     Success over the ``safe`` phases (all when none is) of the networks alone *and* of the replay
@@ -752,12 +760,18 @@ def check_rate(model: Any, world: Any, phases: np.ndarray, safe: tuple[bool, ...
     that they learnt the level (a look-ahead gets untrained networks through an easy level); the
     replay as reported keeps practice from stopping at weights its report then fails with (a
     practised model that waits on purpose, moved on by the stall rule).
+
+    The second replay is skipped when it cannot matter: when the networks alone get through at
+    no phase (the lower of the two is 0 either way), and when they already do worse than
+    ``floor`` (the best check so far: the lower of the two is below it either way, so no decision
+    made against it changes). On a level practice does not learn this saves most of a check's
+    time: the replay as reported, looking ahead at every step, is the dearer one.
     """
     from stealthsim.agent.replay import replay_lookahead, replay_stall
 
     alone = _rate(greedy_successes(model, world, phases), safe)
     ahead = replay_lookahead(model.config)
-    if ahead == 0:
+    if ahead == 0 or alone == 0.0 or alone < floor:
         return alone
     reported = greedy_successes(model, world, phases, ahead, replay_stall(model.config))
     return min(alone, _rate(reported, safe))
