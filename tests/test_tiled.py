@@ -394,6 +394,34 @@ def test_compressed_tile_data_cannot_inflate_past_the_layer(tmp_path):
         read_source(path)
 
 
+@pytest.mark.parametrize(
+    "tail, message",
+    [
+        ("member", "tile data has [0-9,]+ bytes after its compressed stream"),  # a gzip bomb
+        ("junk", "tile data has 8 bytes after its compressed stream"),
+        ("cut", "tile data's compressed stream is cut short"),
+    ],
+)
+def test_compressed_tile_data_is_one_whole_stream(tmp_path, tail, message):
+    import gzip
+
+    tiles = np.asarray([v for r in WALL_ROWS for v in r], dtype="<u4").tobytes()
+    one = gzip.compress(tiles)
+    data = {
+        "member": one + gzip.compress(bytes(4 * 1_000_000)),  # inflated whole by the reader
+        "junk": one + b"junk1234",
+        "cut": one[: len(one) // 2],
+    }[tail]
+    layer = {**jtiles("walls", WALL_ROWS), "data": base64.b64encode(data).decode()}
+    layer.update(encoding="base64", compression="gzip")
+    path = write_map(tmp_path, jmap([layer, jlayer("m", start_goal())]), "json")
+    with pytest.raises(LevelError, match=f"layer 'walls': {message}"):
+        read_source(path)
+    layer["data"] = base64.b64encode(one).decode()  # the one stream alone reads
+    path = write_map(tmp_path, jmap([layer, jlayer("m", start_goal())]), "json", "whole")
+    assert validate_source(read_source(path)).name == "whole"
+
+
 def test_external_tilesets_are_not_opened(tmp_path):
     m = full_map()
     m["tilesets"] = [{"firstgid": 1, "source": "/nonexistent/tiles.tsx"}]

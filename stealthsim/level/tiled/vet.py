@@ -58,6 +58,16 @@ def _vet_tiles(
             unpacked = inflater.decompress(packed, limit + 1)
         except zlib.error as exc:
             return f"tile data does not decompress ({exc})"
+        if len(unpacked) <= limit:
+            # exactly one stream, whole: the map's reader inflates the data again without a
+            # bound, and would read on into a second gzip member (a bomb) or fail on junk
+            if not inflater.eof:
+                return "tile data's compressed stream is cut short"
+            if inflater.unused_data:
+                return (
+                    f"tile data has {len(inflater.unused_data):,} bytes after its compressed "
+                    "stream (one zlib or gzip stream, nothing after it)"
+                )
     elif compression in ("", None):
         unpacked = packed
     else:
