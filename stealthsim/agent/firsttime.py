@@ -52,7 +52,7 @@ from stealthsim.errors import StealthsimError
 from stealthsim.metrics.fairness import UNFAIR_STEPS, fair_share, unfair_moments
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.distances import walking_distances
-from stealthsim.world.visibility import stencil
+from stealthsim.world.visibility import clip_range, stencil
 from stealthsim.world.world import World
 
 _EPS = 1e-9  # the seeing rule's tolerance (stealthsim.world.visibility)
@@ -185,6 +185,8 @@ class Views:
         """The candidate cells of one position, as :func:`enemy_view`'s ``_view_block`` has them."""
         walls = self.walls
         h, w = walls.shape
+        # no cell lies beyond the map's far corner: a range of 1e308 sees what that reach sees
+        range_cells = clip_range(range_cells, np.array([[x, y]]), walls.shape)
         dx, dy = stencil(range_cells)
         cell_x = int(math.floor(x)) + dx
         cell_y = int(math.floor(y)) + dy

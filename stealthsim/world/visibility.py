@@ -143,7 +143,7 @@ def enemy_view(
     # one exact representative position per distinct (rounded) position
     first = np.zeros(len(uniq), np.int64)
     first[inverse[::-1]] = np.arange(n_t)[::-1]
-    range_cells = _clip_range(range_cells, poses, walls.shape)
+    range_cells = clip_range(range_cells, poses, walls.shape)
     dx, dy = stencil(range_cells)
     # each distinct position's line of sight is computed once, a block of positions at a time
     # (bounding the [positions, stencil] arrays); its steps are then read through ``inverse``
@@ -163,7 +163,7 @@ def enemy_view(
     return np.concatenate(rows_t), np.concatenate(rows_y), np.concatenate(rows_x)
 
 
-def _clip_range(range_cells: float, poses: np.ndarray, shape: tuple[int, ...]) -> float:
+def clip_range(range_cells: float, poses: np.ndarray, shape: tuple[int, ...]) -> float:
     """``range_cells``, at most the farthest any cell centre of the map is from these poses.
 
     No cell lies farther, so a larger range sees exactly the same cells: the stencil (and memory)
