@@ -279,3 +279,46 @@ def test_a_json_layer_whose_objects_or_layers_are_no_list_is_one_line(cli, tmp_p
     path = tmp_path / "nolist.tmj"
     path.write_text(json.dumps(m))
     _one_line(cli("check", path), path, f"{key} must be a list")
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "words"),
+    [
+        ("speed: 0.5", "speed: 1.0e+308", ("guards[0].speed", "must be <=")),  # NaN poses
+        ("speed: 0.5", "speed: 1000001", ("guards[0].speed", "must be <=")),
+    ],
+)
+def test_a_guard_faster_than_any_map_is_one_line(cli, tmp_path, old, new, words):
+    path = tmp_path / "fast.yaml"
+    assert old in FIG6
+    path.write_text(FIG6.replace(old, new, 1))
+    _one_line(cli("check", path), path, *words)
+    path.write_text(FIG6.replace(old, "speed: 1000000", 1))  # the limit itself is a level
+    assert cli("check", path).code == 0
+
+
+@pytest.mark.parametrize(
+    ("new", "words"),
+    [
+        ("sweep: {from: -1.0e+308, to: 0, period: 40}", ("cameras[0].sweep.from", "must be >=")),
+        ("sweep: {from: 0, to: 1.0e+308, period: 40}", ("cameras[0].sweep.to", "must be <=")),
+        ("heading: 1.0e+308", ("cameras[0].heading", "must be <=")),
+    ],
+)
+def test_a_heading_of_1e308_degrees_is_one_line(cli, tmp_path, new, words):
+    path = tmp_path / "sweep.yaml"  # a sweep from -1e308 to 1e308 gave a NaN heading
+    path.write_text(FIG6.replace("    heading: 0\n", f"    {new}\n", 1))
+    _one_line(cli("check", path), path, *words)
+
+
+def test_export_of_a_level_too_large_for_pixels_is_one_line(cli, tmp_path):
+    path = tmp_path / "radius.yaml"
+    path.write_text(FIG6.replace("radius: 1.0}", "radius: 1.0e+308}", 1))
+    out = tmp_path / "radius.tmj"
+    result = cli("export", path, "-o", out)  # was a traceback: JSON has no infinite pixels
+    assert result.code == 2 and "Traceback" not in result.stderr
+    assert result.stderr.strip() == (
+        f"error: {path}: a coordinate or size of the level is too large for a Tiled map's pixels "
+        "(more than about 1e306 world units)"
+    )
+    assert not out.exists()

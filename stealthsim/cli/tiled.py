@@ -60,7 +60,11 @@ def export_cmd(
     if target.suffix not in (".tmj", ".json"):
         raise StealthsimError(f"{target}: a Tiled JSON map must end in .tmj or .json")
     refuse_inputs_as_outputs([("-o", target)], [level])
-    write_text(target, map_json(lvl, tile_px))
+    try:
+        text = map_json(lvl, tile_px)
+    except StealthsimError as exc:  # a level Tiled cannot hold: say which file
+        raise StealthsimError(f"{level}: {exc}") from None
+    write_text(target, text)
     err.print(
         f"wrote {target}: {lvl.width}x{lvl.height} tiles of {tile_px} px, {len(lvl.walls)} walls, "
         f"{len(lvl.cameras)} cameras, {len(lvl.guards)} guards",

@@ -70,6 +70,13 @@ PositiveNumber = Annotated[float, Field(gt=0), BeforeValidator(_number)]
 NonNegativeNumber = Annotated[float, Field(ge=0), BeforeValidator(_number)]
 PositiveInt = Annotated[int, Field(gt=0), BeforeValidator(_integer)]
 FovDeg = Annotated[float, Field(gt=0, le=360), BeforeValidator(_number)]
+#: The largest guard speed (world units per step) and the largest heading magnitude (degrees) a
+#: level may give: far beyond any map (30,000 cells is the memory limit's), and small enough that
+#: a pose at step 10**6 stays a finite number (a speed or sweep of 1e308 gave NaN poses).
+MAX_SPEED = 1e6
+MAX_DEGREES = 1e6
+Speed = Annotated[float, Field(gt=0, le=MAX_SPEED), BeforeValidator(_number)]
+Degrees = Annotated[float, Field(ge=-MAX_DEGREES, le=MAX_DEGREES), BeforeValidator(_number)]
 Point = tuple[Number, Number]
 HeadingName = Annotated[Literal["east", "north", "west", "south"], BeforeValidator(_string)]
 
@@ -114,8 +121,8 @@ class Wall(_Model):
 class Sweep(_Model):
     """A sweeping camera: heading goes from -> to -> from linearly over ``period`` steps."""
 
-    from_deg: Number = Field(alias="from", description="Heading at t = 0, degrees.")
-    to_deg: Number = Field(alias="to", description="Heading at t = period / 2, degrees.")
+    from_deg: Degrees = Field(alias="from", description="Heading at t = 0, degrees.")
+    to_deg: Degrees = Field(alias="to", description="Heading at t = period / 2, degrees.")
     period: PositiveNumber = Field(description="Steps for one full from -> to -> from cycle.")
 
 
@@ -125,7 +132,7 @@ class Camera(_Model):
     at: Point = Field(description="Camera position [x, y].")
     range_cells: PositiveNumber = Field(5.0, alias="range", description="View distance.")
     fov_deg: FovDeg = Field(90.0, alias="fov", description="Full cone angle, degrees (0, 360].")
-    heading_deg: Number | None = Field(
+    heading_deg: Degrees | None = Field(
         None, alias="heading", description="Static heading, degrees, 0 = east, counter-clockwise."
     )
     sweep: Sweep | None = None
@@ -141,13 +148,13 @@ class Guard(_Model):
     """A guard walking a waypoint path at constant speed, looking where it walks."""
 
     path: list[Point] = Field(min_length=1, description="Waypoints [[x, y], ...].")
-    speed: PositiveNumber = Field(1.0, description="World units per step along the path.")
+    speed: Speed = Field(1.0, description="World units per step along the path.")
     mode: Annotated[Literal["loop", "pingpong"], BeforeValidator(_string)] = Field(
         "loop", description="loop: back to the first waypoint; pingpong: back and forth."
     )
     range_cells: PositiveNumber = Field(5.0, alias="range", description="View distance.")
     fov_deg: FovDeg = Field(90.0, alias="fov", description="Full cone angle, degrees (0, 360].")
-    heading_deg: Number | None = Field(
+    heading_deg: Degrees | None = Field(
         None, alias="heading", description="Heading of a stationary (one-point) guard, degrees."
     )
 

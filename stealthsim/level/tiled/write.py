@@ -10,11 +10,13 @@ each item under a comment naming the object it came from.
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from stealthsim.errors import StealthsimError
 from stealthsim.level.schema import Expect, Level
 from stealthsim.level.tiled.common import DEFAULT_TILE_PX, TILED_VERSION, TiledSource
 
@@ -188,6 +190,11 @@ def level_to_map(level: Level, tile_px: int = DEFAULT_TILE_PX) -> dict[str, Any]
 
 def _px(v: float) -> float:
     v = float(v) + 0.0
+    if not math.isfinite(v):  # 1e308 world units are finite, their pixels are not: no JSON
+        raise StealthsimError(
+            "a coordinate or size of the level is too large for a Tiled map's pixels "
+            "(more than about 1e306 world units)"
+        )
     return int(v) if v.is_integer() and abs(v) < 2**53 else v
 
 
