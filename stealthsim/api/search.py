@@ -70,7 +70,9 @@ def solve_levels(
     played = [_played_beside(name) for name in methods]
     rows, table = [], []
     stems: set[str] = set()  # two levels of one name must not write one file twice
-    for path in level_paths(levels):
+    paths = level_paths(levels)
+    _check_all(paths)  # every file's problems first, before anything is solved or written
+    for path in paths:
         world = load_world(path)
         t0 = time.perf_counter()
         result = plan_optimal(world)
@@ -134,3 +136,25 @@ def _save_safe(fh: Any, safe: Any) -> None:
     import numpy as np
 
     np.savez_compressed(fh, safe=safe)
+
+
+def _check_all(paths: Sequence[Path]) -> None:
+    """Raise one :class:`~stealthsim.errors.LevelError` with the problems of every level file.
+
+    As ``batch`` and ``simulate`` do: a folder with a broken file writes nothing, and every
+    broken file is named, not only the first. Compiled worlds (``.npz``) are read when solved.
+    """
+    from stealthsim.errors import LevelError
+    from stealthsim.level.loader import read_source
+    from stealthsim.world import check_source
+
+    problems = []
+    for path in paths:
+        if Path(path).suffix == ".npz":
+            continue
+        try:
+            check_source(read_source(path))
+        except LevelError as exc:
+            problems.extend(exc.problems)
+    if problems:
+        raise LevelError(problems)

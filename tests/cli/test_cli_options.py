@@ -199,3 +199,15 @@ def test_json_with_another_format_is_one_line_exit_2(two_levels, cli):
     code, _, err = cli("solve", two_levels[0], "--json", "--format", "csv")
     assert code == 2
     assert err.strip().count("\n") == 0
+
+
+def test_solve_over_a_folder_names_every_broken_file_and_writes_nothing(two_levels, cli, tmp_path):
+    folder = two_levels[0].parent
+    (folder / "m.yaml").write_text("version: 1\nname: m\nsize: ['10', 8]\n")
+    (folder / "z.yaml").write_text(two_levels[0].read_text().replace("horizon: 20", "horizon: -5"))
+    out = tmp_path / "solved"
+    code, _, err = cli("solve", folder, "--out", out)
+    assert code == 2 and "Traceback" not in err
+    named = {line.split(":")[0] for line in err.strip().splitlines()}
+    assert named == {str(folder / "m.yaml"), str(folder / "z.yaml")}  # both, not the first only
+    assert not out.exists()  # one.yaml and two.yaml were not solved into it
