@@ -168,6 +168,12 @@ def test_schema_problems_come_together_in_line_order():
     assert "did you mean 'range'" in got[-1][1]
 
 
+@pytest.mark.parametrize("version", ["true", "yes", "on", "'1'"])
+def test_a_version_that_is_not_the_number_1_is_refused(version):
+    got = problems_of(MINIMAL.replace("version: 1", f"version: {version}", 1))
+    assert [line for line, _ in got] == [1] and "version" in got[0][1]  # true was taken for 1
+
+
 # -- YAML syntax ---------------------------------------------------------------------------------
 
 

@@ -222,7 +222,9 @@ def _bool(value: Any) -> Any:
 class Level(_Model):
     """A whole level file (format version 1)."""
 
-    version: Literal[1] = Field(description="Level format version; must be 1.")
+    version: Annotated[Literal[1], BeforeValidator(_integer)] = Field(
+        description="Level format version; must be 1."
+    )
     name: Annotated[str, BeforeValidator(_string)] = Field(
         pattern=SLUG_PATTERN,
         max_length=100,
