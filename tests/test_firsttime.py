@@ -109,26 +109,12 @@ def test_the_same_options_give_the_same_runs() -> None:
     assert a.facts() == b.facts()
 
 
-FAR_CAMERA = """
-version: 1
-name: far
-size: [10, 8]
-horizon: 100
-start: {{at: [0.5, 0.5], heading: east}}
-goal: {{at: [9.5, 7.5], radius: 1.0}}
-walls:
-  - rect: [4, 0, 1, 5]
-cameras:
-  - {{at: [8.5, 0.5], range: {range}, fov: 60, heading: 90}}
-guards:
-  - {{path: [[1.5, 6.5], [7.5, 6.5]], speed: 0.5, mode: pingpong, range: 2, fov: 90}}
-"""
-
-
 def test_a_range_beyond_the_map_sees_what_the_map_holds(write_level) -> None:
     """A camera of range 1e308 is the camera of the map's reach (it once asked for 58 TiB)."""
-    far = _world(write_level, FAR_CAMERA.format(range="1e308"), "far")
-    near = _world(write_level, FAR_CAMERA.format(range=14), "near")  # past the far corner
+    from test_hardening_data import CAMERA_LEVEL  # the compiler's own case of a huge range
+
+    far = _world(write_level, CAMERA_LEVEL.format(range="1e308"), "far")
+    near = _world(write_level, CAMERA_LEVEL.format(range=math.hypot(10, 10)), "near")
     a, b = firsttime_runs(far, 3), firsttime_runs(near, 3)
     assert [t.actions for t in a.trajectories] == [t.actions for t in b.trajectories]
     assert a.fair == b.fair and a.entry_safe == b.entry_safe
