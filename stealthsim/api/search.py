@@ -141,20 +141,13 @@ def _save_safe(fh: Any, safe: Any) -> None:
 def _check_all(paths: Sequence[Path]) -> None:
     """Raise one :class:`~stealthsim.errors.LevelError` with the problems of every level file.
 
-    As ``batch`` and ``simulate`` do: a folder with a broken file writes nothing, and every
-    broken file is named, not only the first. Compiled worlds (``.npz``) are read when solved.
+    :func:`stealthsim.batch.load_levels`, as ``batch`` and ``diff`` check: a folder with a broken
+    file writes nothing, and every broken file is named, not only the first. Compiled worlds
+    (``.npz``) are read when solved.
     """
+    from stealthsim.batch import load_levels
     from stealthsim.errors import LevelError
-    from stealthsim.level.loader import read_source
-    from stealthsim.world import check_source
 
-    problems = []
-    for path in paths:
-        if Path(path).suffix == ".npz":
-            continue
-        try:
-            check_source(read_source(path))
-        except LevelError as exc:
-            problems.extend(exc.problems)
+    _, problems, _ = load_levels([p for p in paths if Path(p).suffix != ".npz"])
     if problems:
         raise LevelError(problems)
