@@ -306,14 +306,26 @@ def paint_cones(
         if index is None:
             index = found[(x, y, r)] = views.position(x, y, r)
         positions[i] = index
-    heading = np.radians(np.array([p[2] for p in poses]))
     halves = {f: math.cos(math.radians(min(f, 360.0) / 2.0)) for f in set(fovs)}
     cos_half = np.array([halves[f] for f in fovs])
+    headings = np.array([p[2] for p in poses], np.float64)
+    _paint_at(views, danger, np.asarray(ks, np.int64), positions, headings, cos_half)
+
+
+def _paint_at(
+    views: Views,
+    danger: np.ndarray,
+    ks: np.ndarray,
+    positions: np.ndarray,
+    headings: np.ndarray,
+    cos_half: np.ndarray,
+) -> None:
+    """:func:`paint_cones` of poses given as :meth:`Views.position` indices and headings (deg)."""
+    heading = np.radians(headings)
     k, h, w = danger.shape
     _paint(
-        danger.reshape(k, h * w), np.asarray(ks, np.int64), positions, np.cos(heading),
-        np.sin(heading), cos_half, views.starts, views.ends, views.cells, views.ux, views.uy,
-        views.norm, views.own,
+        danger.reshape(k, h * w), ks, positions, np.cos(heading), np.sin(heading), cos_half,
+        views.starts, views.ends, views.cells, views.ux, views.uy, views.norm, views.own,
     )  # fmt: skip
 
 
@@ -525,6 +537,32 @@ def _camera_headings(m: Memory, steps: int, watched: bool) -> list[float]:
     return [a + (b - a) * i / n for i in range(n)] + [b] if n > 0 else [a]
 
 
+def _camera_track(m: Memory, t: int, horizon: int, watched: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A camera's predicted headings over steps ``t + 1 .. t + horizon``: (rows k, headings).
+
+    :func:`_camera_headings` at each step, term for term; one heading a step unless it is a
+    ``watched`` fan (then one row per heading of the fan), computed for every step at once.
+    """
+    k = np.arange(1, horizon + 1, dtype=np.int64)
+    if m.rate is None or m.max_rate <= _EPS or abs(m.rate) <= _EPS:
+        return k, np.full(horizon, m.heading)
+    lo = -math.inf if m.turn_low is None else m.turn_low
+    hi = math.inf if m.turn_high is None else m.turn_high
+    wave = math.isfinite(lo) and math.isfinite(hi) and hi - lo > _EPS
+    if watched and not wave:  # a fan of its own size at each step
+        fans = [_camera_headings(m, t + j - m.last_seen, True) for j in range(1, horizon + 1)]
+        rows = np.array([j for j, fan in enumerate(fans, start=1) for _ in fan], np.int64)
+        return rows, np.array([h for fan in fans for h in fan], np.float64)
+    h = m.heading + math.copysign(m.max_rate, m.rate) * (t + k - m.last_seen)
+    if wave:
+        span = hi - lo
+        u = np.fmod(h - lo, 2.0 * span)
+        u = np.where(u < 0, u + 2.0 * span, u)
+        return k, lo + np.where(u <= span, u, 2.0 * span - u)
+    with np.errstate(invalid="ignore"):  # the end not known is infinite, and never chosen
+        return k, np.where(h < lo, 2.0 * lo - h, np.where(h > hi, 2.0 * hi - h, h))
+
+
 def _cones(
     belief: Belief, obs: Observation, views: Views, config: FirstTimeConfig, lost_guards: bool
 ) -> np.ndarray:
@@ -534,35 +572,40 @@ def _cones(
     here = {s.enemy for s in obs.enemies}
     danger = np.zeros((config.horizon + 1, h, w), bool)
     danger[1] |= obs.seen
-    ks: list[int] = []
-    poses: list[tuple[float, float, float]] = []
-    ranges: list[float] = []
+    ks: list[np.ndarray] = []  # per enemy, in order: rows, positions, headings, cone widths
+    positions: list[np.ndarray] = []
+    headings: list[np.ndarray] = []
     fovs: list[float] = []
+    counts: list[int] = []
     for e in sorted(belief.enemies):
         m = belief.enemies[e]
         if m.kind == GUARD and not lost_guards and e not in here:
             continue
         if m.kind == CAMERA:
-            fans = [
-                _camera_headings(m, t + k - m.last_seen, e in here)
-                for k in range(1, config.horizon + 1)
-            ]
-            steps = [k for k, fan in enumerate(fans, start=1) for _ in fan]
-            track = [(m.x, m.y, heading) for fan in fans for heading in fan]
+            rows, heads = _camera_track(m, t, config.horizon, e in here)
+            where = np.full(len(rows), views.position(m.x, m.y, m.range_cells), np.int64)
+            tracks = [(rows, where, heads)]
         else:  # remembered until ``memory`` steps after it was last seen
             last = min(t + config.horizon, m.last_seen + config.memory)
-            steps = range(1, last - t + 1)
+            rows = np.arange(1, last - t + 1, dtype=np.int64)
             track = _guard_poses(m, t + 1, last, views.walls, config.assumed_speed)
+            where = np.array([views.position(x, y, m.range_cells) for x, y, _ in track], np.int64)
+            heads = np.array([heading for _, _, heading in track], np.float64)
+            tracks = [(rows, where, heads)]
             if config.guard_turns:  # it may turn round: its cone facing back, too
-                ks.extend(steps)
-                poses.extend((x, y, heading + 180.0) for x, y, heading in track)
-                ranges.extend([m.range_cells] * len(track))
-                fovs.extend([m.fov_deg] * len(track))
-        ks.extend(steps)
-        poses.extend(track)
-        ranges.extend([m.range_cells] * len(track))
-        fovs.extend([m.fov_deg] * len(track))
-    paint_cones(views, danger, ks, poses, ranges, fovs)
+                tracks.insert(0, (rows, where, heads + 180.0))
+        for rows, where, heads in tracks:
+            ks.append(rows)
+            positions.append(where)
+            headings.append(heads)
+            fovs.append(m.fov_deg)
+            counts.append(len(rows))
+    if ks:
+        cos_half = np.repeat([math.cos(math.radians(min(f, 360.0) / 2.0)) for f in fovs], counts)
+        _paint_at(
+            views, danger, np.concatenate(ks), np.concatenate(positions),
+            np.concatenate(headings), cos_half,
+        )  # fmt: skip
     return danger
 
 
@@ -639,33 +682,37 @@ PREDICTORS: dict[str, Callable[[Belief, Observation, Views, FirstTimeConfig], np
 
 
 @nb.njit(cache=True)
-def plan(walls, goal, dist, danger, x0, y0, h0):
+def plan(walls, goal, dist, danger, x0, y0, h0, k0):
     """The first action of the best plan against ``danger`` from ``(x0, y0, h0)``.
 
     A space-time breadth-first search over ``danger`` (``bool [K + 1, H, W]``, row ``k`` = step
-    ``t + k``) under the agent's dynamics. The plan ends at the earliest goal arrival within ``K``
-    steps; else at the state safe for all ``K`` steps nearest the goal by ``dist`` (walking
-    distance over the known walls); else, when nothing stays safe that long, at the state nearest
-    the goal among those that stay safe longest (hiding). Ties go to the lower row, then column,
-    then heading; the backtrack prefers STAY, FORWARD, RIGHT, LEFT (every move as early as it can).
+    ``t + k``; the search starts at row ``k0``, 0 for the player, 1 for the replay's foresight,
+    which plans from the state after an action) under the agent's dynamics. The plan ends at the
+    earliest goal arrival within ``K`` steps; else at the state safe for all ``K`` steps nearest
+    the goal by ``dist`` (walking distance over the known walls); else, when nothing stays safe
+    that long, at the state nearest the goal among those that stay safe longest (hiding). Ties go
+    to the lower row, then column, then heading; the backtrack prefers STAY, FORWARD, RIGHT, LEFT
+    (every move as early as it can).
 
     Returns
     -------
     (action, steps, reached_goal)
         The action to take now (STAY when no state is safe even one step ahead), the plan's length
-        and whether it ends in the goal.
+        (steps after row ``k0``) and whether it ends in the goal.
     """
     n_k, h, w = danger.shape
     frames = np.zeros((n_k, h, w), np.uint8)
-    frames[0, y0, x0] = 1 << h0
-    last = 0
+    frames[k0, y0, x0] = 1 << h0
+    last = k0
     arrived = goal[y0, x0]
-    for k in range(n_k - 1):
+    # the states of row k lie within k - k0 cells of the start: scan only that box
+    ylo, yhi, xlo, xhi = y0, y0 + 1, x0, x0 + 1
+    for k in range(k0, n_k - 1):
         if arrived:
             break
         alive = False
-        for y in range(h):
-            for x in range(w):
+        for y in range(ylo, yhi):
+            for x in range(xlo, xhi):
                 b = int(frames[k, y, x])
                 if b == 0:
                     continue
@@ -684,17 +731,18 @@ def plan(walls, goal, dist, danger, x0, y0, h0):
         if not alive:
             break
         last = k + 1
-        for y in range(h):
-            for x in range(w):
+        ylo, yhi, xlo, xhi = max(ylo - 1, 0), min(yhi + 1, h), max(xlo - 1, 0), min(xhi + 1, w)
+        for y in range(ylo, yhi):
+            for x in range(xlo, xhi):
                 if frames[last, y, x] != 0 and goal[y, x]:
                     arrived = True
-    if last == 0:
+    if last == k0:
         return 0, 0, bool(arrived)
     # the end of the plan
     best = 1 << 30
     bx, by, bh = -1, -1, -1
-    for y in range(h):
-        for x in range(w):
+    for y in range(ylo, yhi):
+        for x in range(xlo, xhi):
             b = frames[last, y, x]
             if b == 0:
                 continue
@@ -710,7 +758,7 @@ def plan(walls, goal, dist, danger, x0, y0, h0):
     # backtrack: STAY, FORWARD, RIGHT (heading = previous - 1), LEFT (previous + 1)
     x, y, hd = bx, by, bh
     action = 0
-    for k in range(last, 0, -1):
+    for k in range(last, k0, -1):
         prev = frames[k - 1]
         if prev[y, x] & (1 << hd):
             action = 0
@@ -724,7 +772,7 @@ def plan(walls, goal, dist, danger, x0, y0, h0):
             hd, action = left, 2
             continue
         hd, action = (hd + 3) % 4, 3
-    return action, last, bool(arrived)
+    return action, last - k0, bool(arrived)
 
 
 def goal_walk(walls: np.ndarray, goal: np.ndarray) -> np.ndarray:
@@ -799,7 +847,7 @@ def play(
             observations.append(obs)
         remember(belief, obs, views, config)
         danger = predict(belief, obs, views, config)
-        action, _, _ = plan(world.walls, world.goal, dist, danger, x, y, hd)
+        action, _, _ = plan(world.walls, world.goal, dist, danger, x, y, hd, 0)
         x, y, hd, oc = step(
             world.walls, world.goal, world.fov, world.horizon, world.period, t, x, y, hd,
             int(action),
