@@ -504,7 +504,7 @@ def _solve_rrt(world: World, options: RrtOptions, rng: Rng) -> MethodResult:
 
 
 def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
-    from stealthsim.agent.replay import simulate
+    from stealthsim.agent.replay import foresight_for, simulate
     from stealthsim.agent.shipped import is_shipped
 
     trajectories: list[Trajectory] = []
@@ -518,7 +518,10 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     # cold start a forked process compiles the replay meanwhile (stealthsim.kernels in compare)
     players = player_facts(world, options.runs, options.max_steps) if options.player else None
     for model, here, ok, ship in zip(models, trained, converged, shipped, strict=True):
-        replays = simulate(model, world, runs=options.runs, max_steps=options.max_steps)
+        wary = foresight_for(model, world, here)  # a first time here: the player's foresight
+        replays = simulate(
+            model, world, runs=options.runs, max_steps=options.max_steps, foresight=wary
+        )
         for t in replays:  # each run says whose it is, so saved runs still give the verdict
             t.extra.update(
                 seed=int(model.config.seed), trained_here=here, converged=ok, shipped=ship

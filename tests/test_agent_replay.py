@@ -128,12 +128,16 @@ def test_the_replay_waits_out_a_cone_it_sees_coming():
     model = _walker(anticipate=4)
     (plain,) = simulate(model, world, lookahead=0)
     assert (plain.reason, plain.steps) == ("caught", 2)
-    (ahead,) = simulate(model, world)  # the model's own: its anticipation, 4 steps
+    (ahead,) = simulate(model, world, lookahead=4)  # its anticipation, 4 steps, no foresight
     assert (ahead.reason, ahead.steps) == ("goal", 8)
     # it stays at cell 1 (STAY, the best of the others) until cell 2 is dark at step 6
     assert ahead.actions == [Action.FORWARD] + [Action.STAY] * 4 + [Action.FORWARD] * 3
-    for t, x, y in ahead.points:  # never in a seen cell at its step
-        assert not world.fov[int(t), int(y), int(x)]
+    (wary,) = simulate(model, world)  # the player's replay: with foresight too
+    # a cell it sees seen at step 5 it fears at step 6 as well: it waits one step longer
+    assert wary.actions == [Action.FORWARD] + [Action.STAY] * 5 + [Action.FORWARD] * 3
+    for run in (ahead, wary):
+        for t, x, y in run.points:  # never in a seen cell at its step
+            assert not world.fov[int(t), int(y), int(x)]
 
 
 def test_the_replay_acts_greedily_when_no_action_leaves_a_way_out():

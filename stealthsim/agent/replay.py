@@ -99,6 +99,38 @@ def replay_stall(config: Any) -> int:
     return STALL_STEPS if replay_lookahead(config) > 0 else 0
 
 
+def replay_foresight(config: Any) -> bool:
+    """Whether a first-time replay of a model with ``config`` has foresight (the player preset's).
+
+    Every replay that looks ahead (:func:`replay_lookahead`) does
+    (:mod:`~stealthsim.agent.foresight`) on a level the model was not trained on; the paper
+    preset's never does. See :func:`foresight_for`.
+    """
+    return replay_lookahead(config) > 0
+
+
+def foresight_for(model: QconModel, world: World, trained_here: bool | None = None) -> bool:
+    """Whether ``model``'s replay on ``world`` has foresight: a first time on this level.
+
+    Foresight is a first-time player's caution: it fears what it has seen as the first-time
+    player would, for want of knowing the level. A model trained on this level (``train LEVEL``,
+    practice, ``compare --train``) has practised it and knows better, so its replay is the
+    look-ahead's alone, as practice judged it (a practised model that times a guard's turn is
+    not to be held back by a first-time player's dead reckoning); but where practice kept the
+    first-time model (``info["kept"]``, :func:`~stealthsim.agent.practice.keep_better`), that
+    model replays as its first-time answer did, with foresight. ``trained_here`` as the
+    verdict tells it (by content, the training summary's level digests); ``None``: by the model
+    file's training level names.
+    """
+    if not replay_foresight(model.config):
+        return False
+    if model.info.get("kept") == "first-time":  # practice kept the first-time weights
+        return True
+    if trained_here is None:
+        trained_here = world.name in (model.info.get("levels") or ())
+    return not trained_here
+
+
 #: What :func:`replay_greedy` writes: the runs (``cells``, ``actions``, ``length``, ``outcome``)
 #: and its scratch space, allocated by :func:`replay_buffers`. Allocating here, not in the
 #: kernel, spares a fresh install compiling numba's ``np.zeros``/``np.full`` for each array.
@@ -183,6 +215,30 @@ def run_greedy(state: ReplayState) -> ReplayBuffers:
     return buffers
 
 
+def replay_kernels(foresight: bool) -> list[Any]:
+    """The kernels a replay calls from Python first, with or without ``foresight``.
+
+    For :func:`~stealthsim.kernels.compiled_ahead`: :func:`replay_greedy`, or with foresight the
+    network's and the look-ahead's (the first-time player's search it shares with that player).
+    """
+    if not foresight:
+        return [replay_greedy]
+    return [encode_state, forward_all, _way_out]
+
+
+def run_replay(state: ReplayState, world: World, foresight: bool = False) -> ReplayBuffers:
+    """The runs of ``state`` on ``world``: :func:`run_greedy`, or with foresight.
+
+    With ``foresight``, :func:`~stealthsim.agent.foresight.run_foresight` (which needs
+    ``state.lookahead > 0``).
+    """
+    if not foresight:
+        return run_greedy(state)
+    from stealthsim.agent.foresight import run_foresight  # it imports this module
+
+    return run_foresight(state, world)
+
+
 @nb.njit(cache=True, error_model="numpy")
 def replay_greedy(state, buffers):
     """Greedy runs from ``state.start`` at each of ``state.phases`` (a :data:`ReplayState`).
@@ -245,26 +301,59 @@ def _far(dist, x, y):
 
 
 @nb.njit(cache=True)
+def _route_step(dist, x, y, h):
+    """The step along the route from (x, y, h); -1 when no neighbour is closer to the goal.
+
+    Forward when the cell ahead is closer, else the turn towards a closer neighbour (right, left,
+    then round by the right).
+    """
+    here = _far(dist, x, y)
+    for j in range(4):  # ahead, right, left, behind
+        hh = (h, (h + 3) % 4, (h + 1) % 4, (h + 2) % 4)[j]
+        if _far(dist, x + HEADING_DX[hh], y + HEADING_DY[hh]) < here:
+            return (_FORWARD, _RIGHT, _LEFT, _RIGHT)[j]
+    return -1
+
+
+@nb.njit(cache=True)
+def _way_out(walls, goal, fov, horizon, period, t, x, y, h, b, steps, stack):
+    """Whether action ``b`` at (t, x, y, h) leaves a way out of the seen cells and the walls.
+
+    Some ``steps`` actions after it neither collide nor are seen (or it, or one of them, reaches
+    the goal).
+
+    A depth-first search over the action sequences in ``stack`` (``steps + 1`` rows of x, y,
+    heading and the next action to try; row 0 is this step, where only ``b`` is tried), with no
+    allocation.
+    """
+    stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = x, y, h, b
+    d = 0
+    while d >= 0:
+        c = stack[d, 3]
+        if c == 4 or (d == 0 and c != b):  # every action from this depth tried
+            d -= 1
+            continue
+        stack[d, 3] = c + 1
+        nx, ny, nh, oc = step(
+            walls, goal, fov, horizon, period, t + d, stack[d, 0], stack[d, 1], stack[d, 2], c
+        )
+        if oc == GOAL or (oc == OK and d == steps):
+            return True
+        if oc == OK:
+            d += 1
+            stack[d, 0], stack[d, 1], stack[d, 2], stack[d, 3] = nx, ny, nh, 0
+    return False
+
+
+@nb.njit(cache=True)
 def _shielded(walls, goal, fov, horizon, period, dist, t, x, y, h, q, a, steps, stack, stalled):
     """The action a replay that looks ahead takes at (t, x, y, h), greedy choice ``a``.
 
-    An action leaves a way out when some ``steps`` actions after it neither collide nor are
-    seen (or it, or one of them, reaches the goal). When ``stalled``, the step along the route
-    (forward to a closer cell, else the turn towards one: right, left, then round by the right)
-    comes first, if it leaves a way out. Then ``a`` if it leaves one, else the best action by
-    ``q`` that does (ties to the lower action, as in ``greedy``), else ``a``. Each candidate is a
-    depth-first search over the action sequences in ``stack`` (``steps + 1`` rows of x, y,
-    heading and the next action to try; row 0 is this step, where only the candidate is tried),
-    with no allocation. One function, so a fresh install compiles ``step`` into it once.
+    When ``stalled``, the step along the route (:func:`_route_step`) comes first, if it leaves a
+    way out (:func:`_way_out`, ``steps`` actions after it). Then ``a`` if it leaves one, else the
+    best action by ``q`` that does (ties to the lower action, as in ``greedy``), else ``a``.
     """
-    route = -1
-    if stalled:
-        here = _far(dist, x, y)
-        for j in range(4):  # ahead, right, left, behind
-            hh = (h, (h + 3) % 4, (h + 1) % 4, (h + 2) % 4)[j]
-            if _far(dist, x + HEADING_DX[hh], y + HEADING_DY[hh]) < here:
-                route = (_FORWARD, _RIGHT, _LEFT, _RIGHT)[j]
-                break
+    route = _route_step(dist, x, y, h) if stalled else -1
     best, best_q = a, -np.inf
     for k in range(5):  # the route's step, the greedy action, then the others in order
         if k == 0:
@@ -277,24 +366,7 @@ def _shielded(walls, goal, fov, horizon, period, dist, t, x, y, h, q, a, steps, 
             b = k - 2 if k - 2 < a else k - 1
             if not q[b] > best_q:
                 continue
-        stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = x, y, h, b
-        d, found = 0, False
-        while d >= 0:
-            c = stack[d, 3]
-            if c == 4 or (d == 0 and c != b):  # every action from this depth tried
-                d -= 1
-                continue
-            stack[d, 3] = c + 1
-            nx, ny, nh, oc = step(
-                walls, goal, fov, horizon, period, t + d, stack[d, 0], stack[d, 1], stack[d, 2], c
-            )
-            if oc == GOAL or (oc == OK and d == steps):
-                found = True
-                break
-            if oc == OK:
-                d += 1
-                stack[d, 0], stack[d, 1], stack[d, 2], stack[d, 3] = nx, ny, nh, 0
-        if found:
+        if _way_out(walls, goal, fov, horizon, period, t, x, y, h, b, steps, stack):
             if k <= 1:
                 return b
             best, best_q = b, q[b]
@@ -344,6 +416,7 @@ def simulate(
     max_steps: int | None = None,
     lookahead: int | None = None,
     stall: int | None = None,
+    foresight: bool | None = None,
 ) -> list[Trajectory]:
     """Replay ``model`` greedily on ``world``; one :class:`Trajectory` per entry phase.
 
@@ -362,8 +435,14 @@ def simulate(
         Steps a chosen action must leave a way out for (see the module's "Looking ahead");
         default :func:`replay_lookahead` of the model's configuration, 0 plain greedy.
     stall
-        Steps without coming closer after which it tries its route's step; default
-        :func:`replay_stall` of the configuration when ``lookahead`` is its default, else 0.
+        Steps without coming closer after which it tries its route's step (with foresight, its
+        plan); default :func:`replay_stall` of the configuration when ``lookahead`` is its
+        default, else 0.
+    foresight
+        Heed the first-time player's prediction of what it has seen (:mod:`~stealthsim.agent.
+        foresight`); default :func:`foresight_for` the model and world (on for a player-preset
+        model not trained on this level) when ``lookahead`` is its default, else off. Needs a
+        look-ahead.
     """
     if runs < 1:
         raise StealthsimError(f"runs must be >= 1, got {runs}")
@@ -375,6 +454,10 @@ def simulate(
     ahead = replay_lookahead(cfg) if lookahead is None else int(lookahead)
     if stall is None:
         stall = replay_stall(cfg) if lookahead is None else 0
+    if foresight is None:
+        foresight = foresight_for(model, world) if lookahead is None else False
+    if foresight and ahead == 0:
+        raise StealthsimError("foresight needs a look-ahead of at least 1 step")
     state = level_state(
         world,
         level_sensors(world, cfg),
@@ -384,7 +467,7 @@ def simulate(
         lookahead=ahead,
         stall=int(stall),
     )
-    cells, actions, length, outcome = run_greedy(state)[:4]
+    cells, actions, length, outcome = run_replay(state, world, bool(foresight))[:4]
     out = []
     for r in range(runs):
         n = int(length[r])

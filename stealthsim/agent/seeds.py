@@ -126,6 +126,7 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     """
     from stealthsim import render
     from stealthsim.agent import simulate, train
+    from stealthsim.agent.replay import foresight_for
     from stealthsim.agent.train import CSV_COLUMNS
     from stealthsim.interrupts import check_interrupt
     from stealthsim.io import make_dirs, write_json, write_text
@@ -202,7 +203,11 @@ def train_seed(job: SeedJob) -> dict[str, Any]:
     greedy = []
     subs = level_dirs([w.name for w in worlds])
     for i, (world, sub) in enumerate(zip(worlds, subs, strict=True)):
-        trs = simulate(model, world, runs=job.runs)
+        # trained on these levels: no first-time foresight (unless practice kept the first-time
+        # model), the replay practice judged it by
+        trs = simulate(
+            model, world, runs=job.runs, foresight=foresight_for(model, world, trained_here=True)
+        )
         for t in trs:
             t.extra["seed"] = int(config.seed)
         first = trs[0]

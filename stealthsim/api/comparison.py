@@ -247,14 +247,20 @@ def _replay_ahead(ask: _Ask, needs_model: Sequence[bool]) -> Any:
     from stealthsim.agent.shipped import models_or_shipped
     from stealthsim.kernels import compiled_ahead
 
+    try:
+        model = models_or_shipped(ask.model)[0][1]
+    except Exception:  # a model that does not load: the real call says why, nothing ahead
+        return nullcontext()
+
     def job() -> None:
-        replay.warm_up(models_or_shipped(ask.model)[0][1], ask.world)
+        replay.warm_up(model, ask.world)
 
     def here() -> None:
-        replay.warm_up_steps(models_or_shipped(ask.model)[0][1], ask.world)
+        replay.warm_up_steps(model, ask.world)
 
     later = _picture_code if ask.pictures else None
-    return compiled_ahead("replay", [replay.replay_greedy], job, here, later, _distances_kernel)
+    kernels = replay.replay_kernels(replay.foresight_for(model, ask.world))
+    return compiled_ahead("replay", kernels, job, here, later, _distances_kernel)
 
 
 def _distances_kernel() -> None:
