@@ -146,10 +146,27 @@ def test_keep_better_keeps_the_first_time_model_when_practice_did_worse():
     assert keep_better(practised, None, world, 4, None)["first_time_rate"] is None
 
 
+def test_the_first_time_model_is_judged_as_its_first_time_answer_replays_it():
+    from stealthsim.agent.replay import STALL_STEPS, foresight_for, simulate
+
+    # an idler: its networks never leave the start, but as a first-time answer (with foresight)
+    # it is planned on to the goal after STALL_STEPS steps; practice's own check says 0 %
+    world = grid_world(["S...G"], horizon=8 * STALL_STEPS)
+    cfg = preset_config("player", epochs=1)
+    idler = _biased(cfg, Action.STAY)
+    assert all(t.success for t in simulate(idler, world, 4))
+    practised = _biased(cfg, Action.STAY)
+    verdict = keep_better(practised, idler, world, 4, (True,) * 4)
+    assert verdict == {"kept": "first-time", "practised_rate": 0.0, "first_time_rate": 1.0}
+    # the kept first-time model replays as its first-time answer did, though trained here
+    assert foresight_for(practised, world, trained_here=True)
+    assert not foresight_for(_biased(cfg, Action.STAY), world, trained_here=True)
+
+
 def _counted(fn, calls):
-    def counted(model, world, phases, lookahead=0, stall=0):
+    def counted(model, world, phases, lookahead=0, stall=0, foresight=False):
         calls.append((lookahead, stall))
-        return fn(model, world, phases, lookahead, stall)
+        return fn(model, world, phases, lookahead, stall, foresight)
 
     return counted
 
@@ -171,7 +188,7 @@ def test_practice_judges_a_model_by_the_worse_of_its_networks_and_its_reported_r
     # the other way round: networks through, the reported replay not (stubbed), counts as not
     calls = []
 
-    def stub(model, world, phases, lookahead=0, stall=0):
+    def stub(model, world, phases, lookahead=0, stall=0, foresight=False):
         calls.append((lookahead, stall))
         return [lookahead == 0] * len(phases)
 

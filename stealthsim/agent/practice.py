@@ -18,9 +18,11 @@
    installation has one (``stealthsim.agent.shipped.shipped_model``), else a model or checkpoint
    given by the caller, else fresh networks.
 3. **Never worse than first time** (:func:`keep_better`): after practice both the starting model
-   and the practised one are judged at the check phases (:func:`check_rate`: the worse of the
-   networks alone and the replay as reported); the better one over the phases the exact search
-   gets through is kept (a tie keeps the practised one).
+   and the practised one are judged at the check phases as each would be reported (the practised
+   one by :func:`check_rate`: the worse of the networks alone and the replay as reported; the
+   first-time one by :func:`first_time_rate`, as a first-time answer replays it, with the
+   first-time player's foresight); the better one over the phases the exact search gets through
+   is kept (a tie keeps the practised one), and a kept first-time model replays with foresight.
 4. **The exact path as a demonstration** (:class:`Demonstration`): after every epoch its
    transitions from the epoch's start row (from the real start once the curriculum is over) are
    replayed backwards as a lesson, :data:`DEMO_PASSES` times.
@@ -71,6 +73,7 @@ __all__ = [
     "converged",
     "check_phases",
     "check_rate",
+    "first_time_rate",
     "greedy_successes",
     "keep_better",
     "optimal_path",
@@ -719,14 +722,19 @@ def check_phases(world: Any, runs: int = CHECK_RUNS) -> np.ndarray:
 
 
 def greedy_successes(
-    model: Any, world: Any, phases: np.ndarray, lookahead: int = 0, stall: int = 0
+    model: Any,
+    world: Any,
+    phases: np.ndarray,
+    lookahead: int = 0,
+    stall: int = 0,
+    foresight: bool = False,
 ) -> list[bool]:
     """Whether the greedy replay of ``model`` from the level's start gets through at each phase.
 
-    ``lookahead`` and ``stall`` as :func:`~stealthsim.agent.replay.simulate` takes them; the
-    defaults (0, 0) replay the networks alone.
+    ``lookahead``, ``stall`` and ``foresight`` as :func:`~stealthsim.agent.replay.simulate`
+    takes them; the defaults (0, 0, off) replay the networks alone.
     """
-    from stealthsim.agent.replay import level_state, run_greedy
+    from stealthsim.agent.replay import level_state, run_replay
     from stealthsim.agent.sensors import level_sensors
     from stealthsim.constants import GOAL
 
@@ -740,7 +748,26 @@ def greedy_successes(
         lookahead=lookahead,
         stall=stall,
     )
-    return [bool(o == GOAL) for o in run_greedy(state).outcome]
+    return [bool(o == GOAL) for o in run_replay(state, world, foresight).outcome]
+
+
+def first_time_rate(
+    model: Any, world: Any, phases: np.ndarray, safe: tuple[bool, ...] | None
+) -> float:
+    """Success of a model replayed as a first-time answer at ``phases`` (over the ``safe`` ones).
+
+    The replay of :func:`~stealthsim.agent.replay.simulate` on a level the model was not trained
+    on: for the player preset, the look-ahead, the stall rule and foresight.
+    """
+    from stealthsim.agent.replay import replay_foresight, replay_lookahead, replay_stall
+
+    cfg = model.config
+    ahead = replay_lookahead(cfg)
+    wary = replay_foresight(cfg)
+    return _rate(
+        greedy_successes(model, world, phases, ahead, replay_stall(cfg) if ahead else 0, wary),
+        safe,
+    )
 
 
 def check_rate(
@@ -787,18 +814,22 @@ def keep_better(
 ) -> dict[str, Any]:
     """Keep the better of the practised and the first-time model (in ``practised``, in place).
 
-    Both are judged by :func:`check_rate` at the ``runs`` check phases (:func:`check_phases`, not
-    the report's); success is over the phases where the exact search gets through (``safe``, at
-    those phases; all phases when none is). When the first-time model
-    does strictly better its weights replace the practised ones (the configuration and training
-    log stay, so the seeds of one training folder still agree). Returns ``kept``
-    (``"practised"`` or ``"first-time"``) and both rates.
+    Each is judged at the ``runs`` check phases (:func:`check_phases`, not the report's) as it
+    would be reported: the practised model by :func:`check_rate`, the first-time model as a
+    first-time answer replays it (:func:`first_time_rate`: for the player preset, with the
+    first-time player's foresight, :mod:`~stealthsim.agent.foresight`); success is over the
+    phases where the exact search gets through (``safe``, at those phases; all phases when none
+    is). When the first-time model does strictly better its weights replace the practised ones
+    (the configuration and training log stay, so the seeds of one training folder still agree),
+    and ``info["kept"]`` says so, so that its replays have foresight again
+    (:func:`~stealthsim.agent.replay.foresight_for`). Returns ``kept`` (``"practised"`` or
+    ``"first-time"``) and both rates.
     """
     phases = check_phases(world, runs)
     mine = check_rate(practised, world, phases, safe)
     if first_time is None:
         return {"kept": "practised", "practised_rate": mine, "first_time_rate": None}
-    theirs = check_rate(first_time, world, phases, safe)
+    theirs = first_time_rate(first_time, world, phases, safe)
     kept = "first-time" if theirs > mine else "practised"
     if kept == "first-time":
         practised.w_in = first_time.w_in.copy()
