@@ -50,19 +50,18 @@ def _choose(world, q, danger, stalled=False, t=0, xyh=None):
 
 def test_survival_counts_the_steps_a_plan_stays_out_of_the_prediction():
     world = grid_world(["#####", "S...G", "#####"], horizon=20)
-    walls, goal = world.walls, world.goal
-    dist = np.zeros(walls.shape, np.int64)
+    dist = np.zeros(world.walls.shape, np.int64)
     danger = np.zeros((9, 3, 5), bool)
-    assert survival(walls, goal, dist, None, 0, 1, 0, FORWARD, 8) == 8  # nothing expected seen
-    assert survival(walls, goal, dist, danger, 0, 1, 0, FORWARD, 8) == 8
-    assert survival(walls, goal, dist, danger, 0, 1, 1, FORWARD, 8) == -1  # into the wall
+    assert survival(world, 0, dist, None, 0, 1, 0, FORWARD, 8) == 8  # nothing expected seen
+    assert survival(world, 0, dist, danger, 0, 1, 0, FORWARD, 8) == 8
+    assert survival(world, 0, dist, danger, 0, 1, 1, FORWARD, 8) == -1  # into the wall
     danger[1, 1, 1] = True
-    assert survival(walls, goal, dist, danger, 0, 1, 0, FORWARD, 8) == 0  # seen at once
-    assert survival(walls, goal, dist, danger, 0, 1, 0, STAY, 8) == 8
+    assert survival(world, 0, dist, danger, 0, 1, 0, FORWARD, 8) == 0  # seen at once
+    assert survival(world, 0, dist, danger, 0, 1, 0, STAY, 8) == 8
     danger[1, 1, 1] = False
     danger[4:, 1, :4] = True  # the corridor is seen from 4 steps on, the goal never
-    assert survival(walls, goal, dist, danger, 0, 1, 0, STAY, 8) == 3  # it cannot get there
-    assert survival(walls, goal, dist, danger, 0, 1, 0, FORWARD, 8) == 8  # it can: the goal
+    assert survival(world, 0, dist, danger, 0, 1, 0, STAY, 8) == 3  # it cannot get there
+    assert survival(world, 0, dist, danger, 0, 1, 0, FORWARD, 8) == 8  # it can: the goal
 
 
 def test_the_greedy_action_stands_when_the_prediction_lets_it():

@@ -38,8 +38,6 @@ replay.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import numpy as np
 
 from stealthsim.agent.dynamics import step
@@ -62,7 +60,7 @@ from stealthsim.agent.replay import (
     replay_buffers,
 )
 from stealthsim.agent.sensors import NEVER_SEEN, encode_state
-from stealthsim.constants import HEADING_DX, HEADING_DY, Action
+from stealthsim.constants import COLLISION
 from stealthsim.kernels import ready
 from stealthsim.world.world import World
 
@@ -70,22 +68,21 @@ from stealthsim.world.world import World
 FORESIGHT = FirstTimeConfig()
 
 
-def survival(walls, goal, dist, danger, x, y, h, action, horizon) -> int:
-    """Steps of the next ``horizon`` a plan stays out of ``danger`` after ``action`` at (x, y, h).
+def survival(world, t, dist, danger, x, y, h, action, horizon) -> int:
+    """Steps of the next ``horizon`` a plan stays out of ``danger`` after ``action`` at a state.
 
-    ``danger`` is a prediction (``bool [horizon + 1, H, W]``, row ``k`` = ``k`` steps from now),
-    or ``None`` when nothing is expected seen at all. -1 when the action walks into a wall or
+    The action is taken at world step ``t`` in cell (x, y) facing ``h``. ``danger`` is a
+    prediction (``bool [horizon + 1, H, W]``, row ``k`` = ``k`` steps from now), or ``None``
+    when nothing is expected seen at all. -1 when the action walks into a wall or
     off the map; 0 when the cell after it is predicted seen; ``horizon`` when some plan stays
-    safe that long or reaches the goal.
+    safe that long or reaches the goal. The action moves the player by the dynamics' own
+    :func:`~stealthsim.agent.dynamics.step` (its outcome beyond a collision is the real world's,
+    which the look-ahead judges, not this).
     """
-    if action == int(Action.FORWARD):
-        x, y = x + int(HEADING_DX[h]), y + int(HEADING_DY[h])
-        if not (0 <= x < walls.shape[1] and 0 <= y < walls.shape[0]) or walls[y, x]:
-            return -1
-    elif action == int(Action.RIGHT):
-        h = (h + 3) % 4
-    elif action == int(Action.LEFT):
-        h = (h + 1) % 4
+    walls, goal = world.walls, world.goal
+    x, y, h, oc = step(walls, goal, world.fov, world.horizon, world.period, t, x, y, h, action)
+    if oc == COLLISION:
+        return -1
     if danger is None or goal[y, x]:
         return horizon
     if danger[1, y, x]:
@@ -115,7 +112,7 @@ def choose(world, state, t, x, y, h, q, a, stack, danger, dist, stalled, horizon
             walls, goal, world.fov, world.horizon, world.period, t, x, y, h, b,
             state.lookahead, stack,
         )  # fmt: skip
-        score = (bool(out), survival(walls, goal, dist, danger, x, y, h, b, horizon))
+        score = (bool(out), survival(world, t, dist, danger, x, y, h, b, horizon))
         if out and score[1] >= horizon:
             return b
         if score > best_score:
@@ -132,24 +129,8 @@ def run_foresight(
     choice of each step is :func:`choose`'s (``state.lookahead`` must be > 0). ``state.stall``
     counts the steps without coming closer (by ``state.sensors.dist``) before the plan comes first.
     """
-    buffers = replay_buffers(state)
-    for _ in foresight_runs(state, world, buffers, config):
-        pass
-    return buffers
-
-
-def foresight_runs(
-    state: ReplayState,
-    world: World,
-    buffers: ReplayBuffers,
-    config: FirstTimeConfig = FORESIGHT,
-) -> Iterator[int]:
-    """Play the runs of ``state`` into ``buffers`` one by one, yielding each run's index as it ends.
-
-    Its outcome is then in ``buffers.outcome``: a caller that has learnt enough stops early
-    (practice's :func:`~stealthsim.agent.practice.check_rate`).
-    """
     ready("replay")  # a forked process compiling its kernels (replay.replay_kernels): wait
+    buffers = replay_buffers(state)
     cells, actions, length, outcome = buffers[:4]
     idx, hid, q, mem, stack = buffers.idx, buffers.hid, buffers.q, buffers.mem, buffers.stack
     sensors, start = state.sensors, state.start
@@ -193,4 +174,4 @@ def foresight_runs(
             if oc != 0:
                 outcome[r] = oc
                 break
-        yield r
+    return buffers
