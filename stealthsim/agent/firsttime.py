@@ -503,31 +503,14 @@ def _turned(m: Memory, heading: float, rate: float) -> None:
         m.turn_high = 0.5 * (m.heading + heading + r)
 
 
-def _camera_headings(m: Memory, steps: int, watched: bool) -> list[float]:
-    """The headings a camera may have ``steps`` after it was last seen.
+def _camera_fan(m: Memory, steps: int, lo: float, hi: float) -> list[float]:
+    """The fan of headings a camera in view may have ``steps`` after it was last seen.
 
-    Still when seen still (or seen once). Once both ends of its sweep have been seen (where it
-    turned back), one heading: the sweep continued as a triangle wave between them. Before that,
-    a camera in view (``watched``) may turn back at any moment at the end it has not yet been
-    seen to reach, so every heading within ``max_rate * steps`` of the last one (and between the
-    ends it has been seen to turn at) is possible: that fan is returned as headings half a cone
-    apart, whose cones cover it. A camera out of view sweeps on (turning back at the ends it has
-    been seen to turn at): a fan that grew for ever would wall off its room for good.
+    Before both ends of its sweep are known it may turn back at any moment at the end it has not
+    yet been seen to reach, so every heading within ``max_rate * steps`` of the last one (and
+    between the ends ``lo``, ``hi`` it has been seen to turn at) is possible; that fan is
+    returned as headings half a cone apart, whose cones cover it.
     """
-    if m.rate is None or m.max_rate <= _EPS or abs(m.rate) <= _EPS:
-        return [m.heading]
-    rate = math.copysign(m.max_rate, m.rate)
-    lo = -math.inf if m.turn_low is None else m.turn_low
-    hi = math.inf if m.turn_high is None else m.turn_high
-    h = m.heading + rate * steps
-    if math.isfinite(lo) and math.isfinite(hi) and hi - lo > _EPS:
-        span = hi - lo  # a triangle wave between the two ends
-        u = math.fmod(h - lo, 2.0 * span)
-        if u < 0:
-            u += 2.0 * span
-        return [lo + (u if u <= span else 2.0 * span - u)]
-    if not watched:  # on, with one reflection at the one end known
-        return [2.0 * lo - h if h < lo else 2.0 * hi - h if h > hi else h]
     a = max(lo, m.heading - m.max_rate * steps)
     b = min(hi, m.heading + m.max_rate * steps)
     if b - a >= 360.0:
@@ -540,8 +523,11 @@ def _camera_headings(m: Memory, steps: int, watched: bool) -> list[float]:
 def _camera_track(m: Memory, t: int, horizon: int, watched: bool) -> tuple[np.ndarray, np.ndarray]:
     """A camera's predicted headings over steps ``t + 1 .. t + horizon``: (rows k, headings).
 
-    :func:`_camera_headings` at each step, term for term; one heading a step unless it is a
-    ``watched`` fan (then one row per heading of the fan), computed for every step at once.
+    Still when seen still (or seen once). Once both ends of its sweep have been seen (where it
+    turned back), one heading a step: the sweep continued as a triangle wave between them.
+    Before that, a camera in view (``watched``) gives a fan a step (:func:`_camera_fan`, one row
+    per heading); a camera out of view sweeps on, turning back at the ends it has been seen to
+    turn at (a fan that grew for ever would wall off its room for good). Every step at once.
     """
     k = np.arange(1, horizon + 1, dtype=np.int64)
     if m.rate is None or m.max_rate <= _EPS or abs(m.rate) <= _EPS:
@@ -550,7 +536,7 @@ def _camera_track(m: Memory, t: int, horizon: int, watched: bool) -> tuple[np.nd
     hi = math.inf if m.turn_high is None else m.turn_high
     wave = math.isfinite(lo) and math.isfinite(hi) and hi - lo > _EPS
     if watched and not wave:  # a fan of its own size at each step
-        fans = [_camera_headings(m, t + j - m.last_seen, True) for j in range(1, horizon + 1)]
+        fans = [_camera_fan(m, t + j - m.last_seen, lo, hi) for j in range(1, horizon + 1)]
         rows = np.array([j for j, fan in enumerate(fans, start=1) for _ in fan], np.int64)
         return rows, np.array([h for fan in fans for h in fan], np.float64)
     h = m.heading + math.copysign(m.max_rate, m.rate) * (t + k - m.last_seen)

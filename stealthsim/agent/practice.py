@@ -762,12 +762,8 @@ def first_time_rate(
     from stealthsim.agent.replay import replay_foresight, replay_lookahead, replay_stall
 
     cfg = model.config
-    ahead = replay_lookahead(cfg)
-    wary = replay_foresight(cfg)
-    return _rate(
-        greedy_successes(model, world, phases, ahead, replay_stall(cfg) if ahead else 0, wary),
-        safe,
-    )
+    ahead, stall, wary = replay_lookahead(cfg), replay_stall(cfg), replay_foresight(cfg)
+    return _rate(greedy_successes(model, world, phases, ahead, stall, wary), safe)
 
 
 def check_rate(
