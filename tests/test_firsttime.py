@@ -438,3 +438,25 @@ def test_the_bench_case_times_whole_runs_on_a_60x40_level() -> None:
     assert row.case == "first-time player, one run, 60x40" and row.unit == "s"
     assert row.extra["runs"] == 3 and max(row.extra["steps"]) > 100
     assert 0 < row.value < 10  # the target is 1 s; a loaded test machine gets slack
+
+
+def test_dead_reckoning_walks_on_stops_at_the_first_wall_for_good_and_is_kept_while_memory_holds():
+    """A guard seen at (1.5, 2.5) facing east at 1.5 cells a step, a wall at x = 6."""
+    walls = np.zeros((5, 10), bool)
+    walls[:, 6] = True
+    walls[2, 8] = True  # beyond the wall: never reached, the walk has stopped for good
+    m = ft.Memory(ft.GUARD, 4.0, 90.0, 0, 10, 1.5, 2.5, 0.0, speed=1.5)
+    belief = ft.Belief(enemies={3: m})
+    walk = ft.reckoning(belief, 3, walls, 1.0)
+    # 6.0 is in the wall: it stops at 4.5 and stays
+    xs = [4.5 if k >= 2 else 1.5 + 1.5 * k for k in range(6)]
+    assert [walk.pose(k) for k in range(6)] == [(x, 2.5) for x in xs]
+    assert ft.reckoning(belief, 3, walls, 1.0) is walk  # the same memory: the same walk
+    m.last_seen, m.x = 12, 2.0  # seen again: a new walk from there
+    again = ft.reckoning(belief, 3, walls, 1.0)
+    assert again is not walk and again.pose(1) == (3.5, 2.5)
+    m.speed = None  # not yet seen on consecutive steps: the assumed speed
+    assert ft.reckoning(belief, 3, walls, 0.5).pose(2) == (3.0, 2.5)
+    views = ft.Views(walls, None)
+    where = ft.reckoning(belief, 3, walls, 0.5).positions(views, 1, 3)
+    assert where.tolist() == [views.position(x, 2.5, 4.0) for x in (2.5, 3.0, 3.5)]

@@ -391,6 +391,8 @@ class Belief:
 
     enemies: dict[int, Memory] = field(default_factory=dict)
     first_seen: dict[int, int] = field(default_factory=dict)
+    walks: dict[int, Reckoning] = field(default_factory=dict, repr=False)
+    """Each remembered guard's dead reckoning (:func:`reckoning`), kept while its memory holds."""
 
 
 def _wrap180(a: float) -> float:
@@ -441,7 +443,7 @@ def remember(belief: Belief, obs: Observation, views: Views, config: FirstTimeCo
         m.x, m.y, m.last_seen = s.x, s.y, t
     for e in [e for e, m in belief.enemies.items() if m.kind == GUARD and e not in here]:
         m = belief.enemies[e]
-        px, py, _ = _guard_pose(m, t, views.walls, config.assumed_speed)
+        px, py = reckoning(belief, e, views.walls, config.assumed_speed).pose(t - m.last_seen)
         h, w = obs.view.shape
         cx, cy = int(math.floor(px)), int(math.floor(py))
         if 0 <= cx < w and 0 <= cy < h and obs.view[cy, cx]:
@@ -451,42 +453,66 @@ def remember(belief: Belief, obs: Observation, views: Views, config: FirstTimeCo
 # -- what the player expects -----------------------------------------------------------------------
 
 
-def _guard_poses(
-    m: Memory, t_from: int, t_to: int, walls: np.ndarray, assumed_speed: float
-) -> list[tuple[float, float, float]]:
-    """Dead reckoning: a guard's poses at steps ``t_from .. t_to``.
+class Reckoning:
+    """Dead reckoning: where a guard is expected ``i`` steps after it was last seen (``i >= 0``).
 
-    It walks on from where it was last seen along its last heading at its speed, and stops at the
-    first wall cell in its way. Before it has been seen on two consecutive steps its speed is
-    ``assumed_speed``.
+    It walks on from where it was last seen along its last heading at its speed, and stops for
+    good at the first wall cell (or the map's edge) in its way. Before it has been seen on two
+    consecutive steps its speed is ``assumed_speed``. The walk is extended step by step as far as
+    it is asked for, and so is ``where``, the :meth:`Views.position` index of each of its
+    positions (for one :class:`Views`): a guard out of view keeps its memory, so every later
+    step reads the walk it already has (:func:`reckoning`).
     """
+
+    __slots__ = ("key", "walls", "vx", "vy", "xs", "ys", "stopped", "where")
+
+    def __init__(self, m: Memory, walls: np.ndarray, assumed_speed: float) -> None:
+        speed = assumed_speed if m.speed is None else m.speed
+        rad = math.radians(m.heading)
+        self.key = (m.x, m.y, m.heading, speed, m.last_seen, m.range_cells)
+        self.walls = walls
+        self.vx, self.vy = speed * math.cos(rad), speed * math.sin(rad)
+        self.xs, self.ys = [m.x], [m.y]
+        self.stopped = speed <= 0
+        self.where: list[int] = []
+
+    def walk(self, steps: int) -> None:
+        """Extend the walk to ``steps`` steps after the guard was last seen."""
+        h, w = self.walls.shape
+        x, y = self.xs[-1], self.ys[-1]
+        for _ in range(steps + 1 - len(self.xs)):
+            if not self.stopped:
+                nx, ny = x + self.vx, y + self.vy
+                cx, cy = int(math.floor(nx)), int(math.floor(ny))
+                if not (0 <= cx < w and 0 <= cy < h) or self.walls[cy, cx]:
+                    self.stopped = True
+                else:
+                    x, y = nx, ny
+            self.xs.append(x)
+            self.ys.append(y)
+
+    def pose(self, steps: int) -> tuple[float, float]:
+        """Where it is expected ``steps`` after it was last seen."""
+        self.walk(steps)
+        return self.xs[steps], self.ys[steps]
+
+    def positions(self, views: Views, lo: int, hi: int) -> np.ndarray:
+        """:meth:`Views.position` indices of its positions ``lo .. hi`` steps on: int64."""
+        self.walk(hi)
+        range_cells = self.key[-1]
+        for i in range(len(self.where), hi + 1):
+            self.where.append(views.position(self.xs[i], self.ys[i], range_cells))
+        return np.array(self.where[lo : hi + 1], np.int64)
+
+
+def reckoning(belief: Belief, e: int, walls: np.ndarray, assumed_speed: float) -> Reckoning:
+    """The dead reckoning of remembered guard ``e``: kept in ``belief`` while its memory holds."""
+    m = belief.enemies[e]
+    walk = belief.walks.get(e)
     speed = assumed_speed if m.speed is None else m.speed
-    h, w = walls.shape
-    rad = math.radians(m.heading)
-    vx, vy = speed * math.cos(rad), speed * math.sin(rad)
-    x, y = m.x, m.y
-    out = []
-    stopped = speed <= 0
-    for t in range(m.last_seen + 1, t_to + 1):
-        if not stopped:
-            nx, ny = x + vx, y + vy
-            cx, cy = int(math.floor(nx)), int(math.floor(ny))
-            if not (0 <= cx < w and 0 <= cy < h) or walls[cy, cx]:
-                stopped = True
-            else:
-                x, y = nx, ny
-        if t >= t_from:
-            out.append((x, y, m.heading))
-    if t_from <= m.last_seen:
-        out = [(m.x, m.y, m.heading)] * (m.last_seen - t_from + 1) + out
-    return out
-
-
-def _guard_pose(
-    m: Memory, t: int, walls: np.ndarray, assumed_speed: float
-) -> tuple[float, float, float]:
-    """The dead-reckoned pose at step ``t`` alone (:func:`_guard_poses`)."""
-    return _guard_poses(m, t, t, walls, assumed_speed)[0]
+    if walk is None or walk.key != (m.x, m.y, m.heading, speed, m.last_seen, m.range_cells):
+        walk = belief.walks[e] = Reckoning(m, walls, assumed_speed)
+    return walk
 
 
 def _turned(m: Memory, heading: float, rate: float) -> None:
@@ -574,9 +600,9 @@ def _cones(
         else:  # remembered until ``memory`` steps after it was last seen
             last = min(t + config.horizon, m.last_seen + config.memory)
             rows = np.arange(1, last - t + 1, dtype=np.int64)
-            track = _guard_poses(m, t + 1, last, views.walls, config.assumed_speed)
-            where = np.array([views.position(x, y, m.range_cells) for x, y, _ in track], np.int64)
-            heads = np.array([heading for _, _, heading in track], np.float64)
+            walk = reckoning(belief, e, views.walls, config.assumed_speed)
+            where = walk.positions(views, t + 1 - m.last_seen, last - m.last_seen)
+            heads = np.full(len(rows), m.heading)
             tracks = [(rows, where, heads)]
             if config.guard_turns:  # it may turn round: its cone facing back, too
                 tracks.insert(0, (rows, where, heads + 180.0))
