@@ -25,14 +25,21 @@ where the caller (the CLI) says so.
 from __future__ import annotations
 
 import os
+import pickle
 import select
 import signal
+import struct
 import sys
+import tempfile
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager, nullcontext
-from typing import Any
+from typing import Any, TypeVar
+
+from stealthsim.errors import StealthsimError
+
+T = TypeVar("T")
 
 __all__ = [
     "STOP_GRACE",
@@ -42,6 +49,7 @@ __all__ = [
     "deferred",
     "fork_child",
     "run_in_worker",
+    "share_work",
     "start_forkserver",
     "stop_workers",
     "worker_context",
@@ -50,6 +58,10 @@ __all__ = [
 
 #: Seconds the workers get to finish an interrupted job (write a checkpoint) before being killed.
 STOP_GRACE = 15.0
+
+#: Most jobs :func:`share_work` shares between two processes: their tokens (2 bytes each) fit
+#: in the smallest pipe Linux makes (one 4 KiB page), so writing them cannot block.
+MAX_SHARED = 2048
 
 _SIGNALS = (signal.SIGINT, signal.SIGTERM)
 # in a worker process: an interrupt has arrived / a job is running / the job has been told
@@ -385,3 +397,85 @@ def _fork(job: Callable[[], Any], parent: int) -> Child:
             os._exit(code)
     os.close(write)
     return Child(pid, read)
+
+
+def share_work(
+    jobs: Sequence[Callable[[], T]], doing: str, name: Callable[[int], str] = str
+) -> list[T]:
+    """Run ``jobs`` (calls without arguments) in this process and one forked process: results.
+
+    On Linux with two or more CPUs (:func:`can_fork`) this process runs the first job and the
+    child the second, then each takes the next job nobody has taken whenever it is free (a pipe
+    holds one token per job; a read takes one), so give the costliest first. The child sends
+    its results back pickled (through a temporary file with no name), so a job's result must
+    pickle. The same code on the same data, so the same results, in about half the time.
+
+    When this process is interrupted or one of its jobs fails, it kills and reaps the child
+    before the exception goes on, so no process is left behind. A job failing in the child is
+    raised here: a :class:`StealthsimError` as it was, anything else as a ``RuntimeError``
+    saying ``"{doing} {name(i)}: {type}: {message}"``. A child that dies without a word (``kill
+    -9``, the OOM killer) is a :class:`StealthsimError` naming the jobs this process did not
+    run. With one job or one CPU, where processes cannot fork safely, or for more than
+    :data:`MAX_SHARED` jobs, they run here one after another.
+    """
+    jobs = list(jobs)
+    if not 2 <= len(jobs) <= MAX_SHARED or not can_fork():
+        return [job() for job in jobs]
+
+    tokens, put = os.pipe()
+    try:  # every job after the first, written before the fork: nobody reads yet
+        _write_all(put, struct.pack(f"<{len(jobs) - 1}H", *range(1, len(jobs))))
+    finally:
+        os.close(put)  # so that an empty pipe reads as its end
+
+    def taken() -> Iterator[int]:
+        while token := os.read(tokens, 2):  # 2 bytes, never split: reads of a pipe are atomic
+            yield struct.unpack("<H", token)[0]
+
+    results: dict[int, T] = {}
+    with tempfile.TemporaryFile() as sent:
+
+        def other_process() -> None:
+            done: dict[int, T] = {}
+            for i in taken():
+                try:
+                    done[i] = jobs[i]()
+                except StealthsimError:
+                    raise
+                except Exception as exc:  # a bug: say which job, for this process to raise
+                    raise RuntimeError(f"{doing} {name(i)}: {type(exc).__name__}: {exc}") from exc
+            pickle.dump(done, sent, protocol=pickle.HIGHEST_PROTOCOL)
+            sent.flush()
+
+        child = None
+        try:
+            child = fork_child(other_process)
+            results[0] = jobs[0]()
+            for i in taken():
+                results[i] = jobs[i]()
+            failed, code = child.wait()
+        except BaseException:  # an interrupt, or a job here failed: the others are not wanted
+            if child is not None:
+                child.stop()
+            raise
+        finally:
+            os.close(tokens)
+        if failed:
+            kind, _, message = failed.partition("\0")
+            if kind == StealthsimError.__name__:
+                raise StealthsimError(message)
+            raise RuntimeError(message)  # a bug: keep it loud
+        if code != 0:  # killed before it could say why (the OOM killer, `kill -9`)
+            names = ", ".join(name(i) for i in range(len(jobs)) if i not in results)
+            how = f"was killed by signal {-code}" if code < 0 else f"exited with code {code}"
+            raise StealthsimError(f"{doing} {names}: the process {doing} them {how}")
+        sent.seek(0)
+        results.update(pickle.load(sent))
+    return [results[i] for i in range(len(jobs))]
+
+
+def _write_all(fd: int, data: bytes) -> None:
+    """Write all of ``data`` to ``fd`` (a pipe's write may take less than it is given)."""
+    view = memoryview(data)
+    while view:
+        view = view[os.write(fd, view) :]

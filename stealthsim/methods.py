@@ -67,6 +67,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -506,6 +507,8 @@ def _solve_rrt(world: World, options: RrtOptions, rng: Rng) -> MethodResult:
 def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     from stealthsim.agent.replay import foresight_for, simulate
     from stealthsim.agent.shipped import is_shipped
+    from stealthsim.interrupts import share_work
+    from stealthsim.kernels import ready
 
     trajectories: list[Trajectory] = []
     outcomes: list[list[bool]] = []
@@ -517,11 +520,19 @@ def _solve_qcon(world: World, options: QconOptions, rng: Rng) -> MethodResult:
     # the first-time player at the same entry phases, for the verdict. It plays first: on a
     # cold start a forked process compiles the replay meanwhile (stealthsim.kernels in compare)
     players = player_facts(world, options.runs, options.max_steps) if options.player else None
-    for model, here, ok, ship in zip(models, trained, converged, shipped, strict=True):
-        wary = foresight_for(model, world, here)  # a first time here: the player's foresight
-        replays = simulate(
-            model, world, runs=options.runs, max_steps=options.max_steps, foresight=wary
-        )
+    wary = [foresight_for(m, world, h) for m, h in zip(models, trained, strict=True)]
+    jobs = [
+        partial(simulate, m, world, runs=options.runs, max_steps=options.max_steps, foresight=f)
+        for m, f in zip(models, wary, strict=True)
+    ]
+    if any(wary):  # a first time here, the player's foresight: Python, a second a model
+        ready("replay")  # the child compiling the replay, if any, is this process's to wait for
+        runs = share_work(jobs, "replaying", lambda i: f"seed {models[i].config.seed}")
+    else:  # compiled replays, milliseconds each: not worth a process
+        runs = [job() for job in jobs]
+    for model, replays, here, ok, ship in zip(
+        models, runs, trained, converged, shipped, strict=True
+    ):
         for t in replays:  # each run says whose it is, so saved runs still give the verdict
             t.extra.update(
                 seed=int(model.config.seed), trained_here=here, converged=ok, shipped=ship

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import struct
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
@@ -15,7 +14,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from stealthsim.errors import StealthsimError
-from stealthsim.interrupts import can_fork, fork_child
+from stealthsim.interrupts import share_work
 from stealthsim.io import atomic_path
 from stealthsim.render.layout import lay_out, printable
 
@@ -26,9 +25,6 @@ ANIMATION_FORMATS: tuple[str, ...] = ("gif", "mp4")
 
 
 _PAD_INCHES = 0.08
-#: Most jobs :func:`save_figures` shares between two processes: their tokens (2 bytes each) fit
-#: in the smallest pipe Linux makes (one 4 KiB page), so writing them cannot block.
-_MAX_SHARED = 2048
 
 
 @contextmanager
@@ -145,17 +141,14 @@ def save_figures(
     """Draw and write several pictures: ``(path, draw)`` pairs, ``draw()`` making the figure.
 
     Drawing (the layout and the rendering, in matplotlib's Python) is most of a picture's time.
-    On Linux with two or more CPUs a forked process draws pictures while this one does: this
-    process draws the first job and the child the second, then each takes the next job nobody
-    has taken whenever it is free (a pipe holds one token per job; a read takes one), so give
-    the costliest first (``compare``'s picture of twenty runs before its pictures of one). The
-    same code on the same data, so the same bytes, in about half the time. The child
-    (:func:`stealthsim.interrupts.fork_child`) only draws and writes its files; when this
-    process is interrupted or one of its pictures fails, it kills and reaps the child before
-    the exception goes on, so no process is left behind. A child that dies without a word
-    (``kill -9``, the OOM killer) is a :class:`StealthsimError` naming the pictures this
-    process did not draw. With one job or one CPU, where processes cannot fork safely, or for
-    more than :data:`_MAX_SHARED` jobs, they are drawn here one after another.
+    On Linux with two or more CPUs a forked process draws pictures while this one does
+    (:func:`stealthsim.interrupts.share_work`: this process draws the first, the child the
+    second, then each the next nobody has taken whenever it is free, so give the costliest
+    first: ``compare``'s picture of twenty runs before its pictures of one). The same code on
+    the same data, so the same bytes, in about half the time. When this process is interrupted
+    or one of its pictures fails, it kills and reaps the child before the exception goes on, so
+    no process is left behind. A child that dies without a word (``kill -9``, the OOM killer)
+    is a :class:`StealthsimError` naming the pictures this process did not draw.
 
     Returns
     -------
@@ -168,61 +161,9 @@ def save_figures(
         When a picture cannot be written (in either process).
     """
     jobs = list(jobs)
-    if not 2 <= len(jobs) <= _MAX_SHARED or not can_fork():
-        return [save_figure(draw(), path) for path, draw in jobs]
 
-    tokens, put = os.pipe()
-    try:  # every job after the first, written before the fork: nobody reads yet
-        _write_all(put, struct.pack(f"<{len(jobs) - 1}H", *range(1, len(jobs))))
-    finally:
-        os.close(put)  # so that an empty pipe reads as its end
+    def drawing(path: str | os.PathLike[str], make: Callable[[], Figure]) -> Callable[[], Path]:
+        return lambda: save_figure(make(), path)
 
-    def taken() -> Iterator[int]:
-        while token := os.read(tokens, 2):  # 2 bytes, never split: reads of a pipe are atomic
-            yield struct.unpack("<H", token)[0]
-
-    def draw(i: int) -> None:
-        path, make = jobs[i]
-        save_figure(make(), path)
-
-    def other_process() -> None:
-        for i in taken():
-            try:
-                draw(i)
-            except StealthsimError:
-                raise
-            except Exception as exc:  # a bug: say which picture, for this process to raise
-                raise RuntimeError(f"drawing {jobs[i][0]}: {type(exc).__name__}: {exc}") from exc
-
-    mine = [0]
-    child = None
-    try:
-        child = fork_child(other_process)
-        draw(0)
-        for i in taken():
-            mine.append(i)
-            draw(i)
-        failed, code = child.wait()
-    except BaseException:  # an interrupt, or a picture here failed: the others are not wanted
-        if child is not None:
-            child.stop()
-        raise
-    finally:
-        os.close(tokens)
-    if failed:
-        kind, _, message = failed.partition("\0")
-        if kind == StealthsimError.__name__:
-            raise StealthsimError(message)
-        raise RuntimeError(message)  # a bug: keep it loud
-    names = ", ".join(str(p) for i, (p, _) in enumerate(jobs) if i not in mine)
-    if code != 0:  # killed before it could say why (the OOM killer, `kill -9`)
-        how = f"was killed by signal {-code}" if code < 0 else f"exited with code {code}"
-        raise StealthsimError(f"drawing {names}: the process drawing them {how}")
+    share_work([drawing(path, make) for path, make in jobs], "drawing", lambda i: str(jobs[i][0]))
     return [Path(path) for path, _ in jobs]
-
-
-def _write_all(fd: int, data: bytes) -> None:
-    """Write all of ``data`` to ``fd`` (a pipe's write may take less than it is given)."""
-    view = memoryview(data)
-    while view:
-        view = view[os.write(fd, view) :]
