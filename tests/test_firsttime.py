@@ -460,3 +460,34 @@ def test_dead_reckoning_walks_on_stops_at_the_first_wall_for_good_and_is_kept_wh
     views = ft.Views(walls, None)
     where = ft.reckoning(belief, 3, walls, 0.5).positions(views, 1, 3)
     assert where.tolist() == [views.position(x, 2.5, 4.0) for x in (2.5, 3.0, 3.5)]
+
+
+def test_a_camera_seen_again_after_a_gap_may_sweep_either_way_and_its_turn_is_where_it_fits():
+    """A camera sweeping at 3 degrees a step, seen at steps 0-1 going up and 10-11 going down."""
+    walls = np.zeros((9, 9), bool)
+    views = ft.Views(walls, None)
+    config = FirstTimeConfig()
+    belief = ft.Belief()
+
+    def seen(t, heading):
+        obs = ft.Observation(t, np.ones((9, 9), bool), [], np.zeros((9, 9), bool))
+        obs.enemies.append(ft.Sighting(0, ft.CAMERA, 4.5, 4.5, heading, 4.0, 40.0))
+        ft.remember(belief, obs, views, config)
+
+    seen(0, 90.0)
+    seen(1, 93.0)
+    m = belief.enemies[0]
+    assert (m.rate, m.rate_at, m.rate_heading, m.max_rate) == (3.0, 1, 93.0, 3.0)
+    seen(10, 99.0)  # not seen for 8 steps: which way it sweeps now is not known
+    assert m.turn_low is None and m.turn_high is None and m.rate_at == 1
+    _, heads = ft._camera_track(m, 10, 2, watched=False)
+    assert heads.tolist() == [102.0, 105.0, 96.0, 93.0]  # both ways
+    # seen going down: it turned once since step 1, where 10 steps of 3 degrees fit from 93 to
+    # 96 (not between steps 10 and 11, where the rate of step 1 and the one of 11 meet)
+    seen(11, 96.0)
+    assert (m.rate, m.rate_at) == (-3.0, 11) and m.turn_high == 109.5 and m.turn_low is None
+    _, heads = ft._camera_track(m, 11, 2, watched=False)
+    assert heads.tolist() == [93.0, 90.0]
+    seen(12, 93.0)
+    seen(13, 94.0)  # turned back within the last step: down 1 to 92, up 2
+    assert m.turn_low == 92.0 and m.turn_high == 109.5

@@ -377,6 +377,12 @@ class Memory:
     """A guard's fastest seen step (cells per step); ``None`` until seen on consecutive steps."""
     rate: float | None = None
     """A camera's last angular step (degrees per step); ``None`` until seen on consecutive steps."""
+    rate_at: int | None = None
+    """The step at which :attr:`rate` was seen (the later of its two consecutive sightings): when
+    it is not :attr:`last_seen`, the camera was seen again after a gap, and which way it sweeps
+    now is not known."""
+    rate_heading: float | None = None
+    """The heading seen at :attr:`rate_at`."""
     max_rate: float = 0.0
     """A camera's largest angular step seen (its sweep speed)."""
     turn_low: float | None = None
@@ -436,9 +442,9 @@ def remember(belief: Belief, obs: Observation, views: Views, config: FirstTimeCo
                 rate = heading - m.heading
                 m.max_rate = max(m.max_rate, abs(rate))
                 if m.rate is not None and abs(rate) > _EPS and abs(m.rate) > _EPS:
-                    if (rate > 0) != (m.rate > 0):  # it turned back within the last step
-                        _turned(m, heading, rate)
-                m.rate = rate
+                    if (rate > 0) != (m.rate > 0):  # it turned back since its last rate
+                        _turned(m, t, heading, rate)
+                m.rate, m.rate_at, m.rate_heading = rate, t, heading
             m.heading = heading
         m.x, m.y, m.last_seen = s.x, s.y, t
     for e in [e for e, m in belief.enemies.items() if m.kind == GUARD and e not in here]:
@@ -515,18 +521,23 @@ def reckoning(belief: Belief, e: int, walls: np.ndarray, assumed_speed: float) -
     return walk
 
 
-def _turned(m: Memory, heading: float, rate: float) -> None:
-    """Record the end of a camera's sweep where it turned between its last heading and ``heading``.
+def _turned(m: Memory, t: int, heading: float, rate: float) -> None:
+    """Record the end of a camera's sweep where it turned since its last rate was seen.
 
-    Sweeping at ``r = max_rate`` degrees a step, from ``h0`` to the end ``E`` and back to
-    ``h1`` in one step means ``|h0 - E| + |E - h1| = r``, so ``E = (h0 + h1 -+ r) / 2``: the end
-    itself even when no step fell on it.
+    Its last rate (:attr:`Memory.rate`, the other way) was seen at step ``t0 =``
+    :attr:`~Memory.rate_at` with heading ``h0``; it is now at ``heading`` ``h1`` at step ``t``,
+    sweeping at ``rate``. Sweeping at ``max_rate`` degrees a step, from ``h0`` to the end ``E``
+    and back to ``h1`` in ``n = t - t0`` steps means ``|h0 - E| + |E - h1| = n * max_rate``, so
+    ``E = (h0 + h1 -+ n * max_rate) / 2``: the end itself even when no step fell on it. With
+    ``n = 1`` it turned within the last step; after a gap in sight (``n > 1``) it is taken to have
+    turned once (a gap that held two more turns would show the end too near: it is corrected when
+    the camera is next seen turning there).
     """
-    r = m.max_rate
+    r = m.max_rate * (t - m.rate_at)
     if rate > 0:  # it was going down: the low end
-        m.turn_low = 0.5 * (m.heading + heading - r)
+        m.turn_low = 0.5 * (m.rate_heading + heading - r)
     else:
-        m.turn_high = 0.5 * (m.heading + heading + r)
+        m.turn_high = 0.5 * (m.rate_heading + heading + r)
 
 
 def _camera_fan(m: Memory, steps: int, lo: float, hi: float) -> list[float]:
@@ -553,7 +564,10 @@ def _camera_track(m: Memory, t: int, horizon: int, watched: bool) -> tuple[np.nd
     turned back), one heading a step: the sweep continued as a triangle wave between them.
     Before that, a camera in view (``watched``) gives a fan a step (:func:`_camera_fan`, one row
     per heading); a camera out of view sweeps on, turning back at the ends it has been seen to
-    turn at (a fan that grew for ever would wall off its room for good). Every step at once.
+    turn at (a fan that grew for ever would wall off its room for good). A camera seen again
+    after a gap (its rate is older than its heading: :attr:`Memory.rate_at`) may sweep either
+    way: both sweeps, two headings a step, until it is seen on two consecutive steps again.
+    Every step at once.
     """
     k = np.arange(1, horizon + 1, dtype=np.int64)
     if m.rate is None or m.max_rate <= _EPS or abs(m.rate) <= _EPS:
@@ -565,14 +579,21 @@ def _camera_track(m: Memory, t: int, horizon: int, watched: bool) -> tuple[np.nd
         fans = [_camera_fan(m, t + j - m.last_seen, lo, hi) for j in range(1, horizon + 1)]
         rows = np.array([j for j, fan in enumerate(fans, start=1) for _ in fan], np.int64)
         return rows, np.array([h for fan in fans for h in fan], np.float64)
-    h = m.heading + math.copysign(m.max_rate, m.rate) * (t + k - m.last_seen)
-    if wave:
-        span = hi - lo
-        u = np.fmod(h - lo, 2.0 * span)
-        u = np.where(u < 0, u + 2.0 * span, u)
-        return k, lo + np.where(u <= span, u, 2.0 * span - u)
-    with np.errstate(invalid="ignore"):  # the end not known is infinite, and never chosen
-        return k, np.where(h < lo, 2.0 * lo - h, np.where(h > hi, 2.0 * hi - h, h))
+    rates = [math.copysign(m.max_rate, m.rate)]
+    if m.rate_at != m.last_seen:  # seen again after a gap: it may now sweep the other way
+        rates.append(-rates[0])
+    tracks = []
+    for rate in rates:
+        h = m.heading + rate * (t + k - m.last_seen)
+        if wave:
+            span = hi - lo
+            u = np.fmod(h - lo, 2.0 * span)
+            u = np.where(u < 0, u + 2.0 * span, u)
+            tracks.append(lo + np.where(u <= span, u, 2.0 * span - u))
+        else:
+            with np.errstate(invalid="ignore"):  # the end not known is infinite, never chosen
+                tracks.append(np.where(h < lo, 2.0 * lo - h, np.where(h > hi, 2.0 * hi - h, h)))
+    return np.tile(k, len(rates)), np.concatenate(tracks)
 
 
 def _cones(

@@ -11,8 +11,9 @@ player on screen does better with no more knowledge than the screen gives: havin
 walk or a camera sweep, it expects them to go on, and it does not step into a corridor the guard
 it has just seen is walking down. The replay with foresight adds exactly that, with the
 first-time player's own senses and prediction (:mod:`stealthsim.agent.firsttime`: its view, its
-memory of every enemy it has seen, and the ``velocity`` prediction of where they will look over
-its planning horizon, 32 steps), nothing else of the world:
+memory of every enemy it has seen (of a guard out of view, for 48 steps: :data:`FORESIGHT`), and
+the ``velocity`` prediction of where they will look over its planning horizon, 32 steps),
+nothing else of the world:
 
 * every step the player observes, remembers and predicts as the first-time player does;
 * each action is judged twice: whether it leaves a way out of the real seen cells for the
@@ -64,8 +65,11 @@ from stealthsim.constants import COLLISION
 from stealthsim.kernels import ready
 from stealthsim.world.world import World
 
-#: How the replay's player sees, remembers and predicts: the first-time player's defaults.
-FORESIGHT = FirstTimeConfig()
+#: How the replay's player sees, remembers and predicts: the first-time player's defaults, but
+#: a guard out of view is remembered for 48 steps, not 24 (chosen on the tuning and validation
+#: sets, docs/agent.md "Foresight"): the replay follows its networks' route, which passes where a
+#: guard went longer after it was seen than the first-time player's own plans do.
+FORESIGHT = FirstTimeConfig(memory=48)
 
 
 def survival(world, t, dist, danger, x, y, h, action, horizon) -> int:
