@@ -96,23 +96,11 @@ def test_the_real_way_out_comes_before_the_prediction():
 
 
 def test_a_stalled_player_takes_its_plan_first():
-    world = grid_world(["S" + "." * 23 + "G"], horizon=60, heading=2)  # facing away from the goal
-    danger = np.zeros((9, 1, 25), bool)
-    assert _choose(world, [1, 0, 0, 0], danger) == STAY  # the networks stay: 24 steps to go
+    world = grid_world(["S...G"], horizon=20, heading=2)  # facing away from the goal
+    danger = np.zeros((9, 1, 5), bool)
+    assert _choose(world, [1, 0, 0, 0], danger) == STAY  # the networks stay
     plan_first = _choose(world, [1, 0, 0, 0], danger, stalled=True)
     assert plan_first in (RIGHT, LEFT)  # its plan turns towards the goal
-
-
-def test_near_the_goal_a_plan_that_reaches_it_comes_first():
-    from stealthsim.agent.foresight import GOAL_NEAR
-
-    world = grid_world(["S" + "." * 23 + "G"], horizon=60, heading=2)
-    danger = np.zeros((33, 1, 25), bool)
-    near = (24 - GOAL_NEAR, 0, 2)  # GOAL_NEAR steps' walk from the goal, facing away from it
-    assert _choose(world, [1, 0, 0, 0], danger, xyh=(23 - GOAL_NEAR, 0, 2)) == STAY  # one more
-    assert _choose(world, [1, 0, 0, 0], danger, xyh=near) in (RIGHT, LEFT)  # turns to go
-    danger[1:, 0, 24 - GOAL_NEAR + 3] = True  # the way is expected seen: no plan reaches it
-    assert _choose(world, [1, 0, 0, 0], danger, xyh=near) == STAY  # the networks' choice
 
 
 def test_an_idle_model_is_planned_through_a_sweeping_cone_unseen():

@@ -437,14 +437,12 @@ def test_the_demonstration_walks_the_exact_path_to_the_goal_and_teaches_it():
     path = ReverseCurriculum.for_world(open_world).path
     demo = Demonstration(open_world, path, cfg, PackedWorlds.from_worlds([open_world], cfg))
     model = _biased(cfg, Action.STAY)
-    # replayed as a model trained here (practice's), without the first-time player's foresight,
-    # whose plan near the goal would walk it there whatever the networks say
-    assert not simulate(model, open_world, runs=1, foresight=False)[0].success
+    assert not simulate(model, open_world, runs=1)[0].success
     weights = model.packed()
     for _ in range(50):
         demo.replay(0, weights, 0.05, 1)
     model.unpack(*weights[:4])
-    assert simulate(model, open_world, runs=1, foresight=False)[0].success
+    assert simulate(model, open_world, runs=1)[0].success
 
 
 def test_a_band_is_passed_once_the_greedy_replay_from_it_gets_through():

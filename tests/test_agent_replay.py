@@ -180,9 +180,7 @@ def test_a_replay_that_looks_ahead_goes_on_after_waiting_too_long():
     assert plain.reason == "timeout"
     (ahead,) = simulate(idler, world, lookahead=4)  # a look-ahead alone does not move it
     assert ahead.reason == "timeout"
-    # the model's own replay on a level it trained on: look-ahead and stall steps (a first time
-    # here, with foresight, its plan would walk it to the goal 4 steps away at once)
-    (player,) = simulate(idler, world, foresight=False)
+    (player,) = simulate(idler, world)  # the model's own replay: look-ahead and stall steps
     assert (player.reason, player.steps) == ("goal", 4 * (STALL_STEPS + 1))
     assert player.actions == ([Action.STAY] * STALL_STEPS + [Action.FORWARD]) * 4
 
@@ -197,7 +195,7 @@ def test_the_step_along_the_route_is_not_taken_into_a_cone():
     idler = _walker(anticipate=4)
     idler.b_out[:] = 0
     idler.b_out[Action.STAY] = 3.0
-    (run,) = simulate(idler, world, foresight=False)  # the route's step (without foresight)
+    (run,) = simulate(idler, world)
     assert run.success
     for t, x, y in run.points:
         assert not world.fov[int(t), int(y), int(x)]

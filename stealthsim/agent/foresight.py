@@ -28,9 +28,7 @@ nothing else of the world:
   either way);
 * when it has not come closer to the goal for ``stall`` steps, the first-time player's planned
   action comes first in that order, in place of the route's step: a player who has waited goes
-  on when and where what it has seen says it can;
-* within :data:`GOAL_NEAR` steps' walk of the goal, the planned action also comes first when the
-  plan reaches the goal in the prediction: a player who sees the way to the exit clear takes it.
+  on when and where what it has seen says it can.
 
 Chosen on the two validation sets only (docs/agent.md, "Foresight"): the shipped first-time
 model's replay went from 75.0 / 88.3 % (exact-safe / fair phases) to 85.5 / 97.4 % on the first
@@ -73,11 +71,6 @@ from stealthsim.world.world import World
 #: guard went longer after it was seen than the first-time player's own plans do.
 FORESIGHT = FirstTimeConfig(memory=48)
 
-#: Within this many steps' walk of the goal, the first-time player's plan comes first when it
-#: reaches the goal in the prediction (chosen on the tuning and validation sets: 12-20 all
-#: gained, 24 and 32 lost on the first validation set; docs/agent.md "Foresight revised").
-GOAL_NEAR = 16
-
 
 def survival(world, t, dist, danger, x, y, h, action, horizon) -> int:
     """Steps of the next ``horizon`` a plan stays out of ``danger`` after ``action`` at a state.
@@ -112,12 +105,11 @@ def choose(world, state, t, x, y, h, q, a, stack, danger, dist, stalled, horizon
     """
     walls, goal = world.walls, world.goal
     order = []
-    if stalled or 0 <= dist[y, x] <= GOAL_NEAR:
+    if stalled:
         ahead = np.zeros((horizon + 1,) + walls.shape, bool) if danger is None else danger
-        first, _, arrived = plan(walls, goal, dist, ahead, x, y, h, 0)
-        if stalled or arrived:
-            order.append(int(first))
-    order.extend(b for b in [a, *np.argsort(-q, kind="stable").tolist()] if b not in order)
+        order.append(int(plan(walls, goal, dist, ahead, x, y, h, 0)[0]))
+    order.append(a)
+    order.extend(b for b in np.argsort(-q, kind="stable").tolist() if b != a)
     best, best_score = a, (False, -2)
     for b in order:
         out = _way_out(
