@@ -33,8 +33,10 @@ nothing else of the world:
 Chosen on the two validation sets only (docs/agent.md, "Foresight"): the shipped first-time
 model's replay went from 75.0 / 88.3 % (exact-safe / fair phases) to 85.5 / 97.4 % on the first
 and from 82.1 / 85.1 % to 90.2 / 95.2 % on the second, with the networks choosing about 94 % of
-the steps. Deterministic: the first-time player has no randomness, and neither has the greedy
-replay.
+the steps. Revised on hand-written tuning levels (``levels/tuning``) and the same sets
+(docs/agent.md, "Foresight revised"): a guard out of view is remembered for 48 steps
+(:data:`FORESIGHT`), and the first-time player's memory of a camera seen after a gap is right.
+Deterministic: the first-time player has no randomness, and neither has the greedy replay.
 """
 
 from __future__ import annotations
