@@ -473,14 +473,20 @@ class Reckoning:
     __slots__ = ("key", "walls", "vx", "vy", "xs", "ys", "stopped", "where")
 
     def __init__(self, m: Memory, walls: np.ndarray, assumed_speed: float) -> None:
-        speed = assumed_speed if m.speed is None else m.speed
+        self.key = key = self.memory_key(m, assumed_speed)
+        speed = key[3]
         rad = math.radians(m.heading)
-        self.key = (m.x, m.y, m.heading, speed, m.last_seen, m.range_cells)
         self.walls = walls
         self.vx, self.vy = speed * math.cos(rad), speed * math.sin(rad)
         self.xs, self.ys = [m.x], [m.y]
         self.stopped = speed <= 0
         self.where: list[int] = []
+
+    @staticmethod
+    def memory_key(m: Memory, assumed_speed: float) -> tuple[float, ...]:
+        """What the walk follows from: where and when it was seen, its heading, speed and range."""
+        speed = assumed_speed if m.speed is None else m.speed
+        return (m.x, m.y, m.heading, speed, m.last_seen, m.range_cells)
 
     def walk(self, steps: int) -> None:
         """Extend the walk to ``steps`` steps after the guard was last seen."""
@@ -515,8 +521,7 @@ def reckoning(belief: Belief, e: int, walls: np.ndarray, assumed_speed: float) -
     """The dead reckoning of remembered guard ``e``: kept in ``belief`` while its memory holds."""
     m = belief.enemies[e]
     walk = belief.walks.get(e)
-    speed = assumed_speed if m.speed is None else m.speed
-    if walk is None or walk.key != (m.x, m.y, m.heading, speed, m.last_seen, m.range_cells):
+    if walk is None or walk.key != Reckoning.memory_key(m, assumed_speed):
         walk = belief.walks[e] = Reckoning(m, walls, assumed_speed)
     return walk
 
