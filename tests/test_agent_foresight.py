@@ -171,3 +171,30 @@ def test_foresight_is_for_a_first_time_on_the_level():
     plain = [r.actions for r in simulate(model, world, runs=3, foresight=False)]
     assert [r.actions for r in simulate(model, world, runs=3)] == plain
     assert [r.actions for r in simulate(model, world, runs=3, foresight=True)] != plain
+
+
+def test_foresight_predicts_with_the_first_time_players_chosen_model(monkeypatch):
+    from stealthsim.agent import firsttime
+    from stealthsim.agent.firsttime import FirstTimeConfig
+    from stealthsim.agent.foresight import run_foresight
+    from stealthsim.agent.replay import replay_lookahead
+
+    world = load_level(FIG9)
+    model = _biased(FORWARD)
+    state = level_state(
+        world, level_sensors(world, model.config), model.packed(), [0, 40], 60, None,
+        replay_lookahead(model.config),
+    )  # fmt: skip
+    called = []
+    for name, predictor in list(firsttime.PREDICTORS.items()):
+
+        def spy(*args, _name=name, _predictor=predictor):
+            called.append(_name)
+            return _predictor(*args)
+
+        monkeypatch.setitem(firsttime.PREDICTORS, name, spy)
+    run_foresight(state, world, FirstTimeConfig(predict="reachable"))
+    assert called and set(called) == {"reachable"}
+    called.clear()
+    run_foresight(state, world)
+    assert called and set(called) == {"velocity"}

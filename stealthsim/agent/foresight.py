@@ -45,13 +45,13 @@ import numpy as np
 
 from stealthsim.agent.dynamics import step
 from stealthsim.agent.firsttime import (
+    PREDICTORS,
     Belief,
     FirstTimeConfig,
     Views,
     goal_walk,
     observe,
     plan,
-    predict_velocity,
     remember,
 )
 from stealthsim.agent.qcon import forward_all, greedy
@@ -69,8 +69,8 @@ from stealthsim.world.world import World
 
 #: How the replay's player sees, remembers and predicts: the first-time player's defaults, but
 #: a guard out of view is remembered for 48 steps, not 24 (chosen on the tuning and validation
-#: sets, docs/agent.md "Foresight"): the replay follows its networks' route, which passes where a
-#: guard went longer after it was seen than the first-time player's own plans do.
+#: sets, docs/agent.md "Foresight revised"): the replay follows its networks' route, which
+#: passes where a guard went longer after it was seen than the first-time player's own plans do.
 FORESIGHT = FirstTimeConfig(memory=48)
 
 
@@ -150,6 +150,7 @@ def run_foresight(
     )
     dist = goal_walk(walls, goal).astype(np.int64)
     views = Views(walls, config.view_radius)
+    predict = PREDICTORS[config.predict]  # the first-time player's own choice (play's)
     for r, phase in enumerate(state.phases.tolist()):
         mem[:, :3] = 0.0
         mem[:, 3] = NEVER_SEEN  # every run enters with an empty memory
@@ -164,7 +165,7 @@ def run_foresight(
             remember(belief, obs, views, config)
             danger = None  # nothing seen yet, nothing seen now: nothing to expect
             if belief.enemies or obs.seen.any():
-                danger = predict_velocity(belief, obs, views, config)
+                danger = predict(belief, obs, views, config)
             stalled = state.stall > 0 and since >= state.stall
             a = choose(
                 world, state, t, x, y, h, q, int(greedy(q)), stack, danger, dist, stalled,
