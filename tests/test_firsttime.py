@@ -411,22 +411,19 @@ def test_the_registry_runs_it_with_its_facts(write_level) -> None:
 
 
 @pytest.mark.parametrize("path", [FIG7, H5, LEVELS / "heldout" / "h8-warehouse-yard.yaml"])
-def test_the_compiled_sight_line_is_line_of_sight(path: Path) -> None:
-    """The player's view is the world's wall rule, for cell centres and points off them."""
+def test_the_players_view_is_line_of_sight_to_every_open_cell(path: Path) -> None:
+    """The player's view from a cell is the world's wall rule towards every open cell's centre."""
     world = load_level(path)
+    views = ft.Views(world.walls, None)
     rng = np.random.default_rng(0)
-    h, w = world.walls.shape
     ys, xs = np.nonzero(~world.walls)
-    padded = np.pad(world.walls, 1, constant_values=True)
-    for i in range(8):
-        j = rng.integers(len(xs))
-        ox, oy = (xs[j] + 0.5, ys[j] + 0.5) if i < 5 else tuple(rng.uniform([0, 0], [w, h]))
-        targets = np.vstack(
-            [np.column_stack([xs + 0.5, ys + 0.5]), rng.uniform([0, 0], [w, h], (300, 2))]
-        )
-        expected = line_of_sight(world.walls, np.tile([ox, oy], (len(targets), 1)), targets)
-        found = ft.sight_from(padded, float(ox), float(oy), targets)
-        np.testing.assert_array_equal(found, expected)
+    centres = np.column_stack([xs + 0.5, ys + 0.5])
+    for j in rng.integers(len(xs), size=6):
+        view = views.player(int(xs[j]), int(ys[j]))
+        expected = np.zeros_like(world.walls)
+        expected[ys, xs] = line_of_sight(world.walls, np.tile(centres[j], (len(xs), 1)), centres)
+        np.testing.assert_array_equal(view, expected)
+        assert 0 < view.sum() < len(xs)  # some cells in view, some hidden
 
 
 def test_the_bench_case_times_whole_runs_on_a_60x40_level() -> None:

@@ -295,3 +295,38 @@ def test_line_of_sight_agrees_with_shapely_property(case):
         assert line_of_sight(walls, o, t)[0]
     else:
         assert line_of_sight(walls, o, t)[0] == reference_los(walls, o, t)[0]
+
+
+# -- the segment kernel's shortcut ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_open_box_shortcut_changes_no_answer(seed):
+    """A segment whose bounding box holds no wall is clear: the same answers as the full test.
+
+    The full test alone is the kernel given a count table that sees a wall in every box.
+    """
+    from stealthsim.world.visibility import segments_clear, wall_counts
+
+    rng = np.random.default_rng(seed)
+    w, h = rng.integers(8, 40, size=2)
+    walls = rng.random((h, w)) < rng.uniform(0.02, 0.2)  # sparse: many boxes without a wall
+    padded = np.pad(walls, 1, constant_values=True)
+    origins, targets = random_segments(rng, w, h, 4000)
+    on_lines = rng.integers(0, [w, h], size=(500, 2)).astype(float)  # grid corners and lines
+    origins = np.vstack([origins, on_lines, on_lines[:, ::-1] % [w, h] + [0.5, 0.0]])
+    targets = np.vstack([targets, on_lines[::-1], on_lines % [w, h] + [0.0, 0.5]])
+    fast = segments_clear(padded, wall_counts(padded), origins, targets)
+    full = segments_clear(padded, wall_counts(np.ones_like(padded)), origins, targets)
+    np.testing.assert_array_equal(fast, full)
+    assert 0.05 < fast.mean() < 0.95  # both outcomes, often
+
+
+def test_a_long_open_view_is_fast_and_clear():
+    """Across an open floor 100,000 cells long every centre is in sight (the shortcut's case)."""
+    walls = np.zeros((1, 100_000), bool)
+    centres = np.column_stack([np.arange(100_000) + 0.5, np.full(100_000, 0.5)])
+    assert line_of_sight(walls, centres[:1], centres).all()
+    walls[0, 50_000] = True
+    seen = line_of_sight(walls, centres[:1], centres)
+    assert seen[:50_000].all() and not seen[50_000:].any()

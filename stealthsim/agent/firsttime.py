@@ -52,7 +52,7 @@ from stealthsim.errors import StealthsimError
 from stealthsim.metrics.fairness import UNFAIR_STEPS, fair_share, unfair_moments
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.distances import walking_distances
-from stealthsim.world.visibility import clip_range, stencil
+from stealthsim.world.visibility import clip_range, segments_clear, stencil, wall_counts
 from stealthsim.world.world import World
 
 _EPS = 1e-9  # the seeing rule's tolerance (stealthsim.world.visibility)
@@ -141,6 +141,7 @@ class Views:
         self._open_xy = np.column_stack([xs + 0.5, ys + 0.5])
         self._open_flat = ys * w + xs
         self._padded = np.pad(walls, 1, constant_values=True)
+        self._counts = wall_counts(self._padded)
         self._player: dict[int, np.ndarray] = {}
         self._index: dict[tuple[int, int, float], int] = {}
         self.starts = np.zeros(16, np.int64)
@@ -164,7 +165,8 @@ class Views:
                 d2 = ((targets - [x + 0.5, y + 0.5]) ** 2).sum(axis=1)
                 keep = d2 <= self.view_radius**2 + _EPS
                 targets, flat = targets[keep], flat[keep]
-            clear = sight_from(self._padded, x + 0.5, y + 0.5, targets)
+            here = np.array([[x + 0.5, y + 0.5]])
+            clear = segments_clear(self._padded, self._counts, here, targets)
             view = np.zeros(h * w, bool)
             view[flat[clear]] = True
             view = view.reshape(h, w)
@@ -199,7 +201,8 @@ class Views:
         visible = np.zeros(len(dx), bool)
         (idx,) = np.nonzero(cand)
         targets = np.column_stack([cell_x[idx] + 0.5, cell_y[idx] + 0.5])
-        visible[idx] = sight_from(self._padded, float(x), float(y), targets)
+        here = np.array([[float(x), float(y)]])
+        visible[idx] = segments_clear(self._padded, self._counts, here, targets)
         own = (dx == 0) & (dy == 0) & open_
         norm = np.sqrt(dist2)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -222,52 +225,6 @@ class Views:
         self.own[lo:hi] = own[keep]
         self.starts[index], self.ends[index] = lo, hi
         self._used = hi
-
-
-@nb.njit(cache=True)
-def sight_from(padded, ox, oy, targets):
-    """Whether each segment from ``(ox, oy)`` to ``targets[i]`` touches no wall cell.
-
-    :func:`~stealthsim.world.visibility.line_of_sight` for one origin, term for term (the same
-    grid-line crossings, the same four cells looked up at each, the same tolerance), compiled:
-    the player's view from a cell is thousands of such segments. ``padded`` is the wall grid
-    with a wall border (``numpy.pad(walls, 1, constant_values=True)``).
-    """
-    hp, wp = padded.shape
-    n = targets.shape[0]
-    out = np.empty(n, np.bool_)
-    o = np.array([ox, oy])
-    for i in range(n):
-        p = targets[i]
-        blocked = False
-        for q in (o, p):
-            qx = min(max(int(np.floor(q[0])) + 1, 0), wp - 1)
-            qy = min(max(int(np.floor(q[1])) + 1, 0), hp - 1)
-            blocked |= padded[qy, qx]
-        d0, d1 = p[0] - o[0], p[1] - o[1]
-        for axis in range(2):
-            if blocked:
-                break
-            if axis == 0:
-                oa, ob, da, db = o[0], o[1], d0, d1
-            else:
-                oa, ob, da, db = o[1], o[0], d1, d0
-            lo, hi = min(oa, p[axis]), max(oa, p[axis])
-            k = np.floor(lo) + 1.0
-            while k < hi and not blocked:
-                lam = (k - oa) / da
-                cross = ob + lam * db
-                a0 = int(k) - 1
-                b0 = int(np.floor(cross - 1e-9))
-                b1 = int(np.floor(cross + 1e-9))
-                for a in (a0, a0 + 1):
-                    for b in (b0, b1):
-                        ax, by = (a, b) if axis == 0 else (b, a)
-                        if padded[min(max(by + 1, 0), hp - 1), min(max(ax + 1, 0), wp - 1)]:
-                            blocked = True
-                k += 1.0
-        out[i] = not blocked
-    return out
 
 
 @nb.njit(cache=True)

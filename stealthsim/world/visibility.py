@@ -1,4 +1,4 @@
-"""What enemies see: range, view cone and occlusion by wall cells, vectorised with numpy.
+"""What enemies see: range, view cone and occlusion by wall cells.
 
 The rule, used by every part of stealthsim (compiler, metrics, plots):
 
@@ -13,14 +13,19 @@ The rule, used by every part of stealthsim (compiler, metrics, plots):
 
 Occlusion depends only on an enemy's position, so it is computed once per distinct position (a
 camera has one, a patrolling guard one per point of its cycle) over a square stencil of the cells
-within range, then combined with the cone of each time step.
+within range, then combined with the cone of each time step (vectorised with numpy). The segment
+test itself is one compiled kernel, :func:`segments_clear`, which the first-time player's view
+uses too.
 """
 
 from __future__ import annotations
 
 import math
 
+import numba as nb
 import numpy as np
+
+import stealthsim.jitcache  # noqa: F401  (the package-wide cache key, before any kernel here)
 
 _EPS = 1e-9
 #: Distinct enemy positions x stencil cells looked at in one block of :func:`enemy_view`: bounds
@@ -31,9 +36,6 @@ VIEW_CANDIDATES = 1 << 20
 #: copy of their poses).
 _GROUP_ENEMIES = 256
 
-#: Rays tested per chunk in :func:`line_of_sight` (bounds the temporary arrays).
-_CHUNK_RAYS = 1 << 16
-
 
 def line_of_sight(walls: np.ndarray, origins: np.ndarray, targets: np.ndarray) -> np.ndarray:
     """Whether each segment ``origins[i] -> targets[i]`` touches no wall cell.
@@ -43,61 +45,126 @@ def line_of_sight(walls: np.ndarray, origins: np.ndarray, targets: np.ndarray) -
     walls
         bool [H, W], ``[y, x]``; outside the map counts as wall.
     origins, targets
-        float [n, 2] world points (x, y).
+        float [n, 2] world points (x, y); ``origins`` may also be one point, [1, 2] or [2], the
+        origin of every segment.
 
     Returns
     -------
     np.ndarray
         bool [n]: true where the line of sight is clear.
     """
-    origins = np.asarray(origins, dtype=float).reshape(-1, 2)
-    targets = np.asarray(targets, dtype=float).reshape(-1, 2)
-    n = len(origins)
-    out = np.empty(n, dtype=bool)
+    targets = np.ascontiguousarray(targets, dtype=np.float64).reshape(-1, 2)
+    origins = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 2)
     padded = np.pad(walls, 1, constant_values=True)
-    span = np.abs(targets - origins).max(axis=0, initial=0.0) if n else np.zeros(2)
-    m = int(math.ceil(float(span.max(initial=0.0)))) + 2
-    for lo in range(0, n, _CHUNK_RAYS):
-        hi = min(lo + _CHUNK_RAYS, n)
-        out[lo:hi] = ~_blocked(padded, origins[lo:hi], targets[lo:hi], m)
-    return out
+    return segments_clear(padded, wall_counts(padded), origins, targets)
 
 
-def _blocked(padded: np.ndarray, o: np.ndarray, p: np.ndarray, m: int) -> np.ndarray:
-    """Rays touching a wall cell (``padded`` has a wall border; ``m`` crossings per axis)."""
+def wall_counts(padded: np.ndarray) -> np.ndarray:
+    """Summed-area table of a padded wall grid: int64 [H + 3, W + 3], ``[y, x]``.
+
+    Entry ``[y, x]`` counts the wall cells of ``padded[:y, :x]``, so any rectangle's walls are four
+    lookups (:func:`segments_clear`'s shortcut).
+    """
+    counts = np.zeros((padded.shape[0] + 1, padded.shape[1] + 1), np.int64)
+    np.cumsum(np.cumsum(padded, axis=0, dtype=np.int64), axis=1, out=counts[1:, 1:])
+    return counts
+
+
+#: How far past a segment's bounding box :func:`segments_clear`'s first shortcut looks (world
+#: units): the crossing test reads the cells on both sides of a crossing ``_EPS`` away, and
+#: rounding moves a computed crossing by far less than this.
+_BOX_MARGIN = 1e-6
+
+#: Grid-line crossings :func:`segments_clear` looks at as one block: a block whose cells hold no
+#: wall (four lookups) is passed without testing its crossings one by one.
+_BLOCK = 32
+
+
+@nb.njit(cache=True)
+def _box_walls(counts, hp, wp, x0, x1, y0, y1):
+    """Wall cells of ``padded[y0 + 1 .. y1 + 1, x0 + 1 .. x1 + 1]`` (map cells, clipped as read)."""
+    x0 = min(max(x0 + 1, 0), wp - 1)
+    x1 = min(max(x1 + 1, 0), wp - 1)
+    y0 = min(max(y0 + 1, 0), hp - 1)
+    y1 = min(max(y1 + 1, 0), hp - 1)
+    return counts[y1 + 1, x1 + 1] - counts[y0, x1 + 1] - counts[y1 + 1, x0] + counts[y0, x0]
+
+
+@nb.njit(cache=True)
+def segments_clear(padded, counts, origins, targets):
+    """Whether each segment ``origins[i] -> targets[i]`` (one origin: ``origins[0]``) is clear.
+
+    The rule of the module's docstring, one segment at a time: the cells of both end points, then
+    every crossing of a vertical grid line and of a horizontal one, the (up to four) cells at each
+    (``_EPS`` either side of the crossing point). ``padded`` is the wall grid with a wall border,
+    ``counts`` its :func:`wall_counts`. Two shortcuts, both exact since they only skip cells that
+    hold no wall: a segment whose bounding box (widened by :data:`_BOX_MARGIN`) holds no wall is
+    clear at once, and the crossings of one axis are taken :data:`_BLOCK` at a time, a block
+    tested one by one only when the cells it reads (between its first and last crossing, which
+    move monotonically along the segment) hold a wall. So a view across an open floor costs the
+    same however long it is, and a long one across a few walls a thirty-second of the steps.
+    """
     hp, wp = padded.shape
-    # A segment inside a single cell crosses no grid line: look up its endpoints' cells directly.
-    blocked = np.zeros(len(o), dtype=bool)
-    for q in (o, p):
-        qx = np.clip(np.floor(q[:, 0]).astype(np.int64) + 1, 0, wp - 1)
-        qy = np.clip(np.floor(q[:, 1]).astype(np.int64) + 1, 0, hp - 1)
-        blocked |= padded[qy, qx]
-    d = p - o
-    j = np.arange(m)
-    for axis in (0, 1):  # crossings of vertical lines x = k (axis 0), then horizontal y = k
-        other = 1 - axis
-        lo = np.minimum(o[:, axis], p[:, axis])
-        hi = np.maximum(o[:, axis], p[:, axis])
-        k = np.floor(lo)[:, None] + 1.0 + j[None, :]  # grid lines strictly after lo
-        valid = k < hi[:, None]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            lam = (k - o[:, axis, None]) / d[:, axis, None]
-        lam = np.where(valid, lam, 0.0)
-        cross = o[:, other, None] + lam * d[:, other, None]
-        # the cells on both sides of the line, and both sides of the crossing point
-        a0 = k.astype(np.int64) - 1
-        b0 = np.floor(cross - _EPS).astype(np.int64)
-        b1 = np.floor(cross + _EPS).astype(np.int64)
-        hit = np.zeros(k.shape, dtype=bool)
-        for a in (a0, a0 + 1):
-            for b in (b0, b1):
+    n = targets.shape[0]
+    single = origins.shape[0] == 1
+    out = np.empty(n, np.bool_)
+    for i in range(n):
+        j = 0 if single else i
+        ox, oy = origins[j, 0], origins[j, 1]
+        px, py = targets[i, 0], targets[i, 1]
+        box = _box_walls(
+            counts, hp, wp,
+            int(np.floor(min(ox, px) - _BOX_MARGIN)), int(np.floor(max(ox, px) + _BOX_MARGIN)),
+            int(np.floor(min(oy, py) - _BOX_MARGIN)), int(np.floor(max(oy, py) + _BOX_MARGIN)),
+        )  # fmt: skip
+        if box == 0:
+            out[i] = True
+            continue
+        blocked = False
+        for qx, qy in ((ox, oy), (px, py)):
+            cx = min(max(int(np.floor(qx)) + 1, 0), wp - 1)
+            cy = min(max(int(np.floor(qy)) + 1, 0), hp - 1)
+            blocked |= padded[cy, cx]
+        d0, d1 = px - ox, py - oy
+        for axis in range(2):
+            if blocked:
+                break
+            if axis == 0:
+                oa, ob, pa, da, db = ox, oy, px, d0, d1
+            else:
+                oa, ob, pa, da, db = oy, ox, py, d1, d0
+            lo, hi = min(oa, pa), max(oa, pa)
+            k = np.floor(lo) + 1.0
+            while k < hi and not blocked:
+                last = k + (_BLOCK - 1)
+                if not last < hi:  # the block's last crossing: the last line before hi
+                    last = np.ceil(hi) - 1.0
+                c0 = ob + (k - oa) / da * db
+                c1 = ob + (last - oa) / da * db
+                a0, a1 = int(k) - 1, int(last)
+                b0 = int(np.floor(min(c0, c1) - _EPS))
+                b1 = int(np.floor(max(c0, c1) + _EPS))
                 if axis == 0:
-                    ax, by = a, b
+                    walls_here = _box_walls(counts, hp, wp, a0, a1, b0, b1)
                 else:
-                    ax, by = b, a
-                hit |= padded[np.clip(by + 1, 0, hp - 1), np.clip(ax + 1, 0, wp - 1)]
-        blocked |= (hit & valid).any(axis=1)
-    return blocked
+                    walls_here = _box_walls(counts, hp, wp, b0, b1, a0, a1)
+                if walls_here == 0:
+                    k = last + 1.0
+                    continue
+                while k <= last and not blocked:
+                    lam = (k - oa) / da
+                    cross = ob + lam * db
+                    a0 = int(k) - 1
+                    b0 = int(np.floor(cross - _EPS))
+                    b1 = int(np.floor(cross + _EPS))
+                    for a in (a0, a0 + 1):
+                        for b in (b0, b1):
+                            ax, by = (a, b) if axis == 0 else (b, a)
+                            if padded[min(max(by + 1, 0), hp - 1), min(max(ax + 1, 0), wp - 1)]:
+                                blocked = True
+                    k += 1.0
+        out[i] = not blocked
+    return out
 
 
 def stencil(range_cells: float) -> tuple[np.ndarray, np.ndarray]:
