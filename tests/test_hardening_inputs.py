@@ -125,6 +125,21 @@ def test_weights_that_are_not_numbers_are_one_line(tmp_path, make, member):
     _one_line_naming(info, path)
 
 
+def test_weights_beyond_float32_are_one_line_and_no_warning(tmp_path):
+    """float64 weights of 1e300 overflow float32: the error says so, numpy prints nothing."""
+    import warnings
+
+    from stealthsim.agent.qcon import QconModel
+
+    good = _model(tmp_path)
+    path = _rewrite(good, w_in=np.full(_arrays(good)["w_in"].shape, 1e300))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a RuntimeWarning would be two more lines on stderr
+        with pytest.raises(StealthsimError, match="w_in holds non-finite values") as info:
+            QconModel.load(path)
+    _one_line_naming(info, path)
+
+
 @pytest.mark.parametrize(
     ("change", "message"),
     [
@@ -184,6 +199,8 @@ def test_a_good_checkpoint_still_loads(tmp_path):
         ("enemies", lambda a: np.full(a.shape, np.nan), "enemies holds non-finite"),
         ("enemy_range", lambda a: np.full(a.shape, np.inf), "enemy_range holds non-finite"),
         ("enemy_fov", lambda a: np.full(a.shape, np.nan), "enemy_fov holds non-finite"),
+        ("enemy_range", lambda a: -a, "enemy_range holds negative"),  # first-time: a traceback
+        ("enemy_fov", lambda a: -a, "enemy_fov holds negative"),
         ("goal_radius", lambda a: np.array(np.nan), "goal_radius nan is not a radius"),
         ("goal_radius", lambda a: np.array(-1.0), "goal_radius -1.0 is not a radius"),
         ("wall_outline_xy", lambda a: np.full(a.shape, np.inf), "wall_outline_xy holds non-f"),

@@ -421,10 +421,11 @@ class QconModel:
                 raise StealthsimError(f"{bad} (missing {name})")
             if arrays[name].dtype.kind not in "fiu":  # text, complex, records: no weights
                 raise StealthsimError(f"{bad} ({name} holds {arrays[name].dtype}, not numbers)")
-        w_in = np.asarray(arrays["w_in"], np.float32)
-        b_hidden = np.asarray(arrays["b_hidden"], np.float32)
-        w_out = np.asarray(arrays["w_out"], np.float32)
-        b_out = np.asarray(arrays["b_out"], np.float32)
+        with np.errstate(over="ignore", invalid="ignore"):  # too large for float32: inf, below
+            w_in = np.asarray(arrays["w_in"], np.float32)
+            b_hidden = np.asarray(arrays["b_hidden"], np.float32)
+            w_out = np.asarray(arrays["w_out"], np.float32)
+            b_out = np.asarray(arrays["b_out"], np.float32)
         h = config.hidden
         expect = {
             "w_in": (config.inputs, N_ACTIONS, h),

@@ -287,6 +287,9 @@ class World:
         for key in ("goal_xy", "enemies", "enemy_range", "enemy_fov"):
             if not np.isfinite(arrays[key]).all():
                 raise StealthsimError(f"{bad} ({key} holds non-finite values)")
+        for key in ("enemy_range", "enemy_fov"):  # a level's are > 0; 0 sees the own cell only
+            if (arrays[key] < 0).any():
+                raise StealthsimError(f"{bad} ({key} holds negative values)")
         gx, gy = (float(v) for v in arrays["goal_xy"])
         if not (0 <= gx <= w and 0 <= gy <= h):
             raise StealthsimError(f"{bad} (goal {[gx, gy]} is outside the {w} x {h} map)")
