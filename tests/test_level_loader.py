@@ -174,6 +174,22 @@ def test_a_version_that_is_not_the_number_1_is_refused(version):
     assert [line for line, _ in got] == [1] and "version" in got[0][1]  # true was taken for 1
 
 
+@pytest.mark.parametrize("horizon", ["3:20", "1_000", "0b11", "!!int 3:20", "!!float 1_0.5"])
+def test_numbers_yaml_1_1_would_convert_are_refused(horizon):
+    """YAML 1.1 read 3:20 as 200 (base 60), 1_000 as 1000, 0b11 as 3: here they are no numbers."""
+    got = problems_of(MINIMAL + f"horizon: {horizon}\n")
+    assert len(got) == 1 and got[0][0] == 5, got  # the horizon's line
+    assert "horizon" in got[0][1] or "not a number" in got[0][1], got
+
+
+@pytest.mark.parametrize(
+    ("text", "value"), [("010", 10), ("0x1f", 31), ("0o17", 15), ("+12", 12), ("1e2", 100.0)]
+)
+def test_numbers_are_read_by_yaml_1_2s_core_schema(text, value):
+    source = read_source("n.yaml", f"a: {text}\n")
+    assert source.data["a"] == value and type(source.data["a"]) is type(value)
+
+
 # -- YAML syntax ---------------------------------------------------------------------------------
 
 

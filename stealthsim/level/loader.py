@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import difflib
 import hashlib
+import math
 import os
 import re
 from collections.abc import Callable
@@ -172,14 +173,47 @@ class _Loader(_SafeLoader):  # type: ignore[misc, valid-type]
         return self.construct_object(node, deep=False)
 
 
-# YAML 1.2 reads 1e12, 1E3 and 1.0e12 as numbers; PyYAML's YAML 1.1 rules need a dot and a
-# signed exponent ("1.0e+12"), and made them strings, which the schema then refused. Checked after
-# YAML 1.1's own int and float rules, so every number they read keeps its type and value.
-_Loader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+0123456789."),
+# Numbers are read by YAML 1.2's core schema, not PyYAML's YAML 1.1 rules, which read "3:20" as
+# 200 (base 60), "010" as 8 (octal), "0b11" as 3 and "1_000" as 1000, and made 1e12 a string:
+# here 3:20, 0b11 and 1_000 are strings (which the schema then refuses where a number belongs),
+# 010 is ten, and 1e12, 1E3 and 1.0e12 are numbers. Also for an explicit ``!!int`` or ``!!float``.
+_INT, _FLOAT = "tag:yaml.org,2002:int", "tag:yaml.org,2002:float"
+_CORE_INT = re.compile(r"^(?:[-+]?[0-9]+|0o[0-7]+|0x[0-9a-fA-F]+)$")
+_CORE_FLOAT = re.compile(
+    r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
 )
+_Loader.yaml_implicit_resolvers = {
+    first: [(tag, rule) for tag, rule in rules if tag not in (_INT, _FLOAT)]
+    for first, rules in _SafeLoader.yaml_implicit_resolvers.items()
+}
+_Loader.add_implicit_resolver(_INT, _CORE_INT, list("-+0123456789"))  # before floats: 1 is int
+_Loader.add_implicit_resolver(_FLOAT, _CORE_FLOAT, list("-+0123456789."))
+
+
+def _core_int(loader: Any, node: yaml.ScalarNode) -> int:
+    text = loader.construct_scalar(node)
+    if not _CORE_INT.match(text):
+        raise ValueError(f"{text[:40]!r} is not an integer")
+    if text.startswith(("0x", "0o")):
+        return int(text[2:], 16 if text[1] == "x" else 8)
+    return int(text, 10)
+
+
+def _core_float(loader: Any, node: yaml.ScalarNode) -> float:
+    text = loader.construct_scalar(node)
+    if not _CORE_FLOAT.match(text):
+        raise ValueError(f"{text[:40]!r} is not a number")
+    if text.lstrip("+-").startswith("."):
+        if text.lstrip("+-")[1:].lower() == "inf":
+            return -math.inf if text.startswith("-") else math.inf
+        if text[1:].lower() == "nan":
+            return math.nan
+    return float(text)
+
+
+_Loader.add_constructor(_INT, _core_int)
+_Loader.add_constructor(_FLOAT, _core_float)
 
 
 def read_capped(
