@@ -193,18 +193,12 @@ def _parse_number(item: str, text: str, what: str) -> int | float:
 def _parse_scalar(item: str, text: str) -> Any:
     if not item:
         raise StealthsimError(f"--set {text}: empty value in the list")
+    from stealthsim.level.loader import yaml_loader
+
     try:
-        value = yaml.safe_load(item)
-    except yaml.YAMLError:
+        value = yaml.load(item, Loader=yaml_loader())  # a level file's numbers (YAML 1.2)
+    except (yaml.YAMLError, ValueError):
         value = None
-    if isinstance(value, str):  # YAML 1.1 reads 1e3 as a word; a user means the number
-        try:
-            number = float(item)
-        except ValueError:
-            pass
-        else:
-            if math.isfinite(number):
-                value = number
     if value is None or not isinstance(value, (str, int, float, bool)):
         raise StealthsimError(
             f"--set {text}: {item!r} is not a plain value (a number, true/false or a word)"

@@ -216,6 +216,11 @@ _Loader.add_constructor(_INT, _core_int)
 _Loader.add_constructor(_FLOAT, _core_float)
 
 
+def yaml_loader() -> type:
+    """The YAML loader class of level files: safe, numbers by YAML 1.2 (for ``--set`` values too)."""
+    return _Loader
+
+
 def read_capped(
     path: str | os.PathLike[str],
     kind: str,
