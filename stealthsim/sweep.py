@@ -145,16 +145,17 @@ def parse_set(text: str) -> SetSpec:
     """Parse one ``--set PATH=start:stop:count`` or ``--set PATH=a,b,c``."""
     path, eq, values = text.partition("=")
     path, values = path.strip(), values.strip()
+    shown = text if len(text) <= 100 else text[:97] + "..."  # in messages: one readable line
     if not eq or not values:
         raise StealthsimError(
-            f"--set {text}: expected PATH=VALUES, e.g. guards[0].speed=0.25:1.5:6 "
+            f"--set {shown}: expected PATH=VALUES, e.g. guards[0].speed=0.25:1.5:6 "
             "or cameras[1].range=4,6,8"
         )
-    loc = parse_path(path, text)
+    loc = parse_path(path, shown)
     if ":" in values and "," not in values:
-        parsed = _parse_range(values, text)
+        parsed = _parse_range(values, shown)
     else:
-        parsed = tuple(_parse_scalar(item.strip(), text) for item in values.split(","))
+        parsed = tuple(_parse_scalar(item.strip(), shown) for item in values.split(","))
     return SetSpec(text=text, path=path, loc=loc, values=parsed)
 
 
@@ -164,12 +165,9 @@ def _parse_range(values: str, text: str) -> tuple[Any, ...]:
         raise StealthsimError(f"--set {text}: a range is start:stop:count (three numbers)")
     start = _parse_number(parts[0], text, "start")
     stop = _parse_number(parts[1], text, "stop")
-    try:
-        count = int(parts[2])
-    except ValueError:
-        raise StealthsimError(
-            f"--set {text}: the count must be a whole number, got {parts[2]!r}"
-        ) from None
+    count = _parse_scalar(parts[2], text)  # a level file's integers: 0x3 is 3, 1_0 is no number
+    if isinstance(count, bool) or not isinstance(count, int):
+        raise StealthsimError(f"--set {text}: the count must be a whole number, got {parts[2]!r}")
     if not 1 <= count <= MAX_POINTS:
         raise StealthsimError(f"--set {text}: the count must be in 1..{MAX_POINTS}, got {count}")
     if count == 1:
@@ -187,6 +185,8 @@ def _parse_number(item: str, text: str, what: str) -> int | float:
     value = _parse_scalar(item, text)
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise StealthsimError(f"--set {text}: the range {what} must be a number, got {item!r}")
+    if abs(value) > 1e300:  # the range's steps are floats: 0x followed by 300 f's is none
+        raise StealthsimError(f"--set {text}: the range {what} is too large, {item[:40]!r}")
     return value
 
 
@@ -197,12 +197,14 @@ def _parse_scalar(item: str, text: str) -> Any:
 
     try:
         value = yaml.load(item, Loader=yaml_loader())  # a level file's numbers (YAML 1.2)
-    except (yaml.YAMLError, ValueError):
+    except (yaml.YAMLError, ValueError, KeyError):  # KeyError: "!!bool maybe"
         value = None
     if value is None or not isinstance(value, (str, int, float, bool)):
         raise StealthsimError(
-            f"--set {text}: {item!r} is not a plain value (a number, true/false or a word)"
+            f"--set {text}: {item[:40]!r} is not a plain value (a number, true/false or a word)"
         )
+    if isinstance(value, int) and abs(value) >= 10**300:  # past any level's numbers, and print
+        raise StealthsimError(f"--set {text}: {item[:40]!r} is too large a number")
     return value
 
 

@@ -182,6 +182,18 @@ def test_numbers_yaml_1_1_would_convert_are_refused(horizon):
     assert "horizon" in got[0][1] or "not a number" in got[0][1], got
 
 
+@pytest.mark.parametrize("value", ["!!bool maybe", '!!bool ""', "!!bool 1"])
+def test_a_tagged_boolean_that_is_none_is_one_problem(value):
+    got = problems_of(MINIMAL + f"horizon: {value}\n")
+    assert len(got) == 1 and got[0][0] == 5, got  # was a KeyError traceback
+
+
+def test_a_horizon_too_long_to_print_is_one_problem():
+    """0x and 4,000 f's is under the 4,300-digit cap but prints as 4,817 digits (Python's limit)."""
+    got = problems_of(MINIMAL + "horizon: 0x" + "f" * 4000 + "\n")
+    assert len(got) == 1 and "too large to compile" in got[0][1] and "more than 10^" in got[0][1]
+
+
 @pytest.mark.parametrize(
     ("text", "value"), [("010", 10), ("0x1f", 31), ("0o17", 15), ("+12", 12), ("1e2", 100.0)]
 )

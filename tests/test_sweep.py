@@ -190,3 +190,23 @@ def test_every_point_has_its_own_qcon_verdict_in_the_rows_csv_and_words(level):
     plain = run_sweep(source, sets, ("optimal",), OPTIONS, InProcessExecutor())
     assert not plain.judged() and not plain.verdict_lines()
     assert "verdicts" not in plain.rows[0] and "verdict" not in sweep_csv(plain)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("cameras[0].range=2:4:1_0", "the count must be a whole number"),  # int() read 10
+        ("cameras[0].range=2:4:\u0663", "the count must be a whole number"),  # int() read 3
+        ("cameras[0].range=0x" + "f" * 300 + ":1:3", "too large"),  # an OverflowError
+        ("cameras[0].range=0x" + "f" * 4000, "too large a number"),  # str() refused to print it
+        ("cameras[0].range=!!bool 1", "not a plain value"),  # a KeyError
+    ],
+)
+def test_set_values_are_read_as_a_level_files_numbers_or_refused_in_one_short_line(text, message):
+    with pytest.raises(StealthsimError, match=message) as info:
+        parse_set(text)
+    assert "\n" not in str(info.value) and len(str(info.value)) < 200
+
+
+def test_a_range_count_may_be_written_in_hexadecimal():
+    assert parse_set("horizon=100:200:0x3").values == (100, 150, 200)

@@ -43,8 +43,8 @@ def size_problem(level: Level, source: LevelSource) -> Problem | None:
     return source.problem(
         ("horizon",),
         f"level too large to compile: the seen-cell grid needs "
-        f"{format_bytes(need)} ({level.horizon} steps x {w} x {h} cells), the limit is "
-        f"{format_bytes(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
+        f"{format_bytes(need)} ({count(level.horizon)} steps x {count(w)} x {count(h)} cells), the "
+        f"limit is {format_bytes(limit)}; {hint} (or raise STEALTHSIM_MAX_FOV_MB)",
     )
 
 
@@ -65,9 +65,9 @@ def _cells_problem(level: Level, source: LevelSource, limit: int) -> Problem | N
         return None
     return source.problem(
         ("size",),
-        f"level too large to compile: its {w} x {h} cells need {format_bytes(need)} of working "
-        f"memory ({CELL_BYTES} bytes a cell), the limit is {format_bytes(limit)}; use a smaller "
-        f"map (or raise STEALTHSIM_MAX_FOV_MB)",
+        f"level too large to compile: its {count(w)} x {count(h)} cells need "
+        f"{format_bytes(need)} of working memory ({CELL_BYTES} bytes a cell), the limit is "
+        f"{format_bytes(limit)}; use a smaller map (or raise STEALTHSIM_MAX_FOV_MB)",
     )
 
 
@@ -86,7 +86,7 @@ def _poses_problem(level: Level, source: LevelSource, steps: int, limit: int) ->
     return source.problem(
         ("horizon",),
         f"level too large to compile: the poses of its {n} enem{'y' if n == 1 else 'ies'} need "
-        f"{format_bytes(need)} ({steps} steps x {n} x {POSE_BYTES} bytes), the limit is "
+        f"{format_bytes(need)} ({count(steps)} steps x {n} x {POSE_BYTES} bytes), the limit is "
         f"{format_bytes(limit)}; use horizon <= {fit} or fewer enemies "
         f"(or raise STEALTHSIM_MAX_FOV_MB)",
     )
@@ -97,6 +97,13 @@ def format_bytes(n: int) -> str:
     for unit, scale in (("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
         if n >= scale:
             if n // scale > 10**300:  # a file's horizon or size of hundreds of digits: no float
-                return f"more than 10^{len(str(n // scale)) - 1} {unit}"
+                return f"{count(n // scale)} {unit}"
             return f"{n / scale:.1f} {unit}"
     return f"{n} bytes"
+
+
+def count(n: int) -> str:
+    """``n`` as digits, or ``more than 10^k`` past 300 digits (Python writes 4,300 at most)."""
+    if abs(n) < 10**300:
+        return str(n)
+    return f"more than 10^{int((abs(n).bit_length() - 1) * 0.30102999566398120)}"

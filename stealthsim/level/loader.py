@@ -165,6 +165,10 @@ class _Converter:
         except ValueError as exc:  # e.g. an integer Python will not convert (over 4,300 digits)
             self.problem(node, f"not a number YAML can read ({str(exc)[:80]})")
             return None
+        except KeyError:  # !!bool with a value that is no boolean: "!!bool maybe"
+            kind = node.tag.rsplit(":", 1)[-1]
+            self.problem(node, f"{node.value[:40]!r} is not a value of {kind}")
+            return None
 
 
 class _Loader(_SafeLoader):  # type: ignore[misc, valid-type]
@@ -217,7 +221,7 @@ _Loader.add_constructor(_FLOAT, _core_float)
 
 
 def yaml_loader() -> type:
-    """The YAML loader class of level files: safe, numbers by YAML 1.2 (for ``--set`` values too)."""
+    """The YAML loader class of level files: safe, numbers by YAML 1.2 (``--set`` values too)."""
     return _Loader
 
 
