@@ -330,3 +330,15 @@ def test_a_long_open_view_is_fast_and_clear():
     walls[0, 50_000] = True
     seen = line_of_sight(walls, centres[:1], centres)
     assert seen[:50_000].all() and not seen[50_000:].any()
+
+
+def test_a_long_range_on_a_long_thin_map_keeps_a_thin_stencil():
+    """200,000 x 1 cells, range 1e5: the stencil is cut to the map (it asked for 596 GiB)."""
+    from stealthsim.world.visibility import enemy_view, map_reach, stencil
+
+    walls = np.zeros((1, 200_000), bool)
+    poses = np.array([[100_000.5, 0.5, 0.0]])
+    dx, dy = stencil(1e5, map_reach(poses, walls.shape))
+    assert set(np.unique(dy).tolist()) <= {-2, -1, 0, 1, 2} and len(dx) < 5 * 200_010
+    t, y, x = enemy_view(walls, poses, 1e5, 90.0)
+    assert (y == 0).all() and x.min() == 100_000 and x.max() == 199_999  # its cone, to the end

@@ -52,7 +52,13 @@ from stealthsim.errors import StealthsimError
 from stealthsim.metrics.fairness import UNFAIR_STEPS, fair_share, unfair_moments
 from stealthsim.trajectory import Trajectory
 from stealthsim.world.distances import walking_distances
-from stealthsim.world.visibility import clip_range, segments_clear, stencil, wall_counts
+from stealthsim.world.visibility import (
+    clip_range,
+    map_reach,
+    segments_clear,
+    stencil,
+    wall_counts,
+)
 from stealthsim.world.world import World
 
 _EPS = 1e-9  # the seeing rule's tolerance (stealthsim.world.visibility)
@@ -188,8 +194,9 @@ class Views:
         walls = self.walls
         h, w = walls.shape
         # no cell lies beyond the map's far corner: a range of 1e308 sees what that reach sees
-        range_cells = clip_range(range_cells, np.array([[x, y]]), walls.shape)
-        dx, dy = stencil(range_cells)
+        here = np.array([[float(x), float(y)]])
+        range_cells = clip_range(range_cells, here, walls.shape)
+        dx, dy = stencil(range_cells, map_reach(here, walls.shape))
         cell_x = int(math.floor(x)) + dx
         cell_y = int(math.floor(y)) + dy
         vx = cell_x + 0.5 - x
@@ -201,7 +208,6 @@ class Views:
         visible = np.zeros(len(dx), bool)
         (idx,) = np.nonzero(cand)
         targets = np.column_stack([cell_x[idx] + 0.5, cell_y[idx] + 0.5])
-        here = np.array([[float(x), float(y)]])
         visible[idx] = segments_clear(self._padded, self._counts, here, targets)
         own = (dx == 0) & (dy == 0) & open_
         norm = np.sqrt(dist2)

@@ -12,10 +12,10 @@ The rule, used by every part of stealthsim (compiler, metrics, plots):
 * Walls themselves are never seen.
 
 Occlusion depends only on an enemy's position, so it is computed once per distinct position (a
-camera has one, a patrolling guard one per point of its cycle) over a square stencil of the cells
-within range, then combined with the cone of each time step (vectorised with numpy). The segment
-test itself is one compiled kernel, :func:`segments_clear`, which the first-time player's view
-uses too.
+camera has one, a patrolling guard one per point of its cycle) over a stencil of the cells within
+range (a square, cut to the map), then combined with the cone of each time step (vectorised with
+numpy). The segment test itself is one compiled kernel, :func:`segments_clear`, which the
+first-time player's view uses too.
 """
 
 from __future__ import annotations
@@ -167,11 +167,28 @@ def segments_clear(padded, counts, origins, targets):
     return out
 
 
-def stencil(range_cells: float) -> tuple[np.ndarray, np.ndarray]:
-    """Cell offsets (dx, dy) around an enemy's cell that can be within ``range_cells``."""
-    r = int(math.ceil(range_cells)) + 1
-    dy, dx = np.mgrid[-r : r + 1, -r : r + 1]
+def stencil(
+    range_cells: float, reach: tuple[float, float] = (math.inf, math.inf)
+) -> tuple[np.ndarray, np.ndarray]:
+    """Cell offsets (dx, dy) around an enemy's cell that can be within ``range_cells``.
+
+    ``reach`` (:func:`map_reach`) bounds them on each axis: no cell of the map lies farther that
+    way, so a long range on a long, thin map gives a long, thin stencil, not a square of the
+    map's length (200,000 x 1 cells and a range of 1e5 asked for 596 GiB).
+    """
+    rx = int(math.ceil(min(range_cells, reach[0]))) + 1
+    ry = int(math.ceil(min(range_cells, reach[1]))) + 1
+    dy, dx = np.mgrid[-ry : ry + 1, -rx : rx + 1]
     return dx.ravel(), dy.ravel()
+
+
+def map_reach(poses: np.ndarray, shape: tuple[int, ...]) -> tuple[float, float]:
+    """How far along x and along y any point of the map is from these poses, at most."""
+    h, w = shape
+    x, y = poses[:, 0], poses[:, 1]
+    reach_x = float(np.maximum(np.abs(x), np.abs(x - w)).max())
+    reach_y = float(np.maximum(np.abs(y), np.abs(y - h)).max())
+    return reach_x, reach_y
 
 
 def enemy_view(
@@ -211,7 +228,7 @@ def enemy_view(
     first = np.zeros(len(uniq), np.int64)
     first[inverse[::-1]] = np.arange(n_t)[::-1]
     range_cells = clip_range(range_cells, poses, walls.shape)
-    dx, dy = stencil(range_cells)
+    dx, dy = stencil(range_cells, map_reach(poses, walls.shape))
     # each distinct position's line of sight is computed once, a block of positions at a time
     # (bounding the [positions, stencil] arrays); its steps are then read through ``inverse``
     block = max(1, VIEW_CANDIDATES // len(dx))
@@ -238,11 +255,7 @@ def clip_range(range_cells: float, poses: np.ndarray, shape: tuple[int, ...]) ->
     """
     if math.isnan(range_cells):
         return 0.0
-    h, w = shape
-    x, y = poses[:, 0], poses[:, 1]
-    reach_x = float(np.maximum(np.abs(x), np.abs(x - w)).max())
-    reach_y = float(np.maximum(np.abs(y), np.abs(y - h)).max())
-    return min(range_cells, math.hypot(reach_x, reach_y) + 1.0)
+    return min(range_cells, math.hypot(*map_reach(poses, shape)) + 1.0)
 
 
 def _view_block(
