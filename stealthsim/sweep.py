@@ -185,8 +185,6 @@ def _parse_number(item: str, text: str, what: str) -> int | float:
     value = _parse_scalar(item, text)
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         raise StealthsimError(f"--set {text}: the range {what} must be a number, got {item!r}")
-    if abs(value) > 1e300:  # the range's steps are floats: 0x followed by 300 f's is none
-        raise StealthsimError(f"--set {text}: the range {what} is too large, {item[:40]!r}")
     return value
 
 
@@ -203,7 +201,7 @@ def _parse_scalar(item: str, text: str) -> Any:
         raise StealthsimError(
             f"--set {text}: {item[:40]!r} is not a plain value (a number, true/false or a word)"
         )
-    if isinstance(value, int) and abs(value) >= 10**300:  # past any level's numbers, and print
+    if isinstance(value, int) and abs(value) >= 10**300:  # past printing, and past a float
         raise StealthsimError(f"--set {text}: {item[:40]!r} is too large a number")
     return value
 

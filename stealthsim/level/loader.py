@@ -208,11 +208,10 @@ def _core_float(loader: Any, node: yaml.ScalarNode) -> float:
     text = loader.construct_scalar(node)
     if not _CORE_FLOAT.match(text):
         raise ValueError(f"{text[:40]!r} is not a number")
-    if text.lstrip("+-").startswith("."):
-        if text.lstrip("+-")[1:].lower() == "inf":
-            return -math.inf if text.startswith("-") else math.inf
-        if text[1:].lower() == "nan":
-            return math.nan
+    special = text.lstrip("+-")[1:].lower()  # .inf, .nan: what float() does not read
+    if special in ("inf", "nan"):
+        value = math.inf if special == "inf" else math.nan
+        return -value if text.startswith("-") else value
     return float(text)
 
 
