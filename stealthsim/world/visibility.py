@@ -231,6 +231,8 @@ def enemy_view(
     dx, dy = stencil(range_cells, map_reach(poses, walls.shape))
     # each distinct position's line of sight is computed once, a block of positions at a time
     # (bounding the [positions, stencil] arrays); its steps are then read through ``inverse``
+    padded = np.pad(walls, 1, constant_values=True)  # the sight lines' grids, once per call
+    sight = (padded, wall_counts(padded))
     block = max(1, VIEW_CANDIDATES // len(dx))
     order = np.argsort(inverse, kind="stable")  # steps grouped by position
     bounds = np.searchsorted(inverse[order], np.arange(0, len(uniq) + block, block))
@@ -239,7 +241,7 @@ def enemy_view(
         steps = order[bounds[b] : bounds[b + 1]]
         t, y, x = _view_block(
             walls, poses, first[lo : lo + block], inverse[steps] - lo, steps, dx, dy,
-            range_cells, fov_deg,
+            range_cells, fov_deg, sight,
         )  # fmt: skip
         rows_t.append(t)
         rows_y.append(y)
@@ -268,10 +270,12 @@ def _view_block(
     dy: np.ndarray,
     range_cells: float,
     fov_deg: float,
+    sight: tuple[np.ndarray, np.ndarray],
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`enemy_view` for the distinct positions ``poses[first]`` and the ``steps`` at them.
 
-    ``inverse[k]`` is the index (into ``first``) of the position of step ``steps[k]``.
+    ``inverse[k]`` is the index (into ``first``) of the position of step ``steps[k]``; ``sight``
+    is the padded walls and their :func:`wall_counts`, for :func:`segments_clear`.
     """
     h, w = walls.shape
     origin = poses[first, :2]
@@ -286,7 +290,7 @@ def _view_block(
     ui, si = np.nonzero(cand)
     visible = np.zeros(cand.shape, dtype=bool)
     targets = np.stack([cell_x[ui, si] + 0.5, cell_y[ui, si] + 0.5], axis=1)
-    visible[ui, si] = line_of_sight(walls, origin[ui], targets)
+    visible[ui, si] = segments_clear(*sight, np.ascontiguousarray(origin[ui]), targets)
 
     # the cone, per step: angle between (cell - enemy) and the heading at most fov / 2
     cos_half = math.cos(math.radians(min(fov_deg, 360.0) / 2.0))
